@@ -1,0 +1,3 @@
+//! The `howmodels` command line: thin over the library.
+
+fn main() {}

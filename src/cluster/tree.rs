@@ -1,0 +1,282 @@
+//! Fig. 5: CLUSTERTRAJ, the recursive construction of the clustering tree.
+
+use rayon::prelude::*;
+
+use super::cohesion::member_mean_distances;
+use super::model::{Assignment, ClusterModel, Node, MODEL_VERSION};
+use super::outliers::outliers;
+use super::two_means::{two_means, Centroid};
+use super::ClusterParams;
+use crate::error::{Error, Result};
+use crate::hopkins::{hopkins_components, mix};
+use crate::trajectory::{Point, Preprocess, Segment, StepSet};
+
+/// Outlier tests need at least this many members.
+const OUTLIER_MIN_N: usize = 10;
+
+/// The result of clustering a set of segments.
+#[derive(Clone, Debug)]
+pub struct Clustering {
+    /// The tree, ready to classify unseen segments.
+    pub model: ClusterModel,
+    /// The cluster of every input segment, in input order.
+    pub assignments: Vec<Assignment>,
+    /// Things the user should know (e.g. a set that could not be clustered).
+    pub warnings: Vec<String>,
+}
+
+/// CLUSTERTRAJ on segments: preprocesses every segment (in parallel), builds the tree and
+/// assigns every segment, outliers included, to a leaf.
+pub fn cluster_traj(segments: &[Segment], params: &ClusterParams, preprocess: &Preprocess) -> Result<Clustering> {
+    params.validate()?;
+    preprocess.validate()?;
+    let trajs: Vec<Vec<Point>> = segments.par_iter().map(|s| preprocess.apply(s)).collect::<Result<_>>()?;
+    let Some(first) = trajs.first() else {
+        return Err(Error::Model("no segments to cluster".into()));
+    };
+    let m = first.len();
+    if let Some((i, t)) = trajs.iter().enumerate().find(|(_, t)| t.len() != m) {
+        return Err(Error::Segment {
+            id: segments[i].id.clone(),
+            message: format!("{} points after preprocessing, the first segment has {m}; resample to a common length", t.len()),
+        });
+    }
+    let set = StepSet::from_trajectories(trajs.iter().map(|t| &t[..]), m - 1);
+    let last: Vec<Point> = trajs.iter().map(|t| t[m - 1]).collect();
+    drop(trajs);
+    let ids: Vec<String> = segments.iter().map(|s| s.id.clone()).collect();
+    let mut c = cluster_steps(&set, &ids, &last, params)?;
+    c.model.preprocess = preprocess.clone();
+    let actions: std::collections::BTreeSet<&str> = segments.iter().map(|s| s.action.as_str()).filter(|a| !a.is_empty()).collect();
+    if actions.len() == 1 {
+        c.model.action = actions.into_iter().next().map(str::to_string);
+    }
+    Ok(c)
+}
+
+/// CLUSTERTRAJ on a prepared [`StepSet`]: `ids[i]` names trajectory i and `last[i]` is its last
+/// point (to place the centroid points). The model's `preprocess` is left at its default.
+pub fn cluster_steps(set: &StepSet, ids: &[String], last: &[Point], params: &ClusterParams) -> Result<Clustering> {
+    params.validate()?;
+    assert_eq!(ids.len(), set.len());
+    assert_eq!(last.len(), set.len());
+    let mut warnings = Vec::new();
+    if set.len() < 2 {
+        warnings.push(format!("{} trajectory: nothing to cluster, one leaf", set.len()));
+    }
+    let builder = Builder { set, ids, last, params };
+    let members: Vec<usize> = (0..set.len()).collect();
+    let (mut root, mut raw) = builder.node(&members, params.seed);
+    let mut next_id = 0;
+    number_leaves(&mut root, &mut next_id);
+    // Leaves were given provisional ids (pre-order leaf index) during the parallel build;
+    // `number_leaves` numbers them in creation order, which is the same pre-order.
+    let mut assignments: Vec<Option<Assignment>> = vec![None; set.len()];
+    for (i, leaf, outlier) in raw.drain(..) {
+        assignments[i] = Some(Assignment { id: ids[i].clone(), cluster: leaf + 1, outlier });
+    }
+    if next_id == 1 && set.len() >= 2 && root.cohesion >= params.threshold {
+        warnings.push(format!(
+            "no cluster structure found (cohesion {:.3}, highest Hopkins index {:.3}): one leaf",
+            root.cohesion,
+            root.hopkins.iter().copied().fold(0.0, f64::max)
+        ));
+    }
+    let model = ClusterModel {
+        version: MODEL_VERSION,
+        action: None,
+        preprocess: Preprocess::default(),
+        params: params.clone(),
+        components: set.components(),
+        n_clusters: next_id,
+        root,
+    };
+    Ok(Clustering { model, assignments: assignments.into_iter().map(|a| a.expect("every trajectory is assigned")).collect(), warnings })
+}
+
+/// Gives leaves ids 0.. in pre-order (left first): Fig. 5's static counter.
+fn number_leaves(node: &mut Node, next: &mut usize) {
+    match &mut node.children {
+        None => {
+            node.cluster_id = Some(*next + 1);
+            *next += 1;
+        }
+        Some(ch) => {
+            let [l, r] = &mut **ch;
+            number_leaves(l, next);
+            number_leaves(r, next);
+        }
+    }
+}
+
+struct Builder<'a> {
+    set: &'a StepSet,
+    ids: &'a [String],
+    last: &'a [Point],
+    params: &'a ClusterParams,
+}
+
+/// (trajectory, leaf index in pre-order within the subtree, outlier?)
+type Raw = Vec<(usize, usize, bool)>;
+
+impl Builder<'_> {
+    fn names(&self, idx: &[usize]) -> Vec<String> {
+        idx.iter().map(|&i| self.ids[i].clone()).collect()
+    }
+
+    /// Builds the subtree for `input`; returns it and the (local) leaf of every input member.
+    fn node(&self, input: &[usize], seed: u64) -> (Node, Raw) {
+        let p = self.params;
+        let metric = p.metric;
+        // 1) removeOutliers(T), with the mean distances of eq. 11 (exact or sampled).
+        let (x, coh0) = member_mean_distances(self.set, input, metric, p.exact_limit, p.sample_refs, mix(seed, 1));
+        let out_pos = if p.remove_outliers { outliers(&x, p.outlier_sigma, OUTLIER_MIN_N) } else { Vec::new() };
+        let (members, removed): (Vec<usize>, Vec<usize>) = if out_pos.is_empty() {
+            (input.to_vec(), Vec::new())
+        } else {
+            let mut is_out = vec![false; input.len()];
+            out_pos.iter().for_each(|&k| is_out[k] = true);
+            let (m, r): (Vec<_>, Vec<_>) = input.iter().enumerate().partition(|(k, _)| !is_out[*k]);
+            (m.into_iter().map(|(_, &i)| i).collect(), r.into_iter().map(|(_, &i)| i).collect())
+        };
+        // 3) cohesion of what is left (exactly from the row sums when they were exact).
+        let coh = if removed.is_empty() {
+            coh0
+        } else if input.len() <= p.exact_limit {
+            self.exact_cohesion_after_removal(input, &x, &out_pos)
+        } else {
+            let kept: Vec<f64> = (0..input.len()).filter(|k| !out_pos.contains(k)).map(|k| x[k]).collect();
+            let n = kept.len() as f64;
+            super::Cohesion { value: kept.iter().sum::<f64>() / n * (n - 1.0) / n, error: coh0.error }
+        };
+        // 2) Hopkins index per component, 4) centroid.
+        let hopkins = hopkins_components(self.set, &members, &p.hopkins, mix(seed, 2));
+        let (centroid_steps, centroid_points) = self.centroid(&members);
+        let mut node = Node {
+            size: members.len(),
+            cohesion: coh.value,
+            cohesion_error: coh.error,
+            hopkins,
+            centroid_steps,
+            centroid_points,
+            outliers: Vec::new(),
+            dims: Vec::new(),
+            cluster_id: None,
+            children: None,
+        };
+        let leaf = |node: Node, removed: &[usize]| {
+            let raw = input.iter().map(|&i| (i, 0, removed.contains(&i))).collect();
+            (node, raw)
+        };
+        // 5) abort criteria (plus: too small to cluster).
+        if members.len() < p.min_split_size
+            || node.cohesion < p.threshold
+            || node.hopkins.iter().all(|&h| h < p.hopkins_min)
+        {
+            node.outliers = self.names(&removed);
+            return leaf(node, &removed);
+        }
+        // 6) the d components with the highest Hopkins index (ties: lower component first).
+        let mut order: Vec<usize> = (0..node.hopkins.len()).collect();
+        order.sort_by(|&a, &b| node.hopkins[b].total_cmp(&node.hopkins[a]).then(a.cmp(&b)));
+        let mut dims: Vec<usize> = order.into_iter().take(p.dims).collect();
+        dims.sort_unstable();
+        // 7-8) 2-means on those components with d_tau.
+        let Some(split) = two_means(self.set, &members, &dims, metric, p.precluster_fraction, p.kmeans_iterations, mix(seed, 3)) else {
+            node.outliers = self.names(&removed);
+            return leaf(node, &removed);
+        };
+        node.dims = dims;
+        let ((l, lraw), (r, rraw)) = rayon::join(
+            || self.node(&split.left, mix(seed, 4)),
+            || self.node(&split.right, mix(seed, 5)),
+        );
+        let left_leaves = count_leaves(&l);
+        let mut raw: Raw = lraw;
+        raw.extend(rraw.into_iter().map(|(i, leaf, o)| (i, leaf + left_leaves, o)));
+        node.children = Some(Box::new([l, r]));
+        // Outliers removed here go down the subtree they were removed from (CLASSIFYTRAJ).
+        for &i in &removed {
+            let leaf = local_leaf(&node, self.set, i, metric);
+            raw.push((i, leaf, true));
+        }
+        node.outliers = self.names(&removed);
+        (node, raw)
+    }
+
+    /// Cohesion of `input` without the members at `out_pos`, from the exact row means `x`:
+    /// `S(kept, kept) = S(all, all) - 2 S(out, all) + S(out, out)`.
+    fn exact_cohesion_after_removal(&self, input: &[usize], x: &[f64], out_pos: &[usize]) -> super::Cohesion {
+        let n = input.len() as f64;
+        let total: f64 = x.iter().sum::<f64>() * (n - 1.0);
+        let out_all: f64 = out_pos.iter().map(|&k| x[k] * (n - 1.0)).sum();
+        let mut out_out = 0.0;
+        for (a, &ka) in out_pos.iter().enumerate() {
+            for &kb in &out_pos[a + 1..] {
+                let (i, j) = (input[ka], input[kb]);
+                out_out += 2.0 * f64::from(self.params.metric.distance(
+                    self.set.units_of(i),
+                    self.set.norms_of(i),
+                    self.set.units_of(j),
+                    self.set.norms_of(j),
+                ));
+            }
+        }
+        let kept = n - out_pos.len() as f64;
+        let s = (total - 2.0 * out_all + out_out).max(0.0);
+        super::Cohesion { value: if kept > 0.0 { s / (kept * kept) } else { 0.0 }, error: 0.0 }
+    }
+
+    /// Step 4: the arithmetic mean of the trajectories, as step vectors and as points.
+    fn centroid(&self, members: &[usize]) -> (Vec<Point>, Vec<Point>) {
+        let c = self.set.components();
+        let mut steps = vec![[0.0f64; 3]; c];
+        let mut end = [0.0f64; 3];
+        for &i in members {
+            for (k, s) in steps.iter_mut().enumerate() {
+                let v = self.set.step(i, k);
+                for d in 0..3 {
+                    s[d] += f64::from(v[d]);
+                }
+            }
+            for d in 0..3 {
+                end[d] += self.last[i][d];
+            }
+        }
+        let n = members.len().max(1) as f64;
+        steps.iter_mut().for_each(|s| s.iter_mut().for_each(|v| *v /= n));
+        end.iter_mut().for_each(|v| *v /= n);
+        // The mean trajectory ends at the mean end point and walks back by the mean steps.
+        let mut points = vec![end; c + 1];
+        for k in (0..c).rev() {
+            for d in 0..3 {
+                points[k][d] = points[k + 1][d] - steps[k][d];
+            }
+        }
+        (steps, points)
+    }
+}
+
+fn count_leaves(n: &Node) -> usize {
+    match &n.children {
+        None => 1,
+        Some(ch) => count_leaves(&ch[0]) + count_leaves(&ch[1]),
+    }
+}
+
+/// CLASSIFYTRAJ within a subtree under construction, returning the pre-order leaf index.
+fn local_leaf(node: &Node, set: &StepSet, i: usize, metric: crate::metric::Metric) -> usize {
+    let mut n = node;
+    let mut offset = 0;
+    while let Some(ch) = &n.children {
+        let l = Centroid::from_steps(&ch[0].centroid_steps);
+        let r = Centroid::from_steps(&ch[1].centroid_steps);
+        if r.distance(metric, &n.dims, set, i) < l.distance(metric, &n.dims, set, i) {
+            offset += count_leaves(&ch[0]);
+            n = &ch[1];
+        } else {
+            n = &ch[0];
+        }
+    }
+    offset
+}

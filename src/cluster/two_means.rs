@@ -1,0 +1,200 @@
+//! Fig. 5 steps 6-8: 2-means on the chosen components with the metric d_tau (eq. 5).
+//!
+//! As IV-B says, the centroids are initialised by a pre-clustering of a 10% sample with randomly
+//! initialised centroids; we run that pre-clustering from several random starts and keep the one
+//! with the lowest total distance (a cheap guard against a bad start; the choice is seeded).
+//! Centroids are component-wise means of the step vectors (the centroid of eq. 2's vectors is
+//! the step vector of the mean trajectory), compared by the angle metric.
+
+use rand::seq::index::sample;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rayon::prelude::*;
+
+use crate::metric::Metric;
+use crate::trajectory::StepSet;
+
+/// Random starts of the pre-clustering.
+const PRE_STARTS: usize = 5;
+
+/// A centroid on all components (only `dims` are filled): unit directions and lengths.
+#[derive(Clone, Debug)]
+pub(crate) struct Centroid {
+    pub units: Vec<f32>,
+    pub norms: Vec<f32>,
+}
+
+impl Centroid {
+    /// The centroid of the step vectors `steps` (one `[f64; 3]` per component).
+    pub fn from_steps(steps: &[[f64; 3]]) -> Self {
+        let mut units = Vec::with_capacity(steps.len() * 3);
+        let mut norms = Vec::with_capacity(steps.len());
+        for s in steps {
+            let l = (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]).sqrt();
+            norms.push(l as f32);
+            if l > 0.0 {
+                units.extend(s.iter().map(|v| (v / l) as f32));
+            } else {
+                units.extend_from_slice(&[0.0; 3]);
+            }
+        }
+        Centroid { units, norms }
+    }
+
+    /// Mean step vectors of `members` on `dims` (zeros elsewhere).
+    fn mean_of(set: &StepSet, members: &[usize], dims: &[usize]) -> Self {
+        let mut acc = vec![[0.0f64; 3]; set.components()];
+        for &i in members {
+            for &k in dims {
+                let s = set.step(i, k);
+                for c in 0..3 {
+                    acc[k][c] += f64::from(s[c]);
+                }
+            }
+        }
+        let n = members.len().max(1) as f64;
+        for a in &mut acc {
+            a.iter_mut().for_each(|v| *v /= n);
+        }
+        Centroid::from_steps(&acc)
+    }
+
+    pub fn distance(&self, metric: Metric, dims: &[usize], set: &StepSet, i: usize) -> f32 {
+        metric.distance_on(dims, set.units_of(i), set.norms_of(i), &self.units, &self.norms)
+    }
+}
+
+/// The result of a 2-means split.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TwoMeans {
+    /// Members (as given) assigned to the first centroid.
+    pub left: Vec<usize>,
+    /// Members assigned to the second centroid.
+    pub right: Vec<usize>,
+    /// Sum of member-to-centroid distances.
+    pub cost: f64,
+    /// Lloyd iterations of the final run.
+    pub iterations: usize,
+}
+
+/// Splits `members` of `set` in two with k-means (k = 2) on the components `dims` and the
+/// metric; deterministic in `seed`. Returns `None` when fewer than two members are given or
+/// when no split with two non-empty sides exists (e.g. all members identical on `dims`).
+pub fn two_means(
+    set: &StepSet,
+    members: &[usize],
+    dims: &[usize],
+    metric: Metric,
+    precluster_fraction: f64,
+    iterations: usize,
+    seed: u64,
+) -> Option<TwoMeans> {
+    let n = members.len();
+    if n < 2 {
+        return None;
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let pre_n = ((n as f64 * precluster_fraction).ceil() as usize).clamp(2.min(n), n).max(10.min(n));
+    let pre: Vec<usize> = sample(&mut rng, n, pre_n).into_iter().map(|i| members[i]).collect();
+    let mut best: Option<(f64, [Centroid; 2])> = None;
+    for _ in 0..PRE_STARTS {
+        let s = sample(&mut rng, pre.len(), 2);
+        let init = [
+            Centroid::mean_of(set, &[pre[s.index(0)]], dims),
+            Centroid::mean_of(set, &[pre[s.index(1)]], dims),
+        ];
+        if let Some(r) = lloyd(set, &pre, dims, metric, init, iterations) {
+            if best.as_ref().is_none_or(|(c, _)| r.0 < *c) {
+                best = Some((r.0, r.1));
+            }
+        }
+    }
+    let (_, init) = best?;
+    let (cost, cents, left, right, iters) = lloyd_full(set, members, dims, metric, init, iterations)?;
+    let _ = cents;
+    Some(TwoMeans { left, right, cost, iterations: iters })
+}
+
+type Split = (f64, [Centroid; 2], Vec<usize>, Vec<usize>, usize);
+
+fn lloyd(set: &StepSet, members: &[usize], dims: &[usize], metric: Metric, init: [Centroid; 2], iterations: usize) -> Option<(f64, [Centroid; 2])> {
+    lloyd_full(set, members, dims, metric, init, iterations).map(|(c, cents, ..)| (c, cents))
+}
+
+fn lloyd_full(
+    set: &StepSet,
+    members: &[usize],
+    dims: &[usize],
+    metric: Metric,
+    mut cents: [Centroid; 2],
+    iterations: usize,
+) -> Option<Split> {
+    let mut assign: Vec<bool> = Vec::new();
+    for it in 1..=iterations {
+        let next: Vec<(bool, f64)> = members
+            .par_iter()
+            .map(|&i| {
+                let a = cents[0].distance(metric, dims, set, i);
+                let b = cents[1].distance(metric, dims, set, i);
+                if b < a { (true, f64::from(b)) } else { (false, f64::from(a)) }
+            })
+            .collect();
+        let new_assign: Vec<bool> = next.iter().map(|x| x.0).collect();
+        let cost: f64 = next.iter().map(|x| x.1).sum();
+        let (left, right): (Vec<usize>, Vec<usize>) = {
+            let mut l = Vec::new();
+            let mut r = Vec::new();
+            for (&m, &side) in members.iter().zip(&new_assign) {
+                if side { r.push(m) } else { l.push(m) }
+            }
+            (l, r)
+        };
+        if left.is_empty() || right.is_empty() {
+            return None;
+        }
+        let converged = new_assign == assign;
+        assign = new_assign;
+        if converged || it == iterations {
+            return Some((cost, cents, left, right, it));
+        }
+        cents = [Centroid::mean_of(set, &left, dims), Centroid::mean_of(set, &right, dims)];
+    }
+    unreachable!("the loop returns on its last iteration")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn set_of(dirs: &[[f64; 3]]) -> StepSet {
+        let mut s = StepSet::with_components(4);
+        for d in dirs {
+            s.push(&[*d; 4]);
+        }
+        s
+    }
+
+    #[test]
+    fn splits_two_directions() {
+        let mut dirs = Vec::new();
+        for i in 0..20 {
+            let e = 0.01 * i as f64;
+            dirs.push([1.0, e, 0.0]);
+            dirs.push([-e, 1.0, 0.0]);
+        }
+        let set = set_of(&dirs);
+        let members: Vec<usize> = (0..40).collect();
+        let r = two_means(&set, &members, &[0, 2], Metric::Angle, 0.1, 50, 7).unwrap();
+        assert_eq!(r.left.len(), 20);
+        let side = |i: usize| r.left.contains(&i);
+        assert!((0..40).all(|i| side(i) == side(i % 2)));
+        assert_ne!(side(0), side(1));
+    }
+
+    #[test]
+    fn identical_members_cannot_be_split() {
+        let set = set_of(&[[1.0, 0.0, 0.0]; 10]);
+        let members: Vec<usize> = (0..10).collect();
+        assert!(two_means(&set, &members, &[0], Metric::Angle, 0.1, 50, 1).is_none());
+    }
+}

@@ -1,0 +1,1 @@
+//! Paper V: semantic action models (GrAM). Filled in by the GrAM work.

@@ -1,0 +1,4 @@
+//! File formats: segments JSON Lines, point CSVs, the TUM Kitchen layout.
+
+pub mod points;
+pub mod segments;

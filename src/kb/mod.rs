@@ -1,0 +1,1 @@
+//! The RDF knowledge base (oxigraph). Filled in by the knowledge-base work.

@@ -1,0 +1,1 @@
+//! The paper's figures as SVG. Filled in by the experiment work.

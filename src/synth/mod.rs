@@ -1,0 +1,1 @@
+//! The synthetic kitchen (TUM Kitchen layout). Filled in by the experiment work.
