@@ -1,1 +1,54 @@
-//! Paper V: semantic action models (GrAM). Filled in by the GrAM work.
+//! Paper V: semantic action models (GrAM).
+//!
+//! An intensional model ([`Spec`]: observables, predictable, training set) is learned into an
+//! extensional one ([`ActionModel`]): rules from observable values to trajectory clusters.
+//!
+//! CONTRACT (agreed between the GrAM and knowledge-base work; keep these names and shapes):
+//! the types below and `learn(&[Instance], &Spec, &LearnParams) -> Result<ActionModel>`.
+
+use std::collections::BTreeMap;
+
+use serde::{Deserialize, Serialize};
+
+/// The intensional model: what to learn from what.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Spec {
+    /// Model name (e.g. `reachTrajModel`).
+    pub name: String,
+    /// Action class local name of the training set (e.g. `Reaching`).
+    pub action: String,
+    /// Observable property local names (e.g. `objectActedOn`, `bodyPartsUsed`).
+    pub observables: Vec<String>,
+    /// The predictable (e.g. `trajectory-Mean`).
+    pub predictable: String,
+}
+
+/// One training instance: its observable values and its trajectory cluster.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Instance {
+    /// Segment / action individual id.
+    pub id: String,
+    /// Observable -> value (a class local name such as `Cup`, or a literal's text). An absent
+    /// observable is the value [`UNKNOWN`].
+    pub values: BTreeMap<String, String>,
+    /// Leaf cluster id from CLUSTERTRAJ (outliers classified down the tree).
+    pub cluster: usize,
+    /// True when the clustering flagged the trajectory as an outlier.
+    pub outlier: bool,
+}
+
+/// The value of an observable an instance does not have.
+pub const UNKNOWN: &str = "unknown";
+
+/// One learned rule: if every condition holds, the trajectory is of `cluster`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Rule {
+    /// `(observable, value)` pairs, all of which must hold; minimal (see the learner).
+    pub conditions: Vec<(String, String)>,
+    /// Predicted cluster id.
+    pub cluster: usize,
+    /// Training instances the rule covers.
+    pub support: usize,
+    /// Share of those instances that are in `cluster`.
+    pub confidence: f64,
+}
