@@ -1,3 +1,50 @@
 //! The `howmodels` command line: thin over the library.
+//!
+//! Each subcommand lives in its own module with an `Args` struct (clap) and a `run` function.
+//! Exit codes: 0 success, 2 bad input or usage (the message names the file, line and field),
+//! 1 any other failure.
 
-fn main() {}
+mod classify;
+mod cluster;
+mod common;
+mod hopkins;
+
+use clap::{Parser, Subcommand};
+
+/// How-models of human reaching movements: cluster trajectories (CLUSTERTRAJ), classify
+/// unseen ones (CLASSIFYTRAJ), learn semantic action models and serve them as OWL.
+#[derive(Parser)]
+#[command(name = "howmodels", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// The extended Hopkins index (eq. 7-9) of a point set.
+    Hopkins(hopkins::Args),
+    /// CLUSTERTRAJ (Fig. 5): cluster segments into a tree, write the model and assignments.
+    Cluster(cluster::Args),
+    /// CLASSIFYTRAJ (Fig. 6): assign unseen segments to the leaves of a saved model.
+    Classify(classify::Args),
+}
+
+fn main() {
+    env_logger_init();
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Hopkins(a) => hopkins::run(a),
+        Command::Cluster(a) => cluster::run(a),
+        Command::Classify(a) => classify::run(a),
+    };
+    if let Err(e) = result {
+        eprintln!("howmodels: error: {e}");
+        std::process::exit(common::exit_code(&e));
+    }
+}
+
+/// Warnings of the library go to stderr (level from `HOWMODELS_LOG`, default `warn`).
+fn env_logger_init() {
+    common::init_logging();
+}

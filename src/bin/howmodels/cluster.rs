@@ -1,0 +1,94 @@
+//! `howmodels cluster INPUT --out MODEL.json`.
+
+use std::path::PathBuf;
+
+use howmodels::hopkins::Frame;
+use howmodels::{ClusterParams, Error, Metric, Preprocess};
+
+use crate::common;
+
+/// CLUSTERTRAJ: builds the clustering tree of the segments in INPUT (a segments JSON Lines
+/// file), writes it as JSON and, optionally, every segment's cluster as CSV.
+#[derive(clap::Args)]
+pub struct Args {
+    /// Segments file (JSON Lines).
+    input: PathBuf,
+    /// Where to write the model (JSON).
+    #[arg(long)]
+    out: PathBuf,
+    /// Where to write `id,cluster,outlier` for every segment.
+    #[arg(long)]
+    assignments: Option<PathBuf>,
+    /// Cluster only the segments of this action class (default: all segments).
+    #[arg(long)]
+    action: Option<String>,
+    /// Cohesion threshold thr of Fig. 5.
+    #[arg(long, default_value_t = 0.15)]
+    threshold: f64,
+    /// Number d of highest-Hopkins components used for 2-means.
+    #[arg(long, default_value_t = 5)]
+    dims: usize,
+    /// Trajectory distance: angle (eq. 5) or angle-length (eq. 6).
+    #[arg(long, default_value = "angle")]
+    metric: Metric,
+    /// Neighbours k of the extended Hopkins index.
+    #[arg(long, default_value_t = 10)]
+    k: usize,
+    /// Reference points for the Hopkins index: hull or bbox.
+    #[arg(long, default_value = "hull")]
+    frame: Frame,
+    /// Keep outliers in the data (skip eq. 12).
+    #[arg(long)]
+    keep_outliers: bool,
+    /// Points per trajectory after spline resampling.
+    #[arg(long, default_value_t = 100)]
+    resample: usize,
+    /// Share of frames trimmed at the start.
+    #[arg(long, default_value_t = 0.16)]
+    trim_start: f64,
+    /// Share of frames trimmed at the end.
+    #[arg(long, default_value_t = 0.09)]
+    trim_end: f64,
+    /// Seed of every random step.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+}
+
+impl Args {
+    pub fn params(&self) -> ClusterParams {
+        let mut p = ClusterParams { threshold: self.threshold, dims: self.dims, metric: self.metric, seed: self.seed, ..ClusterParams::default() };
+        p.hopkins.k = self.k;
+        p.hopkins.frame = self.frame;
+        p.remove_outliers = !self.keep_outliers;
+        p
+    }
+    pub fn preprocess(&self) -> Preprocess {
+        Preprocess { trim_start: self.trim_start, trim_end: self.trim_end, resample: Some(self.resample), ..Preprocess::default() }
+    }
+}
+
+pub fn run(a: Args) -> howmodels::Result<()> {
+    let mut segments = howmodels::io::segments::read_segments(&a.input)?;
+    if let Some(action) = &a.action {
+        segments.retain(|s| &s.action == action);
+        if segments.is_empty() {
+            return Err(Error::parse(a.input.display().to_string(), 0, format!("no segment has action `{action}`")));
+        }
+    }
+    let pb = common::progress(1, "clustering");
+    let c = howmodels::cluster::cluster_traj(&segments, &a.params(), &a.preprocess())?;
+    pb.finish_and_clear();
+    for w in &c.warnings {
+        eprintln!("howmodels: warning: {w}");
+    }
+    std::fs::write(&a.out, c.model.to_json()).map_err(|e| Error::io(&a.out, e))?;
+    if let Some(p) = &a.assignments {
+        common::write_assignments(p, &c.assignments)?;
+    }
+    let outliers = c.assignments.iter().filter(|x| x.outlier).count();
+    println!("{} segments, {} clusters, {} outliers; model written to {}", segments.len(), c.model.n_clusters, outliers, a.out.display());
+    for leaf in c.model.root.leaves() {
+        println!("cluster {}: {} trajectories, cohesion {:.3}", leaf.cluster_id.unwrap_or(0), leaf.size, leaf.cohesion);
+    }
+    Ok(())
+}

@@ -1,0 +1,59 @@
+//! Shared helpers of the subcommands: errors, exit codes, progress, logging.
+
+use howmodels::Error;
+
+/// 2 for bad input and parameters, 1 for anything else.
+pub fn exit_code(e: &Error) -> i32 {
+    match e {
+        Error::Parse { .. } | Error::Segment { .. } | Error::Param { .. } | Error::Model(_) => 2,
+        Error::Io { source, .. } if source.kind() == std::io::ErrorKind::NotFound => 2,
+        _ => 1,
+    }
+}
+
+struct StderrLogger(log::LevelFilter);
+
+impl log::Log for StderrLogger {
+    fn enabled(&self, m: &log::Metadata) -> bool {
+        m.level() <= self.0
+    }
+    fn log(&self, r: &log::Record) {
+        if self.enabled(r.metadata()) {
+            eprintln!("howmodels: {}: {}", r.level().as_str().to_lowercase(), r.args());
+        }
+    }
+    fn flush(&self) {}
+}
+
+/// Sends `log` records to stderr; `HOWMODELS_LOG=off|error|warn|info|debug` sets the level.
+pub fn init_logging() {
+    let level = std::env::var("HOWMODELS_LOG").ok().and_then(|s| s.parse().ok()).unwrap_or(log::LevelFilter::Warn);
+    let _ = log::set_boxed_logger(Box::new(StderrLogger(level))).map(|()| log::set_max_level(level));
+}
+
+/// A progress bar on a terminal, hidden otherwise.
+pub fn progress(len: u64, what: &str) -> indicatif::ProgressBar {
+    use std::io::IsTerminal;
+    if !std::io::stderr().is_terminal() {
+        return indicatif::ProgressBar::hidden();
+    }
+    let pb = indicatif::ProgressBar::new(len);
+    pb.set_style(
+        indicatif::ProgressStyle::with_template("{spinner} {msg} [{bar:30}] {pos}/{len} ({elapsed})")
+            .expect("valid template")
+            .progress_chars("=> "),
+    );
+    pb.set_message(what.to_string());
+    pb
+}
+
+/// Writes `id,cluster,outlier` rows.
+pub fn write_assignments(path: &std::path::Path, rows: &[howmodels::Assignment]) -> howmodels::Result<()> {
+    let io = |e: csv::Error| Error::io(path, std::io::Error::other(e));
+    let mut w = csv::Writer::from_path(path).map_err(io)?;
+    w.write_record(["id", "cluster", "outlier"]).map_err(io)?;
+    for a in rows {
+        w.write_record([a.id.as_str(), &a.cluster.to_string(), if a.outlier { "true" } else { "false" }]).map_err(io)?;
+    }
+    w.flush().map_err(|e| Error::io(path, e))
+}
