@@ -12,6 +12,7 @@ pub mod trajectory;
 pub mod metric;
 pub mod hopkins;
 pub mod cluster;
+pub mod eval;
 pub mod gram;
 pub mod io;
 pub mod synth;

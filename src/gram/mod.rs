@@ -4,7 +4,18 @@
 //! extensional one ([`ActionModel`]): rules from observable values to trajectory clusters.
 //!
 //! CONTRACT (agreed between the GrAM and knowledge-base work; keep these names and shapes):
-//! the types below and `learn(&[Instance], &Spec, &LearnParams) -> Result<ActionModel>`.
+//! the types below, and (to be written)
+//! - `pub struct LearnParams { pub min_support: usize, pub confidence_factor: f64, pub seed: u64 }`
+//!   with `Default`;
+//! - `pub fn learn(instances: &[Instance], spec: &Spec, params: &LearnParams) -> Result<ActionModel>`;
+//! - `pub struct ActionModel { pub spec: Spec, pub rules: Vec<Rule>, pub table: Vec<TableRow>, .. }`
+//!   (serde), with `select(&self, context: &BTreeMap<String, String>) -> Result<Selection>`
+//!   (robot: context -> cluster; `Selection { cluster: Option<usize>, confidence: f64,
+//!   matched: Vec<(String, String)>, exact: bool }`) and
+//!   `predict(&self, cluster: usize) -> BTreeMap<String, BTreeMap<String, f64>>`
+//!   (human: cluster -> observable -> value -> probability);
+//! - in `kb::owl`: `pub fn model_triples(spec: &Spec, model: &ActionModel, clusters: &ClusterModel)
+//!   -> Vec<oxigraph::model::Triple>` (the learned OWL classes) and writers to Turtle / RDF-XML.
 
 use std::collections::BTreeMap;
 

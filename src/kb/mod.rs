@@ -1,1 +1,4 @@
-//! The RDF knowledge base (oxigraph). Filled in by the knowledge-base work.
+//! The RDF knowledge base (oxigraph): vocabularies, the store, actions and learned models as
+//! triples. Knows the core's types, not Prolog.
+
+pub mod vocab;
