@@ -17,7 +17,7 @@ use serde::{Deserialize, Serialize};
 use crate::error::{Error, Result};
 
 pub use preprocess::Preprocess;
-pub use spline::resample_natural_cubic;
+pub use spline::{resample_natural_cubic, resample_smoothing};
 pub use steps::{step_vectors, StepSet};
 
 /// A 3-D point.

@@ -2,7 +2,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{resample_natural_cubic, Point, Segment, MIN_POINTS};
+use super::spline::resample_smoothing;
+use super::{Point, Segment, MIN_POINTS};
 use crate::error::{Error, Result};
 
 /// Preprocessing of a [`Segment`] into the representation that is clustered.
@@ -20,6 +21,10 @@ pub struct Preprocess {
     /// Number of points after resampling (paper: 100); `None` keeps the frames as they are
     /// (then every segment of a set must have the same length).
     pub resample: Option<usize>,
+    /// Knots of the smoothing spline used for resampling (default 10); `None` or a value of at
+    /// least the number of frames interpolates every frame (the paper's "spline interpolation").
+    /// See [`resample_smoothing`](super::spline::resample_smoothing) for why tracked data needs it.
+    pub smoothing_knots: Option<usize>,
     /// Transform into the person-intrinsic shoulder frame when shoulder positions are given.
     pub shoulder_frame: bool,
     /// Translate every trajectory so that its last point is the origin.
@@ -28,14 +33,14 @@ pub struct Preprocess {
 
 impl Default for Preprocess {
     fn default() -> Self {
-        Preprocess { trim_start: 0.16, trim_end: 0.09, resample: Some(100), shoulder_frame: true, align_end: true }
+        Preprocess { trim_start: 0.16, trim_end: 0.09, resample: Some(100), smoothing_knots: Some(10), shoulder_frame: true, align_end: true }
     }
 }
 
 impl Preprocess {
     /// No step at all: the points are used as given.
     pub fn none() -> Self {
-        Preprocess { trim_start: 0.0, trim_end: 0.0, resample: None, shoulder_frame: false, align_end: false }
+        Preprocess { trim_start: 0.0, trim_end: 0.0, resample: None, smoothing_knots: None, shoulder_frame: false, align_end: false }
     }
 
     /// Checks the parameters.
@@ -46,6 +51,9 @@ impl Preprocess {
                 "trim",
                 format!("trim_start {} and trim_end {} must be in [0, 1) and sum below 1", self.trim_start, self.trim_end),
             ));
+        }
+        if self.smoothing_knots.is_some_and(|k| k < 4) {
+            return Err(Error::param("smoothing_knots", "at least 4 knots are needed"));
         }
         if let Some(m) = self.resample {
             if m < MIN_POINTS {
@@ -80,7 +88,7 @@ impl Preprocess {
         }
         let kept = &seg.points[start..end];
         let mut pts = match self.resample {
-            Some(m) => resample_natural_cubic(kept, m),
+            Some(m) => resample_smoothing(kept, m, self.smoothing_knots.unwrap_or(usize::MAX)),
             None => kept.to_vec(),
         };
         if self.shoulder_frame {

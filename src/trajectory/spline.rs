@@ -92,3 +92,99 @@ mod tests {
         }
     }
 }
+
+/// Resamples `points` to `m` points with a *smoothing* natural cubic spline: the least-squares
+/// fit of a natural cubic spline with `knots` uniformly spaced knots to the samples at uniform
+/// times 0..n-1, evaluated at `m` uniform times. With `knots >= n` this is the interpolating
+/// spline of [`resample_natural_cubic`].
+///
+/// Why: on tracked data (noise of a few millimetres per frame against steps of a centimetre) the
+/// 99 step vectors of an interpolating spline are dominated by the noise, and eq. 4's angles
+/// become random. Human reaching is smooth (minimum jerk), so ten knots keep its shape while
+/// averaging the noise away.
+pub fn resample_smoothing(points: &[Point], m: usize, knots: usize) -> Vec<Point> {
+    let n = points.len();
+    if knots >= n || knots < 2 {
+        return resample_natural_cubic(points, m);
+    }
+    // Basis: the spline through unit knot values e_j, evaluated at the sample and output times.
+    let span = (n - 1) as f64;
+    let knot_t: Vec<f64> = (0..knots).map(|j| span * j as f64 / (knots - 1) as f64).collect();
+    let basis_at = |ts: &[f64]| -> nalgebra::DMatrix<f64> {
+        let mut b = nalgebra::DMatrix::zeros(ts.len(), knots);
+        for j in 0..knots {
+            let mut e = vec![0.0; knots];
+            e[j] = 1.0;
+            let vals = eval_uniform_spline(&e, &natural_second_derivatives(&e), span / (knots - 1) as f64, ts);
+            for (i, v) in vals.into_iter().enumerate() {
+                b[(i, j)] = v;
+            }
+        }
+        b
+    };
+    let sample_t: Vec<f64> = (0..n).map(|i| i as f64).collect();
+    let out_t: Vec<f64> = (0..m).map(|j| span * j as f64 / (m - 1) as f64).collect();
+    let b = basis_at(&sample_t);
+    let e = basis_at(&out_t);
+    let _ = knot_t;
+    let btb = b.transpose() * &b;
+    let Some(chol) = btb.cholesky() else {
+        return resample_natural_cubic(points, m);
+    };
+    let mut out = vec![[0.0; 3]; m];
+    for c in 0..3 {
+        let y = nalgebra::DVector::from_iterator(n, points.iter().map(|p| p[c]));
+        let coef = chol.solve(&(b.transpose() * y));
+        let vals = &e * coef;
+        for (o, v) in out.iter_mut().zip(vals.iter()) {
+            o[c] = *v;
+        }
+    }
+    out
+}
+
+/// Evaluates the natural cubic spline with knot values `y`, second derivatives `m2` and knot
+/// spacing `h` (knots at 0, h, 2h, ...) at the times `ts`.
+fn eval_uniform_spline(y: &[f64], m2: &[f64], h: f64, ts: &[f64]) -> Vec<f64> {
+    let k = y.len();
+    ts.iter()
+        .map(|&t| {
+            let x = t / h;
+            let i = (x.floor() as usize).min(k - 2);
+            let u = x - i as f64;
+            // natural_second_derivatives assumes unit spacing; the curvature terms scale with h^2
+            // consistently, so evaluating in knot units is exact.
+            (1.0 - u) * y[i] + u * y[i + 1] + ((1.0 - u).powi(3) - (1.0 - u)) * m2[i] / 6.0 + (u.powi(3) - u) * m2[i + 1] / 6.0
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod smoothing_tests {
+    use super::*;
+
+    #[test]
+    fn smoothing_keeps_a_cubic_shape_and_averages_noise() {
+        // A smooth path plus alternating +-1 cm noise.
+        let pts: Vec<Point> = (0..40)
+            .map(|i| {
+                let t = i as f64 / 39.0;
+                let e = if i % 2 == 0 { 0.01 } else { -0.01 };
+                [t + e, t * t - e, 0.3 * t]
+            })
+            .collect();
+        let out = resample_smoothing(&pts, 100, 10);
+        for (j, p) in out.iter().enumerate() {
+            let t = j as f64 / 99.0;
+            assert!((p[0] - t).abs() < 0.006, "x at {t}: {}", p[0]);
+            assert!((p[1] - t * t).abs() < 0.006, "y at {t}: {}", p[1]);
+            assert!((p[2] - 0.3 * t).abs() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn few_samples_fall_back_to_interpolation() {
+        let pts: Vec<Point> = (0..5).map(|i| [i as f64, 0.0, 0.0]).collect();
+        assert_eq!(resample_smoothing(&pts, 9, 10), resample_natural_cubic(&pts, 9));
+    }
+}
