@@ -1,11 +1,10 @@
 //! The command line as a user runs it: outputs, files and exit codes.
 
-mod common;
 
 use std::path::Path;
 use std::process::Command;
 
-use common::{families, ALL};
+use howmodels::eval::families::{families, ALL};
 
 fn howmodels(args: &[&str]) -> (i32, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_howmodels")).args(args).env("HOWMODELS_LOG", "error").output().unwrap();

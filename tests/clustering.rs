@@ -1,8 +1,7 @@
 //! CLUSTERTRAJ / CLASSIFYTRAJ on synthetic families with known labels.
 
-mod common;
 
-use common::{families, Family, ALL};
+use howmodels::eval::families::{families, Family, ALL};
 use howmodels::cluster::cluster_traj;
 use howmodels::eval::adjusted_rand_index;
 use howmodels::{ClusterModel, ClusterParams, Preprocess};

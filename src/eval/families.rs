@@ -1,13 +1,14 @@
-//! Synthetic trajectory families with known labels, shared by the integration tests.
-#![allow(dead_code)]
+//! Labelled trajectory families: four reaching-like shapes (straight, curved to the left, up,
+//! down) with tracking noise, varying speed, length, scale and placement (a rotation of the whole
+//! scene about z with matching shoulders), and optional tracking glitches.
 
-use howmodels::Segment;
+use crate::trajectory::Segment;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
 
 /// The shape of a family: a path from the start to the end (both fixed) in a person's frame.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Family {
     Straight,
     CurvedLeft,
