@@ -2,8 +2,14 @@
 //!
 //! All functions work on unit directions and lengths as stored in a
 //! [`StepSet`](crate::trajectory::StepSet). Every value is in `[0, 1]` and never NaN.
+//!
+//! The trajectory distances are the hot kernel of clustering (cohesion and outliers evaluate
+//! it for every pair). They run over 8 independent `f32` lanes with a branch-free polynomial
+//! arc cosine so that the compiler vectorises them; see [`acos_over_pi_fast`] for its accuracy.
 
 use serde::{Deserialize, Serialize};
+
+use crate::trajectory::Steps;
 
 /// Which trajectory distance to use.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -60,6 +66,20 @@ pub fn length_term(lu: f32, lv: f32) -> f32 {
     }
 }
 
+/// `acos(x) / pi` by Abramowitz and Stegun 4.4.45 (`|error| <= 6.7e-5` rad, i.e. `2.2e-5` in
+/// d_v's units, exact at `x = 1`), branch-free so that it vectorises; `x` is clamped to `[-1, 1]`.
+#[inline(always)]
+pub fn acos_over_pi_fast(x: f32) -> f32 {
+    let ax = x.abs().min(1.0);
+    let p = ((-0.018_729_3 * ax + 0.074_261_0) * ax - 0.212_114_4) * ax + 1.570_728_8;
+    let r = (1.0 - ax).sqrt() * p;
+    let r = if x < 0.0 { std::f32::consts::PI - r } else { r };
+    r * std::f32::consts::FRAC_1_PI
+}
+
+/// Lanes of the distance kernels.
+const LANES: usize = 8;
+
 impl Metric {
     /// The distance of one component (the summand of eq. 5 or 6, normalised to `[0, 1]`).
     #[inline]
@@ -70,39 +90,75 @@ impl Metric {
         }
     }
 
-    /// Eq. 5 / 6 over all components of two trajectories given as flat unit directions
-    /// (`3 * c` values) and lengths (`c` values).
+    /// Eq. 5 / 6 over all components of two trajectories.
     #[inline]
-    pub fn distance(self, ua: &[f32], la: &[f32], ub: &[f32], lb: &[f32]) -> f32 {
-        let c = la.len();
-        debug_assert!(ua.len() == 3 * c && ub.len() == 3 * c && lb.len() == c);
+    pub fn distance(self, a: Steps<'_>, b: Steps<'_>) -> f32 {
+        let c = a.len.len();
         if c == 0 {
             return 0.0;
         }
-        let mut sum = 0.0f32;
-        for k in 0..c {
-            sum += self.component(unit3(ua, k), la[k], unit3(ub, k), lb[k]);
-        }
+        let sum = match self {
+            Metric::Angle => lanes(a, b, |dot, _, _| dot_term(dot)),
+            Metric::AngleLength => lanes(a, b, |dot, la, lb| 0.5 * (dot_term(dot) + fast_length_term(la, lb))),
+        };
         sum / c as f32
     }
 
     /// Eq. 5 / 6 restricted to the components `dims` (CLUSTERTRAJ steps 6-8, CLASSIFYTRAJ).
     #[inline]
-    pub fn distance_on(self, dims: &[usize], ua: &[f32], la: &[f32], ub: &[f32], lb: &[f32]) -> f32 {
+    pub fn distance_on(self, dims: &[usize], a: Steps<'_>, b: Steps<'_>) -> f32 {
         if dims.is_empty() {
             return 0.0;
         }
         let mut sum = 0.0f32;
         for &k in dims {
-            sum += self.component(unit3(ua, k), la[k], unit3(ub, k), lb[k]);
+            sum += self.component([a.x[k], a.y[k], a.z[k]], a.len[k], [b.x[k], b.y[k], b.z[k]], b.len[k]);
         }
         sum / dims.len() as f32
     }
 }
 
-#[inline]
-fn unit3(u: &[f32], k: usize) -> [f32; 3] {
-    [u[3 * k], u[3 * k + 1], u[3 * k + 2]]
+/// d_v from the dot product of unit directions: a zero vector's direction is zero, so one zero
+/// gives `acos(0)/pi = 1/2`; both zero is handled by the caller's mask.
+#[inline(always)]
+fn dot_term(dot: f32) -> f32 {
+    acos_over_pi_fast(dot)
+}
+
+#[inline(always)]
+fn fast_length_term(la: f32, lb: f32) -> f32 {
+    let hi = la.max(lb);
+    let lo = la.min(lb);
+    if hi > 0.0 { 1.0 - lo / hi } else { 0.0 }
+}
+
+/// Sums `f(dot, len_a, len_b)` over the components in 8 independent lanes; a component where
+/// both vectors are zero contributes 0.
+#[inline(always)]
+fn lanes(a: Steps<'_>, b: Steps<'_>, f: impl Fn(f32, f32, f32) -> f32) -> f32 {
+    let c = a.len.len();
+    let (ax, ay, az, al) = (&a.x[..c], &a.y[..c], &a.z[..c], &a.len[..c]);
+    let (bx, by, bz, bl) = (&b.x[..c], &b.y[..c], &b.z[..c], &b.len[..c]);
+    let mut acc = [0.0f32; LANES];
+    let full = c - c % LANES;
+    for base in (0..full).step_by(LANES) {
+        // Fixed-size chunks: one bounds check per chunk, none per lane, so the lanes vectorise.
+        let chunk = |s: &[f32]| -> [f32; LANES] { s[base..base + LANES].try_into().expect("chunk of LANES") };
+        let (x1, y1, z1, l1) = (chunk(ax), chunk(ay), chunk(az), chunk(al));
+        let (x2, y2, z2, l2) = (chunk(bx), chunk(by), chunk(bz), chunk(bl));
+        for j in 0..LANES {
+            let dot = x1[j] * x2[j] + y1[j] * y2[j] + z1[j] * z2[j];
+            let v = f(dot, l1[j], l2[j]);
+            acc[j] += if l1[j] == 0.0 && l2[j] == 0.0 { 0.0 } else { v };
+        }
+    }
+    let mut sum: f32 = acc.iter().sum();
+    for k in full..c {
+        let dot = ax[k] * bx[k] + ay[k] * by[k] + az[k] * bz[k];
+        let v = f(dot, al[k], bl[k]);
+        sum += if al[k] == 0.0 && bl[k] == 0.0 { 0.0 } else { v };
+    }
+    sum
 }
 
 #[cfg(test)]
@@ -127,6 +183,36 @@ mod tests {
         assert_eq!(d_v(z, 0.0, x, 1.0), 0.5);
         assert_eq!(Metric::AngleLength.component(z, 0.0, z, 0.0), 0.0);
         assert_eq!(Metric::AngleLength.component(z, 0.0, x, 1.0), 0.75);
+    }
+
+    #[test]
+    fn the_fast_arc_cosine_is_within_its_bound() {
+        for i in 0..=20_000 {
+            let x = -1.0 + i as f32 / 10_000.0;
+            let exact = (x as f64).acos() / std::f64::consts::PI;
+            assert!((f64::from(acos_over_pi_fast(x)) - exact).abs() < 2.5e-5, "{x}");
+        }
+        assert_eq!(acos_over_pi_fast(1.0), 0.0);
+        assert_eq!(acos_over_pi_fast(1.5), 0.0);
+    }
+
+    #[test]
+    fn the_lane_kernel_equals_the_component_sum() {
+        use crate::trajectory::StepSet;
+        let a: Vec<[f64; 3]> = (0..19).map(|k| [k as f64, 1.0 - k as f64 * 0.3, if k % 5 == 0 { 0.0 } else { 0.5 }]).collect();
+        let mut b: Vec<[f64; 3]> = (0..19).map(|k| [(k as f64).sin(), (k as f64).cos(), 0.2]).collect();
+        b[3] = [0.0; 3];
+        b[0] = [0.0; 3];
+        let mut s = StepSet::with_components(19);
+        s.push(&a);
+        s.push(&b);
+        for m in [Metric::Angle, Metric::AngleLength] {
+            let slow: f32 = (0..19).map(|k| m.component(s.unit(0, k), s.norm(0, k), s.unit(1, k), s.norm(1, k))).sum::<f32>() / 19.0;
+            let fast = m.distance(s.view(0), s.view(1));
+            assert!((slow - fast).abs() < 5e-5, "{m:?}: {slow} vs {fast}");
+            let all: Vec<usize> = (0..19).collect();
+            assert!((m.distance_on(&all, s.view(0), s.view(1)) - slow).abs() < 1e-6);
+        }
     }
 
     #[test]

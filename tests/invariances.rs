@@ -24,7 +24,7 @@ fn steps(p: &Preprocess, s: &Segment) -> StepSet {
 }
 
 fn dist(m: Metric, a: &StepSet, b: &StepSet) -> f32 {
-    m.distance(a.units_of(0), a.norms_of(0), b.units_of(0), b.norms_of(0))
+    m.distance(a.view(0), b.view(0))
 }
 
 #[test]
@@ -84,9 +84,9 @@ proptest! {
         let b: Vec<[f64; 3]> = pairs.iter().map(|p| p.1).collect();
         let s = set_of(&a, &b);
         for m in [Metric::Angle, Metric::AngleLength] {
-            let ab = m.distance(s.units_of(0), s.norms_of(0), s.units_of(1), s.norms_of(1));
-            let ba = m.distance(s.units_of(1), s.norms_of(1), s.units_of(0), s.norms_of(0));
-            let aa = m.distance(s.units_of(0), s.norms_of(0), s.units_of(0), s.norms_of(0));
+            let ab = m.distance(s.view(0), s.view(1));
+            let ba = m.distance(s.view(1), s.view(0));
+            let aa = m.distance(s.view(0), s.view(0));
             prop_assert!(ab.is_finite() && (0.0..=1.0).contains(&ab), "{ab}");
             prop_assert!((ab - ba).abs() < 1e-6);
             prop_assert!(aa < 2e-3, "d(x, x) = {aa}");
@@ -100,7 +100,7 @@ proptest! {
     ) {
         let b: Vec<[f64; 3]> = a.iter().map(|v| [v[0] * scale, v[1] * scale, v[2] * scale]).collect();
         let s = set_of(&a, &b);
-        let d = Metric::Angle.distance(s.units_of(0), s.norms_of(0), s.units_of(1), s.norms_of(1));
+        let d = Metric::Angle.distance(s.view(0), s.view(1));
         prop_assert!(d < 2e-3, "{d}");
     }
 }

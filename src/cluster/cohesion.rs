@@ -38,7 +38,7 @@ pub fn member_mean_distances(
         return (vec![0.0; n], Cohesion { value: 0.0, error: 0.0 });
     }
     let dist = |a: usize, b: usize| {
-        f64::from(metric.distance(set.units_of(a), set.norms_of(a), set.units_of(b), set.norms_of(b)))
+        f64::from(metric.distance(set.view(a), set.view(b)))
     };
     if n <= exact_limit {
         let sums = (0..n)

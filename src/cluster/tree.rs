@@ -214,12 +214,7 @@ impl Builder<'_> {
         for (a, &ka) in out_pos.iter().enumerate() {
             for &kb in &out_pos[a + 1..] {
                 let (i, j) = (input[ka], input[kb]);
-                out_out += 2.0 * f64::from(self.params.metric.distance(
-                    self.set.units_of(i),
-                    self.set.norms_of(i),
-                    self.set.units_of(j),
-                    self.set.norms_of(j),
-                ));
+                out_out += 2.0 * f64::from(self.params.metric.distance(self.set.view(i), self.set.view(j)));
             }
         }
         let kept = n - out_pos.len() as f64;

@@ -12,33 +12,19 @@ use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 
 use crate::metric::Metric;
-use crate::trajectory::StepSet;
+use crate::trajectory::{OwnedSteps, StepSet};
 
 /// Random starts of the pre-clustering.
 const PRE_STARTS: usize = 5;
 
-/// A centroid on all components (only `dims` are filled): unit directions and lengths.
+/// A centroid on all components (only `dims` are filled).
 #[derive(Clone, Debug)]
-pub(crate) struct Centroid {
-    pub units: Vec<f32>,
-    pub norms: Vec<f32>,
-}
+pub(crate) struct Centroid(OwnedSteps);
 
 impl Centroid {
     /// The centroid of the step vectors `steps` (one `[f64; 3]` per component).
     pub fn from_steps(steps: &[[f64; 3]]) -> Self {
-        let mut units = Vec::with_capacity(steps.len() * 3);
-        let mut norms = Vec::with_capacity(steps.len());
-        for s in steps {
-            let l = (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]).sqrt();
-            norms.push(l as f32);
-            if l > 0.0 {
-                units.extend(s.iter().map(|v| (v / l) as f32));
-            } else {
-                units.extend_from_slice(&[0.0; 3]);
-            }
-        }
-        Centroid { units, norms }
+        Centroid(OwnedSteps::from_steps(steps))
     }
 
     /// Mean step vectors of `members` on `dims` (zeros elsewhere).
@@ -60,7 +46,7 @@ impl Centroid {
     }
 
     pub fn distance(&self, metric: Metric, dims: &[usize], set: &StepSet, i: usize) -> f32 {
-        metric.distance_on(dims, set.units_of(i), set.norms_of(i), &self.units, &self.norms)
+        metric.distance_on(dims, set.view(i), self.0.view())
     }
 }
 

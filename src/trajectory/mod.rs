@@ -18,7 +18,7 @@ use crate::error::{Error, Result};
 
 pub use preprocess::Preprocess;
 pub use spline::{resample_natural_cubic, resample_smoothing};
-pub use steps::{step_vectors, StepSet};
+pub use steps::{step_vectors, OwnedSteps, StepSet, Steps};
 
 /// A 3-D point.
 pub type Point = [f64; 3];

@@ -7,18 +7,18 @@ pub fn step_vectors(points: &[Point]) -> Vec<Point> {
     points.windows(2).map(|w| [w[1][0] - w[0][0], w[1][1] - w[0][1], w[1][2] - w[0][2]]).collect()
 }
 
-/// The step vectors of n trajectories with the same number of components, stored flat in `f32`
-/// as unit direction (index `(i * components + k) * 3`) and length (`i * components + k`), so
-/// that the angle metric is a dot product. Zero vectors keep a zero "direction".
+/// The step vectors of n trajectories with the same number of components c, stored in `f32`
+/// as structure of arrays per trajectory: `c` x, `c` y and `c` z of the unit directions, then
+/// the `c` lengths, so that the metric kernel runs over contiguous lanes (SIMD). Zero vectors
+/// keep a zero "direction".
 ///
-/// `f32` storage halves memory traffic; the angle of two unit vectors in `f32` is accurate to
+/// `f32` costs no accuracy that matters: the angle of two unit vectors in `f32` is accurate to
 /// about 1e-4 rad, far below any distance that matters for clustering (thresholds are ~0.15).
 #[derive(Clone, Debug, Default)]
 pub struct StepSet {
     n: usize,
     components: usize,
-    units: Vec<f32>,
-    norms: Vec<f32>,
+    data: Vec<f32>,
 }
 
 impl StepSet {
@@ -38,15 +38,19 @@ impl StepSet {
 
     /// Appends one trajectory's step vectors; panics if the count differs from `components`.
     pub fn push(&mut self, deltas: &[Point]) {
-        assert_eq!(deltas.len(), self.components, "every trajectory needs the same number of components");
-        for d in deltas {
+        let c = self.components;
+        assert_eq!(deltas.len(), c, "every trajectory needs the same number of components");
+        let base = self.data.len();
+        self.data.resize(base + 4 * c, 0.0);
+        let block = &mut self.data[base..];
+        for (k, d) in deltas.iter().enumerate() {
             let v = [d[0] as f32, d[1] as f32, d[2] as f32];
             let norm = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-            self.norms.push(norm);
+            block[3 * c + k] = norm;
             if norm > 0.0 && norm.is_finite() {
-                self.units.extend(v.iter().map(|x| x / norm));
-            } else {
-                self.units.extend_from_slice(&[0.0; 3]);
+                for (j, x) in v.iter().enumerate() {
+                    block[j * c + k] = x / norm;
+                }
             }
         }
         self.n += 1;
@@ -64,6 +68,24 @@ impl StepSet {
     pub fn components(&self) -> usize {
         self.components
     }
+    /// The step vectors of trajectory i, as the metric reads them.
+    #[inline]
+    pub fn view(&self, i: usize) -> Steps<'_> {
+        let c = self.components;
+        let b = &self.data[4 * c * i..4 * c * (i + 1)];
+        Steps { x: &b[..c], y: &b[c..2 * c], z: &b[2 * c..3 * c], len: &b[3 * c..] }
+    }
+    /// Unit direction of step k of trajectory i (zero for a zero step).
+    #[inline]
+    pub fn unit(&self, i: usize, k: usize) -> [f32; 3] {
+        let v = self.view(i);
+        [v.x[k], v.y[k], v.z[k]]
+    }
+    /// Length of step k of trajectory i.
+    #[inline]
+    pub fn norm(&self, i: usize, k: usize) -> f32 {
+        self.data[4 * self.components * i + 3 * self.components + k]
+    }
     /// Step vector k of trajectory i (direction times length).
     #[inline]
     pub fn step(&self, i: usize, k: usize) -> [f32; 3] {
@@ -71,42 +93,56 @@ impl StepSet {
         let l = self.norm(i, k);
         [u[0] * l, u[1] * l, u[2] * l]
     }
-    /// Unit direction of step k of trajectory i (zero for a zero step).
-    #[inline]
-    pub fn unit(&self, i: usize, k: usize) -> [f32; 3] {
-        let o = (i * self.components + k) * 3;
-        [self.units[o], self.units[o + 1], self.units[o + 2]]
-    }
-    /// Length of step k of trajectory i.
-    #[inline]
-    pub fn norm(&self, i: usize, k: usize) -> f32 {
-        self.norms[i * self.components + k]
-    }
-    /// All unit directions of trajectory i, flat (`components * 3`).
-    #[inline]
-    pub fn units_of(&self, i: usize) -> &[f32] {
-        let c = self.components * 3;
-        &self.units[i * c..(i + 1) * c]
-    }
-    /// All lengths of trajectory i.
-    #[inline]
-    pub fn norms_of(&self, i: usize) -> &[f32] {
-        &self.norms[i * self.components..(i + 1) * self.components]
-    }
     /// A new set with the trajectories at `idx`, in that order.
     pub fn subset(&self, idx: &[usize]) -> StepSet {
-        let c = self.components;
-        let mut out = StepSet { n: idx.len(), components: c, ..Default::default() };
-        out.units.reserve(idx.len() * c * 3);
-        out.norms.reserve(idx.len() * c);
+        let w = 4 * self.components;
+        let mut data = Vec::with_capacity(idx.len() * w);
         for &i in idx {
-            out.units.extend_from_slice(&self.units[i * c * 3..(i + 1) * c * 3]);
-            out.norms.extend_from_slice(&self.norms[i * c..(i + 1) * c]);
+            data.extend_from_slice(&self.data[i * w..(i + 1) * w]);
         }
-        out
+        StepSet { n: idx.len(), components: self.components, data }
     }
     /// Bytes held by the set.
     pub fn heap_bytes(&self) -> usize {
-        4 * (self.units.len() + self.norms.len())
+        4 * self.data.len()
+    }
+}
+
+/// One trajectory's step vectors as structure of arrays: unit directions `x`, `y`, `z` and
+/// lengths `len`, all of the same length (the components).
+#[derive(Clone, Copy, Debug)]
+pub struct Steps<'a> {
+    pub x: &'a [f32],
+    pub y: &'a [f32],
+    pub z: &'a [f32],
+    pub len: &'a [f32],
+}
+
+/// Owned [`Steps`] (e.g. a centroid).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct OwnedSteps {
+    pub x: Vec<f32>,
+    pub y: Vec<f32>,
+    pub z: Vec<f32>,
+    pub len: Vec<f32>,
+}
+
+impl OwnedSteps {
+    /// From step vectors in `f64`.
+    pub fn from_steps(steps: &[Point]) -> Self {
+        let mut o = OwnedSteps::default();
+        for s in steps {
+            let l = (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]).sqrt();
+            let u = if l > 0.0 && l.is_finite() { [s[0] / l, s[1] / l, s[2] / l] } else { [0.0; 3] };
+            o.x.push(u[0] as f32);
+            o.y.push(u[1] as f32);
+            o.z.push(u[2] as f32);
+            o.len.push(l as f32);
+        }
+        o
+    }
+    /// Borrowed view.
+    pub fn view(&self) -> Steps<'_> {
+        Steps { x: &self.x, y: &self.y, z: &self.z, len: &self.len }
     }
 }
