@@ -18,6 +18,7 @@ fn peak_rss_mib() -> f64 {
 }
 
 fn main() {
+    howmodels::logging::log_to_stderr();
     let args: Vec<String> = std::env::args().collect();
     let n: usize = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(10_000);
     let t0 = Instant::now();

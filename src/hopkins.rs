@@ -56,7 +56,7 @@ impl std::str::FromStr for Frame {
 pub struct HopkinsParams {
     /// Neighbours per sample point (1 = classical index). Capped at n - 1.
     pub k: usize,
-    /// Sample size m of S and R; `None` = `clamp(n / 10, 10, 200)`. Capped at n.
+    /// Sample size m of S and R; `None` = `clamp(n / 10, 10, 100)`. Capped at n.
     pub samples: Option<usize>,
     /// Draws of S and R averaged.
     pub repeats: usize,
@@ -68,7 +68,7 @@ pub struct HopkinsParams {
 
 impl Default for HopkinsParams {
     fn default() -> Self {
-        HopkinsParams { k: 10, samples: None, repeats: 10, frame: Frame::Hull, max_points: 5000 }
+        HopkinsParams { k: 10, samples: None, repeats: 10, frame: Frame::Hull, max_points: 2000 }
     }
 }
 
@@ -97,7 +97,7 @@ impl HopkinsParams {
 
     /// The sample size m used for a set of n points.
     pub fn sample_size(&self, n: usize) -> usize {
-        self.samples.unwrap_or_else(|| (n / 10).clamp(10, 200)).min(n)
+        self.samples.unwrap_or_else(|| (n / 10).clamp(10, 100)).min(n)
     }
 }
 

@@ -18,6 +18,7 @@ pub mod io;
 pub mod synth;
 pub mod plot;
 pub mod kb;
+pub mod logging;
 #[cfg(feature = "prolog")]
 pub mod prolog;
 

@@ -128,6 +128,7 @@ impl Builder<'_> {
     fn node(&self, input: &[usize], seed: u64) -> (Node, Raw) {
         let p = self.params;
         let metric = p.metric;
+        let t0 = std::time::Instant::now();
         // 1) removeOutliers(T), with the mean distances of eq. 11 (exact or sampled).
         let (x, coh0) = member_mean_distances(self.set, input, metric, p.exact_limit, p.sample_refs, mix(seed, 1));
         let out_pos = if p.remove_outliers { outliers(&x, p.outlier_sigma, OUTLIER_MIN_N) } else { Vec::new() };
@@ -149,8 +150,16 @@ impl Builder<'_> {
             let n = kept.len() as f64;
             super::Cohesion { value: kept.iter().sum::<f64>() / n * (n - 1.0) / n, error: coh0.error }
         };
+        let t_cohesion = t0.elapsed();
         // 2) Hopkins index per component, 4) centroid.
         let hopkins = hopkins_components(self.set, &members, &p.hopkins, mix(seed, 2));
+        log::debug!(
+            "node of {} trajectories: cohesion and outliers {:.3} s, Hopkins {:.3} s, {} outliers",
+            input.len(),
+            t_cohesion.as_secs_f64(),
+            (t0.elapsed() - t_cohesion).as_secs_f64(),
+            removed.len()
+        );
         let (centroid_steps, centroid_points) = self.centroid(&members);
         let mut node = Node {
             size: members.len(),

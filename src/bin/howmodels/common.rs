@@ -11,24 +11,9 @@ pub fn exit_code(e: &Error) -> i32 {
     }
 }
 
-struct StderrLogger(log::LevelFilter);
-
-impl log::Log for StderrLogger {
-    fn enabled(&self, m: &log::Metadata) -> bool {
-        m.level() <= self.0
-    }
-    fn log(&self, r: &log::Record) {
-        if self.enabled(r.metadata()) {
-            eprintln!("howmodels: {}: {}", r.level().as_str().to_lowercase(), r.args());
-        }
-    }
-    fn flush(&self) {}
-}
-
-/// Sends `log` records to stderr; `HOWMODELS_LOG=off|error|warn|info|debug` sets the level.
+/// Sends `log` records to stderr (`HOWMODELS_LOG` sets the level).
 pub fn init_logging() {
-    let level = std::env::var("HOWMODELS_LOG").ok().and_then(|s| s.parse().ok()).unwrap_or(log::LevelFilter::Warn);
-    let _ = log::set_boxed_logger(Box::new(StderrLogger(level))).map(|()| log::set_max_level(level));
+    howmodels::logging::log_to_stderr();
 }
 
 /// A progress bar on a terminal, hidden otherwise.

@@ -13,7 +13,7 @@ pub struct Args {
     /// Neighbours per sample point (1 = the classical index).
     #[arg(long, default_value_t = 1)]
     k: usize,
-    /// Sample size m of S and R (default: clamp(n/10, 10, 200)).
+    /// Sample size m of S and R (default: clamp(n/10, 10, 100)).
     #[arg(long)]
     samples: Option<usize>,
     /// Draws averaged.
