@@ -1,4 +1,5 @@
-//! File formats: segments JSON Lines, point CSVs, the TUM Kitchen layout.
+//! File formats: segments JSON Lines, point CSVs, the TUM Kitchen layout ([`tum`]).
 
 pub mod points;
 pub mod segments;
+pub mod tum;
