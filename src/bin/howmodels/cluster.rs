@@ -1,4 +1,4 @@
-//! `howmodels cluster INPUT --out MODEL.json`.
+//! `howmodels cluster INPUT --out MODEL.json`: INPUT is a segments file or a TUM Kitchen directory.
 
 use std::path::PathBuf;
 
@@ -8,18 +8,22 @@ use howmodels::{ClusterParams, Error, Metric, Preprocess};
 use crate::common;
 
 /// CLUSTERTRAJ: builds the clustering tree of the segments in INPUT (a segments JSON Lines
-/// file), writes it as JSON and, optionally, every segment's cluster as CSV.
+/// file, or a directory in the TUM Kitchen layout: episode subdirectories, or one episode, with
+/// poses.csv, labels.csv and objects.csv), writes it as JSON and, optionally, every segment's
+/// cluster as CSV.
 #[derive(clap::Args)]
 pub struct Args {
-    /// Segments file (JSON Lines).
+    /// Segments file (JSON Lines) or TUM Kitchen directory.
     input: PathBuf,
     /// Where to write the model (JSON).
     #[arg(long)]
     out: PathBuf,
-    /// Where to write `id,cluster,outlier` for every segment.
+    /// Where to write every segment's cluster: `id,cluster,outlier` for a segments file,
+    /// `episode,hand,action,start,end,objectActedOn,cluster,outlier` for a TUM directory.
     #[arg(long)]
     assignments: Option<PathBuf>,
-    /// Cluster only the segments of this action class (default: all segments).
+    /// Cluster only the segments of this action class (default: all segments of a segments
+    /// file; `Reaching` for a TUM directory, where labels match ignoring case).
     #[arg(long)]
     action: Option<String>,
     /// Cohesion threshold thr of Fig. 5.
@@ -68,8 +72,22 @@ impl Args {
 }
 
 pub fn run(a: Args) -> howmodels::Result<()> {
-    let mut segments = howmodels::io::segments::read_segments(&a.input)?;
-    if let Some(action) = &a.action {
+    let tum = a.input.is_dir();
+    let mut segments = if tum {
+        let data = howmodels::io::tum::read_dataset(&a.input)?;
+        for w in data.report.warnings() {
+            eprintln!("howmodels: warning: {}: {w}", a.input.display());
+        }
+        let action = a.action.as_deref().unwrap_or("Reaching");
+        let segs = howmodels::io::tum::filter_action(data.segments, action)?;
+        if segs.is_empty() {
+            return Err(Error::parse(a.input.display().to_string(), 0, format!("no segment has action `{action}`")));
+        }
+        segs
+    } else {
+        howmodels::io::segments::read_segments(&a.input)?
+    };
+    if let Some(action) = a.action.as_ref().filter(|_| !tum) {
         segments.retain(|s| &s.action == action);
         if segments.is_empty() {
             return Err(Error::parse(a.input.display().to_string(), 0, format!("no segment has action `{action}`")));
@@ -82,8 +100,10 @@ pub fn run(a: Args) -> howmodels::Result<()> {
         eprintln!("howmodels: warning: {w}");
     }
     std::fs::write(&a.out, c.model.to_json()).map_err(|e| Error::io(&a.out, e))?;
-    if let Some(p) = &a.assignments {
-        common::write_assignments(p, &c.assignments)?;
+    match &a.assignments {
+        Some(p) if tum => howmodels::io::tum::write_assignments(p, &segments, &c.assignments)?,
+        Some(p) => common::write_assignments(p, &c.assignments)?,
+        None => {}
     }
     let outliers = c.assignments.iter().filter(|x| x.outlier).count();
     println!("{} segments, {} clusters, {} outliers; model written to {}", segments.len(), c.model.n_clusters, outliers, a.out.display());

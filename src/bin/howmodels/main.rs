@@ -8,6 +8,7 @@ mod classify;
 mod cluster;
 mod common;
 mod hopkins;
+mod plot;
 
 use clap::{Parser, Subcommand};
 
@@ -28,6 +29,8 @@ enum Command {
     Cluster(cluster::Args),
     /// CLASSIFYTRAJ (Fig. 6): assign unseen segments to the leaves of a saved model.
     Classify(classify::Args),
+    /// The paper's figures (Fig. 1, 2, 4, 7, 8) of a model as SVG with an index.html.
+    Plot(plot::Args),
 }
 
 fn main() {
@@ -37,6 +40,7 @@ fn main() {
         Command::Hopkins(a) => hopkins::run(a),
         Command::Cluster(a) => cluster::run(a),
         Command::Classify(a) => classify::run(a),
+        Command::Plot(a) => plot::run(a),
     };
     if let Err(e) = result {
         eprintln!("howmodels: error: {e}");

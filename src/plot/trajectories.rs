@@ -1,0 +1,207 @@
+//! Fig. 1 / Fig. 7: the trajectories of each cluster, coloured by cluster, in a top (x-y) and a
+//! side view.
+//!
+//! [`world`] draws the raw hand points (world frame, as Fig. 1; side view x-z) and marks, for
+//! each `objectActedOn`, the mean end point of its segments as that object's position (the data
+//! has no object coordinates). [`preprocessed`] draws what is clustered (trimmed, resampled,
+//! shoulder frame, end points aligned at the origin; side view y-z, y being "forward") with each
+//! leaf's centroid as a bold line.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use super::style::{cluster_colour, draw_err, equal_ranges, View, FONT};
+use super::{Figure, Member};
+use crate::cluster::ClusterModel;
+use crate::error::Result;
+use crate::trajectory::Point;
+
+/// A polyline to draw: points, colour, stroke width.
+pub(crate) struct Line<'a> {
+    pub points: &'a [Point],
+    pub colour: RGBColor,
+    pub width: u32,
+    pub alpha: f64,
+}
+
+/// A labelled point marker.
+pub(crate) struct Marker {
+    pub at: Point,
+    pub label: String,
+}
+
+/// One panel: the lines and markers in `view`, axes in equal scale, and a legend of
+/// `legend` (label, colour) entries.
+pub(crate) fn panel(
+    area: &DrawingArea<SVGBackend, Shift>,
+    path: &Path,
+    title: &str,
+    view: View,
+    unit: &str,
+    lines: &[Line],
+    markers: &[Marker],
+    legend: &[(String, RGBColor)],
+) -> Result<()> {
+    let err = draw_err(path);
+    let (w, h) = area.dim_in_pixel();
+    let (xl, yl) = (40u32, 60u32);
+    let pw = (w as f64 - yl as f64 - 30.0).max(50.0);
+    let ph = (h as f64 - xl as f64 - 50.0).max(50.0);
+    let all = lines.iter().flat_map(|l| l.points.iter()).chain(markers.iter().map(|m| &m.at));
+    let ((x0, x1), (y0, y1)) = equal_ranges(all, view, pw, ph);
+    let mut chart = ChartBuilder::on(area)
+        .caption(title, (FONT, 18))
+        .margin(10)
+        .x_label_area_size(xl)
+        .y_label_area_size(yl)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(&err)?;
+    let (hn, vn) = view.names();
+    chart
+        .configure_mesh()
+        .x_desc(format!("{hn}{unit}"))
+        .y_desc(format!("{vn}{unit}"))
+        .x_labels(6)
+        .y_labels(6)
+        .light_line_style(WHITE.mix(0.0))
+        .label_style((FONT, 12))
+        .draw()
+        .map_err(&err)?;
+    for l in lines {
+        let style = l.colour.mix(l.alpha).stroke_width(l.width);
+        chart.draw_series(LineSeries::new(l.points.iter().map(|p| view.project(p)), style)).map_err(&err)?;
+    }
+    for m in markers {
+        let (x, y) = view.project(&m.at);
+        let el = EmptyElement::at((x, y))
+            + Cross::new((0, 0), 6, BLACK.stroke_width(2))
+            + Text::new(m.label.clone(), (7, -16), (FONT, 13).into_font().color(&BLACK));
+        chart.draw_series(std::iter::once(el)).map_err(&err)?;
+    }
+    if !legend.is_empty() {
+        for (label, c) in legend {
+            let c = *c;
+            chart
+                .draw_series(std::iter::empty::<PathElement<(f64, f64)>>())
+                .map_err(&err)?
+                .label(label.clone())
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(3)));
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .label_font((FONT, 12))
+            .draw()
+            .map_err(&err)?;
+    }
+    Ok(())
+}
+
+/// Legend entries `cluster c (n)` for the clusters present in `members`.
+pub(crate) fn cluster_legend(members: &[Member]) -> Vec<(String, RGBColor)> {
+    let mut n: BTreeMap<usize, usize> = BTreeMap::new();
+    for m in members {
+        *n.entry(m.cluster).or_default() += 1;
+    }
+    n.into_iter().map(|(c, k)| (format!("cluster {c} (n={k})"), cluster_colour(c))).collect()
+}
+
+fn member_lines<'a>(members: &'a [Member], pre: bool) -> Vec<Line<'a>> {
+    members
+        .iter()
+        .map(|m| Line {
+            points: if pre { &m.pre } else { &m.segment.points },
+            colour: cluster_colour(m.cluster),
+            width: 1,
+            alpha: 0.65,
+        })
+        .collect()
+}
+
+/// The object positions: the mean last point of the segments per `objectActedOn`.
+pub fn object_positions(members: &[Member]) -> Vec<(String, Point, usize)> {
+    let mut acc: BTreeMap<&str, ([f64; 3], usize)> = BTreeMap::new();
+    for m in members {
+        let (Some(obj), Some(last)) = (m.segment.observables.get("objectActedOn"), m.segment.points.last()) else {
+            continue;
+        };
+        let e = acc.entry(obj).or_insert(([0.0; 3], 0));
+        for d in 0..3 {
+            e.0[d] += last[d];
+        }
+        e.1 += 1;
+    }
+    acc.into_iter().map(|(o, (s, n))| (o.to_string(), [s[0] / n as f64, s[1] / n as f64, s[2] / n as f64], n)).collect()
+}
+
+fn action_of(model: &ClusterModel) -> String {
+    model.action.clone().unwrap_or_else(|| "all actions".to_string())
+}
+
+/// Fig. 1: raw world-frame trajectories by cluster, top (x-y) and side (x-z), objects marked.
+pub fn world(model: &ClusterModel, members: &[Member], out: &Path) -> Result<Figure> {
+    let file = "fig1_trajectories_world.svg";
+    let path = out.join(file);
+    let root = SVGBackend::new(&path, (1400, 700)).into_drawing_area();
+    let err = draw_err(&path);
+    root.fill(&WHITE).map_err(&err)?;
+    let panels = root.split_evenly((1, 2));
+    let lines = member_lines(members, false);
+    let markers: Vec<Marker> =
+        object_positions(members).into_iter().map(|(o, at, n)| Marker { at, label: format!("{o} ({n})") }).collect();
+    let legend = cluster_legend(members);
+    let action = action_of(model);
+    panel(&panels[0], &path, &format!("{action}: top view (world frame)"), View::TOP, " [mm]", &lines, &markers, &legend)?;
+    panel(&panels[1], &path, &format!("{action}: side view (world frame)"), View::SIDE_XZ, " [mm]", &lines, &markers, &[])?;
+    root.present().map_err(&err)?;
+    Ok(Figure {
+        file: file.into(),
+        caption: format!(
+            "Fig. 1: {} {action} trajectories (raw hand points, world frame) coloured by cluster; top view x-y (left) \
+             and side view x-z (right). Crosses: mean end point of the segments acting on each object (the data \
+             has no object coordinates), with the number of segments.",
+            members.len()
+        ),
+    })
+}
+
+/// Fig. 7: preprocessed trajectories (shoulder frame, end-aligned) by cluster with centroids.
+pub fn preprocessed(model: &ClusterModel, members: &[Member], out: &Path) -> Result<Figure> {
+    let file = "fig7_trajectories_preprocessed.svg";
+    let path = out.join(file);
+    let root = SVGBackend::new(&path, (1400, 700)).into_drawing_area();
+    let err = draw_err(&path);
+    root.fill(&WHITE).map_err(&err)?;
+    let panels = root.split_evenly((1, 2));
+    let mut lines = member_lines(members, true);
+    let leaves = model.root.leaves();
+    for leaf in &leaves {
+        lines.push(Line { points: &leaf.centroid_points, colour: RGBColor(0, 0, 0), width: 4, alpha: 1.0 });
+        lines.push(Line { points: &leaf.centroid_points, colour: cluster_colour(leaf.cluster_id.unwrap_or(0)), width: 2, alpha: 1.0 });
+    }
+    let mut legend = cluster_legend(members);
+    legend.push(("centroids (bold)".into(), RGBColor(0, 0, 0)));
+    let action = action_of(model);
+    let unit = if model.preprocess.shoulder_frame { " (shoulder frame)" } else { "" };
+    panel(&panels[0], &path, &format!("{action}: top view, preprocessed"), View::TOP, unit, &lines, &[], &legend)?;
+    panel(&panels[1], &path, &format!("{action}: side view, preprocessed"), View::SIDE_YZ, unit, &lines, &[], &[])?;
+    root.present().map_err(&err)?;
+    Ok(Figure {
+        file: file.into(),
+        caption: format!(
+            "Fig. 7: the same {} trajectories as clustered: trimmed {:.0}% / {:.0}%, resampled to {} points, in the \
+             shoulder frame (x to the right shoulder, y forward) and shifted to a common end point (the origin); \
+             top view x-y (left), side view y-z (right). Bold: the centroid of each of the {} clusters.",
+            members.len(),
+            100.0 * model.preprocess.trim_start,
+            100.0 * model.preprocess.trim_end,
+            model.components + 1,
+            leaves.len()
+        ),
+    })
+}
