@@ -1,7 +1,7 @@
 //! Fig. 2: the "fir branch" of a cluster. Left: the members' trajectories as clustered
 //! (preprocessed points pi, eq. 1); right: the centroid path (`node.centroid_points`) as a bold
 //! line with every member's step vector delta^k (eq. 2) as a needle of fixed length (the paper
-//! normalises them to 1; here to 4% of the centroid's extent, so they fit the plot) at centroid
+//! normalises them to 1; here to 10% of the centroid's extent, so they fit the plot) at centroid
 //! point k. A cohesive cluster has a tidy branch, a frayed one many crossing needles.
 //! Top (x-y) and side (y-z) view; one file per leaf. Without input segments only the centroid
 //! is drawn.
@@ -11,7 +11,7 @@ use std::path::Path;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::style::{cluster_colour, draw_err, equal_ranges, View, FONT};
+use super::style::{cluster_colour, draw_err, equal_ranges, tick, View, FONT};
 use super::trajectories::{panel, Line};
 use super::{Figure, Member};
 use crate::cluster::{ClusterModel, Node};
@@ -23,7 +23,7 @@ pub const MAX_NEEDLE_MEMBERS: usize = 300;
 
 /// One fir-branch figure per leaf of the model.
 pub fn all(model: &ClusterModel, members: Option<&[Member]>, out: &Path) -> Result<Vec<Figure>> {
-    model.root.leaves().into_iter().map(|leaf| draw(leaf, members, out)).collect()
+    model.root.leaves().into_iter().map(|leaf| draw(leaf, members, model.preprocess.shoulder_frame, out)).collect()
 }
 
 /// The needles of a cluster: (from, to) for every member step at every centroid point.
@@ -43,7 +43,7 @@ pub fn needles(leaf: &Node, members: &[&Member]) -> Vec<(Point, Point)> {
     out
 }
 
-/// 4% of the largest coordinate extent of the centroid path (1 if it has none).
+/// 10% of the largest coordinate extent of the centroid path (1 if it has none).
 fn needle_length(c: &[Point]) -> f64 {
     let ext = (0..3)
         .map(|d| {
@@ -51,7 +51,7 @@ fn needle_length(c: &[Point]) -> f64 {
             hi - lo
         })
         .fold(0.0, f64::max);
-    if ext > 0.0 && ext.is_finite() { 0.04 * ext } else { 1.0 }
+    if ext > 0.0 && ext.is_finite() { 0.1 * ext } else { 1.0 }
 }
 
 fn branch_panel(
@@ -62,6 +62,7 @@ fn branch_panel(
     leaf: &Node,
     needles: &[(Point, Point)],
     colour: RGBColor,
+    unit: &str,
 ) -> Result<()> {
     let err = draw_err(path);
     let (w, h) = area.dim_in_pixel();
@@ -77,15 +78,17 @@ fn branch_panel(
     let (hn, vn) = view.names();
     chart
         .configure_mesh()
-        .x_desc(hn)
-        .y_desc(vn)
+        .x_desc(format!("{hn}{unit}"))
+        .y_desc(format!("{vn}{unit}"))
         .x_labels(6)
         .y_labels(6)
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
         .light_line_style(WHITE.mix(0.0))
         .label_style((FONT, 12))
         .draw()
         .map_err(&err)?;
-    let style = colour.mix(0.45).stroke_width(1);
+    let style = colour.mix(0.35).stroke_width(1);
     chart
         .draw_series(needles.iter().map(|(a, b)| PathElement::new(vec![view.project(a), view.project(b)], style)))
         .map_err(&err)?;
@@ -95,8 +98,13 @@ fn branch_panel(
     Ok(())
 }
 
-/// Fig. 2 for one leaf.
-pub fn draw(leaf: &Node, members: Option<&[Member]>, out: &Path) -> Result<Figure> {
+/// Whether the members carry shoulders (then the figure is in the shoulder frame).
+fn leaf_model_frame(members: Option<&[Member]>) -> bool {
+    members.is_some_and(|m| !m.is_empty() && m.iter().all(|m| m.segment.left_shoulder.is_some()))
+}
+
+/// Fig. 2 for one leaf; `shoulder_frame` as in the model's preprocessing (for the axis labels).
+pub fn draw(leaf: &Node, members: Option<&[Member]>, shoulder_frame: bool, out: &Path) -> Result<Figure> {
     let id = leaf.cluster_id.unwrap_or(0);
     let file = format!("fig2_fir_cluster_{id}.svg");
     let path = out.join(&file);
@@ -108,19 +116,20 @@ pub fn draw(leaf: &Node, members: Option<&[Member]>, out: &Path) -> Result<Figur
     let root = SVGBackend::new(&path, if with_members { (1200, 1100) } else { (1200, 560) }).into_drawing_area();
     root.fill(&WHITE).map_err(&err)?;
     let views = [(View::TOP, "top view"), (View::SIDE_YZ, "side view")];
+    let unit = super::trajectories::preprocessed_unit(shoulder_frame && leaf_model_frame(members));
     if with_members {
         let p = root.split_evenly((2, 2));
         for (row, (view, vname)) in views.iter().enumerate() {
             let lines: Vec<Line> =
                 mine.iter().map(|m| Line { points: &m.pre, colour, width: 1, alpha: 0.6 }).collect();
             let legend = [(format!("cluster {id} (n={})", mine.len()), colour)];
-            panel(&p[2 * row], &path, &format!("cluster {id}: trajectories, {vname}"), *view, "", &lines, &[], &legend)?;
-            branch_panel(&p[2 * row + 1], &path, &format!("cluster {id}: fir branch, {vname}"), *view, leaf, &needles, colour)?;
+            panel(&p[2 * row], &path, &format!("cluster {id}: trajectories, {vname}"), *view, unit, &lines, &[], &legend)?;
+            branch_panel(&p[2 * row + 1], &path, &format!("cluster {id}: fir branch, {vname}"), *view, leaf, &needles, colour, unit)?;
         }
     } else {
         let p = root.split_evenly((1, 2));
         for (col, (view, vname)) in views.iter().enumerate() {
-            branch_panel(&p[col], &path, &format!("cluster {id}: centroid, {vname}"), *view, leaf, &[], colour)?;
+            branch_panel(&p[col], &path, &format!("cluster {id}: centroid, {vname}"), *view, leaf, &[], colour, unit)?;
         }
     }
     root.present().map_err(&err)?;

@@ -95,6 +95,13 @@ pub fn equal_ranges<'a>(pts: impl IntoIterator<Item = &'a Point>, view: View, w:
     ((cx - sx / 2.0, cx + sx / 2.0), (cy - sy / 2.0, cy + sy / 2.0))
 }
 
+/// A tick label: at most 3 decimals, trailing zeros dropped (`400`, `0.15`).
+pub fn tick(v: &f64) -> String {
+    let s = format!("{v:.3}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" { "0".into() } else { s.into() }
+}
+
 /// Escapes text for HTML / XML.
 pub fn escape(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
@@ -110,6 +117,13 @@ mod tests {
         let ((x0, x1), (y0, y1)) = equal_ranges(&pts, View::TOP, 400.0, 200.0);
         assert!(((x1 - x0) / 400.0 - (y1 - y0) / 200.0).abs() < 1e-12);
         assert!(x0 < 0.0 && x1 > 10.0 && y0 < 0.0 && y1 > 1.0);
+    }
+
+    #[test]
+    fn ticks_are_short() {
+        assert_eq!(tick(&400.0), "400");
+        assert_eq!(tick(&0.15), "0.15");
+        assert_eq!(tick(&-0.0001), "0");
     }
 
     #[test]

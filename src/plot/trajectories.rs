@@ -13,7 +13,7 @@ use std::path::Path;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::style::{cluster_colour, draw_err, equal_ranges, View, FONT};
+use super::style::{cluster_colour, draw_err, equal_ranges, tick, View, FONT};
 use super::{Figure, Member};
 use crate::cluster::ClusterModel;
 use crate::error::Result;
@@ -66,6 +66,8 @@ pub(crate) fn panel(
         .y_desc(format!("{vn}{unit}"))
         .x_labels(6)
         .y_labels(6)
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
         .light_line_style(WHITE.mix(0.0))
         .label_style((FONT, 12))
         .draw()
@@ -139,6 +141,16 @@ pub fn object_positions(members: &[Member]) -> Vec<(String, Point, usize)> {
     acc.into_iter().map(|(o, (s, n))| (o.to_string(), [s[0] / n as f64, s[1] / n as f64, s[2] / n as f64], n)).collect()
 }
 
+/// Axis unit suffix of the world figure: millimetres for TUM segments, else none.
+pub(crate) fn world_unit(members: &[Member]) -> &'static str {
+    if members.iter().all(|m| m.segment.source.is_some()) { " [mm]" } else { "" }
+}
+
+/// Axis suffix of preprocessed figures.
+pub(crate) fn preprocessed_unit(shoulder_frame: bool) -> &'static str {
+    if shoulder_frame { " (shoulder frame)" } else { "" }
+}
+
 fn action_of(model: &ClusterModel) -> String {
     model.action.clone().unwrap_or_else(|| "all actions".to_string())
 }
@@ -156,8 +168,9 @@ pub fn world(model: &ClusterModel, members: &[Member], out: &Path) -> Result<Fig
         object_positions(members).into_iter().map(|(o, at, n)| Marker { at, label: format!("{o} ({n})") }).collect();
     let legend = cluster_legend(members);
     let action = action_of(model);
-    panel(&panels[0], &path, &format!("{action}: top view (world frame)"), View::TOP, " [mm]", &lines, &markers, &legend)?;
-    panel(&panels[1], &path, &format!("{action}: side view (world frame)"), View::SIDE_XZ, " [mm]", &lines, &markers, &[])?;
+    let unit = world_unit(members);
+    panel(&panels[0], &path, &format!("{action}: top view (world frame)"), View::TOP, unit, &lines, &markers, &legend)?;
+    panel(&panels[1], &path, &format!("{action}: side view (world frame)"), View::SIDE_XZ, unit, &lines, &markers, &[])?;
     root.present().map_err(&err)?;
     Ok(Figure {
         file: file.into(),
@@ -187,20 +200,27 @@ pub fn preprocessed(model: &ClusterModel, members: &[Member], out: &Path) -> Res
     let mut legend = cluster_legend(members);
     legend.push(("centroids (bold)".into(), RGBColor(0, 0, 0)));
     let action = action_of(model);
-    let unit = if model.preprocess.shoulder_frame { " (shoulder frame)" } else { "" };
+    let shoulders = members.iter().all(|m| m.segment.left_shoulder.is_some());
+    let unit = preprocessed_unit(model.preprocess.shoulder_frame && shoulders);
     panel(&panels[0], &path, &format!("{action}: top view, preprocessed"), View::TOP, unit, &lines, &[], &legend)?;
     panel(&panels[1], &path, &format!("{action}: side view, preprocessed"), View::SIDE_YZ, unit, &lines, &[], &[])?;
     root.present().map_err(&err)?;
+    let frame = if unit.is_empty() {
+        String::new()
+    } else {
+        "in the shoulder frame (x towards the right shoulder, y forward, z up), ".to_string()
+    };
     Ok(Figure {
         file: file.into(),
         caption: format!(
-            "Fig. 7: the same {} trajectories as clustered: trimmed {:.0}% / {:.0}%, resampled to {} points, in the \
-             shoulder frame (x to the right shoulder, y forward) and shifted to a common end point (the origin); \
-             top view x-y (left), side view y-z (right). Bold: the centroid of each of the {} clusters.",
+            "Fig. 7: the same {} trajectories as clustered: trimmed {:.0}% / {:.0}%, resampled to {} points, {frame}\
+             {}; top view x-y (left), side view y-z (right). Bold: the centroid of each \
+             of the {} clusters.",
             members.len(),
             100.0 * model.preprocess.trim_start,
             100.0 * model.preprocess.trim_end,
             model.components + 1,
+            if model.preprocess.align_end { "shifted to a common end point (the origin)" } else { "end points not aligned" },
             leaves.len()
         ),
     })

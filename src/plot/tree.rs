@@ -64,7 +64,7 @@ pub fn draw(model: &ClusterModel, out: &Path) -> Result<Figure> {
     let leaves = nodes.iter().filter(|(n, _, _)| n.is_leaf()).count() as i32;
     let depth = nodes.iter().map(|(_, d, _)| *d).max().unwrap_or(0) as i32;
     let width = (leaves * spacing + 80).max(640);
-    let height = TOP + (depth + 1) * LEVEL + 20;
+    let height = TOP + depth * LEVEL + BOX_H + 30;
     let x0 = (width - leaves * spacing) / 2 + spacing / 2;
     let centre = |x: f64, d: usize| (x0 + (x * spacing as f64).round() as i32, TOP + d as i32 * LEVEL + BOX_H / 2);
     let root = SVGBackend::new(&path, (width as u32, height as u32)).into_drawing_area();
