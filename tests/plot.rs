@@ -243,3 +243,41 @@ fn cli_clusters_a_tum_directory_and_plots_it() {
     let e = String::from_utf8_lossy(&o.stderr);
     assert!(e.contains("a.csv:2:") && e.contains("99 is not a cluster"), "{e}");
 }
+
+#[test]
+fn a_one_leaf_model_and_a_segments_file() {
+    let tmp = tempfile::tempdir().unwrap();
+    dataset(tmp.path());
+    let data = tum::read_dataset(tmp.path()).unwrap();
+    // Five segments: too few to split (min_split_size 6), the root is the only leaf.
+    let few: Vec<_> = tum::filter_action(data.segments, "Reaching").unwrap().into_iter().take(5).collect();
+    let c = howmodels::cluster::cluster_traj(&few, &ClusterParams::default(), &Preprocess::default()).unwrap();
+    assert_eq!(c.model.n_clusters, 1);
+    let out = tmp.path().join("one");
+    let r = howmodels::plot::render_all(&c.model, Some(&few), None, &out).unwrap();
+    assert_eq!(r.figures.len(), 5);
+    let tree = assert_well_formed_svg(&out.join("fig8_tree.svg"));
+    assert!(tree.contains("cluster 1") && tree.contains("n=5") && !tree.contains("dims"));
+    assert!(assert_well_formed_svg(&out.join("fig4_hopkins.svg")).contains("a leaf: no split"));
+
+    // The segments-file path of the CLI: `id,cluster,outlier` as before, plot reads it back.
+    let seg_file = tmp.path().join("few.jsonl");
+    howmodels::io::segments::write_segments(&seg_file, &few).unwrap();
+    let model = tmp.path().join("m.json");
+    let csv = tmp.path().join("a.csv");
+    let o = Command::new(exe()).arg("cluster").arg(&seg_file).arg("--out").arg(&model).arg("--assignments").arg(&csv).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert_eq!(text.lines().next(), Some("id,cluster,outlier"));
+    assert_eq!(text.lines().nth(1), Some("0-0/lefthand/0,1,false"));
+    let figs = tmp.path().join("figs");
+    let o = Command::new(exe())
+        .args(["plot".as_ref(), model.as_os_str(), "--out".as_ref(), figs.as_os_str(), "--input".as_ref(), seg_file.as_os_str()])
+        .arg("--assignments")
+        .arg(&csv)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let fig1 = assert_well_formed_svg(&figs.join("fig1_trajectories_world.svg"));
+    assert!(fig1.contains("cluster 1 (n=5)"));
+}

@@ -12,7 +12,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::style::{cluster_colour, draw_err, equal_ranges, tick, View, FONT};
-use super::trajectories::{panel, Line};
+use super::trajectories::{panel, Line, Spec};
 use super::{Figure, Member};
 use crate::cluster::{ClusterModel, Node};
 use crate::error::Result;
@@ -57,13 +57,12 @@ fn needle_length(c: &[Point]) -> f64 {
 fn branch_panel(
     area: &DrawingArea<SVGBackend, Shift>,
     path: &Path,
-    title: &str,
-    view: View,
+    spec: Spec,
     leaf: &Node,
     needles: &[(Point, Point)],
     colour: RGBColor,
-    unit: &str,
 ) -> Result<()> {
+    let Spec { title, view, unit } = spec;
     let err = draw_err(path);
     let (w, h) = area.dim_in_pixel();
     let all = leaf.centroid_points.iter().chain(needles.iter().map(|n| &n.1));
@@ -123,13 +122,15 @@ pub fn draw(leaf: &Node, members: Option<&[Member]>, shoulder_frame: bool, out: 
             let lines: Vec<Line> =
                 mine.iter().map(|m| Line { points: &m.pre, colour, width: 1, alpha: 0.6 }).collect();
             let legend = [(format!("cluster {id} (n={})", mine.len()), colour)];
-            panel(&p[2 * row], &path, &format!("cluster {id}: trajectories, {vname}"), *view, unit, &lines, &[], &legend)?;
-            branch_panel(&p[2 * row + 1], &path, &format!("cluster {id}: fir branch, {vname}"), *view, leaf, &needles, colour, unit)?;
+            let (t1, t2) = (format!("cluster {id}: trajectories, {vname}"), format!("cluster {id}: fir branch, {vname}"));
+            panel(&p[2 * row], &path, Spec { title: &t1, view: *view, unit }, &lines, &[], &legend)?;
+            branch_panel(&p[2 * row + 1], &path, Spec { title: &t2, view: *view, unit }, leaf, &needles, colour)?;
         }
     } else {
         let p = root.split_evenly((1, 2));
         for (col, (view, vname)) in views.iter().enumerate() {
-            branch_panel(&p[col], &path, &format!("cluster {id}: centroid, {vname}"), *view, leaf, &[], colour, unit)?;
+            let t = format!("cluster {id}: centroid, {vname}");
+            branch_panel(&p[col], &path, Spec { title: &t, view: *view, unit }, leaf, &[], colour)?;
         }
     }
     root.present().map_err(&err)?;

@@ -19,12 +19,12 @@ pub fn write(model: &ClusterModel, figures: &[Figure], out: &Path) -> Result<Pat
          body {{ font-family: sans-serif; max-width: 1450px; margin: 1em auto; }}\n\
          figure {{ margin: 2em 0; }} img {{ max-width: 100%; border: 1px solid #ccc; }}\n\
          figcaption {{ margin-top: .5em; }}\n</style>\n</head>\n<body>\n<h1>{t}</h1>\n\
-         <p>{} clusters, {} components per trajectory, threshold {}, d = {}, metric {:?}.</p>\n",
+         <p>{} clusters, {} components per trajectory, threshold {}, d = {}, metric {}.</p>\n",
         model.n_clusters,
         model.components,
         model.params.threshold,
         model.params.dims,
-        model.params.metric,
+        serde_json::to_string(&model.params.metric).unwrap_or_default().trim_matches('"'),
         t = escape(&title),
     );
     for f in figures {

@@ -33,18 +33,25 @@ pub(crate) struct Marker {
     pub label: String,
 }
 
+/// Title, view and axis-label suffix of a panel.
+#[derive(Clone, Copy)]
+pub(crate) struct Spec<'a> {
+    pub title: &'a str,
+    pub view: View,
+    pub unit: &'a str,
+}
+
 /// One panel: the lines and markers in `view`, axes in equal scale, and a legend of
 /// `legend` (label, colour) entries.
 pub(crate) fn panel(
     area: &DrawingArea<SVGBackend, Shift>,
     path: &Path,
-    title: &str,
-    view: View,
-    unit: &str,
+    spec: Spec,
     lines: &[Line],
     markers: &[Marker],
     legend: &[(String, RGBColor)],
 ) -> Result<()> {
+    let Spec { title, view, unit } = spec;
     let err = draw_err(path);
     let (w, h) = area.dim_in_pixel();
     let (xl, yl) = (40u32, 60u32);
@@ -133,8 +140,8 @@ pub fn object_positions(members: &[Member]) -> Vec<(String, Point, usize)> {
             continue;
         };
         let e = acc.entry(obj).or_insert(([0.0; 3], 0));
-        for d in 0..3 {
-            e.0[d] += last[d];
+        for (s, v) in e.0.iter_mut().zip(last) {
+            *s += v;
         }
         e.1 += 1;
     }
@@ -169,8 +176,10 @@ pub fn world(model: &ClusterModel, members: &[Member], out: &Path) -> Result<Fig
     let legend = cluster_legend(members);
     let action = action_of(model);
     let unit = world_unit(members);
-    panel(&panels[0], &path, &format!("{action}: top view (world frame)"), View::TOP, unit, &lines, &markers, &legend)?;
-    panel(&panels[1], &path, &format!("{action}: side view (world frame)"), View::SIDE_XZ, unit, &lines, &markers, &[])?;
+    let top = format!("{action}: top view (world frame)");
+    let side = format!("{action}: side view (world frame)");
+    panel(&panels[0], &path, Spec { title: &top, view: View::TOP, unit }, &lines, &markers, &legend)?;
+    panel(&panels[1], &path, Spec { title: &side, view: View::SIDE_XZ, unit }, &lines, &markers, &[])?;
     root.present().map_err(&err)?;
     Ok(Figure {
         file: file.into(),
@@ -202,8 +211,10 @@ pub fn preprocessed(model: &ClusterModel, members: &[Member], out: &Path) -> Res
     let action = action_of(model);
     let shoulders = members.iter().all(|m| m.segment.left_shoulder.is_some());
     let unit = preprocessed_unit(model.preprocess.shoulder_frame && shoulders);
-    panel(&panels[0], &path, &format!("{action}: top view, preprocessed"), View::TOP, unit, &lines, &[], &legend)?;
-    panel(&panels[1], &path, &format!("{action}: side view, preprocessed"), View::SIDE_YZ, unit, &lines, &[], &[])?;
+    let top = format!("{action}: top view, preprocessed");
+    let side = format!("{action}: side view, preprocessed");
+    panel(&panels[0], &path, Spec { title: &top, view: View::TOP, unit }, &lines, &[], &legend)?;
+    panel(&panels[1], &path, Spec { title: &side, view: View::SIDE_YZ, unit }, &lines, &[], &[])?;
     root.present().map_err(&err)?;
     let frame = if unit.is_empty() {
         String::new()
