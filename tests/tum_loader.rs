@@ -171,6 +171,7 @@ fn dataset_root_reads_episodes_in_natural_order_and_derives_each_frame_rate() {
     std::fs::create_dir(tmp.path().join("not-an-episode")).unwrap();
     let data = tum::read_dataset(tmp.path()).unwrap();
     assert_eq!(data.report.episodes, ["0-2", "0-10"]);
+    assert!((data.report.frame_rates[0] - 30.0).abs() < 1e-3 && (data.report.frame_rates[1] - 25.0).abs() < 1e-3);
     assert_eq!(data.segments.len(), 8);
     assert_eq!(data.report.skipped_short.len(), 4);
     assert_eq!(data.segments[4].id, "0-10/lefthand/100");
@@ -345,4 +346,13 @@ fn one_frame_has_no_frame_rate() {
     std::fs::write(dir.join("objects.csv"), keep2(objects_text())).unwrap();
     let e = tum::read_episode(&dir).unwrap_err().to_string();
     assert_has(&e, &["poses.csv:2:", "frame rate"]);
+}
+
+#[test]
+fn byte_order_mark_and_blank_last_line_are_accepted() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = write_episode(tmp.path(), "0-5", 30.0);
+    std::fs::write(dir.join("labels.csv"), format!("\u{feff}{}\n", labels_text())).unwrap();
+    let ep = tum::read_episode(&dir).unwrap();
+    assert_eq!(ep.len(), N);
 }

@@ -137,6 +137,8 @@ impl Episode {
 pub struct LoadReport {
     /// Episodes read, in order.
     pub episodes: Vec<String>,
+    /// Frame rate of each episode (same order), derived from its `time` column.
+    pub frame_rates: Vec<f64>,
     /// Segments returned.
     pub segments: usize,
     /// Labelled segments skipped because they have fewer than [`MIN_POINTS`] frames.
@@ -159,7 +161,8 @@ impl LoadReport {
     }
 }
 
-/// Segments of a data set with the report of what was skipped.
+/// Segments of a data set with the report of what was skipped (the library does not log it:
+/// callers show [`LoadReport::warnings`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct TumData {
     /// All segments of all episodes, episode by episode, left hand before right, in time order.
@@ -189,13 +192,11 @@ pub fn read_dataset(root: &Path) -> Result<TumData> {
         let ep = read_episode(&dir)?;
         let (segs, skipped) = segments_of(&ep);
         report.episodes.push(ep.name.clone());
+        report.frame_rates.push(ep.frame_rate);
         report.skipped_short.extend(skipped);
         segments.extend(segs);
     }
     report.segments = segments.len();
-    for w in report.warnings() {
-        log::warn!("{}: {w}", root.display());
-    }
     Ok(TumData { segments, report })
 }
 
@@ -261,6 +262,7 @@ impl Table {
     fn read(path: &Path) -> Result<Table> {
         let file = path.display().to_string();
         let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
         let mut rdr =
             csv::ReaderBuilder::new().has_headers(false).flexible(true).trim(csv::Trim::All).from_reader(text.as_bytes());
         let mut header: Option<Vec<String>> = None;
@@ -537,6 +539,8 @@ pub fn segments_of(ep: &Episode) -> (Vec<Segment>, Vec<SegmentSource>) {
             }
             let action = labels[a];
             let mut object = objects[k].clone();
+            // KnowRob's rule: a reach is towards what the next action (usually TakingSomething)
+            // acts on; the next run counts even if it is itself too short to be a segment.
             if object.is_none() && action == "Reaching" {
                 object = objects.get(k + 1).cloned().flatten();
             }

@@ -19,7 +19,7 @@ use crate::error::Result;
 use crate::trajectory::{step_vectors, Point};
 
 /// Largest number of members whose needles are drawn per cluster (the first ones in input order).
-pub const MAX_NEEDLE_MEMBERS: usize = 300;
+pub const MAX_NEEDLE_MEMBERS: usize = 150;
 
 /// One fir-branch figure per leaf of the model.
 pub fn all(model: &ClusterModel, members: Option<&[Member]>, out: &Path) -> Result<Vec<Figure>> {

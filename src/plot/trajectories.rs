@@ -83,11 +83,22 @@ pub(crate) fn panel(
         let style = l.colour.mix(l.alpha).stroke_width(l.width);
         chart.draw_series(LineSeries::new(l.points.iter().map(|p| view.project(p)), style)).map_err(&err)?;
     }
-    for m in markers {
+    // A label that would overlap a cross or an earlier label tries the next line above or below.
+    let pix: Vec<(i32, i32)> = markers.iter().map(|m| chart.backend_coord(&view.project(&m.at))).collect();
+    let mut placed: Vec<(i32, i32, i32, i32)> = pix.iter().map(|&(x, y)| (x - 7, y - 7, x + 7, y + 7)).collect();
+    for (m, &(px, py)) in markers.iter().zip(&pix) {
         let (x, y) = view.project(&m.at);
+        let w = 7 * m.label.chars().count() as i32;
+        let free = |dy: i32, placed: &[(i32, i32, i32, i32)]| {
+            let b = (px + 7, py + dy, px + 7 + w, py + dy + 15);
+            !placed.iter().any(|p| b.0 < p.2 && p.0 < b.2 && b.1 < p.3 && p.1 < b.3)
+        };
+        let candidates = (0..12).map(|k| if k % 2 == 0 { -16 - 15 * (k / 2) } else { 2 + 15 * (k / 2) });
+        let dy = candidates.clone().find(|&dy| free(dy, &placed)).unwrap_or(-16);
+        placed.push((px + 7, py + dy, px + 7 + w, py + dy + 15));
         let el = EmptyElement::at((x, y))
             + Cross::new((0, 0), 6, BLACK.stroke_width(2))
-            + Text::new(m.label.clone(), (7, -16), (FONT, 13).into_font().color(&BLACK));
+            + Text::new(m.label.clone(), (7, dy), (FONT, 13).into_font().color(&BLACK));
         chart.draw_series(std::iter::once(el)).map_err(&err)?;
     }
     if !legend.is_empty() {
