@@ -356,3 +356,20 @@ fn byte_order_mark_and_blank_last_line_are_accepted() {
     let ep = tum::read_episode(&dir).unwrap();
     assert_eq!(ep.len(), N);
 }
+
+#[test]
+fn cli_reports_a_broken_episode_with_exit_code_2() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = write_episode(tmp.path(), "0-7", 30.0);
+    std::fs::write(dir.join("labels.csv"), edit_line(&labels_text(), 7, |l| set_field(l, 2, "Dancing"))).unwrap();
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_howmodels"))
+        .arg("cluster")
+        .arg(tmp.path())
+        .arg("--out")
+        .arg(tmp.path().join("m.json"))
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert_has(&e, &["howmodels: error:", "0-7", "labels.csv:7:", "unknown label `Dancing`"]);
+}
