@@ -64,26 +64,46 @@ pub fn member_mean_distances(
     }
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let r: Vec<usize> = sample(&mut rng, n, refs.min(n)).into_vec();
-    let rows: Vec<(f64, Vec<f64>)> = members
+    // Row means (x_k) and per-reference column sums in one pass, without storing the n x refs
+    // distances: each worker folds its rows into its own column-sum vector.
+    let nr = r.len();
+    let (x, col_sums) = members
         .par_iter()
         .enumerate()
-        .map(|(k, &mk)| {
-            let d: Vec<f64> = r.iter().map(|&j| if j == k { f64::NAN } else { dist(mk, members[j]) }).collect();
-            let (s, c) = d.iter().filter(|v| !v.is_nan()).fold((0.0, 0usize), |(s, c), v| (s + v, c + 1));
-            (s / c.max(1) as f64, d)
-        })
-        .collect();
+        .fold(
+            || (Vec::new(), vec![0.0f64; nr]),
+            |(mut xs, mut cols), (k, &mk)| {
+                let (mut s, mut c) = (0.0, 0usize);
+                for (j, &rj) in r.iter().enumerate() {
+                    if rj != k {
+                        let d = dist(mk, members[rj]);
+                        s += d;
+                        c += 1;
+                        cols[j] += d;
+                    }
+                }
+                xs.push((k, s / c.max(1) as f64));
+                (xs, cols)
+            },
+        )
+        .reduce(
+            || (Vec::new(), vec![0.0f64; nr]),
+            |(mut xa, mut ca), (xb, cb)| {
+                xa.extend(xb);
+                ca.iter_mut().zip(cb).for_each(|(a, b)| *a += b);
+                (xa, ca)
+            },
+        );
+    let mut xs = vec![0.0; n];
+    for (k, v) in x {
+        xs[k] = v;
+    }
     // Per-reference column means: independent draws whose average estimates the cohesion.
-    let cols: Vec<f64> = (0..r.len())
-        .map(|j| {
-            let (s, c) = rows.iter().map(|(_, d)| d[j]).filter(|v| !v.is_nan()).fold((0.0, 0usize), |(s, c), v| (s + v, c + 1));
-            s / c.max(1) as f64
-        })
-        .collect();
+    let cols: Vec<f64> = col_sums.iter().map(|s| s / (n - 1) as f64).collect();
     let mean = cols.iter().sum::<f64>() / cols.len() as f64;
     let var = cols.iter().map(|c| (c - mean).powi(2)).sum::<f64>() / (cols.len() - 1).max(1) as f64;
     let scale = (n - 1) as f64 / n as f64; // eq. 11 counts the zero diagonal
-    let x = rows.into_iter().map(|(m, _)| m).collect();
+    let x = xs;
     (x, Cohesion { value: mean * scale, error: 3.0 * (var / cols.len() as f64).sqrt() * scale })
 }
 

@@ -11,6 +11,9 @@ use crate::error::{Error, Result};
 use crate::hopkins::{hopkins_components, mix};
 use crate::trajectory::{Point, Preprocess, Segment, StepSet};
 
+/// Segments preprocessed at a time.
+const PREPROCESS_CHUNK: usize = 4096;
+
 /// Outlier tests need at least this many members.
 const OUTLIER_MIN_N: usize = 10;
 
@@ -30,20 +33,27 @@ pub struct Clustering {
 pub fn cluster_traj(segments: &[Segment], params: &ClusterParams, preprocess: &Preprocess) -> Result<Clustering> {
     params.validate()?;
     preprocess.validate()?;
-    let trajs: Vec<Vec<Point>> = segments.par_iter().map(|s| preprocess.apply(s)).collect::<Result<_>>()?;
-    let Some(first) = trajs.first() else {
+    let Some(first) = segments.first() else {
         return Err(Error::Model("no segments to cluster".into()));
     };
-    let m = first.len();
-    if let Some((i, t)) = trajs.iter().enumerate().find(|(_, t)| t.len() != m) {
-        return Err(Error::Segment {
-            id: segments[i].id.clone(),
-            message: format!("{} points after preprocessing, the first segment has {m}; resample to a common length", t.len()),
-        });
+    let m = preprocess.apply(first)?.len();
+    // Preprocess in parallel chunks straight into the step set: the 100-point trajectories of
+    // the whole set are never held at once.
+    let mut set = StepSet::with_components(m - 1);
+    let mut last: Vec<Point> = Vec::with_capacity(segments.len());
+    for (c, chunk) in segments.chunks(PREPROCESS_CHUNK).enumerate() {
+        let trajs: Vec<Vec<Point>> = chunk.par_iter().map(|s| preprocess.apply(s)).collect::<Result<_>>()?;
+        for (i, t) in trajs.iter().enumerate() {
+            if t.len() != m {
+                return Err(Error::Segment {
+                    id: segments[c * PREPROCESS_CHUNK + i].id.clone(),
+                    message: format!("{} points after preprocessing, the first segment has {m}; resample to a common length", t.len()),
+                });
+            }
+            set.push(&crate::trajectory::step_vectors(t));
+            last.push(t[m - 1]);
+        }
     }
-    let set = StepSet::from_trajectories(trajs.iter().map(|t| &t[..]), m - 1);
-    let last: Vec<Point> = trajs.iter().map(|t| t[m - 1]).collect();
-    drop(trajs);
     let ids: Vec<String> = segments.iter().map(|s| s.id.clone()).collect();
     let mut c = cluster_steps(&set, &ids, &last, params)?;
     c.model.preprocess = preprocess.clone();
