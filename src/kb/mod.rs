@@ -2,3 +2,4 @@
 //! triples. Knows the core's types, not Prolog.
 
 pub mod vocab;
+pub mod owl;
