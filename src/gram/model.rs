@@ -175,18 +175,19 @@ impl ActionModel {
     /// instances of `cluster`, e.g. `P(objectActedOn = Cup | cluster 4)`. Empty for a cluster
     /// without training instances.
     pub fn predict(&self, cluster: usize) -> BTreeMap<String, BTreeMap<String, f64>> {
-        let mut out: BTreeMap<String, BTreeMap<String, f64>> = BTreeMap::new();
-        let total: usize = self.table.iter().map(|r| r.counts.get(&cluster).copied().unwrap_or(0)).sum();
-        if total == 0 {
-            return out;
-        }
+        let mut counts: BTreeMap<&str, BTreeMap<&str, usize>> = BTreeMap::new();
+        let mut total = 0;
         for row in &self.table {
             let Some(&c) = row.counts.get(&cluster) else { continue };
+            total += c;
             for (o, v) in &row.values {
-                *out.entry(o.clone()).or_default().entry(v.clone()).or_default() += c as f64 / total as f64;
+                *counts.entry(o).or_default().entry(v).or_default() += c;
             }
         }
-        out
+        counts
+            .into_iter()
+            .map(|(o, vs)| (o.to_string(), vs.into_iter().map(|(v, c)| (v.to_string(), c as f64 / total as f64)).collect()))
+            .collect()
     }
 
     /// Training instances per cluster.

@@ -267,12 +267,15 @@ pub fn model_triples(spec: &Spec, model: &ActionModel, clusters: &ClusterModel) 
         b.add(model_node.clone(), actionmodel::OBSERVABLE, p.clone());
     }
     b.add(model_node.clone(), actionmodel::PREDICTABLE, predictable.clone());
+    let ids: Vec<usize> = clusters.root.leaves().iter().filter_map(|l| l.cluster_id).collect();
+    for &k in &ids {
+        b.add(model_node.clone(), HAS_CLUSTER, nn(&cluster_class_iri(&spec.name, k)));
+    }
 
     for leaf in clusters.root.leaves() {
         let Some(k) = leaf.cluster_id else { continue };
         let class = nn(&cluster_class_iri(&spec.name, k));
         classes.insert(class.as_str().to_string());
-        b.add(model_node.clone(), HAS_CLUSTER, class.clone());
         b.add(class.clone(), rdfs::SUB_CLASS_OF, action.clone());
         b.add(class.clone(), rdfs::LABEL, Literal::new_simple_literal(format!("{} cluster {k}", spec.name)));
         b.add(class.clone(), CLUSTER_ID, Literal::new_typed_literal(k.to_string(), nn(xsd::INTEGER)));

@@ -8,6 +8,9 @@ mod classify;
 mod cluster;
 mod common;
 mod hopkins;
+mod learn;
+mod predict;
+mod select;
 
 use clap::{Parser, Subcommand};
 
@@ -28,6 +31,12 @@ enum Command {
     Cluster(cluster::Args),
     /// CLASSIFYTRAJ (Fig. 6): assign unseen segments to the leaves of a saved model.
     Classify(classify::Args),
+    /// GrAM (paper V): cluster, learn rules from observables to clusters, write them as OWL.
+    Learn(learn::Args),
+    /// Robot use of a learned model: context -> cluster and its mean trajectory.
+    Select(select::Args),
+    /// Human use of a learned model: trajectory -> cluster -> distribution over the context.
+    Predict(predict::Args),
 }
 
 fn main() {
@@ -37,6 +46,9 @@ fn main() {
         Command::Hopkins(a) => hopkins::run(a),
         Command::Cluster(a) => cluster::run(a),
         Command::Classify(a) => classify::run(a),
+        Command::Learn(a) => learn::run(a),
+        Command::Select(a) => select::run(a),
+        Command::Predict(a) => predict::run(a),
     };
     if let Err(e) = result {
         eprintln!("howmodels: error: {e}");
