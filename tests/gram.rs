@@ -112,11 +112,9 @@ fn select_exact_partial_and_none() {
     let s = m.select(&ctx(&[(OBJ, "SilverwarePiece"), (HAND, "Foot")])).unwrap();
     assert!(!s.exact);
     assert_eq!(s.matched, conds(&[(OBJ, "SilverwarePiece")]));
-    let silver_left = 3 + 4 % 4;
-    let silver_right = 3 + 6 % 4;
-    let (c, share) = if silver_left >= silver_right { (2, silver_left) } else { (5, silver_right) };
-    assert_eq!(s.cluster, Some(c));
-    assert!((s.confidence - share as f64 / (silver_left + silver_right) as f64).abs() < 1e-12);
+    // Silverware is row k = 4 of table_i(): 3 left-hand (cluster 2), 5 right-hand (cluster 5).
+    assert_eq!(s.cluster, Some(5));
+    assert!((s.confidence - 5.0 / 8.0).abs() < 1e-12);
     // An unseen object with a known hand: the hand's majority, clearly partial.
     let s = m.select(&ctx(&[(OBJ, "Spoon"), (HAND, "LeftHand")])).unwrap();
     assert_eq!((s.cluster, s.exact), (Some(3), false));
@@ -260,4 +258,161 @@ fn json_round_trip() {
     assert_eq!(back, m);
     let e = gram::ActionModel::from_json("{\"version\": 1}", "m.json").unwrap_err();
     assert!(e.to_string().starts_with("m.json:"), "{e}");
+}
+
+// ---------------------------------------------------------------------------------------------
+// End to end: segments -> CLUSTERTRAJ -> instances -> rules -> select / predict, and the CLI.
+
+use howmodels::{ClusterParams, Preprocess, Segment};
+use rand::{Rng, SeedableRng};
+
+/// Reaching segments whose shape depends on the context: cups bulge up, left-hand forks to the
+/// left, right-hand forks to the right, drawers down. Shoulders are given (a person at the
+/// origin facing +y).
+fn synth_segments(per_combination: usize, seed: u64) -> Vec<Segment> {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let combos = [
+        ("Cup", "LeftHand", [0.0, 0.0, 0.5]),
+        ("Cup", "RightHand", [0.0, 0.0, 0.5]),
+        ("Fork", "LeftHand", [-0.5, 0.0, 0.0]),
+        ("Fork", "RightHand", [0.5, 0.0, 0.0]),
+        ("Drawer", "LeftHand", [0.0, 0.2, -0.5]),
+        ("Drawer", "RightHand", [0.0, 0.2, -0.5]),
+    ];
+    let mut out = Vec::new();
+    for k in 0..per_combination {
+        for (obj, hand, bulge) in combos {
+            let n = 40 + rng.random_range(0..20);
+            let start = [rng.random_range(-0.05..0.05), -0.3 + rng.random_range(-0.05..0.05), 1.0];
+            let end = [0.2 + rng.random_range(-0.05..0.05), 0.6 + rng.random_range(-0.05..0.05), 1.0];
+            let points = (0..n)
+                .map(|f| {
+                    let t = f as f64 / (n - 1) as f64;
+                    let b = (std::f64::consts::PI * t).sin();
+                    let mut p = [0.0; 3];
+                    for c in 0..3 {
+                        p[c] = start[c] + (end[c] - start[c]) * t + bulge[c] * b + rng.random_range(-0.004..0.004);
+                    }
+                    p
+                })
+                .collect();
+            let mut s = Segment::new(format!("{obj}-{hand}-{k}"), points);
+            s.action = "Reaching".into();
+            s.left_shoulder = Some(vec![[-0.2, 0.0, 1.4]; n]);
+            s.right_shoulder = Some(vec![[0.2, 0.0, 1.4]; n]);
+            s.observables = BTreeMap::from([(OBJ.to_string(), obj.to_string()), (HAND.to_string(), hand.to_string())]);
+            out.push(s);
+        }
+    }
+    out
+}
+
+#[test]
+fn end_to_end_from_segments() {
+    let segments = synth_segments(6, 7);
+    let c = howmodels::cluster::cluster_traj(&segments, &ClusterParams::default(), &Preprocess::default()).unwrap();
+    let instances = gram::instances(&segments, &c.assignments, &spec()).unwrap();
+    assert_eq!(instances.len(), segments.len());
+    let m = gram::learn(&instances, &spec(), &LearnParams::default()).unwrap();
+    assert!(m.clusters.iter().all(|k| (1..=c.model.n_clusters).contains(k)));
+    for row in &m.table {
+        let s = m.select(&row.values.iter().cloned().collect()).unwrap();
+        assert_eq!((s.cluster, s.exact), (Some(row.predicted), true), "{row:?}");
+    }
+    // Robot: the mean trajectory of the selected cluster, anchored in a world frame.
+    let s = m.select(&ctx(&[(OBJ, "Cup"), (HAND, "LeftHand")])).unwrap();
+    let k = s.cluster.unwrap();
+    let mean = gram::mean_trajectory(&c.model, k).unwrap();
+    assert_eq!(mean.len(), 100);
+    let target = [2.0, 3.0, 0.9];
+    let (l, r) = ([1.0, 1.0, 1.4], [1.0, 1.4, 1.4]);
+    let world = gram::anchor_trajectory(&mean, &c.model.preprocess, target, Some((l, r))).unwrap();
+    assert_eq!(*world.last().unwrap(), target);
+    let norm = |p: [f64; 3], q: [f64; 3]| ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt();
+    assert!((norm(world[0], target) - norm(mean[0], [0.0; 3])).abs() < 1e-9);
+    assert!(gram::mean_trajectory(&c.model, 999).is_err());
+    // Human: whole and partial trajectories.
+    let held_out = synth_segments(1, 8);
+    for seg in &held_out {
+        let p = gram::classify_and_predict(&m, &c.model, seg, None).unwrap();
+        assert_eq!(p.cluster, c.model.classify(seg).unwrap());
+        for dist in p.distribution.values() {
+            assert!((dist.values().sum::<f64>() - 1.0).abs() < 1e-12);
+        }
+    }
+    let acc = gram::accuracy_by_fraction(&m, &c.model, &held_out, &[0.1, 0.33, 1.0]).unwrap();
+    assert_eq!(acc.len(), 3);
+    assert_eq!(acc[1].known, 33);
+    assert_eq!(acc[2].cluster_accuracy, 1.0);
+    for a in &acc {
+        assert_eq!(a.n, held_out.len());
+        assert!((0.0..=1.0).contains(&a.cluster_accuracy));
+        assert!(a.observable_accuracy.values().all(|v| (0.0..=1.0).contains(v)));
+    }
+    assert!(gram::accuracy_by_fraction(&m, &c.model, &held_out, &[0.0]).is_err());
+    // Deterministic: the same seed, the same model.
+    let again = gram::learn(&gram::instances(&segments, &c.assignments, &spec()).unwrap(), &spec(), &LearnParams::default()).unwrap();
+    assert_eq!(again, m);
+}
+
+#[test]
+fn holdout_split_is_seeded() {
+    let (a_train, a_test) = gram::holdout_split(20, 0.25, 3).unwrap();
+    let (b_train, b_test) = gram::holdout_split(20, 0.25, 3).unwrap();
+    assert_eq!((&a_train, &a_test), (&b_train, &b_test));
+    assert_eq!((a_train.len(), a_test.len()), (15, 5));
+    let mut all: Vec<usize> = a_train.iter().chain(&a_test).copied().collect();
+    all.sort_unstable();
+    assert_eq!(all, (0..20).collect::<Vec<_>>());
+    assert_ne!(gram::holdout_split(20, 0.25, 4).unwrap().1, a_test);
+    assert!(gram::holdout_split(20, 1.0, 3).is_err());
+}
+
+#[test]
+fn cli_learn_select_predict() {
+    let dir = tempfile::tempdir().unwrap();
+    let input = dir.path().join("reach.jsonl");
+    howmodels::io::segments::write_segments(&input, &synth_segments(4, 11)).unwrap();
+    let exe = env!("CARGO_BIN_EXE_howmodels");
+    let run = |args: &[&str]| {
+        let o = std::process::Command::new(exe).args(args).output().unwrap();
+        (o.status.code(), String::from_utf8_lossy(&o.stdout).into_owned(), String::from_utf8_lossy(&o.stderr).into_owned())
+    };
+    let out = dir.path().join("model");
+    let (code, stdout, stderr) = run(&["learn", input.to_str().unwrap(), "--observables", "objectActedOn,bodyPartsUsed", "--out", out.to_str().unwrap(), "--name", "reachTrajModel"]);
+    assert_eq!(code, Some(0), "{stderr}");
+    assert!(stdout.contains("rules:") && stdout.contains("-> cluster") && stdout.contains("objectActedOn\tbodyPartsUsed\tcluster"), "{stdout}");
+    for f in ["model.json", "action_model.json", "reachTrajModel.ttl", "reachTrajModel.owl"] {
+        assert!(out.join(f).is_file(), "{f}");
+    }
+    let d = out.to_str().unwrap();
+    let (code, stdout, stderr) = run(&["select", d, "--context", "objectActedOn=Cup,bodyPartsUsed=LeftHand", "--target", "1,2,-0.5"]);
+    assert_eq!(code, Some(0), "{stderr}");
+    let lines: Vec<&str> = stdout.lines().collect();
+    assert!(lines[0].starts_with("# cluster ") && lines[1].starts_with("# confidence ") && lines[2].starts_with("# match exact"), "{stdout}");
+    assert_eq!(lines[3], "x,y,z");
+    assert_eq!(lines.len(), 4 + 100);
+    assert_eq!(*lines.last().unwrap(), "1,2,-0.5");
+    let (code, stdout, _) = run(&["select", d, "--context", "objectActedOn=Spoon,bodyPartsUsed=Foot"]);
+    assert_eq!(code, Some(0));
+    assert!(stdout.starts_with("# cluster none"), "{stdout}");
+    let (code, _, stderr) = run(&["select", d, "--context", "handUsed=LeftHand"]);
+    assert_eq!(code, Some(2));
+    assert!(stderr.contains("handUsed") && stderr.starts_with("howmodels: error:"), "{stderr}");
+    let (code, stdout, stderr) = run(&["predict", d, input.to_str().unwrap(), "--fraction", "0.33"]);
+    assert_eq!(code, Some(0), "{stderr}");
+    assert!(stdout.starts_with("id,cluster,observable,value,probability\n"));
+    assert!(stdout.lines().count() > 24);
+    let (code, stdout, _) = run(&["predict", d, input.to_str().unwrap(), "--evaluate"]);
+    assert_eq!(code, Some(0));
+    assert_eq!(stdout.lines().count(), 11);
+    // Bad input: an observable no segment has; fewer than two trajectories.
+    let (code, _, stderr) = run(&["learn", input.to_str().unwrap(), "--observables", "colour", "--out", d]);
+    assert_eq!(code, Some(2));
+    assert!(stderr.contains("colour"), "{stderr}");
+    let one = dir.path().join("one.jsonl");
+    howmodels::io::segments::write_segments(&one, &synth_segments(1, 1)[..1]).unwrap();
+    let (code, _, stderr) = run(&["learn", one.to_str().unwrap(), "--observables", "objectActedOn", "--out", d]);
+    assert_eq!(code, Some(2));
+    assert!(stderr.contains("at least two"), "{stderr}");
 }

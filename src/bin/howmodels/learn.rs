@@ -14,7 +14,9 @@ use crate::common;
 /// learns rules from their observable values to their clusters. Prints the rules (with
 /// support and confidence) and the full table of observed combinations (Table I), and writes
 /// DIR/model.json (cluster model), DIR/action_model.json (rules) and the rules as OWL classes in
-/// DIR/NAME.ttl (Turtle) and DIR/NAME.owl (RDF/XML).
+/// DIR/NAME.ttl (Turtle) and DIR/NAME.owl (RDF/XML). Observable values are used as they are
+/// in the segments (class names such as `Cup`; resolving individuals such as `cup_3` to their
+/// classes is the knowledge base's job); a segment without a value has the value `unknown`.
 #[derive(clap::Args)]
 pub struct Args {
     /// Segments file (JSON Lines) with `observables` on every segment.
