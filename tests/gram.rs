@@ -416,3 +416,63 @@ fn cli_learn_select_predict() {
     assert_eq!(code, Some(2));
     assert!(stderr.contains("at least two"), "{stderr}");
 }
+
+// ---------------------------------------------------------------------------------------------
+// Invariants on random tables.
+
+use proptest::prelude::*;
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+
+    /// On every observed combination: the rules answer exactly, all covering rules agree with
+    /// the table's prediction, and no condition of any rule can be dropped without changing a
+    /// covered prediction (minimality).
+    #[test]
+    fn rules_are_consistent_and_minimal(
+        rows in proptest::collection::vec((0u8..3, 0u8..3, 0u8..4, 1usize..4, 1usize..8), 2..30),
+        min_support in 1usize..4,
+    ) {
+        let s = Spec::new("m", "Reaching", &["a", "b", "c"]);
+        let mut data = Vec::new();
+        for (a, b, c, cluster, n) in rows {
+            let name = |p: &'static str, v: u8| if v == 0 { None } else { Some((p, format!("V{v}"))) };
+            let pairs: Vec<(&str, String)> = [name("a", a), name("b", b), name("c", c)].into_iter().flatten().collect();
+            for _ in 0..n {
+                let values = pairs.iter().map(|(k, v)| (k.to_string(), v.clone())).collect();
+                data.push(Instance { id: format!("i{}", data.len()), values, cluster, outlier: false });
+            }
+        }
+        let params = LearnParams { min_support, ..LearnParams::default() };
+        let m = match gram::learn(&data, &s, &params) {
+            Ok(m) => m,
+            // An observable without any value in this draw.
+            Err(e) => { prop_assert!(e.to_string().contains("no training instance has a value")); return Ok(()); }
+        };
+        prop_assert_eq!(m.table.iter().map(|r| r.support).sum::<usize>(), data.len());
+        for row in &m.table {
+            let ctx: BTreeMap<String, String> = row.values.iter().cloned().collect();
+            let sel = m.select(&ctx).unwrap();
+            prop_assert!(sel.exact);
+            prop_assert_eq!(sel.cluster, Some(row.predicted));
+            for r in m.rules.iter().filter(|r| r.covers(&ctx)) {
+                prop_assert_eq!(r.cluster, row.predicted);
+            }
+        }
+        for r in &m.rules {
+            prop_assert!(r.support > 0 && r.confidence > 0.0 && r.confidence <= 1.0);
+            for j in 0..r.conditions.len() {
+                let mut general = r.clone();
+                general.conditions.remove(j);
+                let changes = m.table.iter().any(|row| {
+                    let ctx: BTreeMap<String, String> = row.values.iter().cloned().collect();
+                    general.covers(&ctx) && row.predicted != r.cluster
+                });
+                prop_assert!(changes, "condition {:?} of {:?} is not needed", r.conditions[j], r);
+            }
+        }
+        let mut shuffled = data.clone();
+        shuffled.reverse();
+        prop_assert_eq!(gram::learn(&shuffled, &s, &params).unwrap(), m);
+    }
+}

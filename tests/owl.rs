@@ -364,3 +364,27 @@ fn model_terms_use_the_vocabularies() {
         assert!(preds.contains(p), "{p}");
     }
 }
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig { cases: 24, ..Default::default() })]
+
+    /// On random tables (missing values included), the OWL classes classify every observed
+    /// combination exactly as the learner does, and both syntaxes round-trip.
+    #[test]
+    fn owl_agrees_with_the_learner_on_random_tables(
+        rows in proptest::collection::vec((0u8..3, 0u8..4, 1usize..4, 1usize..6), 2..24),
+    ) {
+        let s = Spec::new("rnd", "Reaching", &[OBJ, HAND]);
+        let mut data = Vec::new();
+        for (a, b, cluster, n) in rows {
+            let mut pairs: Vec<(&str, String)> = Vec::new();
+            if a > 0 { pairs.push((OBJ, format!("Thing{a}"))); }
+            if b > 0 { pairs.push((HAND, format!("Hand{b}"))); }
+            let refs: Vec<(&str, &str)> = pairs.iter().map(|(k, v)| (*k, v.as_str())).collect();
+            push(&mut data, &refs, cluster, n);
+        }
+        if let Ok(model) = gram::learn(&data, &s, &LearnParams::default()) {
+            check_model(&s, &model, &clusters(3));
+        }
+    }
+}
