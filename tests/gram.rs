@@ -331,6 +331,11 @@ fn end_to_end_from_segments() {
     let norm = |p: [f64; 3], q: [f64; 3]| ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt();
     assert!((norm(world[0], target) - norm(mean[0], [0.0; 3])).abs() < 1e-9);
     assert!(gram::mean_trajectory(&c.model, 999).is_err());
+    let anchor = gram::Anchor { target, shoulders: Some((l, r)) };
+    let (sel, traj) = gram::select_trajectory(&m, &c.model, &ctx(&[(OBJ, "Cup"), (HAND, "LeftHand")]), Some(&anchor)).unwrap();
+    assert_eq!((sel, traj), (s.clone(), Some(world.clone())));
+    let (sel, traj) = gram::select_trajectory(&m, &c.model, &ctx(&[(OBJ, "Spoon"), (HAND, "Foot")]), None).unwrap();
+    assert_eq!((sel.cluster, traj), (None, None));
     // Human: whole and partial trajectories.
     let held_out = synth_segments(1, 8);
     for seg in &held_out {

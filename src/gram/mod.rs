@@ -8,7 +8,8 @@
 //!   splits, gain ratio, minimum support, pessimistic-error pruning), then reads minimal rules
 //!   off it (module `rules`).
 //! - [`ActionModel::select`] is the robot's use (context -> cluster), [`anchor_trajectory`]
-//!   maps the cluster's mean trajectory into a robot's world coordinates.
+//!   maps the cluster's mean trajectory into a robot's world coordinates
+//!   ([`select_trajectory`] does both).
 //! - [`ActionModel::predict`] and [`classify_and_predict`] are the human's (trajectory -> cluster
 //!   -> distribution over observable values); [`accuracy_by_fraction`] evaluates them on partly
 //!   observed trajectories.
@@ -39,7 +40,7 @@ use serde::{Deserialize, Serialize};
 
 pub use eval::{accuracy_by_fraction, classify_and_predict, holdout_split, known_components, FractionAccuracy, HumanPrediction};
 pub use model::{learn, ActionModel, LearnParams, ACTION_MODEL_VERSION};
-pub use select::{anchor_trajectory, mean_trajectory, Selection};
+pub use select::{anchor_trajectory, mean_trajectory, select_trajectory, Anchor, Selection};
 
 use crate::cluster::Assignment;
 use crate::error::{Error, Result};

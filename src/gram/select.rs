@@ -113,6 +113,34 @@ impl ActionModel {
     }
 }
 
+/// Where a robot wants the selected trajectory: ending at `target` (world coordinates), turned
+/// into the world by the person-intrinsic frame of `shoulders = (left, right)` when given.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Anchor {
+    /// The end point (the object to reach).
+    pub target: Point,
+    /// Left and right shoulder positions in the world.
+    pub shoulders: Option<(Point, Point)>,
+}
+
+/// Robot use in one call: [`ActionModel::select`], then the selected cluster's
+/// [`mean_trajectory`], re-anchored with [`anchor_trajectory`] when `anchor` is given. The
+/// trajectory is `None` exactly when the selection found no cluster.
+pub fn select_trajectory(
+    model: &ActionModel,
+    clusters: &ClusterModel,
+    context: &BTreeMap<String, String>,
+    anchor: Option<&Anchor>,
+) -> Result<(Selection, Option<Vec<Point>>)> {
+    let sel = model.select(context)?;
+    let Some(k) = sel.cluster else { return Ok((sel, None)) };
+    let mut traj = mean_trajectory(clusters, k)?;
+    if let Some(a) = anchor {
+        traj = anchor_trajectory(&traj, &clusters.preprocess, a.target, a.shoulders)?;
+    }
+    Ok((sel, Some(traj)))
+}
+
 /// The predictable `trajectory-Mean` of a cluster: the leaf's centroid points, in the
 /// preprocessed frame of the cluster model (end-aligned, shoulder frame when enabled).
 pub fn mean_trajectory(clusters: &ClusterModel, cluster: usize) -> Result<Vec<Point>> {

@@ -99,8 +99,9 @@ pub fn run(a: Args) -> howmodels::Result<()> {
         return Err(Error::param("target", "--left-shoulder/--right-shoulder need --target"));
     }
     let (clusters, model) = load(&a.dir)?;
-    let sel = model.select(&ctx)?;
-    let Some(cluster) = sel.cluster else {
+    let anchor = target.map(|t| gram::Anchor { target: t, shoulders });
+    let (sel, traj) = gram::select_trajectory(&model, &clusters, &ctx, anchor.as_ref())?;
+    let (Some(cluster), Some(traj)) = (sel.cluster, traj) else {
         let _ = writeln!(buf, "# cluster none");
         let _ = writeln!(buf, "# no rule covers the context and no training instance shares any of its values");
         return emit(&buf);
@@ -109,10 +110,6 @@ pub fn run(a: Args) -> howmodels::Result<()> {
     let _ = writeln!(buf, "# cluster {cluster}");
     let _ = writeln!(buf, "# confidence {}", sel.confidence);
     let _ = writeln!(buf, "# match {} {}", if sel.exact { "exact" } else { "partial" }, if matched.is_empty() { "(always)".to_string() } else { matched.join(",") });
-    let mut traj = gram::mean_trajectory(&clusters, cluster)?;
-    if let Some(t) = target {
-        traj = gram::anchor_trajectory(&traj, &clusters.preprocess, t, shoulders)?;
-    }
     let _ = writeln!(buf, "x,y,z");
     for p in traj {
         let _ = writeln!(buf, "{},{},{}", p[0], p[1], p[2]);
