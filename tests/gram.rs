@@ -256,6 +256,14 @@ fn json_round_trip() {
     let m = gram::learn(&table_i(), &spec(), &LearnParams::default()).unwrap();
     let back = gram::ActionModel::from_json(&m.to_json(), "m.json").unwrap();
     assert_eq!(back, m);
+    let mut broken = m.clone();
+    broken.table[0].values.pop();
+    let e = gram::ActionModel::from_json(&broken.to_json(), "m.json").unwrap_err();
+    assert!(e.to_string().contains("table row 1"), "{e}");
+    let mut broken = m.clone();
+    broken.rules[0].conditions[0].0 = "colour".into();
+    let e = gram::ActionModel::from_json(&broken.to_json(), "m.json").unwrap_err();
+    assert!(e.to_string().contains("colour"), "{e}");
     let e = gram::ActionModel::from_json("{\"version\": 1}", "m.json").unwrap_err();
     assert!(e.to_string().starts_with("m.json:"), "{e}");
 }

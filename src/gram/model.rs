@@ -216,6 +216,24 @@ impl ActionModel {
             )));
         }
         m.spec.validate()?;
+        m.check().map_err(|e| Error::Model(format!("{file}: {e}")))?;
         Ok(m)
+    }
+
+    /// Consistency of a loaded model: every table row gives one value per observable, in the
+    /// spec's order, and every rule condition names an observable.
+    fn check(&self) -> std::result::Result<(), String> {
+        let obs = &self.spec.observables;
+        for (i, row) in self.table.iter().enumerate() {
+            if row.values.len() != obs.len() || row.values.iter().zip(obs).any(|((o, _), s)| o != s) {
+                return Err(format!("table row {}: its values do not follow the observables {obs:?}", i + 1));
+            }
+        }
+        for (i, r) in self.rules.iter().enumerate() {
+            if let Some((o, _)) = r.conditions.iter().find(|(o, _)| !obs.contains(o)) {
+                return Err(format!("rule {}: `{o}` is not an observable", i + 1));
+            }
+        }
+        Ok(())
     }
 }

@@ -244,9 +244,15 @@ pub fn model_triples(spec: &Spec, model: &ActionModel, clusters: &ClusterModel) 
     let action = nn(&term_iri(knowrob::NS, &spec.action));
     let model_node = nn(&model_iri(&spec.name));
     let mut classes: BTreeSet<String> = BTreeSet::from([action.as_str().to_string(), actionmodel::ACTION_MODEL.to_string()]);
-    let props: Vec<(String, NamedNode, Kind)> = spec
-        .observables
-        .iter()
+    // The spec's observables, and any other that the model's rules use.
+    let mut observables: Vec<&String> = spec.observables.iter().collect();
+    for o in model.rules.iter().flat_map(|r| r.conditions.iter().map(|(o, _)| o)) {
+        if !observables.contains(&o) {
+            observables.push(o);
+        }
+    }
+    let props: Vec<(String, NamedNode, Kind)> = observables
+        .into_iter()
         .map(|o| {
             let values = model.domains.get(o).map(Vec::as_slice).unwrap_or(&[]);
             let kind = if values.iter().all(|v| v == UNKNOWN || is_class_name(v)) { Kind::Object } else { Kind::Data };
