@@ -14,7 +14,10 @@
 //!   - `≤0 p` (`owl:maxCardinality 0`) for the value [`UNKNOWN`] (no value known);
 //!
 //!   a rule without conditions is `A` itself. So a reasoner classifies a new action individual
-//!   of class `A` into the cluster class from its context alone;
+//!   of class `A` into the cluster class from its context alone (`Reaching_12 objectActedOn
+//!   cup_3`, `cup_3 a Cup`). Literal values are plain (`xsd:string`) literals of the value's
+//!   text. Under the open-world assumption `≤0 p` is inferred only for an individual stated to
+//!   have no `p` (a closed-world reader, like the learner's own `select`, takes absence as it);
 //! - per rule `j` of cluster `k` a named class `hm:M_Clusterk_Rulej`, `rdfs:subClassOf` the
 //!   cluster class, `owl:equivalentClass` the rule's own intersection, with its `hm:support`
 //!   and `hm:confidence` (OWL 2 DL does not allow annotating the anonymous expressions);
