@@ -9,6 +9,9 @@ mod cluster;
 mod common;
 mod hopkins;
 mod plot;
+mod learn;
+mod predict;
+mod select;
 
 use clap::{Parser, Subcommand};
 
@@ -31,6 +34,12 @@ enum Command {
     Classify(classify::Args),
     /// The paper's figures (Fig. 1, 2, 4, 7, 8) of a model as SVG with an index.html.
     Plot(plot::Args),
+    /// GrAM (paper V): cluster, learn rules from observables to clusters, write them as OWL.
+    Learn(learn::Args),
+    /// Robot use of a learned model: context -> cluster and its mean trajectory.
+    Select(select::Args),
+    /// Human use of a learned model: trajectory -> cluster -> distribution over the context.
+    Predict(predict::Args),
 }
 
 fn main() {
@@ -41,6 +50,9 @@ fn main() {
         Command::Cluster(a) => cluster::run(a),
         Command::Classify(a) => classify::run(a),
         Command::Plot(a) => plot::run(a),
+        Command::Learn(a) => learn::run(a),
+        Command::Select(a) => select::run(a),
+        Command::Predict(a) => predict::run(a),
     };
     if let Err(e) = result {
         eprintln!("howmodels: error: {e}");
