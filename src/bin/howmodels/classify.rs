@@ -34,10 +34,11 @@ pub fn run(a: Args) -> howmodels::Result<()> {
     match &a.assignments {
         Some(p) => common::write_assignments(p, &rows)?,
         None => {
-            println!("id,cluster,outlier");
+            let mut out = String::from("id,cluster,outlier\n");
             for r in rows {
-                println!("{},{},false", r.id, r.cluster);
+                out.push_str(&format!("{},{},false\n", r.id, r.cluster));
             }
+            common::emit(&out)?;
         }
     }
     Ok(())

@@ -106,9 +106,10 @@ pub fn run(a: Args) -> howmodels::Result<()> {
         None => {}
     }
     let outliers = c.assignments.iter().filter(|x| x.outlier).count();
-    println!("{} segments, {} clusters, {} outliers; model written to {}", segments.len(), c.model.n_clusters, outliers, a.out.display());
+    let mut out = format!("{} segments, {} clusters, {} outliers; model written to {}\n", segments.len(), c.model.n_clusters, outliers, a.out.display());
     for leaf in c.model.root.leaves() {
-        println!("cluster {}: {} trajectories, cohesion {:.3}", leaf.cluster_id.unwrap_or(0), leaf.size, leaf.cohesion);
+        out.push_str(&format!("cluster {}: {} trajectories, cohesion {:.3}\n", leaf.cluster_id.unwrap_or(0), leaf.size, leaf.cohesion));
     }
+    common::emit(&out)?;
     Ok(())
 }

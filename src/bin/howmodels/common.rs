@@ -42,3 +42,12 @@ pub fn write_assignments(path: &std::path::Path, rows: &[howmodels::Assignment])
     }
     w.flush().map_err(|e| Error::io(path, e))
 }
+
+/// Writes a command's output to stdout; a closed pipe (`| head`) is not an error.
+pub fn emit(text: &str) -> howmodels::Result<()> {
+    use std::io::Write;
+    match std::io::stdout().lock().write_all(text.as_bytes()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(Error::io("stdout", e)),
+        _ => Ok(()),
+    }
+}

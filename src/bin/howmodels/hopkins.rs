@@ -31,7 +31,10 @@ pub fn run(a: Args) -> howmodels::Result<()> {
     let (data, dim) = howmodels::io::points::read_points(&a.points)?;
     let params = HopkinsParams { k: a.k, samples: a.samples, repeats: a.repeats, frame: a.frame, max_points: usize::MAX };
     let h = hopkins_index(&data, dim, &params, a.seed)?;
-    println!("points: {}, dimension: {dim}, k: {}, samples: {}", data.len() / dim, a.k, params.sample_size(data.len() / dim));
-    println!("{h:.6}");
-    Ok(())
+    crate::common::emit(&format!(
+        "points: {}, dimension: {dim}, k: {}, samples: {}\n{h:.6}\n",
+        data.len() / dim,
+        a.k,
+        params.sample_size(data.len() / dim)
+    ))
 }

@@ -7,7 +7,7 @@ use howmodels::gram::{self, LearnParams, Spec, TRAJECTORY_MEAN};
 use howmodels::kb::owl;
 use howmodels::{ClusterParams, Error, Preprocess};
 
-use crate::select::emit;
+use crate::common::emit;
 use crate::common;
 
 /// GrAM (paper V): clusters the segments of INPUT (CLUSTERTRAJ with default parameters) and

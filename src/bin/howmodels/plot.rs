@@ -71,9 +71,11 @@ pub fn run(a: Args) -> howmodels::Result<()> {
     for w in &r.warnings {
         eprintln!("howmodels: warning: {w}");
     }
+    let mut out = String::new();
     for f in &r.figures {
-        println!("{}", a.out.join(&f.file).display());
+        out.push_str(&format!("{}\n", a.out.join(&f.file).display()));
     }
-    println!("{}", r.index.display());
+    out.push_str(&format!("{}\n", r.index.display()));
+    crate::common::emit(&out)?;
     Ok(())
 }

@@ -5,7 +5,8 @@ use std::path::PathBuf;
 
 use howmodels::gram;
 
-use crate::select::{emit, load};
+use crate::common::emit;
+use crate::select::load;
 
 /// Human use of a model written by `howmodels learn`: each segment of INPUT (perhaps only its
 /// first --fraction) is classified (CLASSIFYTRAJ) and the distribution of the observables in

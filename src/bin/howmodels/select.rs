@@ -1,5 +1,6 @@
 //! `howmodels select DIR --context objectActedOn=Cup,bodyPartsUsed=LeftHand`.
 
+use crate::common::emit;
 use std::fmt::Write as _;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -29,15 +30,6 @@ pub struct Args {
     /// World position x,y,z of the right shoulder.
     #[arg(long, allow_hyphen_values = true)]
     right_shoulder: Option<String>,
-}
-
-/// Writes a command's output to stdout; a closed pipe (`| head`) is not an error.
-pub fn emit(text: &str) -> howmodels::Result<()> {
-    use std::io::Write;
-    match std::io::stdout().lock().write_all(text.as_bytes()) {
-        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(Error::io("stdout", e)),
-        _ => Ok(()),
-    }
 }
 
 /// Parses `x,y,z` for option `name`.
