@@ -72,27 +72,7 @@ impl Args {
 }
 
 pub fn run(a: Args) -> howmodels::Result<()> {
-    let tum = a.input.is_dir();
-    let mut segments = if tum {
-        let data = howmodels::io::tum::read_dataset(&a.input)?;
-        for w in data.report.warnings() {
-            eprintln!("howmodels: warning: {}: {w}", a.input.display());
-        }
-        let action = a.action.as_deref().unwrap_or("Reaching");
-        let segs = howmodels::io::tum::filter_action(data.segments, action)?;
-        if segs.is_empty() {
-            return Err(Error::parse(a.input.display().to_string(), 0, format!("no segment has action `{action}`")));
-        }
-        segs
-    } else {
-        howmodels::io::segments::read_segments(&a.input)?
-    };
-    if let Some(action) = a.action.as_ref().filter(|_| !tum) {
-        segments.retain(|s| &s.action == action);
-        if segments.is_empty() {
-            return Err(Error::parse(a.input.display().to_string(), 0, format!("no segment has action `{action}`")));
-        }
-    }
+    let (segments, tum) = common::read_input(&a.input, a.action.as_deref())?;
     let pb = common::progress(1, "clustering");
     let c = howmodels::cluster::cluster_traj(&segments, &a.params(), &a.preprocess())?;
     pb.finish_and_clear();

@@ -51,3 +51,31 @@ pub fn emit(text: &str) -> howmodels::Result<()> {
         _ => Ok(()),
     }
 }
+
+/// Reads the segments of INPUT: a TUM Kitchen directory (an episode or a root of episodes; only
+/// the segments of `action`, default `Reaching`) or a segments JSON Lines file (only those of
+/// `action` when given). Returns the segments and whether INPUT was a TUM directory.
+pub fn read_input(input: &std::path::Path, action: Option<&str>) -> howmodels::Result<(Vec<howmodels::Segment>, bool)> {
+    let name = input.display().to_string();
+    let none = |action: &str| Error::parse(name.clone(), 0, format!("no segment has action `{action}`"));
+    if input.is_dir() {
+        let data = howmodels::io::tum::read_dataset(input)?;
+        for w in data.report.warnings() {
+            eprintln!("howmodels: warning: {name}: {w}");
+        }
+        let action = action.unwrap_or("Reaching");
+        let segs = howmodels::io::tum::filter_action(data.segments, action)?;
+        if segs.is_empty() {
+            return Err(none(action));
+        }
+        return Ok((segs, true));
+    }
+    let mut segs = howmodels::io::segments::read_segments(input)?;
+    if let Some(action) = action {
+        segs.retain(|s| s.action == action);
+        if segs.is_empty() {
+            return Err(none(action));
+        }
+    }
+    Ok((segs, false))
+}

@@ -19,7 +19,8 @@ use crate::common;
 /// classes is the knowledge base's job); a segment without a value has the value `unknown`.
 #[derive(clap::Args)]
 pub struct Args {
-    /// Segments file (JSON Lines) with `observables` on every segment.
+    /// Segments file (JSON Lines) with `observables` on every segment, or a directory in the
+    /// TUM Kitchen layout (then `--action` defaults to Reaching).
     input: PathBuf,
     /// Observable properties to learn from, comma-separated (e.g. objectActedOn,bodyPartsUsed).
     #[arg(long, value_delimiter = ',', required = true)]
@@ -52,15 +53,10 @@ fn write(path: &Path, text: &str) -> howmodels::Result<()> {
 pub fn run(a: Args) -> howmodels::Result<()> {
     let mut buf = String::new();
     let file = a.input.display().to_string();
-    let mut segments = howmodels::io::segments::read_segments(&a.input)?;
+    let (segments, tum) = common::read_input(&a.input, a.action.as_deref())?;
     let action = match &a.action {
-        Some(action) => {
-            segments.retain(|s| &s.action == action);
-            if segments.is_empty() {
-                return Err(Error::parse(file, 0, format!("no segment has action `{action}`")));
-            }
-            action.clone()
-        }
+        Some(action) => action.clone(),
+        None if tum => "Reaching".to_string(),
         None => {
             let actions: std::collections::BTreeSet<&str> = segments.iter().map(|s| s.action.as_str()).collect();
             match actions.into_iter().collect::<Vec<_>>()[..] {
