@@ -8,6 +8,7 @@ mod classify;
 mod cluster;
 mod common;
 mod hopkins;
+mod synth;
 
 use clap::{Parser, Subcommand};
 
@@ -28,6 +29,8 @@ enum Command {
     Cluster(cluster::Args),
     /// CLASSIFYTRAJ (Fig. 6): assign unseen segments to the leaves of a saved model.
     Classify(classify::Args),
+    /// Simulate a table-setting data set in the TUM Kitchen layout (with ground truth).
+    Synth(synth::Args),
 }
 
 fn main() {
@@ -37,6 +40,7 @@ fn main() {
         Command::Hopkins(a) => hopkins::run(a),
         Command::Cluster(a) => cluster::run(a),
         Command::Classify(a) => classify::run(a),
+        Command::Synth(a) => synth::run(a),
     };
     if let Err(e) = result {
         eprintln!("howmodels: error: {e}");

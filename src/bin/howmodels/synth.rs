@@ -1,0 +1,51 @@
+//! `howmodels synth --out DIR`: the synthetic kitchen data set.
+
+use std::path::PathBuf;
+
+use howmodels::synth::{write_dataset, SynthParams};
+
+/// Simulate table-setting episodes in the TUM Kitchen Data Set layout: DIR/<subject>-<n>/
+/// {poses,labels,objects}.csv per episode, plus DIR/ground_truth.csv (one row per labelled
+/// segment: episode,hand,action,start,end,objectActedOn,family), DIR/glitches.csv (tracking
+/// glitches) and DIR/subjects.csv. The same seed gives byte-identical files.
+#[derive(clap::Args)]
+pub struct Args {
+    /// Output directory (created if needed; existing episode files are overwritten).
+    #[arg(long)]
+    out: PathBuf,
+    /// Number of episodes, assigned to the subjects in contiguous blocks.
+    #[arg(long, default_value_t = 20)]
+    episodes: usize,
+    /// Number of subjects (1-4).
+    #[arg(long, default_value_t = 4)]
+    subjects: usize,
+    /// Seed of every random choice.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Per-joint tracking noise (drifting part), standard deviation in mm.
+    #[arg(long, default_value_t = 3.0)]
+    noise_mm: f64,
+    /// Probability that a labelled segment contains a tracking glitch.
+    #[arg(long, default_value_t = 0.025)]
+    glitch_rate: f64,
+    /// Label runs match the motions exactly (no boundary noise).
+    #[arg(long)]
+    exact_labels: bool,
+}
+
+pub fn run(a: Args) -> howmodels::Result<()> {
+    let mut p = SynthParams { episodes: a.episodes, subjects: a.subjects, seed: a.seed, label_noise: !a.exact_labels, ..SynthParams::default() };
+    p.noise.drift_sd = a.noise_mm;
+    p.noise.glitch_rate = a.glitch_rate;
+    let s = write_dataset(&a.out, &p)?;
+    println!(
+        "{}: {} episodes, {} frames, {} labelled segments ({} Reaching), {} glitches",
+        a.out.display(),
+        s.episodes,
+        s.frames,
+        s.segments,
+        s.reaching,
+        s.glitches
+    );
+    Ok(())
+}
