@@ -192,3 +192,23 @@ fn label_runs_match_ground_truth_and_objects() {
     }
     assert!(empty_reach > 0 && named_reach > 0, "both cases: {empty_reach} empty, {named_reach} named");
 }
+
+#[test]
+#[ignore]
+fn debug_breakdown() {
+    let ds = generate(&SynthParams::default()).unwrap();
+    let segs = ds.segments(HandLabel::Reaching);
+    let (segments, families): (Vec<_>, Vec<_>) = segs.into_iter().unzip();
+    let c = cluster_traj(&segments, &ClusterParams::default(), &Preprocess::default()).unwrap();
+    let mut t: BTreeMap<(String, String, String, usize), usize> = BTreeMap::new();
+    for ((s, f), a) in segments.iter().zip(&families).zip(&c.assignments) {
+        let subj = s.id.split('-').next().unwrap().to_string();
+        *t.entry((f.to_string(), s.observables["objectActedOn"].clone(), format!("{}{}", s.observables["bodyPartsUsed"], subj), a.cluster)).or_default() += 1;
+    }
+    for (k, v) in t {
+        println!("{k:?} {v}");
+    }
+    for n in c.model.root.walk() {
+        println!("node size {} cohesion {:.3} dims {:?} cluster {:?} outliers {}", n.size, n.cohesion, n.dims, n.cluster_id, n.outliers.len());
+    }
+}

@@ -258,8 +258,8 @@ impl<'t, 'a> Script<'t, 'a> {
         let h = self.tl.subject.height;
         let l = self.tl.subject.arm_length();
         let (local, yaw, family, lift) = match o {
-            Obj::Cup | Obj::DinnerPlate => ([hand.side() * 0.10 * h, 0.78 * l], Kitchen::CUPBOARD_YAW, "take-shelf", [0.0, -170.0, 45.0]),
-            Obj::PlaceMat | Obj::Napkin => ([hand.side() * 0.08 * h, 0.55 * l], Kitchen::DRAWER_YAW, "take-drawer", [0.0, -50.0, 160.0]),
+            Obj::Cup | Obj::DinnerPlate => ([hand.side() * 0.12 * h, 0.78 * l], Kitchen::CUPBOARD_YAW, "take-shelf", [0.0, -170.0, 45.0]),
+            Obj::PlaceMat | Obj::Napkin => ([hand.side() * 0.13 * h, 0.66 * l], Kitchen::DRAWER_YAW, "take-drawer", [0.0, -50.0, 160.0]),
             _ => ([0.30 * h, 0.52 * l], Kitchen::DRAWER_YAW, "take-tray", [-30.0, -30.0, 110.0]),
         };
         self.go_to(target, local, yaw);
@@ -300,7 +300,7 @@ impl<'t, 'a> Script<'t, 'a> {
         let h = self.tl.subject.height;
         let l = self.tl.subject.arm_length();
         let handle = k.handle_at(0.0);
-        self.go_to(handle, [hand.side() * 0.115 * h, 0.85 * l], Kitchen::CUPBOARD_YAW);
+        self.go_to(handle, [hand.side() * 0.125 * h, 0.85 * l], Kitchen::CUPBOARD_YAW);
         self.reach(hand, Obj::Cupboard, handle, true);
         let open = self.tl.u(0.8, 1.0);
         let g = self.tl.u(0.1, 0.2);
@@ -336,7 +336,7 @@ impl<'t, 'a> Script<'t, 'a> {
         let h = self.tl.subject.height;
         let l = self.tl.subject.arm_length();
         let handle = k.drawer_handle_at(0.0);
-        self.go_to(handle, [hand.side() * 0.09 * h, 0.80 * l], Kitchen::DRAWER_YAW);
+        self.go_to(handle, [hand.side() * 0.13 * h, 0.80 * l], Kitchen::DRAWER_YAW);
         self.reach(hand, Obj::Drawer, handle, true);
         let g = self.tl.u(0.1, 0.2);
         let pull = k.drawer_pull;
@@ -374,18 +374,23 @@ impl<'t, 'a> Script<'t, 'a> {
         let local = match (o, side) {
             (Obj::Cup, _) => [260.0, 600.0, tz + 50.0],
             (Obj::DinnerPlate, _) => [0.0, 500.0, tz + 25.0],
-            (Obj::Napkin, _) => [-340.0, 470.0, tz + 8.0],
-            (_, Side::Left) => [-230.0, 490.0, tz + 8.0],
-            (_, Side::Right) => [230.0, 490.0, tz + 8.0],
+            (Obj::Napkin, _) => [-360.0, 470.0, tz + 8.0],
+            (_, Side::Left) => [-280.0, 490.0, tz + 8.0],
+            (_, Side::Right) => [280.0, 490.0, tz + 8.0],
             (_, Side::Front) => [0.0, 500.0, tz + 8.0],
         };
         let local = [local[0] + self.tl.u(-30.0, 30.0), local[1] + self.tl.u(-30.0, 30.0), local[2]];
         let target = pose.to_world(local);
         let via = pose.to_world([local[0], local[1] - 30.0, local[2] + 90.0]);
-        let family = match side {
-            Side::Left => "lower-left",
-            Side::Front => "lower-front",
-            Side::Right => "lower-right",
+        // The family is the direction the hand actually moves in the body frame (a hand
+        // placing in front of the other shoulder moves sideways, whatever the item's side).
+        let dx = local[0] - pose.to_local(self.tl.hand_pos(hand))[0];
+        let family = if dx < -150.0 {
+            "lower-left"
+        } else if dx > 150.0 {
+            "lower-right"
+        } else {
+            "lower-front"
         };
         let secs = self.dur(1.1);
         let tag = Tag { action: HandLabel::LoweringAnObject, object: o, visible: true, family };

@@ -25,7 +25,7 @@ pub struct NoiseParams {
 
 impl Default for NoiseParams {
     fn default() -> Self {
-        NoiseParams { drift_sd: 3.0, drift_rho: 0.9, white_sd: 1.2, glitch_rate: 0.025 }
+        NoiseParams { drift_sd: 3.0, drift_rho: 0.9, white_sd: 1.0, glitch_rate: 0.025 }
     }
 }
 

@@ -110,7 +110,7 @@ impl<'a> Timeline<'a> {
     /// The carry position of `hand` (in front of the belly) for a body pose, world.
     pub fn carry_pos(&self, hand: Hand, pose: &Pose2) -> Point {
         let h = self.subject.height;
-        pose.to_world([hand.side() * 0.10 * h, 0.19 * h, 0.57 * h])
+        pose.to_world([hand.side() * 0.06 * h, 0.19 * h, 0.57 * h])
     }
 
     /// Moves `hand` along `path` (normalised time) over `secs` seconds, looking at `gaze`,
