@@ -97,9 +97,10 @@ fn files_have_the_tum_layout() {
         assert!(t > prev_t, "time must increase: {t} after {prev_t}");
         assert!((t - i as f64 / 25.0).abs() < 0.002, "25 Hz: frame {i} at {t}");
         prev_t = t;
-        // Millimetres, world frame, z up: the head (KO) is well above the feet (FBL).
+        // Millimetres, world frame, z up: the head (KO) is above the pelvis (BEC), which is
+        // above the knees (USL); the ball of the foot (FBL) is near the floor.
         let z = |j: usize| f[2 + 3 * j + 2].parse::<f64>().unwrap();
-        assert!(z(8) > 1300.0 && z(8) < 1900.0 && z(13) < 150.0, "line {}: KO z {} FBL z {}", i + 2, z(8), z(13));
+        assert!(z(8) > 1000.0 && z(8) < 1900.0 && z(8) > z(0) + 250.0 && z(0) > z(11) && z(13) < 150.0, "line {}: KO z {} BEC z {} FBL z {}", i + 2, z(8), z(0), z(13));
         n += 1;
     }
     assert!(n > 25 * 30, "an episode lasts more than 30 s, got {n} frames");
@@ -194,21 +195,109 @@ fn label_runs_match_ground_truth_and_objects() {
 }
 
 #[test]
-#[ignore]
-fn debug_breakdown() {
+fn both_hands_handedness_glitches_and_world_rotation() {
+    let p = SynthParams::default();
+    let ds = generate(&p).unwrap();
+    let gt = ds.ground_truth();
+    let reach: Vec<_> = gt.iter().filter(|g| g.action == "Reaching").collect();
+    // Every object is reached for with both hands, but not uniformly.
+    let mut per: BTreeMap<(&str, &str), usize> = BTreeMap::new();
+    for g in &reach {
+        *per.entry((g.object, g.hand)).or_default() += 1;
+    }
+    for o in ["Cupboard", "Drawer", "PlaceMat", "Napkin", "Cup", "DinnerPlate", "SilverwarePiece"] {
+        let l = per.get(&(o, "lefthand")).copied().unwrap_or(0);
+        let r = per.get(&(o, "righthand")).copied().unwrap_or(0);
+        assert!(l >= 2 && r >= 2, "{o}: left {l}, right {r}");
+    }
+    // Handedness: the right-handed subjects (0, 1, 3) reach more with the right hand, the
+    // left-handed one (2) with the left.
+    for (subjects, dominant) in [(&["0-", "1-", "3-"][..], "righthand"), (&["2-"][..], "lefthand")] {
+        let mine: Vec<_> = reach.iter().filter(|g| subjects.iter().any(|s| g.episode.starts_with(s))).collect();
+        let dom = mine.iter().filter(|g| g.hand == dominant).count();
+        assert!(dom * 100 > 55 * mine.len(), "subjects {subjects:?}: {dom} of {} with {dominant}", mine.len());
+    }
+    // Table I's structure: one family for Cup and DinnerPlate, one for Napkin/PlaceMat/Drawer,
+    // two for SilverwarePiece by hand.
+    let fam = |o: &str, h: &str| reach.iter().find(|g| g.object == o && g.hand == h).map(|g| g.family).unwrap();
+    assert_eq!(fam("Cup", "lefthand"), fam("DinnerPlate", "righthand"));
+    assert_eq!(fam("Napkin", "lefthand"), fam("Drawer", "righthand"));
+    assert_eq!(fam("PlaceMat", "righthand"), fam("Drawer", "lefthand"));
+    assert_ne!(fam("SilverwarePiece", "lefthand"), fam("SilverwarePiece", "righthand"));
+    assert_ne!(fam("Cupboard", "lefthand"), fam("Cup", "lefthand"));
+    // Glitches in about 2-3% of the segments.
+    let glitches: usize = ds.episodes.iter().map(|e| e.glitches.len()).sum();
+    let rate = glitches as f64 / gt.len() as f64;
+    assert!((0.005..0.06).contains(&rate), "glitch rate {rate}");
+    // The subject faces different directions: the shoulder axis of Reaching segments points
+    // into all four quadrants of the world frame.
+    let mut quadrants = std::collections::HashSet::new();
+    for (s, _) in ds.segments(HandLabel::Reaching).iter().chain(ds.segments(HandLabel::LoweringAnObject).iter()) {
+        let (l, r) = (s.left_shoulder.as_ref().unwrap()[0], s.right_shoulder.as_ref().unwrap()[0]);
+        let a = (r[1] - l[1]).atan2(r[0] - l[0]);
+        quadrants.insert(((a + std::f64::consts::PI) / std::f64::consts::FRAC_PI_2).floor() as i32 % 4);
+    }
+    assert_eq!(quadrants.len(), 4, "{quadrants:?}");
+}
+
+#[test]
+fn without_the_shoulder_frame_the_families_are_not_recovered() {
     let ds = generate(&SynthParams::default()).unwrap();
-    let segs = ds.segments(HandLabel::Reaching);
-    let (segments, families): (Vec<_>, Vec<_>) = segs.into_iter().unzip();
-    let c = cluster_traj(&segments, &ClusterParams::default(), &Preprocess::default()).unwrap();
-    let mut t: BTreeMap<(String, String, String, usize), usize> = BTreeMap::new();
-    for ((s, f), a) in segments.iter().zip(&families).zip(&c.assignments) {
-        let subj = s.id.split('-').next().unwrap().to_string();
-        *t.entry((f.to_string(), s.observables["objectActedOn"].clone(), format!("{}{}", s.observables["bodyPartsUsed"], subj), a.cluster)).or_default() += 1;
+    let (segments, families): (Vec<_>, Vec<_>) = ds.segments(HandLabel::Reaching).into_iter().unzip();
+    let ari = |shoulder_frame: bool| {
+        let pre = Preprocess { shoulder_frame, ..Preprocess::default() };
+        let c = cluster_traj(&segments, &ClusterParams::default(), &pre).unwrap();
+        let clusters: Vec<usize> = c.assignments.iter().map(|a| a.cluster).collect();
+        adjusted_rand_index(&clusters, &families)
+    };
+    let (world, shoulder) = (ari(false), ari(true));
+    assert!(world < shoulder - 0.1, "world-frame ARI {world}, shoulder-frame ARI {shoulder}: the rotations should hurt");
+}
+
+#[test]
+#[ignore]
+fn seeds_report() {
+    for seed in 0..8 {
+        let ds = generate(&SynthParams { seed, ..SynthParams::default() }).unwrap();
+        let (ari, report) = cluster_report(&ds, HandLabel::Reaching);
+        let (lari, _) = cluster_report(&ds, HandLabel::LoweringAnObject);
+        println!("seed {seed}: reaching ari {ari:.3} lowering ari {lari:.3} {}", report.lines().last().unwrap());
     }
-    for (k, v) in t {
-        println!("{k:?} {v}");
+}
+
+#[test]
+fn invalid_parameters_are_errors_naming_the_parameter() {
+    for (p, name) in [
+        (SynthParams { episodes: 0, ..SynthParams::default() }, "episodes"),
+        (SynthParams { subjects: 5, ..SynthParams::default() }, "subjects"),
+        (SynthParams { subjects: 0, ..SynthParams::default() }, "subjects"),
+    ] {
+        let e = generate(&p).unwrap_err().to_string();
+        assert!(e.contains(name), "{e}");
     }
-    for n in c.model.root.walk() {
-        println!("node size {} cohesion {:.3} dims {:?} cluster {:?} outliers {}", n.size, n.cohesion, n.dims, n.cluster_id, n.outliers.len());
-    }
+    let mut p = SynthParams::default();
+    p.noise.drift_sd = -1.0;
+    assert!(generate(&p).unwrap_err().to_string().contains("noise"));
+}
+
+#[test]
+fn cli_writes_a_data_set_and_rejects_bad_input() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_howmodels"))
+        .args(["synth", "--out"])
+        .arg(dir.path())
+        .args(["--episodes", "2", "--subjects", "2", "--seed", "3"])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("2 episodes"));
+    assert!(dir.path().join("0-0/poses.csv").is_file() && dir.path().join("1-0/labels.csv").is_file());
+    let bad = std::process::Command::new(env!("CARGO_BIN_EXE_howmodels"))
+        .args(["synth", "--out"])
+        .arg(dir.path())
+        .args(["--subjects", "9"])
+        .output()
+        .unwrap();
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("howmodels: error: invalid parameter subjects"));
 }

@@ -1,7 +1,7 @@
 //! The table-setting script of one episode and its labels.
 //!
 //! The person starts at a place setting, fetches the items in trips (the drawer: PlaceMat and
-//! Napkin; the cutlery tray: two SilverwarePieces; the cupboard: DinnerPlate and Cup), one item
+//! Napkin; the cutlery holder on the rack: two SilverwarePieces; the cupboard: DinnerPlate and Cup), one item
 //! per trip or one per hand, opening the drawer and the cupboard door when needed, carries them
 //! to the table and places them (mat and plate in front, napkin and fork left, cup and knife
 //! right). Doors and drawers are closed as soon as a hand is free and nothing more is needed
@@ -16,7 +16,7 @@
 //! | `reach-shelf`             | Cup, DinnerPlate (up high)   | up first, then forward into the shelf|
 //! | `reach-low`               | Drawer handle, PlaceMat, Napkin | forward, then down into the drawer |
 //! | `reach-silverware-left`   | SilverwarePiece, left hand   | forward, then across the body        |
-//! | `reach-silverware-right`  | SilverwarePiece, right hand  | out to the side first, then forward  |
+//! | `reach-silverware-right`  | SilverwarePiece, right hand  | out to the side and up, then in      |
 //!
 //! LoweringAnObject has `lower-front`, `lower-left`, `lower-right` (where the item goes on the
 //! table relative to the body). Idle frames (holding, waiting, the hand going back to rest) have
@@ -213,11 +213,12 @@ impl<'t, 'a> Script<'t, 'a> {
     /// Goes to the spot from which `target` lies at body-local (x, y) `local`, facing `yaw`
     /// (a walk, or a step when close; nothing when already there).
     fn go_to(&mut self, target: Point, local: [f64; 2], yaw: f64) {
-        let pose = Pose2::placing(target, [local[0] + self.tl.u(-30.0, 30.0), local[1] + self.tl.u(-30.0, 30.0)], yaw + self.tl.u(-0.06, 0.06));
+        // People do not stand square to the furniture: up to ~17 degrees either way.
+        let pose = Pose2::placing(target, [local[0] + self.tl.u(-30.0, 30.0), local[1] + self.tl.u(-30.0, 30.0)], yaw + self.tl.u(-0.3, 0.3));
         let cur = self.tl.cur.pose;
         let d = ((pose.pos[0] - cur.pos[0]).powi(2) + (pose.pos[1] - cur.pos[1]).powi(2)).sqrt();
         let turn = (pose.yaw - cur.yaw + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI;
-        if d > 110.0 || turn.abs() > 0.2 {
+        if d > 110.0 || turn.abs() > 0.35 {
             self.tl.walk_to(pose);
         }
         self.tl.pause(0.15, 0.5);
@@ -241,12 +242,14 @@ impl<'t, 'a> Script<'t, 'a> {
             "reach-shelf" => (0.15, 0.10, 0.85, 0.0, 0.5, 1.15),
             "reach-low" => (0.25, 0.70, 0.10, 0.0, 0.45, 1.0),
             "reach-silverware-left" => (0.12, 1.0, 0.0, 0.06, 0.45, 1.0),
-            _ => (0.85, 0.12, 0.5, 0.04, 0.45, 0.95),
+            _ => (0.0, 0.25, 0.55, 0.0, 0.45, 0.95),
         };
+        // The right hand swings out to the side first (an absolute outward offset).
+        let out = if family == "reach-silverware-right" { 0.10 * h } else { 0.0 };
         let j = 0.06;
         let (fx, fy, fz) = (fx + self.tl.u(-j, j), fy + self.tl.u(-j, j), fz + self.tl.u(-j, j));
         let t1 = t1 + self.tl.u(-0.05, 0.05);
-        let via = [s[0] + fx * d[0], s[1] + fy * d[1], s[2] + fz * d[2] + lift * h];
+        let via = [s[0] + fx * d[0] + out, s[1] + fy * d[1], s[2] + fz * d[2] + lift * h];
         let via = pose.to_world(via);
         let secs = self.dur(base);
         let tag = Tag { action: HandLabel::Reaching, object, visible, family };
@@ -259,8 +262,8 @@ impl<'t, 'a> Script<'t, 'a> {
         let l = self.tl.subject.arm_length();
         let (local, yaw, family, lift) = match o {
             Obj::Cup | Obj::DinnerPlate => ([hand.side() * 0.12 * h, 0.78 * l], Kitchen::CUPBOARD_YAW, "take-shelf", [0.0, -170.0, 45.0]),
-            Obj::PlaceMat | Obj::Napkin => ([hand.side() * 0.13 * h, 0.66 * l], Kitchen::DRAWER_YAW, "take-drawer", [0.0, -50.0, 160.0]),
-            _ => ([0.30 * h, 0.52 * l], Kitchen::DRAWER_YAW, "take-tray", [-30.0, -30.0, 110.0]),
+            Obj::PlaceMat | Obj::Napkin => ([hand.side() * 0.13 * h, 0.62 * l], Kitchen::DRAWER_YAW, "take-drawer", [0.0, -50.0, 160.0]),
+            _ => ([0.17 * h, 0.55 * l], Kitchen::DRAWER_YAW, "take-tray", [-30.0, -30.0, 110.0]),
         };
         self.go_to(target, local, yaw);
         let visible = self.tl.rng.random_bool(0.6);
@@ -336,7 +339,7 @@ impl<'t, 'a> Script<'t, 'a> {
         let h = self.tl.subject.height;
         let l = self.tl.subject.arm_length();
         let handle = k.drawer_handle_at(0.0);
-        self.go_to(handle, [hand.side() * 0.13 * h, 0.80 * l], Kitchen::DRAWER_YAW);
+        self.go_to(handle, [hand.side() * 0.13 * h, 0.75 * l], Kitchen::DRAWER_YAW);
         self.reach(hand, Obj::Drawer, handle, true);
         let g = self.tl.u(0.1, 0.2);
         let pull = k.drawer_pull;

@@ -92,7 +92,7 @@ pub struct Kitchen {
     pub drawer_pull: f64,
     /// Grasp height of the objects in the drawer, mm.
     pub drawer_content_z: f64,
-    /// Cutlery tray on the counter corner.
+    /// Cutlery holder on the rack above the counter, right of the drawer.
     pub tray: Point,
     /// Table centre (x, y), size (x, y) and surface height.
     pub table_centre: [f64; 2],
@@ -110,10 +110,10 @@ impl Default for Kitchen {
             handle_z: 1280.0,
             shelf_z: 1500.0,
             shelf_depth: 180.0,
-            drawer_handle: [3600.0, 1900.0, 610.0],
-            drawer_pull: 340.0,
-            drawer_content_z: 590.0,
-            tray: [3420.0, 1180.0, 915.0],
+            drawer_handle: [3600.0, 1900.0, 650.0],
+            drawer_pull: 270.0,
+            drawer_content_z: 630.0,
+            tray: [3420.0, 1180.0, 1120.0],
             table_centre: [1500.0, 1300.0],
             table_size: [1500.0, 900.0],
             table_z: 740.0,

@@ -120,11 +120,47 @@ pub fn posture(s: &Subject, f: &BodyFrame) -> Posture {
         low_max = low_max.max(low);
         p.elevation[hand.index()] = 0.028 * h * high;
         p.protraction[hand.index()] = 0.03 * h * far;
-        p.twist += 0.3 * (q[0] - hand.side() * 0.14 * h) / l * smooth01(q[1] / (0.3 * l));
+        p.twist += 0.5 * (q[0] - hand.side() * 0.14 * h) / l * smooth01(q[1] / (0.3 * l));
     }
-    p.twist = p.twist.clamp(-0.3, 0.3);
-    p.squat = 0.05 * h * low_max;
+    p.twist = p.twist.clamp(-0.5, 0.5);
+    p.squat = 0.12 * h * low_max;
+    // Bend at least as far as needed to keep every placed hand within reach (92% of the arm),
+    // at most 1 rad: the smallest such pitch, found by bisection, is continuous in the hand
+    // positions. Beyond it the wrist is pulled in by the arm's inverse kinematics.
+    for hand in Hand::BOTH {
+        let HandSpec::At(w) = f.hands[hand.index()] else { continue };
+        let q = f.pose.to_local(w);
+        let reach = |pitch: f64| {
+            let oa = shoulder_joint(s, &Posture { pitch, ..p }, hand, f.bob);
+            norm(sub(q, oa))
+        };
+        if reach(p.pitch) > 0.92 * l {
+            let (mut lo, mut hi) = (p.pitch, 1.0);
+            for _ in 0..24 {
+                let mid = 0.5 * (lo + hi);
+                if reach(mid) > 0.92 * l {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            p.pitch = hi;
+        }
+    }
     p
+}
+
+fn pelvis(s: &Subject, p: &Posture, bob: f64) -> Point {
+    let h = s.height;
+    [0.0, -0.05 * h * p.pitch.sin(), 0.56 * h - p.squat + bob]
+}
+
+/// The shoulder joint OA of `hand` in body-local coordinates for a posture.
+fn shoulder_joint(s: &Subject, p: &Posture, hand: Hand, bob: f64) -> Point {
+    let h = s.height;
+    let trunk = Trunk { bec: pelvis(s, p, bob), pitch: p.pitch, twist: p.twist };
+    let i = hand.index();
+    trunk.at([hand.side() * 0.125 * h, p.protraction[i], 0.252 * h + p.elevation[i]])
 }
 
 fn add(a: Point, b: Point) -> Point {
@@ -192,7 +228,7 @@ pub fn render(s: &Subject, f: &BodyFrame) -> [Point; NUM_JOINTS] {
     let h = s.height;
     let p = posture(s, f);
     let mut out = [[0.0; 3]; NUM_JOINTS];
-    let bec = [0.0, -0.05 * h * p.pitch.sin(), 0.56 * h - p.squat + f.bob];
+    let bec = pelvis(s, &p, f.bob);
     let trunk = Trunk { bec, pitch: p.pitch, twist: p.twist };
     let spine = [
         (j::BEC, [0.0, 0.0, 0.0]),
@@ -215,7 +251,7 @@ pub fn render(s: &Subject, f: &BodyFrame) -> [Point; NUM_JOINTS] {
         let side = hand.side();
         let (el, pr) = (p.elevation[i], p.protraction[i]);
         out[sb] = trunk.at([side * 0.085 * h, 0.01 * h + 0.5 * pr, 0.26 * h + 0.6 * el]);
-        out[oa] = trunk.at([side * 0.125 * h, pr, 0.252 * h + el]);
+        out[oa] = shoulder_joint(s, &p, hand, f.bob);
         let l = s.arm_length();
         let hand_local = match f.hands[i] {
             HandSpec::At(w) => f.pose.to_local(w),
