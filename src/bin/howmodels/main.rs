@@ -12,6 +12,7 @@ mod plot;
 mod learn;
 mod predict;
 mod select;
+mod synth;
 
 use clap::{Parser, Subcommand};
 
@@ -40,6 +41,8 @@ enum Command {
     Select(select::Args),
     /// Human use of a learned model: trajectory -> cluster -> distribution over the context.
     Predict(predict::Args),
+    /// Simulate a table-setting data set in the TUM Kitchen layout (with ground truth).
+    Synth(synth::Args),
 }
 
 fn main() {
@@ -53,6 +56,7 @@ fn main() {
         Command::Learn(a) => learn::run(a),
         Command::Select(a) => select::run(a),
         Command::Predict(a) => predict::run(a),
+        Command::Synth(a) => synth::run(a),
     };
     if let Err(e) = result {
         eprintln!("howmodels: error: {e}");
