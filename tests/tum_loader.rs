@@ -278,9 +278,26 @@ fn unknown_label_is_rejected() {
 }
 
 #[test]
-fn missing_label() {
+fn an_empty_label_is_an_idle_frame_that_cuts_a_run() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = write_episode(tmp.path(), "0-1", 30.0);
+    let frame = FIRST + 6; // line 8 of labels.csv
+    let before = tum::segments_of(&tum::read_episode(&dir).unwrap()).0;
     let text = edit_line(&labels_text(), 8, |l| set_field(l, 1, ""));
-    assert_has(&error_with("labels.csv", &text), &["labels.csv:8:", "column lefthand: missing label"]);
+    std::fs::write(dir.join("labels.csv"), text).unwrap();
+    let ep = tum::read_episode(&dir).unwrap();
+    assert_eq!(ep.labels[0][6], "");
+    let (segs, _) = tum::segments_of(&ep);
+    let left = |s: &howmodels::Segment| s.source.as_ref().unwrap().hand == "lefthand";
+    // No left-hand segment holds the idle frame, and the run it was part of is cut around it.
+    assert!(segs.iter().filter(|s| left(s)).all(|s| {
+        let src = s.source.as_ref().unwrap();
+        !(src.start <= frame && frame <= src.end)
+    }));
+    assert!(before.iter().filter(|s| left(s)).any(|s| {
+        let src = s.source.as_ref().unwrap();
+        src.start <= frame && frame <= src.end
+    }));
 }
 
 #[test]

@@ -109,7 +109,8 @@ pub struct Episode {
     pub frame_rate: f64,
     /// Joint name -> position per frame (mm). Always holds [`NEEDED_JOINTS`].
     pub joints: BTreeMap<String, Vec<Point>>,
-    /// Canonical hand labels per frame: `[left, right]`.
+    /// Canonical hand labels per frame: `[left, right]`; `""` where the hand does nothing (an
+    /// empty label in labels.csv: idle frames are no segment).
     pub labels: [Vec<&'static str>; 2],
     /// Trunk labels per frame, as written.
     pub trunk: Vec<String>,
@@ -446,7 +447,9 @@ pub fn read_episode(dir: &Path) -> Result<Episode> {
         for h in Hand::BOTH {
             let v = &row[lc[h.index()]];
             if v.is_empty() {
-                return Err(Error::parse(&labels.file, *line, format!("column {}: missing label", h.column())));
+                // An idle frame: no action of that hand, no segment.
+                hand_labels[h.index()].push("");
+                continue;
             }
             let canon = canonical_label(v).ok_or_else(|| {
                 Error::parse(
@@ -528,7 +531,7 @@ pub fn segments_of(ep: &Episode) -> (Vec<Segment>, Vec<SegmentSource>) {
         let labels = &ep.labels[hand.index()];
         let objs = &ep.objects[hand.index()];
         let pts = ep.joint(hand.joint()).expect("read_episode checks the hands");
-        let rs = runs(labels);
+        let rs: Vec<(usize, usize)> = runs(labels).into_iter().filter(|&(a, _)| !labels[a].is_empty()).collect();
         let objects: Vec<Option<String>> = rs.iter().map(|&(a, b)| main_object(&objs[a..=b])).collect();
         for (k, &(a, b)) in rs.iter().enumerate() {
             let source =
