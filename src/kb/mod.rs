@@ -1,4 +1,23 @@
-//! The RDF knowledge base (oxigraph): vocabularies, the store, actions and learned models as
-//! triples. Knows the core's types, not Prolog.
+//! The RDF knowledge base (oxigraph): vocabularies, name resolution, the store, actions and
+//! learned models as triples. Knows the core's types, not Prolog (the SWI-Prolog predicates in
+//! `crate::prolog` are a thin layer over this module).
+//!
+//! - [`names`]: short names / prefixed names / IRIs / literals -> RDF terms and back;
+//! - [`store`]: [`Kb`], the oxigraph store (memory, or RocksDB with the `rocksdb` feature),
+//!   load / save / SPARQL;
+//! - [`actions`]: segments as KnowRob-style action individuals;
+//! - [`model`]: action-model specs, training sets, learning, the registry and the trigger;
+//! - [`rdfxml`]: DOCTYPE entity expansion for RDF/XML input;
+//! - [`compat`]: the seam to the GrAM learner and its OWL writer.
 
 pub mod vocab;
+pub mod names;
+pub mod rdfxml;
+pub mod compat;
+pub mod store;
+pub mod actions;
+pub mod model;
+
+pub use model::{ClusterInfo, KbConfig, ModelSpec, RuleInfo, Selection, Status, TrainingSet};
+pub use names::{Arg, Short};
+pub use store::{Kb, Location, Rows, PERSISTENT};

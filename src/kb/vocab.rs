@@ -7,6 +7,7 @@ pub mod rdf {
     pub const FIRST: &str = "http://www.w3.org/1999/02/22-rdf-syntax-ns#first";
     pub const REST: &str = "http://www.w3.org/1999/02/22-rdf-syntax-ns#rest";
     pub const NIL: &str = "http://www.w3.org/1999/02/22-rdf-syntax-ns#nil";
+    pub const PROPERTY: &str = "http://www.w3.org/1999/02/22-rdf-syntax-ns#Property";
 }
 
 /// `http://www.w3.org/2000/01/rdf-schema#`
@@ -15,6 +16,10 @@ pub mod rdfs {
     pub const SUB_CLASS_OF: &str = "http://www.w3.org/2000/01/rdf-schema#subClassOf";
     pub const LABEL: &str = "http://www.w3.org/2000/01/rdf-schema#label";
     pub const COMMENT: &str = "http://www.w3.org/2000/01/rdf-schema#comment";
+    pub const DOMAIN: &str = "http://www.w3.org/2000/01/rdf-schema#domain";
+    pub const RANGE: &str = "http://www.w3.org/2000/01/rdf-schema#range";
+    pub const SUB_PROPERTY_OF: &str = "http://www.w3.org/2000/01/rdf-schema#subPropertyOf";
+    pub const CLASS: &str = "http://www.w3.org/2000/01/rdf-schema#Class";
 }
 
 /// `http://www.w3.org/2002/07/owl#`
@@ -34,6 +39,9 @@ pub mod owl {
     pub const NAMED_INDIVIDUAL: &str = "http://www.w3.org/2002/07/owl#NamedIndividual";
     pub const ONTOLOGY: &str = "http://www.w3.org/2002/07/owl#Ontology";
     pub const IMPORTS: &str = "http://www.w3.org/2002/07/owl#imports";
+    pub const THING: &str = "http://www.w3.org/2002/07/owl#Thing";
+    pub const ALL_VALUES_FROM: &str = "http://www.w3.org/2002/07/owl#allValuesFrom";
+    pub const SAME_AS: &str = "http://www.w3.org/2002/07/owl#sameAs";
 }
 
 /// `http://www.w3.org/2001/XMLSchema#`
@@ -44,6 +52,10 @@ pub mod xsd {
     pub const DOUBLE: &str = "http://www.w3.org/2001/XMLSchema#double";
     pub const DECIMAL: &str = "http://www.w3.org/2001/XMLSchema#decimal";
     pub const BOOLEAN: &str = "http://www.w3.org/2001/XMLSchema#boolean";
+    pub const FLOAT: &str = "http://www.w3.org/2001/XMLSchema#float";
+    pub const INT: &str = "http://www.w3.org/2001/XMLSchema#int";
+    pub const LONG: &str = "http://www.w3.org/2001/XMLSchema#long";
+    pub const NON_NEGATIVE_INTEGER: &str = "http://www.w3.org/2001/XMLSchema#nonNegativeInteger";
 }
 
 /// KnowRob, in the namespace of the paper's era (`http://ias.cs.tum.edu/kb/knowrob.owl#`).
@@ -55,6 +67,19 @@ pub mod knowrob {
     pub const START_TIME: &str = "http://ias.cs.tum.edu/kb/knowrob.owl#startTime";
     pub const END_TIME: &str = "http://ias.cs.tum.edu/kb/knowrob.owl#endTime";
     pub const TIME_POINT: &str = "http://ias.cs.tum.edu/kb/knowrob.owl#TimePoint";
+    /// Local names of the KnowRob terms the short-name table resolves into this namespace
+    /// (see [`crate::kb::names`]); other KnowRob terms need `knowrob:Name` or the full IRI.
+    pub const SHORT_NAMES: &[&str] = &[
+        "Action", "Event", "PurposefulAction", "VoluntaryBodyMovement", "Movement-TranslationEvent",
+        "ActionOnObject", "Reaching", "ReleasingGraspOfSomething", "TakingSomething", "LoweringAnObject",
+        "OpeningADoor", "OpeningADrawer", "ClosingADoor", "ClosingADrawer", "OpeningAContainerArtifact",
+        "ClosingAContainerArtifact", "CarryingWhileLocomoting", "TransportationEvent", "StandingStill",
+        "HumanWalkingProcess", "Cup", "DrinkingVessel", "FoodVessel", "DinnerPlate", "EatingVessel",
+        "PlaceMat", "TableCovering", "Napkin", "CleaningDevice", "SilverwarePiece", "FoodUtensil",
+        "HandTool", "Drawer", "StorageConstruct", "Cupboard", "Box-Container", "LeftHand", "RightHand",
+        "Hand", "AnimalBodyPart", "TimePoint", "objectActedOn", "bodyPartsUsed", "startTime", "endTime",
+        "doneBy", "subAction", "subEvents",
+    ];
 }
 
 /// The GrAM / AM-EvA action-model vocabulary (`http://ias.cs.tum.edu/kb/actionmodel.owl#`).
@@ -66,6 +91,8 @@ pub mod actionmodel {
     pub const OBSERVABLE: &str = "http://ias.cs.tum.edu/kb/actionmodel.owl#observable";
     pub const PREDICTABLE: &str = "http://ias.cs.tum.edu/kb/actionmodel.owl#predictable";
     pub const FOR_ACTION: &str = "http://ias.cs.tum.edu/kb/actionmodel.owl#forAction";
+    /// Local names of this namespace's terms (all resolve as short names).
+    pub const SHORT_NAMES: &[&str] = &["ActionModel", "Prediction", "Feature", "observable", "predictable", "forAction"];
 }
 
 /// This project's ontology (TBox in `owl/howmodels.owl`): cluster classes, trajectory literals,
@@ -74,9 +101,47 @@ pub mod howmodels {
     pub const NS: &str = "http://howmodels.org/ontology/howmodels.owl#";
     /// Datatype of the compact trajectory literal.
     pub const TRAJECTORY: &str = "http://howmodels.org/ontology/howmodels.owl#trajectory";
+    /// The predictable of the paper's listing: the mean (centroid) of a trajectory cluster.
+    pub const TRAJECTORY_MEAN: &str = "http://howmodels.org/ontology/howmodels.owl#trajectory-Mean";
+    /// Left shoulder (SBL) positions of a segment, a trajectory literal.
+    pub const LEFT_SHOULDER: &str = "http://howmodels.org/ontology/howmodels.owl#leftShoulderTrajectory";
+    /// Right shoulder (SBR) positions of a segment, a trajectory literal.
+    pub const RIGHT_SHOULDER: &str = "http://howmodels.org/ontology/howmodels.owl#rightShoulderTrajectory";
+    /// The id of the segment an action individual was loaded from (xsd:string).
+    pub const SEGMENT_ID: &str = "http://howmodels.org/ontology/howmodels.owl#segmentId";
+    /// Episode of a time point (xsd:string).
+    pub const EPISODE: &str = "http://howmodels.org/ontology/howmodels.owl#episode";
+    /// Hand of a segment as labelled (`lefthand` / `righthand`, xsd:string).
+    pub const HAND: &str = "http://howmodels.org/ontology/howmodels.owl#hand";
+    /// Frame (`instance` number) of a time point (xsd:integer).
+    pub const FRAME: &str = "http://howmodels.org/ontology/howmodels.owl#frame";
+    /// The parent class of every learned trajectory cluster class.
+    pub const TRAJECTORY_CLUSTER: &str = "http://howmodels.org/ontology/howmodels.owl#TrajectoryCluster";
+    /// A cluster class's numeric id (xsd:integer).
+    pub const CLUSTER_ID: &str = "http://howmodels.org/ontology/howmodels.owl#clusterId";
+    /// A learned model's cluster tree, JSON (`ClusterModel::to_json`), xsd:string.
+    pub const CLUSTER_MODEL_JSON: &str = "http://howmodels.org/ontology/howmodels.owl#clusterModelJson";
+    /// A learned model's rules, JSON (the extensional action model), xsd:string.
+    pub const ACTION_MODEL_JSON: &str = "http://howmodels.org/ontology/howmodels.owl#actionModelJson";
+    /// Fingerprint of the training set a model was learned from, xsd:string.
+    pub const TRAINING_FINGERPRINT: &str = "http://howmodels.org/ontology/howmodels.owl#trainingFingerprint";
+    /// Number of training instances of a learned model (xsd:integer).
+    pub const TRAINING_SIZE: &str = "http://howmodels.org/ontology/howmodels.owl#trainingSize";
+    /// A learned model's cluster classes (object property, model -> cluster class).
+    pub const HAS_CLUSTER: &str = "http://howmodels.org/ontology/howmodels.owl#hasCluster";
+    /// Local names of this namespace's terms (all resolve as short names).
+    pub const SHORT_NAMES: &[&str] = &[
+        "trajectory", "trajectory-Mean", "leftShoulderTrajectory", "rightShoulderTrajectory", "segmentId",
+        "episode", "hand", "frame", "TrajectoryCluster", "clusterId", "clusterModelJson", "actionModelJson",
+        "trainingFingerprint", "trainingSize", "hasCluster",
+    ];
 }
 
 /// Where individuals with unknown short names live.
 pub mod instance {
     pub const NS: &str = "http://howmodels.org/kb/instance#";
 }
+
+/// Graph holding a copy of the triples learning asserted for a model (so that relearning can
+/// retract exactly them): `<LEARNED_GRAPH_PREFIX><model IRI, percent-encoded>`.
+pub const LEARNED_GRAPH_PREFIX: &str = "http://howmodels.org/kb/learned?model=";

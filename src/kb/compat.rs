@@ -1,0 +1,204 @@
+//! The seam to the GrAM work (`gram::learn`, `kb::owl::model_triples`, `kb::literal`): every use
+//! of the learner, the OWL writer and the trajectory literal goes through this file, so that the
+//! knowledge base builds and is tested before those land, and wiring them is local to here.
+//!
+//! Until then the stand-ins below are used: a trajectory literal of `x y z` triples separated by
+//! `;`, a learner that maps each observed combination of observable values to its majority
+//! cluster, and a minimal OWL rendering of the learned clusters and rules.
+
+use std::collections::BTreeMap;
+
+use oxigraph::model::{BlankNode, Literal, NamedNode, NamedOrBlankNode, Term, Triple};
+use serde::{Deserialize, Serialize};
+
+use super::names::{in_ns, sanitize_local};
+use super::vocab::{howmodels, knowrob, owl, rdf, rdfs, xsd};
+use crate::cluster::ClusterModel;
+use crate::error::{Error, Result};
+use crate::gram::{Instance, Rule, Spec};
+use crate::trajectory::Point;
+
+/// The lexical form of a trajectory literal (datatype [`howmodels::TRAJECTORY`]).
+pub fn format_trajectory(points: &[Point]) -> String {
+    let mut s = String::with_capacity(points.len() * 30);
+    for (i, p) in points.iter().enumerate() {
+        if i > 0 {
+            s.push(';');
+        }
+        s.push_str(&format!("{} {} {}", p[0], p[1], p[2]));
+    }
+    s
+}
+
+/// Parses [`format_trajectory`]'s output.
+pub fn parse_trajectory(lex: &str) -> Result<Vec<Point>> {
+    let mut pts = Vec::new();
+    for (i, part) in lex.split(';').enumerate() {
+        let c: Vec<f64> = part
+            .split_whitespace()
+            .map(|x| x.parse::<f64>().map_err(|e| Error::Kb(format!("trajectory literal, point {i}: {x:?}: {e}"))))
+            .collect::<Result<_>>()?;
+        if c.len() != 3 || c.iter().any(|v| !v.is_finite()) {
+            return Err(Error::Kb(format!("trajectory literal, point {i}: expected 3 finite numbers, got {part:?}")));
+        }
+        pts.push([c[0], c[1], c[2]]);
+    }
+    Ok(pts)
+}
+
+/// A trajectory as a typed literal.
+pub fn trajectory_literal(points: &[Point]) -> Literal {
+    Literal::new_typed_literal(format_trajectory(points), NamedNode::new_unchecked(howmodels::TRAJECTORY))
+}
+
+/// The result of context -> cluster selection.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Selected {
+    /// The cluster; `None` when the model cannot say.
+    pub cluster: Option<usize>,
+    /// Share of matching training instances in that cluster.
+    pub confidence: f64,
+    /// The conditions that matched.
+    pub matched: Vec<(String, String)>,
+}
+
+/// The extensional action model as the knowledge base keeps it (serialisable).
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Learned {
+    /// The intensional spec it was learned for.
+    pub spec: Spec,
+    /// The rules.
+    pub rules: Vec<Rule>,
+    /// Training instances (values and clusters), for predict.
+    pub instances: Vec<Instance>,
+}
+
+/// Learns the extensional model.
+pub fn learn(instances: &[Instance], spec: &Spec) -> Result<Learned> {
+    if instances.is_empty() {
+        return Err(Error::Model(format!("{}: no training instances", spec.name)));
+    }
+    let mut groups: BTreeMap<Vec<(String, String)>, BTreeMap<usize, usize>> = BTreeMap::new();
+    for inst in instances {
+        let key: Vec<(String, String)> = spec
+            .observables
+            .iter()
+            .map(|o| (o.clone(), inst.values.get(o).cloned().unwrap_or_else(|| crate::gram::UNKNOWN.to_string())))
+            .collect();
+        *groups.entry(key).or_default().entry(inst.cluster).or_default() += 1;
+    }
+    let rules = groups
+        .into_iter()
+        .map(|(conditions, counts)| {
+            let support: usize = counts.values().sum();
+            let (&cluster, &n) = counts.iter().max_by_key(|(c, n)| (**n, std::cmp::Reverse(**c))).expect("non-empty group");
+            Rule { conditions, cluster, support, confidence: n as f64 / support as f64 }
+        })
+        .collect();
+    Ok(Learned { spec: spec.clone(), rules, instances: instances.to_vec() })
+}
+
+impl Learned {
+    /// Context (observable -> value local name) -> cluster: the rule with the most matching
+    /// conditions and no contradicting one, ties by support.
+    pub fn select(&self, context: &BTreeMap<String, String>) -> Result<Selected> {
+        for k in context.keys() {
+            if !self.spec.observables.contains(k) {
+                return Err(Error::Model(format!(
+                    "{}: {k} is not an observable of the model (observables: {})",
+                    self.spec.name,
+                    self.spec.observables.join(", ")
+                )));
+            }
+        }
+        let mut best: Option<(usize, usize, &Rule)> = None;
+        for r in &self.rules {
+            let contradicts = r.conditions.iter().any(|(o, v)| context.get(o).is_some_and(|c| c != v));
+            if contradicts {
+                continue;
+            }
+            let m = r.conditions.iter().filter(|(o, _)| context.contains_key(o)).count();
+            if best.is_none_or(|(bm, bs, _)| (m, r.support) > (bm, bs)) {
+                best = Some((m, r.support, r));
+            }
+        }
+        Ok(match best {
+            Some((_, _, r)) => Selected {
+                cluster: Some(r.cluster),
+                confidence: r.confidence,
+                matched: r.conditions.iter().filter(|(o, _)| context.contains_key(o)).cloned().collect(),
+            },
+            None => Selected { cluster: None, confidence: 0.0, matched: vec![] },
+        })
+    }
+
+    /// Cluster -> observable -> value -> probability (shares among the cluster's instances).
+    pub fn predict(&self, cluster: usize) -> BTreeMap<String, BTreeMap<String, f64>> {
+        let members: Vec<&Instance> = self.instances.iter().filter(|i| i.cluster == cluster).collect();
+        let mut out = BTreeMap::new();
+        for o in &self.spec.observables {
+            let mut d: BTreeMap<String, f64> = BTreeMap::new();
+            for m in &members {
+                *d.entry(m.values.get(o).cloned().unwrap_or_else(|| crate::gram::UNKNOWN.into())).or_default() += 1.0;
+            }
+            let n = members.len().max(1) as f64;
+            d.values_mut().for_each(|v| *v /= n);
+            out.insert(o.clone(), d);
+        }
+        out
+    }
+
+    /// JSON text.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string(self).expect("serialisable")
+    }
+
+    /// From [`Learned::to_json`].
+    pub fn from_json(text: &str) -> Result<Self> {
+        serde_json::from_str(text).map_err(|e| Error::Kb(format!("stored action model JSON: {e}")))
+    }
+}
+
+/// The IRI of cluster `id`'s class of model `model` (an IRI).
+pub fn cluster_iri(model: &str, id: usize) -> NamedNode {
+    NamedNode::new_unchecked(format!("{model}_Cluster{id}"))
+}
+
+/// The learned OWL classes: one class per leaf cluster (subclass of
+/// `howmodels:TrajectoryCluster`, with its id), one class per rule (a subclass of the action
+/// class with `someValuesFrom` restrictions on its conditions), linked to its cluster by
+/// `rdfs:subClassOf [owl:onProperty howmodels:trajectory; owl:someValuesFrom Cluster]`.
+pub fn model_triples(model: &NamedNode, spec: &Spec, learned: &Learned, clusters: &ClusterModel, action_class: &NamedNode) -> Vec<Triple> {
+    let t = |s: NamedOrBlankNode, p: &str, o: Term| Triple::new(s, NamedNode::new_unchecked(p), o);
+    let mut out = Vec::new();
+    for leaf in clusters.root.leaves() {
+        let Some(id) = leaf.cluster_id else { continue };
+        let c = cluster_iri(model.as_str(), id);
+        out.push(t(c.clone().into(), rdf::TYPE, NamedNode::new_unchecked(owl::CLASS).into()));
+        out.push(t(c.clone().into(), rdfs::SUB_CLASS_OF, NamedNode::new_unchecked(howmodels::TRAJECTORY_CLUSTER).into()));
+        out.push(t(c.clone().into(), howmodels::CLUSTER_ID, Literal::new_typed_literal(id.to_string(), NamedNode::new_unchecked(xsd::INTEGER)).into()));
+        out.push(t(c.clone().into(), rdfs::LABEL, Literal::new_simple_literal(format!("{} cluster {id}", spec.name)).into()));
+        out.push(t(model.clone().into(), howmodels::HAS_CLUSTER, c.into()));
+    }
+    for (i, r) in learned.rules.iter().enumerate() {
+        let rc = NamedNode::new_unchecked(format!("{}_Rule{i}", model.as_str()));
+        out.push(t(rc.clone().into(), rdf::TYPE, NamedNode::new_unchecked(owl::CLASS).into()));
+        out.push(t(rc.clone().into(), rdfs::SUB_CLASS_OF, action_class.clone().into()));
+        let label = r.conditions.iter().map(|(o, v)| format!("{o}={v}")).collect::<Vec<_>>().join(", ");
+        out.push(t(rc.clone().into(), rdfs::LABEL, Literal::new_simple_literal(format!("{} rule {i}: {label} -> {}", spec.name, r.cluster)).into()));
+        for (o, v) in &r.conditions {
+            let (Ok(p), Ok(c)) = (in_ns(knowrob::NS, &sanitize_local(o)), in_ns(knowrob::NS, &sanitize_local(v))) else { continue };
+            let b: NamedOrBlankNode = BlankNode::default().into();
+            out.push(t(b.clone(), rdf::TYPE, NamedNode::new_unchecked(owl::RESTRICTION).into()));
+            out.push(t(b.clone(), owl::ON_PROPERTY, p.into()));
+            out.push(t(b.clone(), owl::SOME_VALUES_FROM, c.into()));
+            out.push(t(rc.clone().into(), rdfs::SUB_CLASS_OF, b.into()));
+        }
+        let b: NamedOrBlankNode = BlankNode::default().into();
+        out.push(t(b.clone(), rdf::TYPE, NamedNode::new_unchecked(owl::RESTRICTION).into()));
+        out.push(t(b.clone(), owl::ON_PROPERTY, NamedNode::new_unchecked(howmodels::TRAJECTORY).into()));
+        out.push(t(b.clone(), owl::SOME_VALUES_FROM, cluster_iri(model.as_str(), r.cluster).into()));
+        out.push(t(rc.into(), rdfs::SUB_CLASS_OF, b.into()));
+    }
+    out
+}

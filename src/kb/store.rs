@@ -1,0 +1,270 @@
+//! The store: an oxigraph [`Store`] (in memory, or on disk with the `rocksdb` feature) plus the
+//! registry of learned models. Every method takes `&self`: oxigraph's store is safe to share
+//! between threads, and the registry sits behind its own locks (see [`super::model`]).
+
+use std::collections::BTreeMap;
+use std::fs::File;
+use std::io::{BufReader, BufWriter, Read, Write};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::Mutex;
+
+use oxigraph::io::{RdfFormat, RdfParser, RdfSerializer};
+use oxigraph::model::{GraphNameRef, NamedNode, NamedOrBlankNode, Quad, Term, Triple};
+use oxigraph::sparql::{QueryResults, SparqlEvaluator};
+use oxigraph::store::Store;
+
+use super::model::{KbConfig, ModelEntry};
+use super::names::PREFIXES;
+use crate::error::{Error, Result};
+
+/// Where a knowledge base lives.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Location {
+    /// In memory (lost on close).
+    Memory,
+    /// A RocksDB directory (feature `rocksdb`).
+    Directory(PathBuf),
+}
+
+/// The knowledge base.
+pub struct Kb {
+    pub(crate) store: Store,
+    location: Location,
+    /// Bumped by every change made through this API (inserts, removals, loads, learning).
+    generation: AtomicU64,
+    pub(crate) models: Mutex<BTreeMap<String, ModelEntry>>,
+    /// Serialises learning (never held while taking `models` in the other order).
+    pub(crate) learn_lock: Mutex<()>,
+    pub(crate) config: Mutex<KbConfig>,
+}
+
+pub(crate) fn kb_err(what: &str, e: impl std::fmt::Display) -> Error {
+    Error::Kb(format!("{what}: {e}"))
+}
+
+/// A SELECT result: variable names and rows (a `None` is an unbound variable).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Rows {
+    /// Variable names in projection order, without `?`.
+    pub variables: Vec<String>,
+    /// One row per solution.
+    pub rows: Vec<Vec<Option<Term>>>,
+}
+
+/// True when this build can open persistent knowledge bases (cargo feature `rocksdb`).
+pub const PERSISTENT: bool = cfg!(feature = "rocksdb");
+
+impl Kb {
+    fn with_store(store: Store, location: Location) -> Kb {
+        Kb {
+            store,
+            location,
+            generation: AtomicU64::new(0),
+            models: Mutex::new(BTreeMap::new()),
+            learn_lock: Mutex::new(()),
+            config: Mutex::new(KbConfig::default()),
+        }
+    }
+
+    /// A fresh in-memory knowledge base.
+    pub fn memory() -> Result<Kb> {
+        Ok(Kb::with_store(Store::new().map_err(|e| kb_err("in-memory store", e))?, Location::Memory))
+    }
+
+    /// Opens (or creates) a persistent knowledge base in `dir` (needs the `rocksdb` feature).
+    /// Writes are durable once the call that made them returns (RocksDB's write-ahead log).
+    #[cfg(feature = "rocksdb")]
+    pub fn open(dir: &Path) -> Result<Kb> {
+        std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+        let store = Store::open(dir).map_err(|e| kb_err(&format!("opening {}", dir.display()), e))?;
+        Ok(Kb::with_store(store, Location::Directory(dir.to_path_buf())))
+    }
+
+    /// Opens (or creates) a persistent knowledge base in `dir`: this build has no `rocksdb`
+    /// feature, so it always fails with an explanation.
+    #[cfg(not(feature = "rocksdb"))]
+    pub fn open(dir: &Path) -> Result<Kb> {
+        Err(Error::Kb(format!(
+            "cannot open {}: this build of howmodels has no persistent store (rebuild with `cargo build --features prolog,rocksdb`)",
+            dir.display()
+        )))
+    }
+
+    /// Where the store lives.
+    pub fn location(&self) -> &Location {
+        &self.location
+    }
+
+    /// Change counter (see the field doc).
+    pub fn generation(&self) -> u64 {
+        self.generation.load(Ordering::SeqCst)
+    }
+
+    pub(crate) fn bump(&self) {
+        self.generation.fetch_add(1, Ordering::SeqCst);
+    }
+
+    /// Flushes a persistent store's buffers (no-op in memory).
+    pub fn flush(&self) -> Result<()> {
+        #[cfg(feature = "rocksdb")]
+        if matches!(self.location, Location::Directory(_)) {
+            self.store.flush().map_err(|e| kb_err("flush", e))?;
+        }
+        Ok(())
+    }
+
+    /// Adds a triple to the default graph without running the model trigger.
+    pub fn insert_raw(&self, t: &Triple) -> Result<bool> {
+        let q = t.as_ref().in_graph(GraphNameRef::DefaultGraph);
+        let new = !self.store.contains(q).map_err(|e| kb_err("insert", e))?;
+        self.store.insert(q).map_err(|e| kb_err("insert", e))?;
+        self.bump();
+        Ok(new)
+    }
+
+    /// Adds many triples in one transaction (all or nothing), without the trigger.
+    pub fn insert_all(&self, triples: &[Triple]) -> Result<()> {
+        let mut tx = self.store.start_transaction().map_err(|e| kb_err("transaction", e))?;
+        for t in triples {
+            tx.insert(t.as_ref().in_graph(GraphNameRef::DefaultGraph));
+        }
+        tx.commit().map_err(|e| kb_err("commit", e))?;
+        self.bump();
+        Ok(())
+    }
+
+    /// Removes a triple from the default graph; true if it was there.
+    pub fn remove(&self, t: &Triple) -> Result<bool> {
+        let q = t.as_ref().in_graph(GraphNameRef::DefaultGraph);
+        let had = self.store.contains(q).map_err(|e| kb_err("remove", e))?;
+        self.store.remove(q).map_err(|e| kb_err("remove", e))?;
+        self.bump();
+        Ok(had)
+    }
+
+    /// The default graph's triples matching a pattern (`None` = any), in store order.
+    pub fn triples(&self, s: Option<&NamedOrBlankNode>, p: Option<&NamedNode>, o: Option<&Term>) -> Result<Vec<Triple>> {
+        self.store
+            .quads_for_pattern(s.map(|x| x.as_ref()), p.map(|x| x.as_ref()), o.map(|x| x.as_ref()), Some(GraphNameRef::DefaultGraph))
+            .map(|q| q.map(Triple::from).map_err(|e| kb_err("query", e)))
+            .collect()
+    }
+
+    /// Objects of `(s, p, ?)`.
+    pub fn objects(&self, s: &NamedOrBlankNode, p: &str) -> Result<Vec<Term>> {
+        Ok(self.triples(Some(s), Some(&NamedNode::new_unchecked(p)), None)?.into_iter().map(|t| t.object).collect())
+    }
+
+    /// Subjects of `(?, p, o)`.
+    pub fn subjects(&self, p: &str, o: &Term) -> Result<Vec<NamedOrBlankNode>> {
+        Ok(self.triples(None, Some(&NamedNode::new_unchecked(p)), Some(o))?.into_iter().map(|t| t.subject).collect())
+    }
+
+    /// Number of triples in the default graph.
+    pub fn len(&self) -> Result<usize> {
+        Ok(self.triples(None, None, None)?.len())
+    }
+
+    /// True when the default graph is empty.
+    pub fn is_empty(&self) -> Result<bool> {
+        Ok(self.len()? == 0)
+    }
+
+    /// Loads an RDF file into the default graph in one transaction. The format comes from the
+    /// extension: `.ttl` Turtle, `.nt` N-Triples, `.rdf` / `.owl` / `.xml` RDF/XML (whose
+    /// DOCTYPE entities are expanded first, see [`super::rdfxml`]), `.nq`, `.trig`, `.n3`.
+    pub fn load(&self, path: &Path) -> Result<usize> {
+        let format = format_of(path)?;
+        let mut text = String::new();
+        File::open(path)
+            .and_then(|f| BufReader::new(f).read_to_string(&mut text))
+            .map_err(|e| Error::io(path, e))?;
+        let file = path.display().to_string();
+        if format == RdfFormat::RdfXml {
+            text = super::rdfxml::expand_doctype(&text, &file)?;
+        }
+        let base = format!("file://{}", std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf()).display());
+        let parser = RdfParser::from_format(format)
+            .with_base_iri(base.clone())
+            .map_err(|e| kb_err(&format!("{file}: base IRI {base}"), e))?
+            .with_default_graph(oxigraph::model::GraphName::DefaultGraph)
+            .without_named_graphs()
+            .rename_blank_nodes();
+        let mut tx = self.store.start_transaction().map_err(|e| kb_err("transaction", e))?;
+        let mut n = 0;
+        for q in parser.for_slice(text.as_bytes()) {
+            let q: Quad = q.map_err(|e| kb_err(&file, e))?;
+            tx.insert(q.as_ref());
+            n += 1;
+        }
+        tx.commit().map_err(|e| kb_err("commit", e))?;
+        self.bump();
+        Ok(n)
+    }
+
+    /// Writes the default graph to `path` (format by extension as for [`Kb::load`]), with the
+    /// known prefixes declared.
+    pub fn save(&self, path: &Path) -> Result<usize> {
+        let format = format_of(path)?;
+        let mut ser = RdfSerializer::from_format(format);
+        for (p, ns) in PREFIXES {
+            if matches!(*p, "am" | "hm") {
+                continue;
+            }
+            ser = ser.with_prefix(*p, *ns).map_err(|e| kb_err("prefix", e))?;
+        }
+        let f = File::create(path).map_err(|e| Error::io(path, e))?;
+        let mut w = ser.for_writer(BufWriter::new(f));
+        let mut n = 0;
+        for t in self.triples(None, None, None)? {
+            w.serialize_triple(t.as_ref()).map_err(|e| Error::io(path, e))?;
+            n += 1;
+        }
+        let mut inner = w.finish().map_err(|e| Error::io(path, e))?;
+        inner.flush().map_err(|e| Error::io(path, e))?;
+        Ok(n)
+    }
+
+    /// A SPARQL SELECT (or ASK: one row with one boolean variable `ask`) over the default graph.
+    pub fn sparql_select(&self, query: &str) -> Result<Rows> {
+        let prepared = SparqlEvaluator::new()
+            .parse_query(query)
+            .map_err(|e| kb_err("SPARQL syntax", e))?
+            .on_store(&self.store);
+        match prepared.execute().map_err(|e| kb_err("SPARQL", e))? {
+            QueryResults::Solutions(sols) => {
+                let variables: Vec<String> = sols.variables().iter().map(|v| v.as_str().to_string()).collect();
+                let mut rows = Vec::new();
+                for s in sols {
+                    let s = s.map_err(|e| kb_err("SPARQL", e))?;
+                    rows.push(s.values().to_vec());
+                }
+                Ok(Rows { variables, rows })
+            }
+            QueryResults::Boolean(b) => Ok(Rows {
+                variables: vec!["ask".into()],
+                rows: vec![vec![Some(oxigraph::model::Literal::from(b).into())]],
+            }),
+            QueryResults::Graph(_) => Err(Error::Kb("kb_sparql: CONSTRUCT / DESCRIBE queries are not supported, use SELECT".into())),
+        }
+    }
+}
+
+fn format_of(path: &Path) -> Result<RdfFormat> {
+    let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
+    Ok(match ext.as_str() {
+        "ttl" | "turtle" => RdfFormat::Turtle,
+        "nt" => RdfFormat::NTriples,
+        "rdf" | "owl" | "xml" => RdfFormat::RdfXml,
+        "nq" => RdfFormat::NQuads,
+        "trig" => RdfFormat::TriG,
+        "n3" => RdfFormat::N3,
+        _ => {
+            return Err(Error::Kb(format!(
+                "{}: unknown RDF format (extension .ttl, .nt, .rdf, .owl, .xml, .nq, .trig or .n3 expected)",
+                path.display()
+            )))
+        }
+    })
+}
