@@ -2,20 +2,17 @@
 //! of the learner, the OWL writer and the trajectory literal goes through this file, so that the
 //! knowledge base builds and is tested before those land, and wiring them is local to here.
 //!
-//! Until then the stand-ins below are used: a trajectory literal of `x y z` triples separated by
-//! `;`, a learner that maps each observed combination of observable values to its majority
-//! cluster, and a minimal OWL rendering of the learned clusters and rules.
-
-use std::collections::BTreeMap;
+//! The learner is `gram::learn`. Until `kb::owl` and `kb::literal` land, the stand-ins below are
+//! used: a trajectory literal of `x y z` triples separated by `;`, and a minimal OWL rendering of
+//! the learned clusters and rules.
 
 use oxigraph::model::{BlankNode, Literal, NamedNode, NamedOrBlankNode, Term, Triple};
-use serde::{Deserialize, Serialize};
 
 use super::names::{in_ns, sanitize_local};
 use super::vocab::{howmodels, knowrob, owl, rdf, rdfs, xsd};
 use crate::cluster::ClusterModel;
 use crate::error::{Error, Result};
-use crate::gram::{Instance, Rule, Spec};
+use crate::gram::{Instance, LearnParams, Spec};
 use crate::trajectory::Point;
 
 /// The lexical form of a trajectory literal (datatype [`howmodels::TRAJECTORY`]).
@@ -51,112 +48,20 @@ pub fn trajectory_literal(points: &[Point]) -> Literal {
     Literal::new_typed_literal(format_trajectory(points), NamedNode::new_unchecked(howmodels::TRAJECTORY))
 }
 
-/// The result of context -> cluster selection.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Selected {
-    /// The cluster; `None` when the model cannot say.
-    pub cluster: Option<usize>,
-    /// Share of matching training instances in that cluster.
-    pub confidence: f64,
-    /// The conditions that matched.
-    pub matched: Vec<(String, String)>,
-}
+/// The extensional action model the knowledge base keeps: the GrAM learner's.
+pub type Learned = crate::gram::ActionModel;
 
-/// The extensional action model as the knowledge base keeps it (serialisable).
-#[derive(Clone, Debug, Serialize, Deserialize)]
-pub struct Learned {
-    /// The intensional spec it was learned for.
-    pub spec: Spec,
-    /// The rules.
-    pub rules: Vec<Rule>,
-    /// Training instances (values and clusters), for predict.
-    pub instances: Vec<Instance>,
-}
-
-/// Learns the extensional model.
-pub fn learn(instances: &[Instance], spec: &Spec) -> Result<Learned> {
+/// Learns the extensional model with the GrAM learner (default [`LearnParams`]).
+pub fn learn(instances: &[Instance], spec: &Spec, params: &LearnParams) -> Result<Learned> {
     if instances.is_empty() {
         return Err(Error::Model(format!("{}: no training instances", spec.name)));
     }
-    let mut groups: BTreeMap<Vec<(String, String)>, BTreeMap<usize, usize>> = BTreeMap::new();
-    for inst in instances {
-        let key: Vec<(String, String)> = spec
-            .observables
-            .iter()
-            .map(|o| (o.clone(), inst.values.get(o).cloned().unwrap_or_else(|| crate::gram::UNKNOWN.to_string())))
-            .collect();
-        *groups.entry(key).or_default().entry(inst.cluster).or_default() += 1;
-    }
-    let rules = groups
-        .into_iter()
-        .map(|(conditions, counts)| {
-            let support: usize = counts.values().sum();
-            let (&cluster, &n) = counts.iter().max_by_key(|(c, n)| (**n, std::cmp::Reverse(**c))).expect("non-empty group");
-            Rule { conditions, cluster, support, confidence: n as f64 / support as f64 }
-        })
-        .collect();
-    Ok(Learned { spec: spec.clone(), rules, instances: instances.to_vec() })
+    crate::gram::learn(instances, spec, params)
 }
 
-impl Learned {
-    /// Context (observable -> value local name) -> cluster: the rule with the most matching
-    /// conditions and no contradicting one, ties by support.
-    pub fn select(&self, context: &BTreeMap<String, String>) -> Result<Selected> {
-        for k in context.keys() {
-            if !self.spec.observables.contains(k) {
-                return Err(Error::Model(format!(
-                    "{}: {k} is not an observable of the model (observables: {})",
-                    self.spec.name,
-                    self.spec.observables.join(", ")
-                )));
-            }
-        }
-        let mut best: Option<(usize, usize, &Rule)> = None;
-        for r in &self.rules {
-            let contradicts = r.conditions.iter().any(|(o, v)| context.get(o).is_some_and(|c| c != v));
-            if contradicts {
-                continue;
-            }
-            let m = r.conditions.iter().filter(|(o, _)| context.contains_key(o)).count();
-            if best.is_none_or(|(bm, bs, _)| (m, r.support) > (bm, bs)) {
-                best = Some((m, r.support, r));
-            }
-        }
-        Ok(match best {
-            Some((_, _, r)) => Selected {
-                cluster: Some(r.cluster),
-                confidence: r.confidence,
-                matched: r.conditions.iter().filter(|(o, _)| context.contains_key(o)).cloned().collect(),
-            },
-            None => Selected { cluster: None, confidence: 0.0, matched: vec![] },
-        })
-    }
-
-    /// Cluster -> observable -> value -> probability (shares among the cluster's instances).
-    pub fn predict(&self, cluster: usize) -> BTreeMap<String, BTreeMap<String, f64>> {
-        let members: Vec<&Instance> = self.instances.iter().filter(|i| i.cluster == cluster).collect();
-        let mut out = BTreeMap::new();
-        for o in &self.spec.observables {
-            let mut d: BTreeMap<String, f64> = BTreeMap::new();
-            for m in &members {
-                *d.entry(m.values.get(o).cloned().unwrap_or_else(|| crate::gram::UNKNOWN.into())).or_default() += 1.0;
-            }
-            let n = members.len().max(1) as f64;
-            d.values_mut().for_each(|v| *v /= n);
-            out.insert(o.clone(), d);
-        }
-        out
-    }
-
-    /// JSON text.
-    pub fn to_json(&self) -> String {
-        serde_json::to_string(self).expect("serialisable")
-    }
-
-    /// From [`Learned::to_json`].
-    pub fn from_json(text: &str) -> Result<Self> {
-        serde_json::from_str(text).map_err(|e| Error::Kb(format!("stored action model JSON: {e}")))
-    }
+/// A stored model's JSON back.
+pub fn learned_from_json(text: &str) -> Result<Learned> {
+    Learned::from_json(text, "stored action model (howmodels:actionModelJson)")
 }
 
 /// The IRI of cluster `id`'s class of model `model` (an IRI).

@@ -39,6 +39,7 @@ use oxigraph::model::{GraphName, GraphNameRef, Literal, NamedNode, NamedOrBlankN
 
 use super::actions::value_of;
 use super::compat::{self, cluster_iri, parse_trajectory, Learned};
+use crate::gram::LearnParams;
 use super::names::local_name;
 use super::store::{kb_err, Kb};
 use super::vocab::{self, actionmodel as am, howmodels, owl, rdf, rdfs, xsd};
@@ -54,6 +55,8 @@ pub struct KbConfig {
     pub cluster: ClusterParams,
     /// Preprocessing of the training trajectories.
     pub preprocess: Preprocess,
+    /// Rule learner parameters.
+    pub learn: LearnParams,
 }
 
 /// A learned model in the registry.
@@ -472,7 +475,7 @@ impl Kb {
             .zip(&clustering.assignments)
             .map(|(s, a)| Instance { id: s.id.clone(), values: s.observables.clone(), cluster: a.cluster, outlier: a.outlier })
             .collect();
-        let learned = compat::learn(&instances, &ms.spec)?;
+        let learned = compat::learn(&instances, &ms.spec, &cfg.learn)?;
         let mut triples = compat::model_triples(m, &ms.spec, &learned, &clustering.model, &ms.action_class);
         let ms_node: NamedOrBlankNode = m.clone().into();
         let lit = |s: String| -> Term { Literal::new_simple_literal(s).into() };
@@ -538,11 +541,11 @@ impl Kb {
             return Ok(None);
         };
         let clusters = ClusterModel::from_json(&cj)?;
-        let learned = Learned::from_json(&aj)?;
+        let learned = compat::learned_from_json(&aj)?;
         let entry = Arc::new(LearnedModel {
             iri: m.clone(),
             spec: learned.spec.clone(),
-            n_instances: learned.instances.len(),
+            n_instances: learned.n_instances,
             clusters,
             learned,
             fingerprint: fp,
@@ -627,6 +630,7 @@ impl Kb {
     /// The learned clusters (leaves of the tree), by id.
     pub fn clusters(&self, m: &NamedNode) -> Result<Vec<ClusterInfo>> {
         let lm = self.ensure_learned(m)?;
+        let sizes = lm.learned.cluster_sizes();
         let mut out: Vec<ClusterInfo> = lm
             .clusters
             .root
@@ -638,7 +642,7 @@ impl Kb {
                     class: cluster_iri(m.as_str(), id),
                     size: n.size,
                     cohesion: n.cohesion,
-                    instances: lm.learned.instances.iter().filter(|i| i.cluster == id).count(),
+                    instances: sizes.get(&id).copied().unwrap_or(0),
                     centroid: n.centroid_points.clone(),
                 })
             })
