@@ -1,0 +1,421 @@
+:- module(how_models,
+          [ kb_open/1,                  % +Options
+            kb_close/0,
+            kb_feature/1,               % ?Feature
+            kb_location/1,              % -Location
+            kb_size/1,                  % -Count
+            owl_assert/3,               % +S, +P, +O
+            owl_retract/3,              % +S, +P, +O
+            owl_has/3,                  % ?S, ?P, ?O
+            kb_short/2,                 % ?IRI, ?Short
+            kb_load/1,                  % +File
+            kb_save/1,                  % +File
+            kb_sparql/2,                % +Query, -Row
+            kb_to_rdf_db/0,
+            kb_load_segments/1,         % +File
+            kb_load_tum/1,              % +Dir
+            action_model/1,             % ?Model
+            action_model_status/2,      % +Model, -Status
+            action_model_learn/1,       % +Model
+            action_model_rule/3,        % ?Model, -Conditions, -Cluster
+            action_model_cluster/3,     % ?Model, ?Cluster, -Info
+            select_trajectory/4,        % +Model, +Context, -Cluster, -Trajectory
+            classify_trajectory/3,      % +Model, +Trajectory, -Cluster
+            predict_context/3           % +Model, +Trajectory, -Distribution
+          ]).
+:- use_module(library(lists)).
+:- use_module(library(option)).
+:- use_module(library(error)).
+:- use_module(library(semweb/rdf_db), [rdf_assert/4, rdf_retractall/4]).
+
+/** <module> How-models: a knowledge base of human reaching movements
+
+This module is the SWI-Prolog face of the howmodels Rust library (Nyga, Tenorth, Beetz:
+"How-Models of Human Reaching Movements in the Context of Everyday Manipulation Activities"). It
+keeps an RDF store (oxigraph, in the Rust library), lets KnowRob-style code assert the paper's
+action models with owl_assert/3, learns them automatically (CLUSTERTRAJ on the trajectories of
+the training set, then rules from observables to clusters), and answers with the learned
+models: select_trajectory/4 for a robot (context -> trajectory), classify_trajectory/3 and
+predict_context/3 for observing humans (trajectory -> cluster -> context).
+
+The paper's listing (section V) works verbatim, after loading some data:
+
+```
+?- kb_load_segments('reaching.jsonl'),
+   owl_assert(reachTrajModel, type, 'ActionModel'),
+   owl_assert(reachTrajModel, forAction, reachTraj),
+   owl_assert(reachTraj, type, 'Restriction'),
+   owl_assert(reachTraj, onProperty, type),
+   owl_assert(reachTraj, hasValue, 'Reaching'),
+   owl_assert(reachTrajModel, observable, objectActedOn),
+   owl_assert(reachTrajModel, observable, bodyPartsUsed),
+   owl_assert(reachTrajModel, predictable, trajectory-Mean),
+   select_trajectory(reachTrajModel, [objectActedOn='Cup', bodyPartsUsed='LeftHand'], C, T).
+```
+
+## Loading the foreign library
+
+The module loads the Rust library `libhowmodels.so` (built with `cargo build --features prolog`,
+release or debug) from the first of:
+
+  1. the file named by the environment variable `HOWMODELS_FOREIGN`;
+  2. `target/release/libhowmodels.so`, then `target/debug/libhowmodels.so`, under the repository
+     root (the directory above this file);
+  3. `$CARGO_TARGET_DIR/release/libhowmodels.so`, then `$CARGO_TARGET_DIR/debug/libhowmodels.so`;
+  4. `foreign(howmodels)` on SWI's `file_search_path/2` (a pack installation).
+
+So `swipl` started at the repository root loads it with `?- use_module(prolog/how_models).`
+after a build.
+
+## Names
+
+Subjects, predicates and objects may be given as
+
+  - short names, resolved through a fixed table: rdf (`type`, `first`, `rest`, `nil`,
+    `Property`), rdfs (`subClassOf`, `subPropertyOf`, `label`, `comment`, `domain`, `range`), owl
+    (`Class`, `Restriction`, `onProperty`, `hasValue`, `someValuesFrom`, `allValuesFrom`,
+    `equivalentClass`, `intersectionOf`, `unionOf`, `ObjectProperty`, `DatatypeProperty`,
+    `AnnotationProperty`, `NamedIndividual`, `Thing`, `Ontology`, `imports`, `sameAs`), the
+    action-model vocabulary `http://ias.cs.tum.edu/kb/actionmodel.owl#` (`ActionModel`,
+    `Prediction`, `Feature`, `forAction`, `observable`, `predictable`), this project's vocabulary
+    `http://howmodels.org/ontology/howmodels.owl#` (`trajectory`, `trajectory-Mean`,
+    `TrajectoryCluster`, `clusterId`, ...) and the KnowRob terms of the paper
+    (`http://ias.cs.tum.edu/kb/knowrob.owl#`: `Reaching`, `Cup`, `DinnerPlate`, `LeftHand`,
+    `objectActedOn`, `bodyPartsUsed`, `startTime`, ...). Any other short name is an individual
+    of the instance namespace `http://howmodels.org/kb/instance#` (so `reachTrajModel` and
+    `reachTraj` of the listing live there);
+  - a term `A-B` (the listing's `trajectory-Mean`) is the short name `'A-B'`;
+  - prefixed names `Prefix:Local` with a prefix among `rdf`, `rdfs`, `owl`, `xsd`, `knowrob`,
+    `actionmodel` (alias `am`), `howmodels` (alias `hm`) and `inst` (also as one atom
+    `'knowrob:Cup'`);
+  - full IRIs (atoms containing `://` or starting with `urn:`), validated;
+  - blank nodes `'_:id'`;
+  - literals as library(semweb/rdf11) writes them: `"text"` (xsd:string), `Value^^Type`,
+    `"text"@Lang`, integers (xsd:integer), floats (xsd:double), and also rdf_db's
+    `literal(...)` forms.
+
+Names are validated (letters, digits, `_`, `-`, `.`), IRIs are parsed, and the store is used
+through oxigraph's typed API, so no name can inject SPARQL or Turtle. Answers carry full IRIs
+and rdf11-style literals; kb_short/2 converts.
+
+## When models learn
+
+A model learns as soon as its spec is complete (type `ActionModel`, a `forAction` class or
+restriction with `onProperty` and `hasValue`, an `observable`, a `predictable`): with the
+listing, at its eighth line. Later changes of the spec relearn at once. New training data only
+makes the model `stale` (action_model_status/2); the next query (select, classify, predict,
+rules, clusters) relearns first. Learning writes its results (cluster classes, rule classes,
+the clustering tree and rules as JSON literals) in one transaction. A failure to learn does not
+make owl_assert/3 fail: the status becomes failed(Message).
+
+## Errors
+
+Errors are exceptions error(Formal, context(Name/Arity, Message)) with Formal
+type_error(Type, Culprit) for terms of the wrong shape, and howmodels_error(Kind) (Kind one of
+io, parse, segment, param, model, kb) for everything else.
+*/
+
+:- multifile prolog:error_message//1.
+prolog:error_message(howmodels_error(Kind)) -->
+    [ 'howmodels (~w)'-[Kind] ].
+
+		 /*******************************
+		 *     LOADING THE LIBRARY      *
+		 *******************************/
+
+:- dynamic foreign_loaded/1.
+
+repo_root(Root) :-
+    source_file(how_models:repo_root(_), File),
+    file_directory_name(File, PlDir),
+    file_directory_name(PlDir, Root).
+
+candidate(File) :-
+    getenv('HOWMODELS_FOREIGN', File),
+    File \== ''.
+candidate(File) :-
+    repo_root(Root),
+    member(Build, [release, debug]),
+    atomic_list_concat([Root, target, Build, 'libhowmodels.so'], /, File).
+candidate(File) :-
+    getenv('CARGO_TARGET_DIR', Dir),
+    Dir \== '',
+    member(Build, [release, debug]),
+    atomic_list_concat([Dir, Build, 'libhowmodels.so'], /, File).
+
+load_howmodels_foreign :-
+    foreign_loaded(_),
+    !.
+load_howmodels_foreign :-
+    candidate(File),
+    exists_file(File),
+    !,
+    load_foreign_library(File),
+    assertz(foreign_loaded(File)).
+load_howmodels_foreign :-
+    catch(load_foreign_library(foreign(howmodels)), _, fail),
+    !,
+    assertz(foreign_loaded(foreign(howmodels))).
+load_howmodels_foreign :-
+    existence_error(foreign_library,
+                    'libhowmodels.so (set HOWMODELS_FOREIGN or run `cargo build --release --features prolog`)').
+
+:- initialization(load_howmodels_foreign, now).
+
+		 /*******************************
+		 *          THE STORE           *
+		 *******************************/
+
+%!  kb_open(+Options) is det.
+%
+%   Opens a new knowledge base, closing the current one. Options:
+%
+%     - memory: in memory (the default; kb_open([]) is the same);
+%     - directory(+Dir): a persistent store in Dir (created if needed). Needs a library built
+%       with the cargo feature `rocksdb` (see kb_feature/1); otherwise this raises
+%       howmodels_error(kb) saying so. Every owl_assert/3 that returned is kept when the
+%       process dies.
+%
+%   Without kb_open/1, an in-memory knowledge base is opened on first use.
+
+kb_open(Options) :-
+    must_be(list, Options),
+    (   option(directory(Dir), Options)
+    ->  must_be(atomic, Dir),
+        absolute_file_name(Dir, Abs),
+        hm_open_directory(Abs)
+    ;   hm_open_memory
+    ).
+
+%!  kb_close is det.
+%
+%   Closes the knowledge base (flushing a persistent one). The next use opens a fresh in-memory
+%   one.
+
+kb_close :-
+    hm_close.
+
+%!  kb_feature(?Feature) is nondet.
+%
+%   Features of the loaded library: `prolog` always, `rocksdb` when persistent knowledge bases
+%   can be opened.
+
+kb_feature(F) :-
+    hm_features(Fs),
+    member(F, Fs).
+
+%!  kb_location(-Location) is det.
+%
+%   `memory` or directory(Dir).
+
+kb_location(L) :-
+    hm_location(L).
+
+%!  kb_size(-Count) is det.
+%
+%   Number of triples in the store.
+
+kb_size(N) :-
+    hm_len(N).
+
+%!  owl_assert(+S, +P, +O) is det.
+%
+%   Adds the triple S P O (names and literals as in the module doc). Runs the action-model
+%   trigger: a complete model spec is learned before this returns.
+
+owl_assert(S, P, O) :-
+    hm_assert(S, P, O).
+
+%!  owl_retract(+S, +P, +O) is det.
+%
+%   Removes the triple S P O if present (a model spec losing a part stops being learnable).
+
+owl_retract(S, P, O) :-
+    hm_retract(S, P, O).
+
+%!  owl_has(?S, ?P, ?O) is nondet.
+%
+%   True for each triple of the store matching the pattern. Bound arguments are resolved like
+%   owl_assert/3's; answers are full IRIs and rdf11-style literals (`Value^^Type`,
+%   `"text"@Lang`). A partially bound object such as `X^^xsd:integer` is matched by
+%   unification.
+
+owl_has(S, P, O) :-
+    hm_has(S, P, O, Triples),
+    member(t(S1, P1, O1), Triples),
+    bind(S, S1),
+    bind(P, P1),
+    bind(O, O1).
+
+bind(X, Y) :-
+    (   ground(X)
+    ->  true
+    ;   X = Y
+    ).
+
+%!  kb_short(?IRI, ?Short) is det.
+%
+%   Short is the shortest name that resolves to IRI: a short name of the table or of the
+%   instance namespace (an atom), `Prefix:Local`, or the IRI itself. With only Short bound,
+%   IRI is its resolution.
+
+kb_short(IRI, Short) :-
+    (   nonvar(IRI)
+    ->  hm_short(IRI, Short0),
+        Short = Short0
+    ;   nonvar(Short)
+    ->  hm_resolve(Short, IRI)
+    ;   instantiation_error(kb_short(IRI, Short))
+    ).
+
+%!  kb_load(+File) is det.
+%
+%   Loads an RDF file: `.ttl` Turtle, `.nt` N-Triples, `.rdf`, `.owl` or `.xml` RDF/XML
+%   (including what rdf_save/2 writes: its DOCTYPE entities are expanded), `.nq`, `.trig`.
+
+kb_load(File) :-
+    absolute_file_name(File, Abs, [access(read)]),
+    hm_load(Abs, _).
+
+%!  kb_save(+File) is det.
+%
+%   Writes the store to File, format by extension as for kb_load/1. The file loads into a
+%   plain SWI-Prolog with rdf_load/1.
+
+kb_save(File) :-
+    absolute_file_name(File, Abs),
+    hm_save(Abs, _).
+
+%!  kb_sparql(+Query, -Row) is nondet.
+%
+%   Row is a row(V1, ...) term for each solution of the SPARQL SELECT Query (values in
+%   projection order, rdf11-style; `'$null$'` when unbound). ASK gives one row(true^^...)
+%   or row(false^^...).
+
+kb_sparql(Query, Row) :-
+    hm_sparql(Query, Rows),
+    member(Row, Rows).
+
+%!  kb_to_rdf_db is det.
+%
+%   Copies the whole store into library(semweb/rdf_db), graph `howmodels` (replacing what an
+%   earlier call copied there), so that rdf/3, rdf_has/3 and KnowRob's owl_has/3 or
+%   owl_individual_of/2 see it.
+
+kb_to_rdf_db :-
+    hm_triples_db(Triples),
+    rdf_retractall(_, _, _, howmodels),
+    forall(member(t(S, P, O), Triples),
+           rdf_assert(S, P, O, howmodels)).
+
+%!  kb_load_segments(+File) is det.
+%
+%   Asserts each segment of a segments JSON Lines file (howmodels::io::segments) as a
+%   KnowRob-style action individual: `inst:Reaching_12 a knowrob:Reaching`, its trajectory
+%   (and shoulders) as literals of datatype howmodels:trajectory, each observable value `V`
+%   as a fresh object individual `inst:V_<action>` of class `knowrob:V` (hands too), and its
+%   time points when the segment has a source.
+
+kb_load_segments(File) :-
+    absolute_file_name(File, Abs, [access(read)]),
+    hm_load_segments(Abs, _).
+
+%!  kb_load_tum(+Dir) is det.
+%
+%   Like kb_load_segments/1 for a recording in the TUM Kitchen layout.
+
+kb_load_tum(Dir) :-
+    absolute_file_name(Dir, Abs, [file_type(directory)]),
+    hm_load_tum(Abs, _).
+
+		 /*******************************
+		 *        ACTION MODELS         *
+		 *******************************/
+
+%!  action_model(?Model) is nondet.
+%
+%   Model is an individual of type ActionModel.
+
+action_model(M) :-
+    (   nonvar(M)
+    ->  hm_resolve(M, I),
+        hm_models(Ms),
+        memberchk(I, Ms)
+    ;   hm_models(Ms),
+        member(M, Ms)
+    ).
+
+model(M, I) :-
+    (   var(M)
+    ->  hm_models(Ms),
+        member(M, Ms),
+        I = M
+    ;   hm_resolve(M, I)
+    ).
+
+%!  action_model_status(+Model, -Status) is det.
+%
+%   Status is one of `learned`, `stale` (the training set changed; the next query relearns),
+%   `not_learned`, incomplete(Missing) (a list of strings), failed(Message) and `not_a_model`.
+
+action_model_status(M, S) :-
+    hm_status(M, S).
+
+%!  action_model_learn(+Model) is det.
+%
+%   Relearns Model now.
+
+action_model_learn(M) :-
+    hm_learn(M, _).
+
+%!  action_model_rule(?Model, -Conditions, -Cluster) is nondet.
+%
+%   A learned rule: when every `Observable=Value` of Conditions holds (short names, e.g.
+%   `[objectActedOn='Cup']`), the trajectory is of Cluster (the IRI of the learned cluster
+%   class).
+
+action_model_rule(M, Conds, Cluster) :-
+    model(M, I),
+    hm_rules(I, Rules),
+    member(rule(Conds, Cluster, _, _), Rules).
+
+%!  action_model_cluster(?Model, ?Cluster, -Info) is nondet.
+%
+%   A learned cluster class and its Info: a list of id(Id), size(N) (members at training),
+%   instances(N) (training instances assigned), cohesion(C) (eq. 11) and mean(Trajectory).
+
+action_model_cluster(M, Cluster, Info) :-
+    model(M, I),
+    hm_clusters(I, Cs),
+    (   var(Cluster)
+    ->  member(cluster(Cluster, Info), Cs)
+    ;   hm_resolve(Cluster, CI),
+        member(cluster(CI, Info), Cs)
+    ).
+
+%!  select_trajectory(+Model, +Context, -Cluster, -Trajectory) is det.
+%
+%   Robot use: Context is a list `[objectActedOn='Cup', bodyPartsUsed='LeftHand']` naming the
+%   classes of the observable values (short names, prefixed names or IRIs); Cluster is the
+%   IRI of the selected cluster class and Trajectory its mean trajectory (a list of [X,Y,Z] in
+%   the model's preprocessed frame: end point at the origin, shoulder frame when known).
+
+select_trajectory(M, Context, Cluster, Trajectory) :-
+    must_be(list, Context),
+    hm_select(M, Context, Cluster, Trajectory).
+
+%!  classify_trajectory(+Model, +Trajectory, -Cluster) is det.
+%
+%   Human use: the learned cluster class of Trajectory (a list of [X,Y,Z] as recorded, a
+%   trajectory literal, or an action individual that has one), by CLASSIFYTRAJ.
+
+classify_trajectory(M, T, Cluster) :-
+    hm_classify(M, T, Cluster).
+
+%!  predict_context(+Model, +Trajectory, -Distribution) is det.
+%
+%   Human use: the context a trajectory suggests, as a list `Observable=[Value-P, ...]` of
+%   the value shares among the training instances of its cluster.
+
+predict_context(M, T, D) :-
+    hm_predict(M, T, D).

@@ -1,0 +1,105 @@
+//! The SWI-Prolog foreign library (feature `prolog`): thin predicates over [`crate::kb`].
+//!
+//! Loaded by `prolog/how_models.pl` (which documents the public API); the predicates here are
+//! named `hm_*` and are wrapped there. Every predicate reads its arguments into plain data
+//! ([`term::Pl`]), calls the knowledge base, and builds its answer; every error becomes a Prolog
+//! exception `error(Formal, context(Name/Arity, Message))`:
+//! - `type_error(Type, Culprit)` for a term of the wrong shape;
+//! - `howmodels_error(Kind)` for an error of the library (`Kind` one of `io`, `parse`, `segment`,
+//!   `param`, `model`, `kb`), the message saying what and where.
+//!
+//! The knowledge base is one global behind a lock ([`current`]), opened in memory on first use.
+//! SWI-Prolog calls `install_howmodels` (or `install_libhowmodels` / `install`, by file name)
+//! when it loads the library.
+
+pub mod term;
+mod preds;
+
+use std::sync::{Arc, RwLock};
+
+use swipl::prelude::*;
+
+use crate::error::Error;
+use crate::kb::Kb;
+use term::{atom, compound, put, Bad, Pl};
+
+static KB: RwLock<Option<Arc<Kb>>> = RwLock::new(None);
+
+/// The open knowledge base; an in-memory one is opened if none is.
+pub fn current() -> crate::Result<Arc<Kb>> {
+    if let Some(kb) = KB.read().unwrap_or_else(|e| e.into_inner()).as_ref() {
+        return Ok(kb.clone());
+    }
+    let mut w = KB.write().unwrap_or_else(|e| e.into_inner());
+    if let Some(kb) = w.as_ref() {
+        return Ok(kb.clone());
+    }
+    let kb = Arc::new(Kb::memory()?);
+    *w = Some(kb.clone());
+    Ok(kb)
+}
+
+/// Replaces the open knowledge base (`None` closes it).
+pub fn replace(kb: Option<Kb>) {
+    let old = {
+        let mut w = KB.write().unwrap_or_else(|e| e.into_inner());
+        std::mem::replace(&mut *w, kb.map(Arc::new))
+    };
+    if let Some(old) = old {
+        let _ = old.flush();
+    }
+}
+
+/// Why a predicate failed.
+pub(crate) enum Fail {
+    /// A term of the wrong shape.
+    Bad(Bad, Pl),
+    /// An error of the library.
+    Lib(Error),
+}
+
+impl From<Error> for Fail {
+    fn from(e: Error) -> Self {
+        Fail::Lib(e)
+    }
+}
+
+fn kind(e: &Error) -> &'static str {
+    match e {
+        Error::Io { .. } => "io",
+        Error::Parse { .. } => "parse",
+        Error::Segment { .. } => "segment",
+        Error::Param { .. } => "param",
+        Error::Model(_) => "model",
+        Error::Kb(_) => "kb",
+    }
+}
+
+/// Raises `f` as a Prolog exception from predicate `name/arity`.
+pub(crate) fn raise<C: QueryableContextType>(ctx: &Context<'_, C>, name: &str, arity: i64, f: Fail) -> PrologResult<()> {
+    let (formal, msg) = match f {
+        Fail::Bad(b, culprit) => (compound("type_error", vec![atom(b.expected), culprit]), b.message),
+        Fail::Lib(e) => (compound("howmodels_error", vec![atom(kind(&e))]), e.to_string()),
+    };
+    let ctx_term = compound("context", vec![compound("/", vec![atom(name), Pl::Int(arity)]), Pl::Str(msg)]);
+    let e = put(ctx, &compound("error", vec![formal, ctx_term]))?;
+    ctx.raise_exception(&e)
+}
+
+#[no_mangle]
+/// Entry point SWI-Prolog calls for `howmodels.so`.
+pub extern "C" fn install_howmodels() {
+    preds::register_all();
+}
+
+#[no_mangle]
+/// Entry point SWI-Prolog calls for `libhowmodels.so`.
+pub extern "C" fn install_libhowmodels() {
+    preds::register_all();
+}
+
+#[no_mangle]
+/// Generic entry point.
+pub extern "C" fn install() {
+    preds::register_all();
+}

@@ -1,0 +1,452 @@
+//! The foreign predicates (`hm_*`), wrapped and documented by `prolog/how_models.pl`.
+
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+
+use oxigraph::model::{NamedNode, NamedOrBlankNode, Term as Rdf, Triple};
+use swipl::prelude::*;
+
+use super::term::{atom, compound, number, put, rdf11, rdf_db, read, show, to_arg, Bad, Pl};
+use super::{current, raise, replace, Fail};
+use crate::kb::names::{local_name, resolve_iri, resolve_object, resolve_subject, short, term_local};
+use crate::kb::{Kb, Short, Status};
+use crate::trajectory::{Point, Segment};
+
+type R<T> = std::result::Result<T, Fail>;
+
+fn bad(expected: &'static str, p: &Pl, message: impl Into<String>) -> Fail {
+    Fail::Bad(Bad { expected, message: message.into() }, p.clone())
+}
+
+/// Runs `f` and raises its failure as a Prolog exception of `name/arity`.
+fn run<'a, C: QueryableContextType>(ctx: &'a Context<'a, C>, name: &str, arity: i64, f: impl FnOnce() -> R<Option<Vec<(&'a Term<'a>, Pl)>>>) -> PrologResult<()> {
+    match f() {
+        Ok(None) => Err(PrologError::Failure),
+        Ok(Some(outs)) => {
+            for (t, p) in outs {
+                let v = put(ctx, &p)?;
+                t.unify(&v)?;
+            }
+            Ok(())
+        }
+        Err(e) => raise(ctx, name, arity, e),
+    }
+}
+
+fn arg(p: &Pl) -> R<crate::kb::Arg> {
+    to_arg(p).map_err(|b| Fail::Bad(b, p.clone()))
+}
+
+fn subject(p: &Pl) -> R<NamedOrBlankNode> {
+    Ok(resolve_subject(&arg(p)?)?)
+}
+
+fn iri(p: &Pl) -> R<NamedNode> {
+    Ok(resolve_iri(&arg(p)?)?)
+}
+
+fn object(p: &Pl) -> R<Rdf> {
+    Ok(resolve_object(&arg(p)?)?)
+}
+
+fn text(p: &Pl, what: &'static str) -> R<String> {
+    match p {
+        Pl::Atom(s) | Pl::Str(s) => Ok(s.clone()),
+        _ => Err(bad(what, p, format!("{} is not an atom or string", show(p)))),
+    }
+}
+
+fn triple(s: &Pl, p: &Pl, o: &Pl) -> R<Triple> {
+    for (x, w) in [(s, "subject"), (p, "predicate"), (o, "object")] {
+        if *x == Pl::Var {
+            return Err(Fail::Lib(crate::Error::Kb(format!("the {w} is unbound (owl_assert/owl_retract need ground triples)"))));
+        }
+    }
+    Ok(Triple::new(subject(s)?, iri(p)?, object(o)?))
+}
+
+fn node_pl(s: &NamedOrBlankNode) -> Pl {
+    match s {
+        NamedOrBlankNode::NamedNode(n) => atom(n.as_str()),
+        NamedOrBlankNode::BlankNode(b) => atom(format!("_:{}", b.as_str())),
+    }
+}
+
+fn short_pl(iri: &str) -> Pl {
+    match short(iri) {
+        Short::Name(n) => atom(n),
+        Short::Prefixed(p, l) => compound(":", vec![atom(p), atom(l)]),
+        Short::Iri(i) => atom(i),
+    }
+}
+
+fn points_pl(pts: &[Point]) -> Pl {
+    Pl::List(pts.iter().map(|p| Pl::List(p.iter().map(|v| Pl::Float(*v)).collect())).collect())
+}
+
+/// A trajectory argument: a list of `[X,Y,Z]`, a trajectory literal `Lex^^Type`, or an action
+/// individual that has one.
+fn trajectory(kb: &Kb, p: &Pl) -> R<Segment> {
+    match p {
+        Pl::List(items) => {
+            let mut pts = Vec::with_capacity(items.len());
+            for it in items {
+                match it {
+                    Pl::List(c) if c.len() == 3 => {
+                        let v: Option<Vec<f64>> = c.iter().map(number).collect();
+                        let v = v.ok_or_else(|| bad("trajectory", p, format!("{} is not a point [X,Y,Z] of numbers", show(it))))?;
+                        pts.push([v[0], v[1], v[2]]);
+                    }
+                    _ => return Err(bad("trajectory", p, format!("{} is not a point [X,Y,Z]", show(it)))),
+                }
+            }
+            Ok(Segment::new("query", pts))
+        }
+        Pl::Compound(n, a) if n == "^^" && a.len() == 2 => match &a[0] {
+            Pl::Str(s) | Pl::Atom(s) => Ok(Segment::new("query", crate::kb::compat::parse_trajectory(s)?)),
+            _ => Err(bad("trajectory", p, "a trajectory literal's lexical form must be a string")),
+        },
+        Pl::Atom(_) | Pl::Compound(..) => {
+            let s = subject(p)?;
+            kb.segment_of(&s, None)?
+                .ok_or_else(|| bad("trajectory", p, format!("{} has no howmodels:trajectory", show(p))))
+        }
+        _ => Err(bad("trajectory", p, format!("{} is not a trajectory (a list of [X,Y,Z], a trajectory literal or an action with one)", show(p)))),
+    }
+}
+
+/// `[objectActedOn='Cup', ...]` -> observable local name -> value local name.
+fn context_map(p: &Pl) -> R<BTreeMap<String, String>> {
+    let Pl::List(items) = p else { return Err(bad("list", p, format!("{} is not a list of Observable=Value", show(p)))) };
+    let mut out = BTreeMap::new();
+    for it in items {
+        match it {
+            Pl::Compound(n, a) if n == "=" && a.len() == 2 => {
+                let k = local_name(iri(&a[0])?.as_str()).to_string();
+                let v = term_local(&object(&a[1])?);
+                out.insert(k, v);
+            }
+            _ => return Err(bad("observable_value", it, format!("{} is not Observable=Value", show(it)))),
+        }
+    }
+    Ok(out)
+}
+
+fn status_pl(s: &Status) -> Pl {
+    match s {
+        Status::NotAModel => atom("not_a_model"),
+        Status::Incomplete(m) => compound("incomplete", vec![Pl::List(m.iter().map(|x| Pl::Str(x.clone())).collect())]),
+        Status::NotLearned => atom("not_learned"),
+        Status::Learned { .. } => atom("learned"),
+        Status::Stale => atom("stale"),
+        Status::Failed(m) => compound("failed", vec![Pl::Str(m.clone())]),
+    }
+}
+
+predicates! {
+    semidet fn hm_open_memory(context) {
+        run(context, "kb_open", 1, || {
+            replace(Some(Kb::memory()?));
+            Ok(Some(vec![]))
+        })
+    }
+
+    semidet fn hm_open_directory(context, dir) {
+        let d = read(context, dir)?;
+        run(context, "kb_open", 1, || {
+            let d = text(&d, "directory")?;
+            replace(None);
+            replace(Some(Kb::open(&PathBuf::from(d))?));
+            Ok(Some(vec![]))
+        })
+    }
+
+    semidet fn hm_close(context) {
+        run(context, "kb_close", 0, || {
+            replace(None);
+            Ok(Some(vec![]))
+        })
+    }
+
+    semidet fn hm_features(context, list) {
+        run(context, "kb_feature", 1, || {
+            let mut f = vec![atom("prolog")];
+            if crate::kb::PERSISTENT {
+                f.push(atom("rocksdb"));
+            }
+            Ok(Some(vec![(list, Pl::List(f))]))
+        })
+    }
+
+    semidet fn hm_location(context, loc) {
+        run(context, "kb_location", 1, || {
+            let kb = current()?;
+            let l = match kb.location() {
+                crate::kb::Location::Memory => atom("memory"),
+                crate::kb::Location::Directory(d) => compound("directory", vec![atom(d.display().to_string())]),
+            };
+            Ok(Some(vec![(loc, l)]))
+        })
+    }
+
+    semidet fn hm_assert(context, s, p, o) {
+        let (s, p, o) = (read(context, s)?, read(context, p)?, read(context, o)?);
+        run(context, "owl_assert", 3, || {
+            let t = triple(&s, &p, &o)?;
+            current()?.assert_triple(&t)?;
+            Ok(Some(vec![]))
+        })
+    }
+
+    semidet fn hm_retract(context, s, p, o) {
+        let (s, p, o) = (read(context, s)?, read(context, p)?, read(context, o)?);
+        run(context, "owl_retract", 3, || {
+            let t = triple(&s, &p, &o)?;
+            current()?.retract_triple(&t)?;
+            Ok(Some(vec![]))
+        })
+    }
+
+    semidet fn hm_has(context, s, p, o, list) {
+        let (s, p, o) = (read(context, s)?, read(context, p)?, read(context, o)?);
+        run(context, "owl_has", 3, || {
+            let ground = |x: &Pl| !matches!(x, Pl::Var) && !contains_var(x);
+            let s = if ground(&s) { Some(subject(&s)?) } else { None };
+            let p = if ground(&p) { Some(iri(&p)?) } else { None };
+            let o = if ground(&o) { Some(object(&o)?) } else { None };
+            let ts = current()?.triples(s.as_ref(), p.as_ref(), o.as_ref())?;
+            let l = ts.iter().map(|t| compound("t", vec![node_pl(&t.subject), atom(t.predicate.as_str()), rdf11(&t.object)])).collect();
+            Ok(Some(vec![(list, Pl::List(l))]))
+        })
+    }
+
+    semidet fn hm_resolve(context, name, out) {
+        let n = read(context, name)?;
+        run(context, "kb_short", 2, || {
+            let t = object(&n)?;
+            Ok(Some(vec![(out, rdf11(&t))]))
+        })
+    }
+
+    semidet fn hm_short(context, iri_t, out) {
+        let i = read(context, iri_t)?;
+        run(context, "kb_short", 2, || {
+            let i = text(&i, "iri")?;
+            Ok(Some(vec![(out, short_pl(&i))]))
+        })
+    }
+
+    semidet fn hm_len(context, n) {
+        run(context, "kb_size", 1, || {
+            let len = current()?.len()?;
+            Ok(Some(vec![(n, Pl::Int(len as i64))]))
+        })
+    }
+
+    semidet fn hm_load(context, file, n) {
+        let f = read(context, file)?;
+        run(context, "kb_load", 1, || {
+            let f = text(&f, "file")?;
+            let k = current()?.load(&PathBuf::from(f))?;
+            Ok(Some(vec![(n, Pl::Int(k as i64))]))
+        })
+    }
+
+    semidet fn hm_save(context, file, n) {
+        let f = read(context, file)?;
+        run(context, "kb_save", 1, || {
+            let f = text(&f, "file")?;
+            let k = current()?.save(&PathBuf::from(f))?;
+            Ok(Some(vec![(n, Pl::Int(k as i64))]))
+        })
+    }
+
+    semidet fn hm_sparql(context, query, rows) {
+        let q = read(context, query)?;
+        run(context, "kb_sparql", 2, || {
+            let q = text(&q, "text")?;
+            let r = current()?.sparql_select(&q)?;
+            let l = r
+                .rows
+                .iter()
+                .map(|row| compound("row", row.iter().map(|v| v.as_ref().map(rdf11).unwrap_or_else(|| atom("$null$"))).collect()))
+                .collect();
+            Ok(Some(vec![(rows, Pl::List(l))]))
+        })
+    }
+
+    semidet fn hm_triples_db(context, list) {
+        run(context, "kb_to_rdf_db", 0, || {
+            let ts = current()?.triples(None, None, None)?;
+            let l = ts.iter().map(|t| compound("t", vec![node_pl(&t.subject), atom(t.predicate.as_str()), rdf_db(&t.object)])).collect();
+            Ok(Some(vec![(list, Pl::List(l))]))
+        })
+    }
+
+    semidet fn hm_load_segments(context, file, n) {
+        let f = read(context, file)?;
+        run(context, "kb_load_segments", 1, || {
+            let f = text(&f, "file")?;
+            let segs = crate::io::segments::read_segments(&PathBuf::from(f))?;
+            let k = crate::kb::actions::assert_segments(&*current()?, &segs)?;
+            Ok(Some(vec![(n, Pl::Int(k as i64))]))
+        })
+    }
+
+    semidet fn hm_load_tum(context, dir, n) {
+        let d = read(context, dir)?;
+        run(context, "kb_load_tum", 1, || {
+            let d = text(&d, "directory")?;
+            let segs = load_tum(&PathBuf::from(d))?;
+            let k = crate::kb::actions::assert_segments(&*current()?, &segs)?;
+            Ok(Some(vec![(n, Pl::Int(k as i64))]))
+        })
+    }
+
+    semidet fn hm_models(context, list) {
+        run(context, "action_model_status", 2, || {
+            let ms = current()?.models()?;
+            Ok(Some(vec![(list, Pl::List(ms.iter().map(|m| atom(m.as_str())).collect()))]))
+        })
+    }
+
+    semidet fn hm_status(context, model, status) {
+        let m = read(context, model)?;
+        run(context, "action_model_status", 2, || {
+            let m = iri(&m)?;
+            let s = current()?.status(&m)?;
+            Ok(Some(vec![(status, status_pl(&s))]))
+        })
+    }
+
+    semidet fn hm_learn(context, model, status) {
+        let m = read(context, model)?;
+        run(context, "action_model_learn", 1, || {
+            let m = iri(&m)?;
+            let s = current()?.learn(&m)?;
+            Ok(Some(vec![(status, status_pl(&s))]))
+        })
+    }
+
+    semidet fn hm_rules(context, model, list) {
+        let m = read(context, model)?;
+        run(context, "action_model_rule", 3, || {
+            let m = iri(&m)?;
+            let rules = current()?.rules(&m)?;
+            let l = rules
+                .iter()
+                .map(|r| {
+                    let conds = r.conditions.iter().map(|(o, v)| compound("=", vec![atom(o), atom(v)])).collect();
+                    compound("rule", vec![Pl::List(conds), atom(r.cluster_class.as_str()), Pl::Int(r.support as i64), Pl::Float(r.confidence)])
+                })
+                .collect();
+            Ok(Some(vec![(list, Pl::List(l))]))
+        })
+    }
+
+    semidet fn hm_clusters(context, model, list) {
+        let m = read(context, model)?;
+        run(context, "action_model_cluster", 3, || {
+            let m = iri(&m)?;
+            let cs = current()?.clusters(&m)?;
+            let l = cs
+                .iter()
+                .map(|c| {
+                    let info = Pl::List(vec![
+                        compound("id", vec![Pl::Int(c.id as i64)]),
+                        compound("size", vec![Pl::Int(c.size as i64)]),
+                        compound("instances", vec![Pl::Int(c.instances as i64)]),
+                        compound("cohesion", vec![Pl::Float(c.cohesion)]),
+                        compound("mean", vec![points_pl(&c.centroid)]),
+                    ]);
+                    compound("cluster", vec![atom(c.class.as_str()), info])
+                })
+                .collect();
+            Ok(Some(vec![(list, Pl::List(l))]))
+        })
+    }
+
+    semidet fn hm_select(context, model, ctx_t, cluster, traj) {
+        let (m, c) = (read(context, model)?, read(context, ctx_t)?);
+        run(context, "select_trajectory", 4, || {
+            let m = iri(&m)?;
+            let c = context_map(&c)?;
+            let sel = current()?.select(&m, &c)?;
+            Ok(Some(vec![(cluster, atom(sel.class.as_str())), (traj, points_pl(&sel.trajectory))]))
+        })
+    }
+
+    semidet fn hm_classify(context, model, traj, cluster) {
+        let (m, t) = (read(context, model)?, read(context, traj)?);
+        run(context, "classify_trajectory", 3, || {
+            let kb = current()?;
+            let m = iri(&m)?;
+            let seg = trajectory(&kb, &t)?;
+            let (_, class) = kb.classify(&m, &seg)?;
+            Ok(Some(vec![(cluster, atom(class.as_str()))]))
+        })
+    }
+
+    semidet fn hm_predict(context, model, traj, dist) {
+        let (m, t) = (read(context, model)?, read(context, traj)?);
+        run(context, "predict_context", 3, || {
+            let kb = current()?;
+            let m = iri(&m)?;
+            let seg = trajectory(&kb, &t)?;
+            let d = kb.predict_context(&m, &seg)?;
+            let l = d
+                .iter()
+                .map(|(o, vals)| {
+                    let vs = vals.iter().map(|(v, p)| compound("-", vec![atom(v), Pl::Float(*p)])).collect();
+                    compound("=", vec![atom(o), Pl::List(vs)])
+                })
+                .collect();
+            Ok(Some(vec![(dist, Pl::List(l))]))
+        })
+    }
+}
+
+fn contains_var(p: &Pl) -> bool {
+    match p {
+        Pl::Var => true,
+        Pl::Compound(_, a) | Pl::List(a) => a.iter().any(contains_var),
+        _ => false,
+    }
+}
+
+/// The TUM Kitchen layout -> segments. Wiring point for `howmodels::io::tum` (being written
+/// elsewhere): replace the body with its loader.
+fn load_tum(dir: &std::path::Path) -> crate::Result<Vec<Segment>> {
+    Err(crate::Error::Kb(format!(
+        "kb_load_tum({}): the TUM loader (howmodels::io::tum) is not wired into this build yet",
+        dir.display()
+    )))
+}
+
+pub(super) fn register_all() {
+    register_hm_open_memory();
+    register_hm_open_directory();
+    register_hm_close();
+    register_hm_features();
+    register_hm_location();
+    register_hm_assert();
+    register_hm_retract();
+    register_hm_has();
+    register_hm_resolve();
+    register_hm_short();
+    register_hm_len();
+    register_hm_load();
+    register_hm_save();
+    register_hm_sparql();
+    register_hm_triples_db();
+    register_hm_load_segments();
+    register_hm_load_tum();
+    register_hm_models();
+    register_hm_status();
+    register_hm_learn();
+    register_hm_rules();
+    register_hm_clusters();
+    register_hm_select();
+    register_hm_classify();
+    register_hm_predict();
+}

@@ -1,0 +1,234 @@
+//! A plain Rust picture of a Prolog term ([`Pl`]), read from and written to swipl-rs terms, and
+//! the conversions between it and the knowledge base's types. Nothing here knows the store.
+
+use oxigraph::model::Term as Rdf;
+use swipl::prelude::*;
+
+use crate::kb::vocab::xsd;
+use crate::kb::Arg;
+
+/// A Prolog term as data.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Pl {
+    /// An unbound variable.
+    Var,
+    /// An atom (`[]` included, as the empty list).
+    Atom(String),
+    /// A string.
+    Str(String),
+    /// An integer that fits in i64.
+    Int(i64),
+    /// A float.
+    Float(f64),
+    /// A compound `name(args...)`.
+    Compound(String, Vec<Pl>),
+    /// A proper list.
+    List(Vec<Pl>),
+}
+
+/// Why a term could not be read or converted: the culprit's text and the expected type.
+#[derive(Debug)]
+pub struct Bad {
+    /// The ISO type (`rdf_term`, `trajectory`, ...).
+    pub expected: &'static str,
+    /// What is wrong.
+    pub message: String,
+}
+
+fn bad(expected: &'static str, message: impl Into<String>) -> Bad {
+    Bad { expected, message: message.into() }
+}
+
+/// Reads a term (deeply).
+pub fn read<C: QueryableContextType>(ctx: &Context<'_, C>, t: &Term) -> PrologResult<Pl> {
+    Ok(match t.term_type() {
+        TermType::Variable => Pl::Var,
+        TermType::Atom => Pl::Atom(t.get_atom_name(|s| s.unwrap_or_default().to_string())?),
+        TermType::Nil => Pl::List(vec![]),
+        TermType::String => Pl::Str(t.get_str(|s| s.unwrap_or_default().to_string())?),
+        TermType::Integer => match t.get::<i64>() {
+            Ok(i) => Pl::Int(i),
+            Err(_) => Pl::Compound("$bigint".into(), vec![]),
+        },
+        TermType::Float => Pl::Float(t.get::<f64>()?),
+        TermType::ListPair => {
+            let mut items = Vec::new();
+            let mut cur = Pl::Compound("[|]".into(), ctx.compound_terms_vec(t)?.iter().map(|a| read(ctx, a)).collect::<PrologResult<_>>()?);
+            loop {
+                match cur {
+                    Pl::Compound(ref n, ref mut a) if n == "[|]" && a.len() == 2 => {
+                        let tail = a.pop().expect("2 args");
+                        items.push(a.pop().expect("2 args"));
+                        cur = tail;
+                    }
+                    Pl::List(rest) => {
+                        items.extend(rest);
+                        return Ok(Pl::List(items));
+                    }
+                    other => {
+                        // A partial list: keep it as a compound so that callers reject it.
+                        items.push(other);
+                        return Ok(Pl::Compound("$partial_list".into(), items));
+                    }
+                }
+            }
+        }
+        TermType::CompoundTerm => {
+            let f: Functor = t.get()?;
+            let args = ctx.compound_terms_vec(t)?.iter().map(|a| read(ctx, a)).collect::<PrologResult<_>>()?;
+            Pl::Compound(f.name_string(), args)
+        }
+        _ => Pl::Compound("$unsupported".into(), vec![]),
+    })
+}
+
+/// Builds a new term holding `p`.
+pub fn put<'a, C: QueryableContextType>(ctx: &'a Context<'a, C>, p: &Pl) -> PrologResult<Term<'a>> {
+    let t = ctx.new_term_ref();
+    match p {
+        Pl::Var => {}
+        Pl::Atom(a) => t.unify(atomable(a.as_str()))?,
+        Pl::Str(s) => t.unify(s.as_str())?,
+        Pl::Int(i) => t.unify(*i)?,
+        Pl::Float(f) => t.unify(*f)?,
+        Pl::Compound(name, args) => {
+            let arity = u16::try_from(args.len()).map_err(|_| PrologError::Failure)?;
+            t.unify(Functor::new(atomable(name.as_str()), arity))?;
+            for (i, a) in args.iter().enumerate() {
+                let sub = put(ctx, a)?;
+                t.unify_arg(i + 1, &sub)?;
+            }
+        }
+        Pl::List(items) => {
+            let subs: Vec<Term> = items.iter().map(|a| put(ctx, a)).collect::<PrologResult<_>>()?;
+            t.unify(subs.as_slice())?;
+        }
+    }
+    Ok(t)
+}
+
+/// Shorthands.
+pub fn atom(s: impl Into<String>) -> Pl {
+    Pl::Atom(s.into())
+}
+/// `name(args)`.
+pub fn compound(name: &str, args: Vec<Pl>) -> Pl {
+    Pl::Compound(name.into(), args)
+}
+
+fn flat_name(p: &Pl) -> Option<String> {
+    match p {
+        Pl::Atom(a) => Some(a.clone()),
+        Pl::Int(i) => Some(i.to_string()),
+        Pl::Compound(n, a) if n == "-" && a.len() == 2 => Some(format!("{}-{}", flat_name(&a[0])?, flat_name(&a[1])?)),
+        _ => None,
+    }
+}
+
+fn lexical(p: &Pl) -> Option<String> {
+    match p {
+        Pl::Atom(a) | Pl::Str(a) => Some(a.clone()),
+        Pl::Int(i) => Some(i.to_string()),
+        Pl::Float(f) => Some(format!("{f:?}")),
+        _ => None,
+    }
+}
+
+/// Sorts a Prolog term into a knowledge-base argument (see `kb::names` for the resolution).
+/// `Var` is not an argument: callers treat it as "any".
+pub fn to_arg(p: &Pl) -> Result<Arg, Bad> {
+    let e = || bad("rdf_term", format!("{} is not a name, IRI or literal", show(p)));
+    Ok(match p {
+        Pl::Atom(a) => Arg::Atom(a.clone()),
+        Pl::Str(s) => Arg::Str(s.clone()),
+        Pl::Int(i) => Arg::Int(*i),
+        Pl::Float(f) => Arg::Float(*f),
+        Pl::Compound(n, a) if n == ":" && a.len() == 2 => match (&a[0], &a[1]) {
+            (Pl::Atom(p), Pl::Atom(l)) => Arg::Prefixed(p.clone(), l.clone()),
+            (Pl::Atom(p), other) => Arg::Prefixed(p.clone(), flat_name(other).ok_or_else(e)?),
+            _ => return Err(e()),
+        },
+        Pl::Compound(n, a) if n == "-" && a.len() == 2 => Arg::Atom(flat_name(p).ok_or_else(e)?),
+        Pl::Compound(n, a) if n == "^^" && a.len() == 2 => Arg::Typed(lexical(&a[0]).ok_or_else(e)?, Box::new(to_arg(&a[1])?)),
+        Pl::Compound(n, a) if n == "@" && a.len() == 2 => match (&a[0], &a[1]) {
+            (Pl::Str(s) | Pl::Atom(s), Pl::Atom(l)) => Arg::Lang(s.clone(), l.clone()),
+            _ => return Err(e()),
+        },
+        Pl::Compound(n, a) if n == "literal" && a.len() == 1 => match &a[0] {
+            Pl::Compound(k, b) if k == "type" && b.len() == 2 => Arg::Typed(lexical(&b[1]).ok_or_else(e)?, Box::new(to_arg(&b[0])?)),
+            Pl::Compound(k, b) if k == "lang" && b.len() == 2 => match (&b[0], lexical(&b[1])) {
+                (Pl::Atom(l), Some(v)) => Arg::Lang(v, l.clone()),
+                _ => return Err(e()),
+            },
+            other => Arg::Str(lexical(other).ok_or_else(e)?),
+        },
+        _ => return Err(e()),
+    })
+}
+
+/// A short readable rendering for messages.
+pub fn show(p: &Pl) -> String {
+    match p {
+        Pl::Var => "_".into(),
+        Pl::Atom(a) => format!("'{a}'"),
+        Pl::Str(s) => format!("{s:?}"),
+        Pl::Int(i) => i.to_string(),
+        Pl::Float(f) => format!("{f:?}"),
+        Pl::Compound(n, a) => format!("{n}({})", a.iter().map(show).collect::<Vec<_>>().join(",")),
+        Pl::List(a) => format!("[{}]", a.iter().map(show).collect::<Vec<_>>().join(",")),
+    }
+}
+
+/// An RDF term as SWI's `library(semweb/rdf11)` writes it: IRIs and blank nodes (`_:id`) as
+/// atoms, literals as `Value^^Type` (numbers and booleans as Prolog numbers / atoms, everything
+/// else as strings) or `"text"@lang`.
+pub fn rdf11(t: &Rdf) -> Pl {
+    match t {
+        Rdf::NamedNode(n) => atom(n.as_str()),
+        Rdf::BlankNode(b) => atom(format!("_:{}", b.as_str())),
+        Rdf::Literal(l) => {
+            if let Some(lang) = l.language() {
+                return compound("@", vec![Pl::Str(l.value().into()), atom(lang)]);
+            }
+            let dt = l.datatype().as_str();
+            let v = l.value();
+            let value = match dt {
+                xsd::INTEGER | xsd::INT | xsd::LONG | xsd::NON_NEGATIVE_INTEGER => v.trim().parse::<i64>().map(Pl::Int).unwrap_or_else(|_| Pl::Str(v.into())),
+                xsd::DOUBLE | xsd::FLOAT | xsd::DECIMAL => v.trim().parse::<f64>().map(Pl::Float).unwrap_or_else(|_| Pl::Str(v.into())),
+                xsd::BOOLEAN if v == "true" || v == "false" => atom(v),
+                _ => Pl::Str(v.into()),
+            };
+            compound("^^", vec![value, atom(dt)])
+        }
+        #[allow(unreachable_patterns)]
+        other => Pl::Str(other.to_string()),
+    }
+}
+
+/// An RDF term as `library(semweb/rdf_db)` stores it: resources as atoms, literals as
+/// `literal(Lex)`, `literal(type(Type, Lex))` or `literal(lang(Lang, Lex))` with atom lexicals.
+pub fn rdf_db(t: &Rdf) -> Pl {
+    match t {
+        Rdf::Literal(l) => {
+            let lex = atom(l.value());
+            let inner = if let Some(lang) = l.language() {
+                compound("lang", vec![atom(lang), lex])
+            } else if l.datatype().as_str() == xsd::STRING {
+                lex
+            } else {
+                compound("type", vec![atom(l.datatype().as_str()), lex])
+            };
+            compound("literal", vec![inner])
+        }
+        other => rdf11(other),
+    }
+}
+
+/// A number as f64.
+pub fn number(p: &Pl) -> Option<f64> {
+    match p {
+        Pl::Int(i) => Some(*i as f64),
+        Pl::Float(f) => Some(*f),
+        _ => None,
+    }
+}
