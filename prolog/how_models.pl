@@ -21,7 +21,9 @@
             action_model_cluster/3,     % ?Model, ?Cluster, -Info
             select_trajectory/4,        % +Model, +Context, -Cluster, -Trajectory
             classify_trajectory/3,      % +Model, +Trajectory, -Cluster
-            predict_context/3           % +Model, +Trajectory, -Distribution
+            predict_context/3,          % +Model, +Trajectory, -Distribution
+            op(110, xfx, @),            % as library(semweb/rdf11)
+            op(650, xfx, ^^)
           ]).
 :- use_module(library(lists)).
 :- use_module(library(option)).
@@ -84,7 +86,9 @@ Subjects, predicates and objects may be given as
     `objectActedOn`, `bodyPartsUsed`, `startTime`, ...). Any other short name is an individual
     of the instance namespace `http://howmodels.org/kb/instance#` (so `reachTrajModel` and
     `reachTraj` of the listing live there);
-  - a term `A-B` (the listing's `trajectory-Mean`) is the short name `'A-B'`;
+  - a term `A-B` (the listing's `trajectory-Mean`) is the short name `'A-B'`. Written
+    verbatim in Prolog source, the listing's `Mean` is a variable: a term `A-Var` with Var
+    unbound is read as `A-Mean` (so the listing works as printed);
   - prefixed names `Prefix:Local` with a prefix among `rdf`, `rdfs`, `owl`, `xsd`, `knowrob`,
     `actionmodel` (alias `am`), `howmodels` (alias `hm`) and `inst` (also as one atom
     `'knowrob:Cup'`);
@@ -248,7 +252,11 @@ owl_has(S, P, O) :-
     bind(O, O1).
 
 bind(X, Y) :-
-    (   ground(X)
+    (   var(X)
+    ->  X = Y
+    ;   ground(X)
+    ->  true
+    ;   X = _-V, var(V)                 % the listing's trajectory-Mean: a name
     ->  true
     ;   X = Y
     ).

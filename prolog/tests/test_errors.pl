@@ -1,0 +1,60 @@
+:- module(test_errors, []).
+:- use_module(library(plunit)).
+:- use_module('../how_models').
+
+/** <module> Bad terms and bad input raise exceptions; the process keeps running */
+
+:- begin_tests(errors, [setup(kb_open([])), cleanup(kb_close)]).
+
+test(unbound_triple, [throws(error(howmodels_error(kb), context(owl_assert/3, _)))]) :-
+    owl_assert(_, type, 'Cup').
+
+test(compound_subject, [throws(error(type_error(rdf_term, f(x)), _))]) :-
+    owl_assert(f(x), type, 'Cup').
+
+test(literal_subject, [throws(error(howmodels_error(kb), _))]) :-
+    owl_assert("text", type, 'Cup').
+
+test(bad_language_tag, [throws(error(howmodels_error(kb), _))]) :-
+    owl_assert(x, label, "a"@'not a tag').
+
+test(unknown_model, [throws(error(howmodels_error(model), _))]) :-
+    select_trajectory(noSuchModel, [], _, _).
+
+test(bad_trajectory, [throws(error(type_error(trajectory, _), _))]) :-
+    owl_assert(m, type, 'ActionModel'),
+    classify_trajectory(m, [[a, b, c]], _).
+
+test(bad_context, [throws(error(type_error(observable_value, foo), _))]) :-
+    select_trajectory(m, [foo], _, _).
+
+test(bad_sparql, [throws(error(howmodels_error(kb), _))]) :-
+    kb_sparql("SELECT WHERE {", _).
+
+test(bad_file_format, [throws(error(howmodels_error(kb), _))]) :-
+    tmp_file_stream(text, F0, S), close(S),
+    atom_concat(F0, '.doc', F),
+    kb_save(F).
+
+test(syntax_error_in_file, [throws(error(howmodels_error(kb), _))]) :-
+    tmp_file_stream(text, F0, S0), close(S0),
+    atom_concat(F0, '.ttl', F),
+    setup_call_cleanup(open(F, write, S), format(S, "<a> <b> .~n", []), close(S)),
+    kb_load(F).
+
+test(bad_segments_file, [throws(error(howmodels_error(parse), context(_, Msg)))]) :-
+    tmp_file_stream(text, F, S0), close(S0),
+    setup_call_cleanup(open(F, write, S), format(S, "{\"id\": 3}~n", []), close(S)),
+    catch(kb_load_segments(F), E, (E = error(_, context(_, Msg)), string(Msg), throw(E))).
+
+test(persistent_without_feature, [nondet, condition(\+ kb_feature(rocksdb))]) :-
+    tmp_file_stream(text, D, S), close(S), delete_file(D),
+    catch(kb_open([directory(D)]), error(howmodels_error(kb), context(_, Msg)), true),
+    sub_string(Msg, _, _, _, "rocksdb"),
+    kb_open([]).
+
+test(still_running_after_errors) :-
+    owl_assert(alive, type, 'Cup'),
+    owl_has(alive, type, _).
+
+:- end_tests(errors).

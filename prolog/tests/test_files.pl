@@ -1,0 +1,109 @@
+:- module(test_files, []).
+:- use_module(library(plunit)).
+:- use_module(library(process)).
+:- use_module(library(readutil)).
+:- use_module(library(semweb/rdf_db)).
+:- use_module('../how_models').
+:- use_module(gen_segments).
+
+/** <module> Files: save / load round trips, rdf_save/2 output, rdf_db, the TBox beside KnowRob */
+
+tmp_with_ext(Ext, File) :-
+    tmp_file_stream(text, F0, S), close(S),
+    file_name_extension(F0, Ext, File).
+
+%   Triples a fresh swipl finds in File with plain rdf_load/1 (library(semweb/turtle) loaded,
+%   which rdf_load/1 needs for Turtle; RDF/XML needs nothing).
+fresh_swipl_count(File, N) :-
+    current_prolog_flag(executable, Exe),
+    format(atom(Goal), "use_module(library(semweb/rdf_db)), use_module(library(semweb/turtle)), rdf_load('~w'), rdf_statistics(triples(N)), format('~~w~~n', [N]), halt", [File]),
+    process_create(Exe, ['-q', '-g', Goal, '-t', 'halt(1)'], [stdout(pipe(Out)), process(Pid)]),
+    read_line_to_string(Out, Line),
+    close(Out),
+    process_wait(Pid, exit(0)),
+    number_string(N, Line).
+
+learned_kb :-
+    kb_open([]),
+    tmp_file_stream(text, File, S), close(S),
+    write_reaching_segments(File, 8),
+    kb_load_segments(File),
+    paper_listing,
+    action_model_status(reachTrajModel, learned).
+
+:- begin_tests(files, [cleanup(kb_close)]).
+
+test(save_load_round_trip, [forall(member(Ext, [ttl, nt, rdf]))]) :-
+    learned_kb,
+    kb_size(N),
+    tmp_with_ext(Ext, F),
+    kb_save(F),
+    kb_open([]),
+    kb_load(F),
+    kb_size(N),
+    action_model_status(reachTrajModel, learned).
+
+test(fresh_swipl_rdf_load, [forall(member(Ext, [rdf, ttl]))]) :-
+    learned_kb,
+    kb_size(N),
+    tmp_with_ext(Ext, F),
+    kb_save(F),
+    fresh_swipl_count(F, M),
+    M =:= N.
+
+test(reads_rdf_save_output, [nondet]) :-
+    rdf_retractall(_, _, _, swi_written),
+    rdf_assert('http://ias.cs.tum.edu/kb/knowrob.owl#cup_3',
+               'http://www.w3.org/1999/02/22-rdf-syntax-ns#type',
+               'http://ias.cs.tum.edu/kb/knowrob.owl#Cup', swi_written),
+    rdf_assert('http://ias.cs.tum.edu/kb/knowrob.owl#cup_3',
+               'http://www.w3.org/2000/01/rdf-schema#label',
+               literal(lang(en, 'a cup & a "quote"')), swi_written),
+    tmp_with_ext(rdf, F),
+    rdf_save(F, [graph(swi_written)]),
+    rdf_retractall(_, _, _, swi_written),
+    read_file_to_string(F, Text, []),
+    sub_string(Text, _, _, _, "<!ENTITY"),
+    kb_open([]),
+    kb_load(F),
+    owl_has(knowrob:cup_3, type, 'Cup'),
+    owl_has(knowrob:cup_3, label, L),
+    L == "a cup & a \"quote\""@en.
+
+test(kb_to_rdf_db, [nondet]) :-
+    learned_kb,
+    kb_to_rdf_db,
+    rdf_has('http://howmodels.org/kb/instance#Reaching_1',
+            'http://www.w3.org/1999/02/22-rdf-syntax-ns#type',
+            'http://ias.cs.tum.edu/kb/knowrob.owl#Reaching'),
+    rdf_has(M, 'http://ias.cs.tum.edu/kb/actionmodel.owl#observable',
+            'http://ias.cs.tum.edu/kb/knowrob.owl#objectActedOn'),
+    M == 'http://howmodels.org/kb/instance#reachTrajModel',
+    rdf_has(C, 'http://www.w3.org/2000/01/rdf-schema#subClassOf',
+            'http://howmodels.org/ontology/howmodels.owl#TrajectoryCluster'),
+    atom(C),
+    rdf_has('http://howmodels.org/kb/instance#Reaching_1',
+            'http://howmodels.org/ontology/howmodels.owl#trajectory',
+            literal(type('http://howmodels.org/ontology/howmodels.owl#trajectory', _))),
+    kb_size(N),
+    rdf_statistics(triples_by_graph(howmodels, N)).
+
+test(tbox_loads_beside_knowrob, [nondet, condition(exists_file('/work/shared/ontologies/knowrob.owl'))]) :-
+    module_property(how_models, file(ModFile)),
+    file_directory_name(ModFile, PlDir),
+    file_directory_name(PlDir, Root),
+    atomic_list_concat([Root, owl, 'howmodels.owl'], /, TBox),
+    rdf_load(TBox, [graph(hm_tbox)]),
+    rdf_load('/work/shared/ontologies/knowrob.owl', [graph(knowrob)]),
+    rdf_has('http://ias.cs.tum.edu/kb/actionmodel.owl#ActionModel',
+            'http://www.w3.org/1999/02/22-rdf-syntax-ns#type',
+            'http://www.w3.org/2002/07/owl#Class'),
+    rdf_has('http://ias.cs.tum.edu/kb/knowrob.owl#Reaching',
+            'http://www.w3.org/2000/01/rdf-schema#subClassOf', _),
+    kb_open([]),
+    kb_load(TBox),
+    kb_load('/work/shared/ontologies/knowrob.owl'),
+    owl_has('Reaching', subClassOf, _),
+    owl_has('ActionModel', type, 'Class').
+
+:- end_tests(files).
