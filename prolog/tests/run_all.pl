@@ -17,6 +17,12 @@
               ], [if(not_loaded)]).
 
 main :-
+    \+ catch(how_models:kb_size(_), _, fail),
+    !,
+    format("the foreign library could not be loaded (see the errors above)~n"),
+    format("0 passed, 1 failed~n"),
+    halt(1).
+main :-
     (   how_models:kb_feature(rocksdb)
     ->  true
     ;   format("NOTE: the library was built without the cargo feature rocksdb: the persistence tests are skipped~n")
@@ -27,5 +33,9 @@ main :-
         Failed is S.failed + S.failed_assertions + S.sto
     ;   Passed = 0, Failed = 1
     ),
-    format("~d passed, ~d failed~n", [Passed, Failed]),
-    (   Failed =:= 0 -> halt(0) ; halt(1) ).
+    (   Passed + Failed =:= 0
+    ->  format("no tests ran~n"), Failed1 = 1
+    ;   Failed1 = Failed
+    ),
+    format("~d passed, ~d failed~n", [Passed, Failed1]),
+    (   Failed1 =:= 0 -> halt(0) ; halt(1) ).
