@@ -89,5 +89,5 @@ test(new_data_makes_stale_then_relearns) :-
 
 points_lex(Pts, Lex) :-
     maplist([[X,Y,Z], S]>>format(string(S), "~w ~w ~w", [X,Y,Z]), Pts, Ss),
-    atomic_list_concat(Ss, ';', A),
+    atomic_list_concat(Ss, ', ', A),
     atom_string(A, Lex).

@@ -175,18 +175,19 @@ impl ActionModel {
     /// instances of `cluster`, e.g. `P(objectActedOn = Cup | cluster 4)`. Empty for a cluster
     /// without training instances.
     pub fn predict(&self, cluster: usize) -> BTreeMap<String, BTreeMap<String, f64>> {
-        let mut out: BTreeMap<String, BTreeMap<String, f64>> = BTreeMap::new();
-        let total: usize = self.table.iter().map(|r| r.counts.get(&cluster).copied().unwrap_or(0)).sum();
-        if total == 0 {
-            return out;
-        }
+        let mut counts: BTreeMap<&str, BTreeMap<&str, usize>> = BTreeMap::new();
+        let mut total = 0;
         for row in &self.table {
             let Some(&c) = row.counts.get(&cluster) else { continue };
+            total += c;
             for (o, v) in &row.values {
-                *out.entry(o.clone()).or_default().entry(v.clone()).or_default() += c as f64 / total as f64;
+                *counts.entry(o).or_default().entry(v).or_default() += c;
             }
         }
-        out
+        counts
+            .into_iter()
+            .map(|(o, vs)| (o.to_string(), vs.into_iter().map(|(v, c)| (v.to_string(), c as f64 / total as f64)).collect()))
+            .collect()
     }
 
     /// Training instances per cluster.
@@ -215,6 +216,24 @@ impl ActionModel {
             )));
         }
         m.spec.validate()?;
+        m.check().map_err(|e| Error::Model(format!("{file}: {e}")))?;
         Ok(m)
+    }
+
+    /// Consistency of a loaded model: every table row gives one value per observable, in the
+    /// spec's order, and every rule condition names an observable.
+    fn check(&self) -> std::result::Result<(), String> {
+        let obs = &self.spec.observables;
+        for (i, row) in self.table.iter().enumerate() {
+            if row.values.len() != obs.len() || row.values.iter().zip(obs).any(|((o, _), s)| o != s) {
+                return Err(format!("table row {}: its values do not follow the observables {obs:?}", i + 1));
+            }
+        }
+        for (i, r) in self.rules.iter().enumerate() {
+            if let Some((o, _)) = r.conditions.iter().find(|(o, _)| !obs.contains(o)) {
+                return Err(format!("rule {}: `{o}` is not an observable", i + 1));
+            }
+        }
+        Ok(())
     }
 }

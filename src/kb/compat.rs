@@ -2,45 +2,27 @@
 //! of the learner, the OWL writer and the trajectory literal goes through this file, so that the
 //! knowledge base builds and is tested before those land, and wiring them is local to here.
 //!
-//! The learner is `gram::learn`. Until `kb::owl` and `kb::literal` land, the stand-ins below are
-//! used: a trajectory literal of `x y z` triples separated by `;`, and a minimal OWL rendering of
-//! the learned clusters and rules.
+//! The learner is `gram::learn`, the OWL form and the trajectory literal are `kb::owl`'s.
+
+use std::collections::HashMap;
 
 use oxigraph::model::{BlankNode, Literal, NamedNode, NamedOrBlankNode, Term, Triple};
 
-use super::names::{in_ns, sanitize_local};
-use super::vocab::{howmodels, knowrob, owl, rdf, rdfs, xsd};
+use super::names::local_name;
+use super::vocab::{actionmodel, howmodels, rdfs};
 use crate::cluster::ClusterModel;
 use crate::error::{Error, Result};
 use crate::gram::{Instance, LearnParams, Spec};
 use crate::trajectory::Point;
 
-/// The lexical form of a trajectory literal (datatype [`howmodels::TRAJECTORY`]).
+/// The lexical form of a trajectory literal (datatype [`howmodels::TRAJECTORY`]): `kb::owl`'s.
 pub fn format_trajectory(points: &[Point]) -> String {
-    let mut s = String::with_capacity(points.len() * 30);
-    for (i, p) in points.iter().enumerate() {
-        if i > 0 {
-            s.push(';');
-        }
-        s.push_str(&format!("{} {} {}", p[0], p[1], p[2]));
-    }
-    s
+    super::owl::format_trajectory(points)
 }
 
 /// Parses [`format_trajectory`]'s output.
 pub fn parse_trajectory(lex: &str) -> Result<Vec<Point>> {
-    let mut pts = Vec::new();
-    for (i, part) in lex.split(';').enumerate() {
-        let c: Vec<f64> = part
-            .split_whitespace()
-            .map(|x| x.parse::<f64>().map_err(|e| Error::Kb(format!("trajectory literal, point {i}: {x:?}: {e}"))))
-            .collect::<Result<_>>()?;
-        if c.len() != 3 || c.iter().any(|v| !v.is_finite()) {
-            return Err(Error::Kb(format!("trajectory literal, point {i}: expected 3 finite numbers, got {part:?}")));
-        }
-        pts.push([c[0], c[1], c[2]]);
-    }
-    Ok(pts)
+    super::owl::parse_trajectory(lex)
 }
 
 /// A trajectory as a typed literal.
@@ -64,46 +46,56 @@ pub fn learned_from_json(text: &str) -> Result<Learned> {
     Learned::from_json(text, "stored action model (howmodels:actionModelJson)")
 }
 
-/// The IRI of cluster `id`'s class of model `model` (an IRI).
-pub fn cluster_iri(model: &str, id: usize) -> NamedNode {
-    NamedNode::new_unchecked(format!("{model}_Cluster{id}"))
+/// The IRI of cluster `id`'s class of the model individual `model` (`kb::owl`'s naming, by the
+/// model's local name: `hm:reachTrajModel_Cluster3`).
+pub fn cluster_iri(model: &NamedNode, id: usize) -> NamedNode {
+    NamedNode::new_unchecked(super::owl::cluster_class_iri(local_name(model.as_str()), id))
 }
 
-/// The learned OWL classes: one class per leaf cluster (subclass of
-/// `howmodels:TrajectoryCluster`, with its id), one class per rule (a subclass of the action
-/// class with `someValuesFrom` restrictions on its conditions), linked to its cluster by
-/// `rdfs:subClassOf [owl:onProperty howmodels:trajectory; owl:someValuesFrom Cluster]`.
-pub fn model_triples(model: &NamedNode, spec: &Spec, learned: &Learned, clusters: &ClusterModel, action_class: &NamedNode) -> Vec<Triple> {
-    let t = |s: NamedOrBlankNode, p: &str, o: Term| Triple::new(s, NamedNode::new_unchecked(p), o);
-    let mut out = Vec::new();
-    for leaf in clusters.root.leaves() {
-        let Some(id) = leaf.cluster_id else { continue };
-        let c = cluster_iri(model.as_str(), id);
-        out.push(t(c.clone().into(), rdf::TYPE, NamedNode::new_unchecked(owl::CLASS).into()));
-        out.push(t(c.clone().into(), rdfs::SUB_CLASS_OF, NamedNode::new_unchecked(howmodels::TRAJECTORY_CLUSTER).into()));
-        out.push(t(c.clone().into(), howmodels::CLUSTER_ID, Literal::new_typed_literal(id.to_string(), NamedNode::new_unchecked(xsd::INTEGER)).into()));
-        out.push(t(c.clone().into(), rdfs::LABEL, Literal::new_simple_literal(format!("{} cluster {id}", spec.name)).into()));
-        out.push(t(model.clone().into(), howmodels::HAS_CLUSTER, c.into()));
-    }
-    for (i, r) in learned.rules.iter().enumerate() {
-        let rc = NamedNode::new_unchecked(format!("{}_Rule{i}", model.as_str()));
-        out.push(t(rc.clone().into(), rdf::TYPE, NamedNode::new_unchecked(owl::CLASS).into()));
-        out.push(t(rc.clone().into(), rdfs::SUB_CLASS_OF, action_class.clone().into()));
-        let label = r.conditions.iter().map(|(o, v)| format!("{o}={v}")).collect::<Vec<_>>().join(", ");
-        out.push(t(rc.clone().into(), rdfs::LABEL, Literal::new_simple_literal(format!("{} rule {i}: {label} -> {}", spec.name, r.cluster)).into()));
-        for (o, v) in &r.conditions {
-            let (Ok(p), Ok(c)) = (in_ns(knowrob::NS, &sanitize_local(o)), in_ns(knowrob::NS, &sanitize_local(v))) else { continue };
-            let b: NamedOrBlankNode = BlankNode::default().into();
-            out.push(t(b.clone(), rdf::TYPE, NamedNode::new_unchecked(owl::RESTRICTION).into()));
-            out.push(t(b.clone(), owl::ON_PROPERTY, p.into()));
-            out.push(t(b.clone(), owl::SOME_VALUES_FROM, c.into()));
-            out.push(t(rc.clone().into(), rdfs::SUB_CLASS_OF, b.into()));
+/// The learned OWL classes (`kb::owl::model_triples`), fitted into a store that holds the
+/// user's own model individual:
+/// - `kb::owl`'s model individual (`hm:<name>`) is the store's `model` (e.g.
+///   `inst:reachTrajModel`), and its `forAction` / `observable` / `predictable` triples are
+///   dropped, since the user's spec says those (the spec's `forAction` is a restriction, not
+///   the class `kb::owl` would name);
+/// - blank nodes are renamed to fresh ones, so that two models (or two learnings) never share
+///   one;
+/// - each cluster class is also an `rdfs:subClassOf howmodels:TrajectoryCluster`.
+pub fn model_triples(model: &NamedNode, spec: &Spec, learned: &Learned, clusters: &ClusterModel) -> Vec<Triple> {
+    let theirs = super::owl::model_iri(&spec.name);
+    let mut blanks: HashMap<String, BlankNode> = HashMap::new();
+    let mut subject = |s: NamedOrBlankNode| -> NamedOrBlankNode {
+        match s {
+            NamedOrBlankNode::NamedNode(n) if n.as_str() == theirs => model.clone().into(),
+            NamedOrBlankNode::BlankNode(b) => blanks.entry(b.as_str().to_string()).or_default().clone().into(),
+            other => other,
         }
-        let b: NamedOrBlankNode = BlankNode::default().into();
-        out.push(t(b.clone(), rdf::TYPE, NamedNode::new_unchecked(owl::RESTRICTION).into()));
-        out.push(t(b.clone(), owl::ON_PROPERTY, NamedNode::new_unchecked(howmodels::TRAJECTORY).into()));
-        out.push(t(b.clone(), owl::SOME_VALUES_FROM, cluster_iri(model.as_str(), r.cluster).into()));
-        out.push(t(rc.into(), rdfs::SUB_CLASS_OF, b.into()));
+    };
+    let dropped = [actionmodel::FOR_ACTION, actionmodel::OBSERVABLE, actionmodel::PREDICTABLE];
+    let mut out = Vec::new();
+    for t in super::owl::model_triples(spec, learned, clusters) {
+        let s = subject(t.subject);
+        if s == NamedOrBlankNode::from(model.clone()) && dropped.contains(&t.predicate.as_str()) {
+            continue;
+        }
+        let o: Term = match t.object {
+            Term::NamedNode(n) if n.as_str() == theirs => model.clone().into(),
+            Term::BlankNode(b) => match subject(b.into()) {
+                NamedOrBlankNode::BlankNode(b) => b.into(),
+                NamedOrBlankNode::NamedNode(n) => n.into(),
+            },
+            other => other,
+        };
+        out.push(Triple::new(s, t.predicate, o));
+    }
+    for leaf in clusters.root.leaves() {
+        if let Some(id) = leaf.cluster_id {
+            out.push(Triple::new(
+                cluster_iri(model, id),
+                NamedNode::new_unchecked(rdfs::SUB_CLASS_OF),
+                NamedNode::new_unchecked(howmodels::TRAJECTORY_CLUSTER),
+            ));
+        }
     }
     out
 }

@@ -7,10 +7,12 @@
 //!   load / save / SPARQL;
 //! - [`actions`]: segments as KnowRob-style action individuals;
 //! - [`model`]: action-model specs, training sets, learning, the registry and the trigger;
+//! - [`owl`]: learned action models as OWL classes, the trajectory literal (GrAM work);
 //! - [`rdfxml`]: DOCTYPE entity expansion for RDF/XML input;
-//! - [`compat`]: the seam to the GrAM learner and its OWL writer.
+//! - [`compat`]: the seam between the store and the GrAM learner / OWL writer.
 
 pub mod vocab;
+pub mod owl;
 pub mod names;
 pub mod rdfxml;
 pub mod compat;

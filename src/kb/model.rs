@@ -476,7 +476,7 @@ impl Kb {
             .map(|(s, a)| Instance { id: s.id.clone(), values: s.observables.clone(), cluster: a.cluster, outlier: a.outlier })
             .collect();
         let learned = compat::learn(&instances, &ms.spec, &cfg.learn)?;
-        let mut triples = compat::model_triples(m, &ms.spec, &learned, &clustering.model, &ms.action_class);
+        let mut triples = compat::model_triples(m, &ms.spec, &learned, &clustering.model);
         let ms_node: NamedOrBlankNode = m.clone().into();
         let lit = |s: String| -> Term { Literal::new_simple_literal(s).into() };
         triples.push(Triple::new(ms_node.clone(), nn(howmodels::CLUSTER_MODEL_JSON), lit(clustering.model.to_json())));
@@ -620,7 +620,7 @@ impl Kb {
             .map(|r| RuleInfo {
                 conditions: r.conditions.clone(),
                 cluster: r.cluster,
-                cluster_class: cluster_iri(m.as_str(), r.cluster),
+                cluster_class: cluster_iri(m, r.cluster),
                 support: r.support,
                 confidence: r.confidence,
             })
@@ -639,7 +639,7 @@ impl Kb {
             .filter_map(|n: &Node| {
                 n.cluster_id.map(|id| ClusterInfo {
                     id,
-                    class: cluster_iri(m.as_str(), id),
+                    class: cluster_iri(m, id),
                     size: n.size,
                     cohesion: n.cohesion,
                     instances: sizes.get(&id).copied().unwrap_or(0),
@@ -660,14 +660,14 @@ impl Kb {
             return Err(Error::Model(format!("{}: no rule covers the context {context:?}", lm.spec.name)));
         };
         let leaf = lm.clusters.leaf(cluster).ok_or_else(|| Error::Model(format!("{}: cluster {cluster} is not in the tree", lm.spec.name)))?;
-        Ok(Selection { cluster, class: cluster_iri(m.as_str(), cluster), trajectory: leaf.centroid_points.clone(), confidence: sel.confidence })
+        Ok(Selection { cluster, class: cluster_iri(m, cluster), trajectory: leaf.centroid_points.clone(), confidence: sel.confidence })
     }
 
     /// Human use: trajectory -> cluster (CLASSIFYTRAJ on the model's tree).
     pub fn classify(&self, m: &NamedNode, seg: &Segment) -> Result<(usize, NamedNode)> {
         let lm = self.ensure_learned(m)?;
         let c = lm.clusters.classify(seg)?;
-        Ok((c, cluster_iri(m.as_str(), c)))
+        Ok((c, cluster_iri(m, c)))
     }
 
     /// Human use: trajectory -> observable -> value -> probability.

@@ -210,7 +210,9 @@ predicates! {
     semidet fn hm_has(context, s, p, o, list) {
         let (s, p, o) = (read(context, s)?, read(context, p)?, read(context, o)?);
         run(context, "owl_has", 3, || {
-            let ground = |x: &Pl| !matches!(x, Pl::Var) && !contains_var(x);
+            // `Name-Var` is the listing's `trajectory-Mean` (see term::to_arg): a name, not a pattern.
+            let dash_var = |x: &Pl| matches!(x, Pl::Compound(n, a) if n == "-" && a.len() == 2 && a[1] == Pl::Var && !contains_var(&a[0]));
+            let ground = |x: &Pl| dash_var(x) || !contains_var(x);
             let s = if ground(&s) { Some(subject(&s)?) } else { None };
             let p = if ground(&p) { Some(iri(&p)?) } else { None };
             let o = if ground(&o) { Some(object(&o)?) } else { None };

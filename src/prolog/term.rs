@@ -120,6 +120,9 @@ fn flat_name(p: &Pl) -> Option<String> {
     match p {
         Pl::Atom(a) => Some(a.clone()),
         Pl::Int(i) => Some(i.to_string()),
+        // The paper's listing written verbatim in Prolog makes `Mean` of `trajectory-Mean` a
+        // variable: `Name-Var` reads as `Name-Mean`.
+        Pl::Compound(n, a) if n == "-" && a.len() == 2 && a[1] == Pl::Var => Some(format!("{}-Mean", flat_name(&a[0])?)),
         Pl::Compound(n, a) if n == "-" && a.len() == 2 => Some(format!("{}-{}", flat_name(&a[0])?, flat_name(&a[1])?)),
         _ => None,
     }
