@@ -264,15 +264,16 @@ fn the_project_tbox_and_knowrob_load() {
 #[test]
 fn persistence_needs_the_feature() {
     let dir = tempfile::tempdir().unwrap();
-    match Kb::open(dir.path()) {
+    let opened = Kb::open(dir.path());
+    assert_eq!(opened.is_ok(), howmodels::kb::PERSISTENT);
+    match opened {
         Ok(kb) => {
-            assert!(howmodels::kb::PERSISTENT);
             kb.assert_triple(&triple(a("x"), a("type"), a("Cup"))).unwrap();
+            drop(kb);
+            let again = Kb::open(dir.path()).unwrap();
+            assert_eq!(again.len().unwrap(), 1, "the triple survives a reopen");
         }
-        Err(e) => {
-            assert!(!howmodels::kb::PERSISTENT);
-            assert!(e.to_string().contains("rocksdb"), "{e}");
-        }
+        Err(e) => assert!(e.to_string().contains("rocksdb"), "{e}"),
     }
 }
 
@@ -299,6 +300,49 @@ fn threads_assert_and_query_while_a_model_learns() {
     for w in writers {
         w.join().unwrap();
     }
-    assert_eq!(kb.subjects(rdf::TYPE, &NamedNode::new(format!("{}Cup", knowrob::NS)).unwrap().into()).unwrap().len() >= 200, true);
+    assert!(kb.subjects(rdf::TYPE, &NamedNode::new(format!("{}Cup", knowrob::NS)).unwrap().into()).unwrap().len() >= 200);
     assert!(matches!(kb.status(&model()).unwrap(), Status::Learned { .. }));
+}
+
+#[test]
+fn relearning_is_one_transaction_and_a_failure_keeps_the_old_state() {
+    let kb = Kb::memory().unwrap();
+    assert_segments(&kb, &dataset(10)).unwrap();
+    paper_listing(&kb);
+    let m = model();
+    let classes = |kb: &Kb| {
+        let mut v: Vec<String> = kb.objects(&m.clone().into(), hm::HAS_CLUSTER).unwrap().iter().map(|t| t.to_string()).collect();
+        v.sort();
+        v
+    };
+    let before = classes(&kb);
+    assert!(before.len() >= 3);
+    let n_before = kb.len().unwrap();
+    // A failing relearn (no resampling, and one segment of another length) leaves everything.
+    let mut cfg = kb.config();
+    cfg.preprocess.resample = None;
+    kb.set_config(cfg).unwrap();
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    let mut odd = family(1, 77, &mut rng);
+    odd.points.truncate(30);
+    odd.id = "odd".into();
+    assert_segments(&kb, &[odd]).unwrap();
+    let n_with_odd = kb.len().unwrap();
+    assert!(kb.learn(&m).is_err());
+    assert!(matches!(kb.status(&m).unwrap(), Status::Failed(_)));
+    assert_eq!(classes(&kb), before, "the old cluster classes are still there");
+    assert_eq!(kb.len().unwrap(), n_with_odd);
+    // A relearn into one cluster replaces every old learned triple.
+    let mut cfg = kb.config();
+    cfg.preprocess.resample = Some(100);
+    cfg.cluster.threshold = 10.0; // every cohesion is below: the root is a leaf
+    kb.set_config(cfg).unwrap();
+    kb.learn(&m).unwrap();
+    let after = classes(&kb);
+    assert_eq!(after.len(), 1);
+    for old in before.iter().filter(|c| !after.contains(c)) {
+        let iri = NamedNode::new(old.trim_matches(|c| c == '<' || c == '>')).unwrap();
+        assert!(kb.triples(Some(&iri.into()), None, None).unwrap().is_empty(), "{old} left behind");
+    }
+    assert!(kb.len().unwrap() < n_before + 40);
 }

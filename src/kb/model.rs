@@ -267,7 +267,7 @@ impl Kb {
             }
         }
         for m in touched {
-            if matches!(self.model_spec(&m)?, Ok(_)) {
+            if self.model_spec(&m)?.is_ok() {
                 if let Err(e) = self.learn(&m) {
                     log::warn!("learning {} failed: {e}", m.as_str());
                 }

@@ -416,8 +416,9 @@ fn contains_var(p: &Pl) -> bool {
     }
 }
 
-/// The TUM Kitchen layout -> segments. Wiring point for `howmodels::io::tum` (being written
-/// elsewhere): replace the body with its loader.
+/// The TUM Kitchen layout -> segments. Wiring point for `howmodels::io::tum` (written in another
+/// branch): once it is merged, the body is the one line
+/// `Ok(crate::io::tum::read_dataset(dir)?.segments)`.
 fn load_tum(dir: &std::path::Path) -> crate::Result<Vec<Segment>> {
     Err(crate::Error::Kb(format!(
         "kb_load_tum({}): the TUM loader (howmodels::io::tum) is not wired into this build yet",
