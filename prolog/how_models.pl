@@ -4,6 +4,8 @@
             kb_feature/1,               % ?Feature
             kb_location/1,              % -Location
             kb_size/1,                  % -Count
+            kb_set_option/1,            % +Option
+            kb_option/1,                % ?Option
             owl_assert/3,               % +S, +P, +O
             owl_retract/3,              % +S, +P, +O
             owl_has/3,                  % ?S, ?P, ?O
@@ -221,6 +223,29 @@ kb_location(L) :-
 
 kb_size(N) :-
     hm_len(N).
+
+%!  kb_set_option(+Option) is det.
+%
+%   Sets a learning option of the open knowledge base, used by the next learning (it does not
+%   relearn). Options (defaults are the paper's): cluster_threshold(Float) (cohesion
+%   threshold, 0.15), cluster_dims(Int) (components per split), hopkins_min(Float) (0.5),
+%   remove_outliers(Bool), outlier_sigma(Float) (2), min_split_size(Int), cluster_seed(Int),
+%   trim_start(Float) (0.16), trim_end(Float) (0.09), resample(Int or none) (100),
+%   shoulder_frame(Bool), align_end(Bool), min_support(Int) and confidence_factor(Float) (the
+%   rule learner's). Options belong to the open knowledge base: kb_open/1 resets them.
+
+kb_set_option(Option) :-
+    must_be(compound, Option),
+    Option =.. [Name, Value],
+    hm_set_option(Name, Value).
+
+%!  kb_option(?Option) is nondet.
+%
+%   The current learning options, as Name(Value) terms.
+
+kb_option(Option) :-
+    hm_options(Options),
+    member(Option, Options).
 
 %!  owl_assert(+S, +P, +O) is det.
 %

@@ -53,6 +53,21 @@ test(persistent_without_feature, [nondet, condition(\+ kb_feature(rocksdb))]) :-
     sub_string(Msg, _, _, _, "rocksdb"),
     kb_open([]).
 
+test(unknown_option, [throws(error(howmodels_error(kb), _))]) :-
+    kb_set_option(no_such_option(1)).
+
+test(bad_option_value, [throws(error(howmodels_error(param), _))]) :-
+    kb_set_option(confidence_factor(7.0)).
+
+test(options_round_trip, [nondet]) :-
+    kb_set_option(cluster_threshold(0.2)),
+    kb_option(cluster_threshold(T)),
+    T =:= 0.2,
+    kb_set_option(resample(none)),
+    kb_option(resample(none)),
+    kb_set_option(resample(100)),
+    kb_option(resample(100)).
+
 test(still_running_after_errors) :-
     owl_assert(alive, type, 'Cup'),
     owl_has(alive, type, _).

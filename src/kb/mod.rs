@@ -8,6 +8,7 @@
 //! - [`actions`]: segments as KnowRob-style action individuals;
 //! - [`model`]: action-model specs, training sets, learning, the registry and the trigger;
 //! - [`owl`]: learned action models as OWL classes, the trajectory literal (GrAM work);
+//! - [`options`]: the learning parameters by name;
 //! - [`rdfxml`]: DOCTYPE entity expansion for RDF/XML input;
 //! - [`compat`]: the seam between the store and the GrAM learner / OWL writer.
 
@@ -19,6 +20,7 @@ pub mod compat;
 pub mod store;
 pub mod actions;
 pub mod model;
+pub mod options;
 
 pub use model::{ClusterInfo, KbConfig, ModelSpec, RuleInfo, Selection, Status, TrainingSet};
 pub use names::{Arg, Short};

@@ -9,6 +9,7 @@ use swipl::prelude::*;
 use super::term::{atom, compound, number, put, rdf11, rdf_db, read, show, to_arg, Bad, Pl};
 use super::{current, raise, replace, Fail};
 use crate::kb::names::{local_name, resolve_iri, resolve_object, resolve_subject, short, term_local};
+use crate::kb::options::OptValue;
 use crate::kb::{Kb, Short, Status};
 use crate::trajectory::{Point, Segment};
 
@@ -186,6 +187,42 @@ predicates! {
                 crate::kb::Location::Directory(d) => compound("directory", vec![atom(d.display().to_string())]),
             };
             Ok(Some(vec![(loc, l)]))
+        })
+    }
+
+    semidet fn hm_set_option(context, name, value) {
+        let (n, v) = (read(context, name)?, read(context, value)?);
+        run(context, "kb_set_option", 1, || {
+            let n = text(&n, "option")?;
+            let v = match &v {
+                Pl::Int(i) => OptValue::Int(*i),
+                Pl::Float(f) => OptValue::Float(*f),
+                Pl::Atom(a) if a == "true" => OptValue::Bool(true),
+                Pl::Atom(a) if a == "false" => OptValue::Bool(false),
+                Pl::Atom(a) if a == "none" => OptValue::None,
+                other => return Err(bad("option_value", other, format!("{} is not a number, true, false or none", show(other)))),
+            };
+            current()?.set_option(&n, &v)?;
+            Ok(Some(vec![]))
+        })
+    }
+
+    semidet fn hm_options(context, list) {
+        run(context, "kb_option", 1, || {
+            let l = current()?
+                .options()
+                .into_iter()
+                .map(|(n, v)| {
+                    let v = match v {
+                        OptValue::Int(i) => Pl::Int(i),
+                        OptValue::Float(f) => Pl::Float(f),
+                        OptValue::Bool(b) => atom(if b { "true" } else { "false" }),
+                        OptValue::None => atom("none"),
+                    };
+                    compound(n, vec![v])
+                })
+                .collect();
+            Ok(Some(vec![(list, Pl::List(l))]))
         })
     }
 
@@ -432,6 +469,8 @@ pub(super) fn register_all() {
     register_hm_close();
     register_hm_features();
     register_hm_location();
+    register_hm_set_option();
+    register_hm_options();
     register_hm_assert();
     register_hm_retract();
     register_hm_has();

@@ -1,0 +1,115 @@
+//! Learning options of a knowledge base by name (for `kb_set_option/1` in Prolog and the like).
+//!
+//! | name | type | meaning |
+//! |---|---|---|
+//! | `cluster_threshold` | float | cohesion threshold of CLUSTERTRAJ (paper: 0.15) |
+//! | `cluster_dims` | integer | components d clustered at each node (Fig. 5) |
+//! | `hopkins_min` | float | stop when every Hopkins index is below (paper: 0.5) |
+//! | `remove_outliers` | boolean | outlier removal (eq. 12) |
+//! | `outlier_sigma` | float | outlier test's sigma factor (paper: 2) |
+//! | `min_split_size` | integer | smallest set that is split |
+//! | `cluster_seed` | integer | seed of the clustering's random steps |
+//! | `trim_start`, `trim_end` | float | share of frames cut (paper: 0.16, 0.09) |
+//! | `resample` | integer or `none` | points after resampling (paper: 100) |
+//! | `shoulder_frame` | boolean | person-intrinsic frame when shoulders are known |
+//! | `align_end` | boolean | end points at the origin |
+//! | `min_support` | integer | rule learner's fewest instances per branch |
+//! | `confidence_factor` | float | rule learner's pruning confidence |
+//!
+//! A changed option applies to the next learning (models are not relearned by it).
+
+use super::model::KbConfig;
+use super::store::Kb;
+use crate::error::{Error, Result};
+
+/// An option value.
+#[derive(Clone, Debug, PartialEq)]
+pub enum OptValue {
+    /// An integer.
+    Int(i64),
+    /// A float.
+    Float(f64),
+    /// A boolean.
+    Bool(bool),
+    /// No value (`resample(none)`).
+    None,
+}
+
+/// The option names, in the order [`Kb::options`] lists them.
+pub const NAMES: &[&str] = &[
+    "cluster_threshold", "cluster_dims", "hopkins_min", "remove_outliers", "outlier_sigma", "min_split_size",
+    "cluster_seed", "trim_start", "trim_end", "resample", "shoulder_frame", "align_end", "min_support",
+    "confidence_factor",
+];
+
+fn get(c: &KbConfig, name: &str) -> OptValue {
+    use OptValue::*;
+    match name {
+        "cluster_threshold" => Float(c.cluster.threshold),
+        "cluster_dims" => Int(c.cluster.dims as i64),
+        "hopkins_min" => Float(c.cluster.hopkins_min),
+        "remove_outliers" => Bool(c.cluster.remove_outliers),
+        "outlier_sigma" => Float(c.cluster.outlier_sigma),
+        "min_split_size" => Int(c.cluster.min_split_size as i64),
+        "cluster_seed" => Int(c.cluster.seed as i64),
+        "trim_start" => Float(c.preprocess.trim_start),
+        "trim_end" => Float(c.preprocess.trim_end),
+        "resample" => c.preprocess.resample.map(|n| Int(n as i64)).unwrap_or(None),
+        "shoulder_frame" => Bool(c.preprocess.shoulder_frame),
+        "align_end" => Bool(c.preprocess.align_end),
+        "min_support" => Int(c.learn.min_support as i64),
+        "confidence_factor" => Float(c.learn.confidence_factor),
+        _ => None,
+    }
+}
+
+fn set(c: &mut KbConfig, name: &str, v: &OptValue) -> Result<()> {
+    let bad = || Error::Kb(format!("option {name}: invalid value {v:?}"));
+    let float = || match v {
+        OptValue::Float(f) => Ok(*f),
+        OptValue::Int(i) => Ok(*i as f64),
+        _ => Err(bad()),
+    };
+    let count = || match v {
+        OptValue::Int(i) if *i >= 0 => Ok(*i as usize),
+        _ => Err(bad()),
+    };
+    let boolean = || match v {
+        OptValue::Bool(b) => Ok(*b),
+        _ => Err(bad()),
+    };
+    match name {
+        "cluster_threshold" => c.cluster.threshold = float()?,
+        "cluster_dims" => c.cluster.dims = count()?,
+        "hopkins_min" => c.cluster.hopkins_min = float()?,
+        "remove_outliers" => c.cluster.remove_outliers = boolean()?,
+        "outlier_sigma" => c.cluster.outlier_sigma = float()?,
+        "min_split_size" => c.cluster.min_split_size = count()?,
+        "cluster_seed" => c.cluster.seed = count()? as u64,
+        "trim_start" => c.preprocess.trim_start = float()?,
+        "trim_end" => c.preprocess.trim_end = float()?,
+        "resample" => c.preprocess.resample = if *v == OptValue::None { None } else { Some(count()?) },
+        "shoulder_frame" => c.preprocess.shoulder_frame = boolean()?,
+        "align_end" => c.preprocess.align_end = boolean()?,
+        "min_support" => c.learn.min_support = count()?,
+        "confidence_factor" => c.learn.confidence_factor = float()?,
+        _ => return Err(Error::Kb(format!("unknown option {name} (known: {})", NAMES.join(", ")))),
+    }
+    Ok(())
+}
+
+impl Kb {
+    /// Sets one learning option (validated with the rest of the configuration).
+    pub fn set_option(&self, name: &str, value: &OptValue) -> Result<()> {
+        let mut c = self.config();
+        set(&mut c, name, value)?;
+        c.learn.validate()?;
+        self.set_config(c)
+    }
+
+    /// Every option with its current value.
+    pub fn options(&self) -> Vec<(&'static str, OptValue)> {
+        let c = self.config();
+        NAMES.iter().map(|n| (*n, get(&c, n))).collect()
+    }
+}
