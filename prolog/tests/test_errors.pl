@@ -49,9 +49,11 @@ test(bad_segments_file, [throws(error(howmodels_error(parse), context(_, Msg)))]
 
 test(persistent_without_feature, [nondet, condition(\+ kb_feature(rocksdb))]) :-
     tmp_file_stream(text, D, S), close(S), delete_file(D),
+    owl_assert(kept, type, 'Cup'),
     catch(kb_open([directory(D)]), error(howmodels_error(kb), context(_, Msg)), true),
     sub_string(Msg, _, _, _, "rocksdb"),
-    kb_open([]).
+    owl_has(kept, type, _),                 % the open knowledge base is still there
+    kb_location(memory).
 
 test(unknown_option, [throws(error(howmodels_error(kb), _))]) :-
     kb_set_option(no_such_option(1)).

@@ -3,6 +3,7 @@
 :- use_module(library(process)).
 :- use_module(library(readutil)).
 :- use_module(library(semweb/rdf_db)).
+:- use_module(library(semweb/rdfs), [rdfs_individual_of/2]).
 :- use_module('../how_models').
 :- use_module(gen_segments).
 
@@ -41,7 +42,9 @@ test(save_load_round_trip, [forall(member(Ext, [ttl, nt, rdf]))]) :-
     kb_open([]),
     kb_load(F),
     kb_size(N),
-    action_model_status(reachTrajModel, learned).
+    action_model_status(reachTrajModel, learned),       % from the stored JSON, not relearned
+    family_context(0, Ctx),
+    select_trajectory(reachTrajModel, Ctx, _, _).
 
 test(fresh_swipl_rdf_load, [forall(member(Ext, [rdf, ttl]))]) :-
     learned_kb,
@@ -105,5 +108,14 @@ test(tbox_loads_beside_knowrob, [nondet, condition(exists_file('/work/shared/ont
     kb_load('/work/shared/ontologies/knowrob.owl'),
     owl_has('Reaching', subClassOf, _),
     owl_has('ActionModel', type, 'Class').
+
+test(knowrob_reasoning_over_the_copy, [nondet, condition(exists_file('/work/shared/ontologies/knowrob.owl'))]) :-
+    learned_kb,
+    kb_load('/work/shared/ontologies/knowrob.owl'),
+    kb_to_rdf_db,
+    rdfs_individual_of('http://howmodels.org/kb/instance#Reaching_1',
+                       'http://ias.cs.tum.edu/kb/knowrob.owl#VoluntaryBodyMovement'),
+    rdfs_individual_of('http://howmodels.org/kb/instance#Cup_Reaching_1',
+                       'http://ias.cs.tum.edu/kb/knowrob.owl#DrinkingVessel').
 
 :- end_tests(files).

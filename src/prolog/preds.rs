@@ -155,9 +155,14 @@ predicates! {
     semidet fn hm_open_directory(context, dir) {
         let d = read(context, dir)?;
         run(context, "kb_open", 1, || {
-            let d = text(&d, "directory")?;
-            replace(None);
-            replace(Some(Kb::open(&PathBuf::from(d))?));
+            let d = PathBuf::from(text(&d, "directory")?);
+            // Reopening the same directory: the old store must let go of it first. Otherwise
+            // the old knowledge base stays open when the new one cannot be opened.
+            let same = matches!(current()?.location(), crate::kb::Location::Directory(o) if *o == d);
+            if same {
+                replace(None);
+            }
+            replace(Some(Kb::open(&d)?));
             Ok(Some(vec![]))
         })
     }
