@@ -346,3 +346,49 @@ fn relearning_is_one_transaction_and_a_failure_keeps_the_old_state() {
     }
     assert!(kb.len().unwrap() < n_before + 40);
 }
+
+#[test]
+fn training_sets_include_subclasses_by_class_or_restriction() {
+    let kb = Kb::memory().unwrap();
+    let mut segs = dataset(4);
+    for s in segs.iter_mut().step_by(2) {
+        s.action = "ReachingLeft".into();
+    }
+    assert_segments(&kb, &segs).unwrap();
+    kb.assert_triple(&triple(a("knowrob:ReachingLeft"), a("subClassOf"), a("Reaching"))).unwrap();
+    // A class as forAction.
+    for (s, p, o) in [
+        (a("byClass"), a("type"), a("ActionModel")),
+        (a("byClass"), a("forAction"), a("Reaching")),
+        (a("byClass"), a("observable"), a("objectActedOn")),
+        (a("byClass"), a("predictable"), a("trajectory")),
+    ] {
+        kb.assert_triple(&triple(s, p, o)).unwrap();
+    }
+    let by_class = NamedNode::new(format!("{}byClass", instance::NS)).unwrap();
+    let Ok(Ok(ms)) = kb.model_spec(&by_class) else { panic!("spec") };
+    assert_eq!(ms.training, howmodels::kb::TrainingSet::Class(NamedNode::new(knowrob::REACHING).unwrap()));
+    assert_eq!(kb.training_individuals(&ms).unwrap().len(), 12);
+    assert!(matches!(kb.status(&by_class).unwrap(), Status::Learned { instances: 12, .. }));
+    // The paper's restriction.
+    paper_listing(&kb);
+    let Ok(Ok(ms)) = kb.model_spec(&model()) else { panic!("spec") };
+    assert_eq!(ms.spec.action, "Reaching");
+    assert_eq!(ms.spec.observables, vec!["bodyPartsUsed".to_string(), "objectActedOn".to_string()]);
+    assert_eq!(kb.training_individuals(&ms).unwrap().len(), 12);
+    // A restriction on another property: only the individuals with that value.
+    for (s, p, o) in [
+        (a("cupModel"), a("type"), a("ActionModel")),
+        (a("cupModel"), a("forAction"), a("cupReaches")),
+        (a("cupReaches"), a("type"), a("Restriction")),
+        (a("cupReaches"), a("onProperty"), a("segmentId")),
+        (a("cupReaches"), a("hasValue"), Arg::Str("0".into())),
+        (a("cupModel"), a("observable"), a("bodyPartsUsed")),
+        (a("cupModel"), a("predictable"), a("trajectory-Mean")),
+    ] {
+        kb.assert_triple(&triple(s, p, o)).unwrap();
+    }
+    let cup = NamedNode::new(format!("{}cupModel", instance::NS)).unwrap();
+    let Ok(Ok(ms)) = kb.model_spec(&cup) else { panic!("spec") };
+    assert_eq!(kb.training_individuals(&ms).unwrap().len(), 1);
+}
