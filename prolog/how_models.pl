@@ -112,7 +112,8 @@ listing, at its eighth line. Later changes of the spec relearn at once. New trai
 makes the model `stale` (action_model_status/2); the next query (select, classify, predict,
 rules, clusters) relearns first. Learning writes its results (cluster classes, rule classes,
 the clustering tree and rules as JSON literals) in one transaction. A failure to learn does not
-make owl_assert/3 fail: the status becomes failed(Message).
+make owl_assert/3 fail: the status becomes failed(Message), and `stale` once the store
+changes (the next query tries again).
 
 ## Errors
 

@@ -209,6 +209,12 @@ fn incomplete_and_failed_models_say_why() {
     let Status::Failed(msg) = kb.status(&model()).unwrap() else { panic!() };
     assert!(msg.contains("no training instances"), "{msg}");
     assert!(kb.select(&model(), &BTreeMap::new()).is_err());
+    // Data arrives: stale, and the next query learns.
+    assert_segments(&kb, &dataset(10)).unwrap();
+    assert_eq!(kb.status(&model()).unwrap(), Status::Stale);
+    let ctx = BTreeMap::from([("objectActedOn".to_string(), "Cup".to_string())]);
+    assert!(kb.select(&model(), &ctx).is_ok());
+    assert!(matches!(kb.status(&model()).unwrap(), Status::Learned { instances: 30, .. }));
 }
 
 #[test]

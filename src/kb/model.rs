@@ -9,7 +9,7 @@
 //!   that is a class or an `owl:Restriction` with `owl:onProperty` and `owl:hasValue`, at least one
 //!   `observable` and a `predictable`. With the paper's listing that is its eighth line.
 //!   A failure (e.g. no training data yet) does not fail the assert: the model's status becomes
-//!   `Failed(message)`.
+//!   `Failed(message)`, and `Stale` once the store changes (the next query tries again).
 //! - **Lazily, on new data.** Any other change (new training instances, `kb_load`, ...) only bumps
 //!   the store's generation; the next query of the model (select, classify, predict, rules,
 //!   clusters) compares the training set's fingerprint with the one it was learned from, and
@@ -82,8 +82,8 @@ pub struct LearnedModel {
 pub enum ModelEntry {
     /// Learned.
     Learned(Arc<LearnedModel>),
-    /// The last learning attempt failed.
-    Failed(String),
+    /// The last learning attempt failed (message, store generation at the time).
+    Failed(String, u64),
 }
 
 /// A model's status.
@@ -453,7 +453,8 @@ impl Kb {
         let _guard = self.learn_lock.lock().unwrap_or_else(|e| e.into_inner());
         let r = self.learn_locked(m);
         if let Err(e) = &r {
-            self.models.lock().unwrap_or_else(|e| e.into_inner()).insert(m.as_str().to_string(), ModelEntry::Failed(e.to_string()));
+            let g = self.generation();
+            self.models.lock().unwrap_or_else(|e| e.into_inner()).insert(m.as_str().to_string(), ModelEntry::Failed(e.to_string(), g));
         }
         r
     }
@@ -580,7 +581,9 @@ impl Kb {
         };
         Ok(match self.entry(m)? {
             None => Status::NotLearned,
-            Some(ModelEntry::Failed(msg)) => Status::Failed(msg),
+            // The store changed since the failure: the next query tries again.
+            Some(ModelEntry::Failed(_, g)) if g != self.generation() => Status::Stale,
+            Some(ModelEntry::Failed(msg, _)) => Status::Failed(msg),
             Some(ModelEntry::Learned(lm)) => {
                 if self.is_fresh(&lm, &ms)? {
                     Status::Learned { instances: lm.n_instances, clusters: lm.clusters.n_clusters, rules: lm.learned.rules.len() }
@@ -605,7 +608,7 @@ impl Kb {
         self.learn(m)?;
         match self.entry(m)? {
             Some(ModelEntry::Learned(lm)) => Ok(lm),
-            Some(ModelEntry::Failed(msg)) => Err(Error::Model(msg)),
+            Some(ModelEntry::Failed(msg, _)) => Err(Error::Model(msg)),
             None => Err(Error::Model(format!("{}: not learned", m.as_str()))),
         }
     }
