@@ -62,7 +62,8 @@ The paper's listing (section V) works verbatim, after loading some data:
 The module loads the Rust library `libhowmodels.so` (built with `cargo build --features prolog`,
 release or debug) from the first of:
 
-  1. the file named by the environment variable `HOWMODELS_FOREIGN`;
+  1. the file named by the environment variable `HOWMODELS_FOREIGN` (an error when it does not
+     exist);
   2. `target/release/libhowmodels.so`, then `target/debug/libhowmodels.so`, under the repository
      root (the directory above this file);
   3. `$CARGO_TARGET_DIR/release/libhowmodels.so`, then `$CARGO_TARGET_DIR/debug/libhowmodels.so`;
@@ -153,6 +154,12 @@ candidate(File) :-
 load_howmodels_foreign :-
     foreign_loaded(_),
     !.
+load_howmodels_foreign :-
+    getenv('HOWMODELS_FOREIGN', File),
+    File \== '',
+    \+ exists_file(File),
+    !,
+    existence_error(file, File).        % named explicitly: no silent fallback
 load_howmodels_foreign :-
     candidate(File),
     exists_file(File),
