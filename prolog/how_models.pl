@@ -437,7 +437,8 @@ action_model_cluster(M, Cluster, Info) :-
 %!  select_trajectory(+Model, +Context, -Cluster, -Trajectory) is det.
 %
 %   Robot use: Context is a list `[objectActedOn='Cup', bodyPartsUsed='LeftHand']` naming the
-%   classes of the observable values (short names, prefixed names or IRIs); Cluster is the
+%   classes of the observable values (short names, prefixed names or IRIs), or individuals of
+%   those classes (`objectActedOn=cup_3` with `cup_3 a knowrob:Cup`); Cluster is the
 %   IRI of the selected cluster class and Trajectory its mean trajectory (a list of [X,Y,Z] in
 %   the model's preprocessed frame: end point at the origin, shoulder frame when known).
 

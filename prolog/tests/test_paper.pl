@@ -53,6 +53,13 @@ test(context_with_prefixed_names) :-
     select_trajectory(reachTrajModel, [knowrob:objectActedOn=knowrob:'Cup'], C2, _),
     C1 == C2.
 
+test(context_by_individual) :-
+    select_trajectory(reachTrajModel, [objectActedOn='Cup', bodyPartsUsed='LeftHand'], C1, _),
+    owl_assert(my_cup, type, 'Cup'),
+    owl_assert(my_hand, type, 'LeftHand'),
+    select_trajectory(reachTrajModel, [objectActedOn=my_cup, bodyPartsUsed=my_hand], C2, _),
+    C1 == C2.
+
 test(predict_context) :-
     family_points(1, Pts),
     predict_context(reachTrajModel, Pts, D),
@@ -82,6 +89,13 @@ test(new_data_makes_stale_then_relearns) :-
     action_model_status(reachTrajModel, stale),
     select_trajectory(reachTrajModel, [objectActedOn='Cup'], _, _),
     action_model_status(reachTrajModel, learned),
+    KnowRob = '/work/shared/ontologies/knowrob.owl',
+    (   exists_file(KnowRob)
+    ->  kb_load(KnowRob),                                % classes typed owl:Class now
+        select_trajectory(reachTrajModel, [objectActedOn='Cup'], _, _),
+        action_model_status(reachTrajModel, learned)     % values still read as class names
+    ;   true
+    ),
     findall(X, owl_has(X, type, 'Reaching'), Xs),
     length(Xs, 37).
 

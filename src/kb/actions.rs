@@ -19,8 +19,10 @@
 //!   `howmodels:frame`).
 //!
 //! Reading back ([`value_of`]): the value of an observable is the local name of the most specific
-//! `rdf:type` of the object individual, or the object's own local name when it has no type (a
-//! class used directly), or a literal's text.
+//! `rdf:type` of the object individual (types in the rdf, rdfs and owl namespaces do not count),
+//! or the object's own local name when it has no such type (a class used directly), or a
+//! literal's text. The same reading turns a context of `select` into values, so a context may
+//! name classes (`'Cup'`) or individuals (`cup_3`).
 
 use oxigraph::model::{Literal, NamedNode, NamedOrBlankNode, Term, Triple};
 
@@ -104,7 +106,15 @@ pub fn assert_segments(kb: &Kb, segments: &[Segment]) -> Result<usize> {
     Ok(segments.len())
 }
 
-/// The value of an observable object (see the module doc).
+/// Types that say what kind of RDF resource something is (`owl:Class`, `owl:NamedIndividual`,
+/// `rdfs:Class`, ...), not which class of things it belongs to: the rdf, rdfs and owl namespaces.
+fn is_meta(iri: &str) -> bool {
+    iri.starts_with(owl::NS) || iri.starts_with(rdfs::NS) || iri.starts_with(rdf::NS)
+}
+
+/// The value of an observable object (see the module doc). A class used as the value (typed
+/// only `owl:Class` and the like, e.g. `knowrob:Cup` once knowrob.owl is loaded) is its own
+/// local name, as is an individual without a type.
 pub fn value_of(kb: &Kb, o: &Term) -> Result<String> {
     match o {
         Term::NamedNode(_) | Term::BlankNode(_) => {
@@ -117,7 +127,7 @@ pub fn value_of(kb: &Kb, o: &Term) -> Result<String> {
                 .objects(&s, rdf::TYPE)?
                 .into_iter()
                 .filter_map(|t| match t {
-                    Term::NamedNode(n) if n.as_str() != owl::NAMED_INDIVIDUAL && n.as_str() != owl::THING => Some(n.into_string()),
+                    Term::NamedNode(n) if !is_meta(n.as_str()) => Some(n.into_string()),
                     _ => None,
                 })
                 .collect();

@@ -8,7 +8,7 @@ use swipl::prelude::*;
 
 use super::term::{atom, compound, number, put, rdf11, rdf_db, read, show, to_arg, Bad, Pl};
 use super::{current, raise, replace, Fail};
-use crate::kb::names::{local_name, resolve_iri, resolve_object, resolve_subject, short, term_local};
+use crate::kb::names::{local_name, resolve_iri, resolve_object, resolve_subject, short};
 use crate::kb::options::OptValue;
 use crate::kb::{Kb, Short, Status};
 use crate::trajectory::{Point, Segment};
@@ -117,14 +117,14 @@ fn trajectory(kb: &Kb, p: &Pl) -> R<Segment> {
 }
 
 /// `[objectActedOn='Cup', ...]` -> observable local name -> value local name.
-fn context_map(p: &Pl) -> R<BTreeMap<String, String>> {
+fn context_map(kb: &Kb, p: &Pl) -> R<BTreeMap<String, String>> {
     let Pl::List(items) = p else { return Err(bad("list", p, format!("{} is not a list of Observable=Value", show(p)))) };
     let mut out = BTreeMap::new();
     for it in items {
         match it {
             Pl::Compound(n, a) if n == "=" && a.len() == 2 => {
                 let k = local_name(iri(&a[0])?.as_str()).to_string();
-                let v = term_local(&object(&a[1])?);
+                let v = crate::kb::actions::value_of(kb, &object(&a[1])?)?;
                 out.insert(k, v);
             }
             _ => return Err(bad("observable_value", it, format!("{} is not Observable=Value", show(it)))),
@@ -413,9 +413,10 @@ predicates! {
     semidet fn hm_select(context, model, ctx_t, cluster, traj) {
         let (m, c) = (read(context, model)?, read(context, ctx_t)?);
         run(context, "select_trajectory", 4, || {
+            let kb = current()?;
             let m = iri(&m)?;
-            let c = context_map(&c)?;
-            let sel = current()?.select(&m, &c)?;
+            let c = context_map(&kb, &c)?;
+            let sel = kb.select(&m, &c)?;
             Ok(Some(vec![(cluster, atom(sel.class.as_str())), (traj, points_pl(&sel.trajectory))]))
         })
     }
