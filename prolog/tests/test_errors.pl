@@ -70,6 +70,10 @@ test(options_round_trip, [nondet]) :-
     kb_set_option(resample(100)),
     kb_option(resample(100)).
 
+test(rust_panic_is_an_exception) :-
+    catch(how_models:'$hm_panic', E, true),
+    E = error(rust_error(panic(_)), _).
+
 test(still_running_after_errors) :-
     owl_assert(alive, type, 'Cup'),
     owl_has(alive, type, _).

@@ -145,6 +145,13 @@ fn status_pl(s: &Status) -> Pl {
 }
 
 predicates! {
+    /// Internal: panics, so that the tests can check that a Rust panic becomes a Prolog
+    /// exception (swipl-rs catches it; the crate is built with `panic = "unwind"`).
+    #[name("$hm_panic")]
+    semidet fn hm_panic(_context) {
+        panic!("deliberate panic for the tests")
+    }
+
     semidet fn hm_open_memory(context) {
         run(context, "kb_open", 1, || {
             replace(Some(Kb::memory()?));
@@ -470,6 +477,7 @@ fn load_tum(dir: &std::path::Path) -> crate::Result<Vec<Segment>> {
 }
 
 pub(super) fn register_all() {
+    register_hm_panic();
     register_hm_open_memory();
     register_hm_open_directory();
     register_hm_close();
