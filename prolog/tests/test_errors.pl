@@ -70,6 +70,11 @@ test(options_round_trip, [nondet]) :-
     kb_set_option(resample(100)),
     kb_option(resample(100)).
 
+test(tum_loader_errors_are_exceptions, [throws(error(howmodels_error(_), _))]) :-
+    tmp_file_stream(text, F, S), close(S), delete_file(F),
+    make_directory(F),
+    kb_load_tum(F).                     % an empty directory is no TUM recording
+
 test(rust_panic_is_an_exception) :-
     catch(how_models:'$hm_panic', E, true),
     E = error(rust_error(panic(_)), _).
