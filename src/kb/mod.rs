@@ -6,7 +6,8 @@
 //! - [`store`]: [`Kb`], the oxigraph store (memory, or RocksDB with the `rocksdb` feature),
 //!   load / save / SPARQL;
 //! - [`actions`]: segments as KnowRob-style action individuals;
-//! - [`model`]: action-model specs, training sets, learning, the registry and the trigger;
+//! - [`spec`]: action-model specs and the training sets they name;
+//! - [`model`]: learning, the registry, the trigger and the queries of learned models;
 //! - [`owl`]: learned action models as OWL classes, the trajectory literal (GrAM work);
 //! - [`options`]: the learning parameters by name;
 //! - [`rdfxml`]: DOCTYPE entity expansion for RDF/XML input;
@@ -19,9 +20,11 @@ pub mod rdfxml;
 pub mod compat;
 pub mod store;
 pub mod actions;
+pub mod spec;
 pub mod model;
 pub mod options;
 
-pub use model::{ClusterInfo, KbConfig, ModelSpec, RuleInfo, Selection, Status, TrainingSet};
+pub use model::{ClusterInfo, KbConfig, RuleInfo, Selection, Status};
+pub use spec::{ModelSpec, TrainingSet};
 pub use names::{Arg, Short};
 pub use store::{Kb, Location, Rows, PERSISTENT};
