@@ -232,6 +232,9 @@ impl Kb {
         }
         let cfg = self.config();
         let clustering = cluster_traj(&segs, &cfg.cluster, &cfg.preprocess)?;
+        for w in &clustering.warnings {
+            log::warn!("{}: {w}", ms.spec.name);
+        }
         let instances: Vec<Instance> = segs
             .iter()
             .zip(&clustering.assignments)
