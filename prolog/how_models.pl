@@ -331,7 +331,9 @@ kb_save(File) :-
 %
 %   Row is a row(V1, ...) term for each solution of the SPARQL SELECT Query (values in
 %   projection order, rdf11-style; `'$null$'` when unbound). ASK gives one row(true^^...)
-%   or row(false^^...).
+%   or row(false^^...). The prefixes rdf, rdfs, owl, xsd, knowrob, actionmodel / am,
+%   howmodels / hm and inst are predeclared. Query is passed to the SPARQL parser as it is:
+%   build it from names with care (or use owl_has/3, which cannot be injected into).
 
 kb_sparql(Query, Row) :-
     hm_sparql(Query, Rows),

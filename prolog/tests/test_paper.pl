@@ -78,7 +78,10 @@ test(learned_classes_are_triples) :-
     aggregate_all(count, owl_has(_, subClassOf, 'TrajectoryCluster'), N),
     aggregate_all(count,
                   kb_sparql("SELECT ?c WHERE { ?c <http://www.w3.org/2000/01/rdf-schema#subClassOf> <http://howmodels.org/ontology/howmodels.owl#TrajectoryCluster> }", _),
-                  N).
+                  N),
+    aggregate_all(count, kb_sparql("SELECT ?c WHERE { ?c rdfs:subClassOf hm:TrajectoryCluster }", _), N),
+    kb_sparql("SELECT ?x ?o WHERE { ?x a knowrob:Reaching ; knowrob:objectActedOn ?o } LIMIT 1", row(X, O)),
+    atom(X), atom(O).
 
 test(new_data_makes_stale_then_relearns) :-
     family_points(0, Pts),

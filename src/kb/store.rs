@@ -227,8 +227,14 @@ impl Kb {
     }
 
     /// A SPARQL SELECT (or ASK: one row with one boolean variable `ask`) over the default graph.
+    /// The prefixes of [`PREFIXES`] (`rdf:`, `owl:`, `knowrob:`, `am:`, `hm:`, `inst:`, ...) are
+    /// predeclared.
     pub fn sparql_select(&self, query: &str) -> Result<Rows> {
-        let prepared = SparqlEvaluator::new()
+        let mut evaluator = SparqlEvaluator::new();
+        for (p, ns) in PREFIXES {
+            evaluator = evaluator.with_prefix(*p, *ns).map_err(|e| kb_err("prefix", e))?;
+        }
+        let prepared = evaluator
             .parse_query(query)
             .map_err(|e| kb_err("SPARQL syntax", e))?
             .on_store(&self.store);
