@@ -275,9 +275,16 @@ fn persistence_needs_the_feature() {
     match opened {
         Ok(kb) => {
             kb.assert_triple(&triple(a("x"), a("type"), a("Cup"))).unwrap();
+            assert_segments(&kb, &dataset(10)).unwrap();
+            paper_listing(&kb);
+            let n = kb.len().unwrap();
             drop(kb);
             let again = Kb::open(dir.path()).unwrap();
-            assert_eq!(again.len().unwrap(), 1, "the triple survives a reopen");
+            assert_eq!(again.len().unwrap(), n, "every triple survives a reopen");
+            // The learned model answers from what the store kept, without relearning.
+            assert!(matches!(again.status(&model()).unwrap(), Status::Learned { instances: 30, .. }));
+            let ctx = BTreeMap::from([("objectActedOn".to_string(), "Cup".to_string())]);
+            assert!(again.select(&model(), &ctx).is_ok());
         }
         Err(e) => assert!(e.to_string().contains("rocksdb"), "{e}"),
     }

@@ -88,4 +88,11 @@ test(literal_text_is_not_syntax) :-
     kb_sparql("SELECT (COUNT(*) AS ?n) WHERE { ?s ?p ?o }", row(Count^^_)),
     kb_size(Count).
 
+test(sparql_is_read_only, [nondet]) :-
+    kb_size(N),
+    catch(kb_sparql("DELETE WHERE { ?s ?p ?o }", _), error(howmodels_error(kb), _), true),
+    catch(kb_sparql("CLEAR ALL", _), error(howmodels_error(kb), _), true),
+    kb_size(N),
+    N > 0.
+
 :- end_tests(names).
