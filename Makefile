@@ -6,19 +6,31 @@
 #   make bench   criterion benchmarks (speed); see README
 #
 # The cargo target directory is kept outside the clone so that the long RocksDB build is done
-# once per machine; override with HOWMODELS_TARGET_DIR or CARGO_TARGET_DIR.
+# once per machine; override with HOWMODELS_TARGET_DIR or CARGO_TARGET_DIR. `make build` links
+# target/release/libhowmodels.so to the built library, so that `swipl` started at the repo root
+# finds it with use_module(prolog/how_models).
+#
+# pack_install/1 (see pack.pl) runs `make`, `make check` and `make install` here with PACKSODIR
+# and SOEXT set: then only the foreign library is built (without RocksDB) and installed as
+# $(PACKSODIR)/howmodels.$(SOEXT).
 
 HOWMODELS_TARGET_DIR ?= $(HOME)/.cache/howmodels/target
 export CARGO_TARGET_DIR ?= $(HOWMODELS_TARGET_DIR)
 CARGO ?= cargo
+SOEXT ?= so
+ifdef PACKSODIR
+FEATURES ?= prolog
+else
 # Everything, as CI builds and tests it.
 FEATURES ?= prolog,rocksdb
+endif
 # The main job runs on the in-memory store: no RocksDB build on a newcomer's first run.
 DEMO_FEATURES ?= prolog
 OUT ?= out
 RELEASE := $(CARGO_TARGET_DIR)/release
+LIB := $(RELEASE)/libhowmodels.$(SOEXT)
 
-.PHONY: all setup build build-demo test test-rust test-prolog demo bench clean-out
+.PHONY: all setup build build-demo link test test-rust test-prolog check demo bench install clean distclean
 
 all: build
 
@@ -27,18 +39,24 @@ setup:
 
 build: setup
 	$(CARGO) build --release --features $(FEATURES)
-	@echo "CLI: $(RELEASE)/howmodels   foreign library: $(RELEASE)/libhowmodels.so"
+	@$(MAKE) --no-print-directory link
+	@echo "CLI: $(RELEASE)/howmodels   foreign library: $(LIB)"
 
 build-demo: setup
 	$(CARGO) build --release --features $(DEMO_FEATURES)
+	@$(MAKE) --no-print-directory link
+
+link:
+	@if [ "$(abspath $(RELEASE))" != "$(abspath target/release)" ]; then \
+	  mkdir -p target/release && ln -sf "$(abspath $(LIB))" target/release/libhowmodels.$(SOEXT); fi
 
 test: build test-rust test-prolog
 
 test-rust:
 	$(CARGO) test --release --features $(FEATURES)
 
-test-prolog:
-	@if [ -x prolog/run_tests.sh ]; then prolog/run_tests.sh $(RELEASE)/libhowmodels.so; else echo "no plunit suites yet"; fi
+test-prolog check:
+	prolog/run_tests.sh $(LIB)
 
 demo: build-demo
 	bash scripts/demo.sh $(RELEASE) $(OUT)
@@ -46,5 +64,10 @@ demo: build-demo
 bench: setup
 	$(CARGO) bench --bench kernels
 
-clean-out:
-	rm -rf $(OUT)
+install:
+	@if [ -n "$(PACKSODIR)" ]; then mkdir -p $(PACKSODIR) && cp $(LIB) $(PACKSODIR)/howmodels.$(SOEXT); fi
+
+clean:
+	rm -rf lib $(OUT)
+
+distclean: clean

@@ -1,5 +1,30 @@
-//! The RDF knowledge base (oxigraph): vocabularies, the store, actions and learned models as
-//! triples. Knows the core's types, not Prolog.
+//! The RDF knowledge base (oxigraph): vocabularies, name resolution, the store, actions and
+//! learned models as triples. Knows the core's types, not Prolog (the SWI-Prolog predicates in
+//! `crate::prolog` are a thin layer over this module).
+//!
+//! - [`names`]: short names / prefixed names / IRIs / literals -> RDF terms and back;
+//! - [`store`]: [`Kb`], the oxigraph store (memory, or RocksDB with the `rocksdb` feature),
+//!   load / save / SPARQL;
+//! - [`actions`]: segments as KnowRob-style action individuals;
+//! - [`spec`]: action-model specs and the training sets they name;
+//! - [`model`]: learning, the registry, the trigger and the queries of learned models;
+//! - [`owl`]: learned action models as OWL classes, the trajectory literal (GrAM work);
+//! - [`options`]: the learning parameters by name;
+//! - [`rdfxml`]: DOCTYPE entity expansion for RDF/XML input;
+//! - [`compat`]: the seam between the store and the GrAM learner / OWL writer.
 
 pub mod vocab;
 pub mod owl;
+pub mod names;
+pub mod rdfxml;
+pub mod compat;
+pub mod store;
+pub mod actions;
+pub mod spec;
+pub mod model;
+pub mod options;
+
+pub use model::{ClusterInfo, KbConfig, RuleInfo, Selection, Status};
+pub use spec::{ModelSpec, TrainingSet};
+pub use names::{Arg, Short};
+pub use store::{Kb, Location, Rows, PERSISTENT};
