@@ -29,14 +29,27 @@ fn cluster_report(ds: &Dataset, action: HandLabel) -> (f64, String) {
     (ari, report)
 }
 
+/// The default data set (20 episodes, 4 subjects, seed 0), generated once for all tests.
+fn default_dataset() -> &'static Dataset {
+    static DS: std::sync::OnceLock<Dataset> = std::sync::OnceLock::new();
+    DS.get_or_init(|| generate(&SynthParams::default()).unwrap())
+}
+
+/// The project's target: ARI >= 0.9 for Reaching with the default parameters and
+/// preprocessing on the default data set; and the shoulder frame is what makes it work (the
+/// subject stands at different angles, so world-frame trajectories differ by rotation).
 #[test]
-fn reaching_families_are_recovered_by_clustertraj() {
-    let ds = generate(&SynthParams::default()).unwrap();
-    let (ari, report) = cluster_report(&ds, HandLabel::Reaching);
+fn reaching_families_are_recovered_by_clustertraj_in_the_shoulder_frame() {
+    let ds = default_dataset();
+    let (ari, report) = cluster_report(ds, HandLabel::Reaching);
     println!("{report}");
-    let (_, lower) = cluster_report(&ds, HandLabel::LoweringAnObject);
-    println!("{lower}");
     assert!(ari >= 0.9, "{report}");
+    let (segments, families): (Vec<_>, Vec<_>) = ds.segments(HandLabel::Reaching).into_iter().unzip();
+    let pre = Preprocess { shoulder_frame: false, ..Preprocess::default() };
+    let c = cluster_traj(&segments, &ClusterParams::default(), &pre).unwrap();
+    let clusters: Vec<usize> = c.assignments.iter().map(|a| a.cluster).collect();
+    let world = adjusted_rand_index(&clusters, &families);
+    assert!(world < ari - 0.1, "world-frame ARI {world}, shoulder-frame ARI {ari}: the rotations should hurt");
 }
 
 fn small() -> SynthParams {
@@ -196,8 +209,7 @@ fn label_runs_match_ground_truth_and_objects() {
 
 #[test]
 fn both_hands_handedness_glitches_and_world_rotation() {
-    let p = SynthParams::default();
-    let ds = generate(&p).unwrap();
+    let ds = default_dataset();
     let gt = ds.ground_truth();
     let reach: Vec<_> = gt.iter().filter(|g| g.action == "Reaching").collect();
     // Every object is reached for with both hands, but not uniformly.
@@ -241,27 +253,13 @@ fn both_hands_handedness_glitches_and_world_rotation() {
 }
 
 #[test]
-fn without_the_shoulder_frame_the_families_are_not_recovered() {
-    let ds = generate(&SynthParams::default()).unwrap();
-    let (segments, families): (Vec<_>, Vec<_>) = ds.segments(HandLabel::Reaching).into_iter().unzip();
-    let ari = |shoulder_frame: bool| {
-        let pre = Preprocess { shoulder_frame, ..Preprocess::default() };
-        let c = cluster_traj(&segments, &ClusterParams::default(), &pre).unwrap();
-        let clusters: Vec<usize> = c.assignments.iter().map(|a| a.cluster).collect();
-        adjusted_rand_index(&clusters, &families)
-    };
-    let (world, shoulder) = (ari(false), ari(true));
-    assert!(world < shoulder - 0.1, "world-frame ARI {world}, shoulder-frame ARI {shoulder}: the rotations should hurt");
-}
-
-#[test]
 #[ignore]
 fn seeds_report() {
     for seed in 0..8 {
         let ds = generate(&SynthParams { seed, ..SynthParams::default() }).unwrap();
         let (ari, report) = cluster_report(&ds, HandLabel::Reaching);
         let (lari, _) = cluster_report(&ds, HandLabel::LoweringAnObject);
-        println!("seed {seed}: reaching ari {ari:.3} lowering ari {lari:.3} {}", report.lines().last().unwrap());
+        println!("seed {seed}: reaching ari {ari:.3} lowering ari {lari:.3} {}", report.lines().last().unwrap_or(""));
     }
 }
 
@@ -300,4 +298,15 @@ fn cli_writes_a_data_set_and_rejects_bad_input() {
         .unwrap();
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("howmodels: error: invalid parameter subjects"));
+}
+
+#[test]
+#[ignore]
+fn timing_report() {
+    let t = std::time::Instant::now();
+    let _ = generate(&SynthParams { noise: howmodels::synth::NoiseParams::none(), ..SynthParams::default() }).unwrap();
+    println!("no noise: {:?}", t.elapsed());
+    let t = std::time::Instant::now();
+    let ds = generate(&SynthParams::default()).unwrap();
+    println!("full: {:?} frames {}", t.elapsed(), ds.episodes.iter().map(|e| e.frames()).sum::<usize>());
 }

@@ -208,7 +208,7 @@ mod tests {
     fn detour_around_the_table() {
         let k = Kitchen::default();
         let seats = k.seats();
-        assert!(k.detour(seats[0].pos, seats[1].pos, 300.0).is_some());
-        assert!(k.detour(seats[2].pos, [300.0, 3000.0], 300.0).is_none());
+        assert!(k.detour(seats[0].pos, seats[1].pos, 250.0).is_some());
+        assert!(k.detour(seats[2].pos, [300.0, 3000.0], 250.0).is_none());
     }
 }

@@ -53,16 +53,20 @@ pub struct Glitch {
 pub fn add_noise(poses: &mut [[Point; NUM_JOINTS]], segments: &[LabelledSegment], p: &NoiseParams, rng: &mut ChaCha8Rng) -> Vec<Glitch> {
     let std = Normal::new(0.0, 1.0).expect("unit normal");
     if p.drift_sd > 0.0 || p.white_sd > 0.0 {
+        // Millions of draws per data set: a small generator seeded from `rng` keeps this fast
+        // in unoptimised builds too.
+        let mut g = FastNormal::new(rng.random());
         let innov = p.drift_sd * (1.0 - p.drift_rho * p.drift_rho).max(0.0).sqrt();
         let mut drift = [[0.0f64; 3]; NUM_JOINTS];
         for d in drift.iter_mut().flatten() {
-            *d = p.drift_sd * std.sample(rng);
+            *d = p.drift_sd * g.next();
         }
         for frame in poses.iter_mut() {
             for (jt, pt) in frame.iter_mut().enumerate() {
                 for a in 0..3 {
-                    drift[jt][a] = p.drift_rho * drift[jt][a] + innov * std.sample(rng);
-                    pt[a] += drift[jt][a] + p.white_sd * std.sample(rng);
+                    let (e1, e2) = g.pair();
+                    drift[jt][a] = p.drift_rho * drift[jt][a] + innov * e1;
+                    pt[a] += drift[jt][a] + p.white_sd * e2;
                 }
             }
         }
@@ -79,7 +83,7 @@ pub fn add_noise(poses: &mut [[Point; NUM_JOINTS]], segments: &[LabelledSegment]
         let start = s.start + rng.random_range(0..=(s.len() - len));
         let end = start + len - 1;
         let mag = rng.random_range(80.0..250.0);
-        let dir = [std.sample(rng), std.sample(rng), std.sample(rng)];
+        let dir: [f64; 3] = [std.sample(rng), std.sample(rng), std.sample(rng)];
         let n = (dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]).sqrt().max(1e-9);
         let offset = dir.map(|v| v / n * mag);
         let last = end.min(poses.len().saturating_sub(1));
@@ -94,4 +98,56 @@ pub fn add_noise(poses: &mut [[Point; NUM_JOINTS]], segments: &[LabelledSegment]
         glitches.push(Glitch { joint, start, end, offset });
     }
     glitches
+}
+
+/// Standard normal draws: SplitMix64 uniforms through the Box-Muller transform.
+struct FastNormal {
+    state: u64,
+    spare: Option<f64>,
+}
+
+impl FastNormal {
+    fn new(seed: u64) -> Self {
+        FastNormal { state: seed, spare: None }
+    }
+
+    fn uniform(&mut self) -> f64 {
+        self.state = self.state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        // In (0, 1]: never 0, so the logarithm is finite.
+        ((z >> 11) as f64 + 1.0) / (1u64 << 53) as f64
+    }
+
+    fn pair(&mut self) -> (f64, f64) {
+        let r = (-2.0 * self.uniform().ln()).sqrt();
+        let (s, c) = (std::f64::consts::TAU * self.uniform()).sin_cos();
+        (r * c, r * s)
+    }
+
+    fn next(&mut self) -> f64 {
+        if let Some(v) = self.spare.take() {
+            return v;
+        }
+        let (a, b) = self.pair();
+        self.spare = Some(b);
+        a
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fast_normal_has_unit_moments() {
+        let mut g = FastNormal::new(42);
+        let n = 200_000;
+        let v: Vec<f64> = (0..n).map(|_| g.next()).collect();
+        let mean = v.iter().sum::<f64>() / n as f64;
+        let var = v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n as f64;
+        assert!(mean.abs() < 0.01 && (var - 1.0).abs() < 0.02, "{mean} {var}");
+    }
 }

@@ -173,7 +173,7 @@ impl<'a> Timeline<'a> {
         let start = self.cur.pose;
         let a = [start.pos[0], start.pos[1], 0.0];
         let b = [target.pos[0], target.pos[1], 0.0];
-        let via = self.kitchen.detour(start.pos, target.pos, 330.0);
+        let via = self.kitchen.detour(start.pos, target.pos, 250.0);
         let dist_of = |p: &[Point]| p.windows(2).map(|w| ((w[1][0] - w[0][0]).powi(2) + (w[1][1] - w[0][1]).powi(2)).sqrt()).sum::<f64>();
         let (path, dist) = match via {
             Some(v) => {
