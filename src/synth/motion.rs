@@ -24,13 +24,16 @@ pub fn min_jerk(t: f64) -> f64 {
     t * t * t * (10.0 + t * (-15.0 + 6.0 * t))
 }
 
+/// Quintic coefficients (constant term first) per axis.
+type Quintics = [[f64; 6]; 3];
+
 /// A minimum-jerk path in normalised time `[0, 1]`, through an optional via point.
 #[derive(Clone, Debug)]
 pub struct MinJerkPath {
     from: Point,
     to: Point,
-    /// `(t1, coefficients of piece 1 per axis, coefficients of piece 2 per axis)`.
-    via: Option<(f64, [[f64; 6]; 3], [[f64; 6]; 3])>,
+    /// `(t1, piece 1 before t1, piece 2 after t1)`, both polynomials in global time.
+    via: Option<(f64, Quintics, Quintics)>,
 }
 
 impl MinJerkPath {
