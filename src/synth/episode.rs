@@ -438,3 +438,45 @@ pub fn jitter_labels(segments: &mut [LabelledSegment], frames: usize, rng: &mut 
     }
     segments.sort_by_key(|s| (s.start, s.hand));
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+
+    fn seg(hand: Hand, a: usize, b: usize, action: HandLabel) -> LabelledSegment {
+        LabelledSegment { hand, action, start: a, end: b, motion: (a, b), object: Obj::Cup, object_in_file: true, family: "f" }
+    }
+
+    #[test]
+    fn jitter_keeps_touching_runs_touching_and_gaps_open() {
+        for seed in 0..50 {
+            let mut rng = ChaCha8Rng::seed_from_u64(seed);
+            let mut s = vec![
+                seg(Hand::Left, 10, 39, HandLabel::Reaching),
+                seg(Hand::Left, 40, 69, HandLabel::TakingSomething),
+                seg(Hand::Left, 71, 100, HandLabel::LoweringAnObject),
+                seg(Hand::Right, 0, 29, HandLabel::Reaching),
+            ];
+            jitter_labels(&mut s, 200, &mut rng);
+            let mut left: Vec<_> = s.iter().filter(|x| x.hand == Hand::Left).collect();
+            left.sort_by_key(|x| x.start);
+            assert_eq!(left[0].end + 1, left[1].start, "seed {seed}: touching runs stay touching");
+            assert!(left[2].start >= left[1].end + 2, "seed {seed}: a gap stays open");
+            for x in &s {
+                assert!(x.len() >= 4);
+                let d = (x.motion.1 + 1 - x.motion.0) as i64;
+                assert!((x.start as i64 - x.motion.0 as i64).abs() <= d / 10 + 1, "seed {seed}: start {x:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn table_one_structure_of_the_families() {
+        assert_eq!(reach_family(Obj::Cup, Hand::Left), reach_family(Obj::DinnerPlate, Hand::Right));
+        assert_eq!(reach_family(Obj::Napkin, Hand::Left), reach_family(Obj::Drawer, Hand::Right));
+        assert_eq!(reach_family(Obj::PlaceMat, Hand::Right), reach_family(Obj::Drawer, Hand::Left));
+        assert_ne!(reach_family(Obj::SilverwarePiece, Hand::Left), reach_family(Obj::SilverwarePiece, Hand::Right));
+        assert_ne!(reach_family(Obj::Cupboard, Hand::Left), reach_family(Obj::Cup, Hand::Left));
+    }
+}
