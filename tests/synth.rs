@@ -252,14 +252,17 @@ fn both_hands_handedness_glitches_and_world_rotation() {
     assert_eq!(quadrants.len(), 4, "{quadrants:?}");
 }
 
+/// Other seeds (slow in debug builds: `cargo test --release --test synth -- --ignored`):
+/// the families stay recoverable, not just for seed 0.
 #[test]
 #[ignore]
-fn seeds_report() {
+fn reaching_families_are_recovered_for_other_seeds() {
     for seed in 0..8 {
         let ds = generate(&SynthParams { seed, ..SynthParams::default() }).unwrap();
         let (ari, report) = cluster_report(&ds, HandLabel::Reaching);
         let (lari, _) = cluster_report(&ds, HandLabel::LoweringAnObject);
         println!("seed {seed}: reaching ari {ari:.3} lowering ari {lari:.3} {}", report.lines().last().unwrap_or(""));
+        assert!(ari >= 0.85, "seed {seed}: {report}");
     }
 }
 
@@ -298,15 +301,4 @@ fn cli_writes_a_data_set_and_rejects_bad_input() {
         .unwrap();
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("howmodels: error: invalid parameter subjects"));
-}
-
-#[test]
-#[ignore]
-fn timing_report() {
-    let t = std::time::Instant::now();
-    let _ = generate(&SynthParams { noise: howmodels::synth::NoiseParams::none(), ..SynthParams::default() }).unwrap();
-    println!("no noise: {:?}", t.elapsed());
-    let t = std::time::Instant::now();
-    let ds = generate(&SynthParams::default()).unwrap();
-    println!("full: {:?} frames {}", t.elapsed(), ds.episodes.iter().map(|e| e.frames()).sum::<usize>());
 }
