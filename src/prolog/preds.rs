@@ -470,10 +470,11 @@ fn contains_var(p: &Pl) -> bool {
 /// branch): once it is merged, the body is the one line
 /// `Ok(crate::io::tum::read_dataset(dir)?.segments)`.
 fn load_tum(dir: &std::path::Path) -> crate::Result<Vec<Segment>> {
-    Err(crate::Error::Kb(format!(
-        "kb_load_tum({}): the TUM loader (howmodels::io::tum) is not wired into this build yet",
-        dir.display()
-    )))
+    let data = crate::io::tum::read_dataset(dir)?;
+    for w in data.report.warnings() {
+        log::warn!("{}: {w}", dir.display());
+    }
+    Ok(data.segments)
 }
 
 pub(super) fn register_all() {
