@@ -13,6 +13,7 @@ pub mod metric;
 pub mod hopkins;
 pub mod cluster;
 pub mod eval;
+pub mod experiment;
 pub mod gram;
 pub mod io;
 pub mod synth;

@@ -7,6 +7,7 @@
 mod classify;
 mod cluster;
 mod common;
+mod experiment;
 mod hopkins;
 mod plot;
 mod learn;
@@ -27,6 +28,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// The paper's experiment end to end: simulate, cluster, learn, OWL, figures.
+    Experiment(experiment::Args),
     /// The extended Hopkins index (eq. 7-9) of a point set.
     Hopkins(hopkins::Args),
     /// CLUSTERTRAJ (Fig. 5): cluster segments into a tree, write the model and assignments.
@@ -49,6 +52,7 @@ fn main() {
     env_logger_init();
     let cli = Cli::parse();
     let result = match cli.command {
+        Command::Experiment(a) => experiment::run(a),
         Command::Hopkins(a) => hopkins::run(a),
         Command::Cluster(a) => cluster::run(a),
         Command::Classify(a) => classify::run(a),

@@ -1,0 +1,107 @@
+//! `howmodels experiment --out DIR`: the paper's experiment (section VI) end to end.
+
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+use std::time::Instant;
+
+use howmodels::experiment::{self, ACTIONS};
+use howmodels::synth::SynthParams;
+use howmodels::{ClusterParams, Error};
+
+use crate::common::emit;
+
+/// The paper's experiment: simulates table-setting episodes in the TUM Kitchen layout (or reads
+/// recorded ones with --data), cuts them into segments, clusters the Reaching and
+/// LoweringAnObject trajectories (CLUSTERTRAJ), learns which context uses which cluster (GrAM),
+/// prints the clustering tree (Fig. 8) and the learned table (Table I) with the adjusted Rand
+/// index against the simulator's families, and writes the models (JSON), the OWL (Turtle and
+/// RDF/XML) and the figures with an index.html into DIR.
+#[derive(clap::Args)]
+pub struct Args {
+    /// Output directory (created if missing).
+    #[arg(long)]
+    out: PathBuf,
+    /// Use the episodes in this TUM-layout directory instead of simulating.
+    #[arg(long)]
+    data: Option<PathBuf>,
+    /// Episodes to simulate.
+    #[arg(long, default_value_t = 20)]
+    episodes: usize,
+    /// Subjects to simulate.
+    #[arg(long, default_value_t = 4)]
+    subjects: usize,
+    /// Seed of the simulation and the clustering.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Skip the figures.
+    #[arg(long)]
+    no_plots: bool,
+}
+
+pub fn run(a: Args) -> howmodels::Result<()> {
+    let mut out = String::new();
+    std::fs::create_dir_all(&a.out).map_err(|e| Error::io(&a.out, e))?;
+    let data = match &a.data {
+        Some(d) => d.clone(),
+        None => {
+            let dir = a.out.join("data");
+            let t = Instant::now();
+            let p = SynthParams { episodes: a.episodes, subjects: a.subjects, seed: a.seed, ..SynthParams::default() };
+            let s = howmodels::synth::write_dataset(&dir, &p)?;
+            out += &format!(
+                "Simulated {} episodes ({} frames, {} labelled segments) into {} in {:.2} s\n\n",
+                s.episodes,
+                s.frames,
+                s.segments,
+                dir.display(),
+                t.elapsed().as_secs_f64()
+            );
+            dir
+        }
+    };
+    let t = Instant::now();
+    let loaded = howmodels::io::tum::read_dataset(&data)?;
+    for w in loaded.report.warnings() {
+        eprintln!("howmodels: warning: {}: {w}", data.display());
+    }
+    let gt_path = data.join("ground_truth.csv");
+    let families = if gt_path.exists() { Some(experiment::read_ground_truth(&gt_path)?) } else { None };
+    let load_time = t.elapsed();
+    let params = ClusterParams { seed: a.seed, ..ClusterParams::default() };
+    let mut results = Vec::new();
+    let mut owl_files = Vec::new();
+    for (action, name) in ACTIONS {
+        let r = experiment::run_action(&loaded.segments, action, name, families.as_ref(), &params)?;
+        for w in &r.clustering.warnings {
+            eprintln!("howmodels: warning: {action}: {w}");
+        }
+        out += &experiment::report(&r);
+        let models = a.out.join("models");
+        std::fs::create_dir_all(&models).map_err(|e| Error::io(&models, e))?;
+        let mj = models.join(format!("{name}.clusters.json"));
+        std::fs::write(&mj, r.clustering.model.to_json()).map_err(|e| Error::io(&mj, e))?;
+        let aj = models.join(format!("{name}.rules.json"));
+        std::fs::write(&aj, r.model.to_json()).map_err(|e| Error::io(&aj, e))?;
+        owl_files.extend(experiment::write_owl(&r, &a.out.join("owl"))?);
+        results.push(r);
+    }
+    let pipeline = t.elapsed();
+    let mut indexed = Vec::new();
+    if !a.no_plots {
+        for r in results {
+            let dir = a.out.join("figures").join(&r.action);
+            let asg: BTreeMap<String, usize> = r.clustering.assignments.iter().map(|x| (x.id.clone(), x.cluster)).collect();
+            let rendered = howmodels::plot::render_all(&r.clustering.model, Some(&r.segments), Some(&asg), &dir)?;
+            indexed.push((r, rendered.index));
+        }
+        let index = experiment::write_index(&a.out, &indexed)?;
+        out += &format!("Figures: {}\n", index.display());
+    }
+    out += &format!("OWL: {}\n", owl_files.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(", "));
+    out += &format!(
+        "Pipeline without simulation and figures (load {:.3} s, cluster + learn + OWL): {:.3} s\n",
+        load_time.as_secs_f64(),
+        pipeline.as_secs_f64()
+    );
+    emit(&out)
+}
