@@ -45,10 +45,10 @@ fn d_tau(c: &mut Criterion) {
                     let mut acc = [0.0f32; 8];
                     let n = a.len.len() - a.len.len() % 8;
                     for base in (0..n).step_by(8) {
-                        for l in 0..8 {
+                        for (l, acc) in acc.iter_mut().enumerate() {
                             let k = base + l;
                             let d = a.x[k] * bb.x[k] + a.y[k] * bb.y[k] + a.z[k] * bb.z[k];
-                            acc[l] += (1.0 - d.abs().min(1.0)).sqrt();
+                            *acc += (1.0 - d.abs().min(1.0)).sqrt();
                         }
                     }
                     acc.iter().sum::<f32>()

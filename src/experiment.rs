@@ -20,6 +20,9 @@ pub const OBSERVABLES: [&str; 2] = ["objectActedOn", "bodyPartsUsed"];
 /// The actions the paper clusters, with the names of their models.
 pub const ACTIONS: [(&str, &str); 2] = [("Reaching", "reachTrajModel"), ("LoweringAnObject", "lowerTrajModel")];
 
+/// A combination of observable values, its majority ground-truth family and its learned cluster.
+pub type StructureRow = (Vec<String>, String, usize);
+
 /// One action's results.
 #[derive(Clone, Debug)]
 pub struct ActionResult {
@@ -45,7 +48,7 @@ impl ActionResult {
     /// The ground-truth structure of the table: for each observed combination of observable
     /// values, its majority family, and whether the learned table groups the combinations as
     /// the families do (same partition of the combinations).
-    pub fn structure(&self) -> Option<(Vec<(Vec<String>, String, usize)>, bool)> {
+    pub fn structure(&self) -> Option<(Vec<StructureRow>, bool)> {
         let fams = self.families.as_ref()?;
         let mut by_combo: BTreeMap<Vec<String>, BTreeMap<&str, usize>> = BTreeMap::new();
         for (s, f) in self.segments.iter().zip(fams) {
@@ -54,7 +57,7 @@ impl ActionResult {
         }
         let learned: HashMap<Vec<String>, usize> =
             self.model.table.iter().map(|r| (r.values.iter().map(|(_, v)| v.clone()).collect(), r.cluster)).collect();
-        let rows: Vec<(Vec<String>, String, usize)> = by_combo
+        let rows: Vec<StructureRow> = by_combo
             .into_iter()
             .map(|(k, counts)| {
                 let fam = counts.iter().max_by_key(|(f, c)| (**c, std::cmp::Reverse(**f))).map(|(f, _)| f.to_string()).unwrap_or_default();

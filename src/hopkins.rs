@@ -105,7 +105,7 @@ impl HopkinsParams {
 /// `params.repeats` draws; deterministic in `seed`. Needs at least 2 points.
 pub fn hopkins_index(data: &[f64], dim: usize, params: &HopkinsParams, seed: u64) -> Result<f64> {
     params.validate()?;
-    if dim == 0 || data.len() % dim != 0 {
+    if dim == 0 || !data.len().is_multiple_of(dim) {
         return Err(Error::param("dim", format!("{} values do not form points of dimension {dim}", data.len())));
     }
     let n = data.len() / dim;

@@ -253,8 +253,8 @@ impl Builder<'_> {
                     s[d] += f64::from(v[d]);
                 }
             }
-            for d in 0..3 {
-                end[d] += self.last[i][d];
+            for (e, l) in end.iter_mut().zip(self.last[i]) {
+                *e += l;
             }
         }
         let n = members.len().max(1) as f64;
