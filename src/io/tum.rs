@@ -59,42 +59,7 @@ pub fn canonical_label(label: &str) -> Option<&'static str> {
     HAND_LABELS.iter().copied().find(|l| l.eq_ignore_ascii_case(label.trim()))
 }
 
-/// One of the two hands.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub enum Hand {
-    Left,
-    Right,
-}
-
-impl Hand {
-    /// Both hands, left first.
-    pub const BOTH: [Hand; 2] = [Hand::Left, Hand::Right];
-
-    /// The column name in labels.csv / objects.csv (`lefthand`, `righthand`).
-    pub fn column(self) -> &'static str {
-        match self {
-            Hand::Left => "lefthand",
-            Hand::Right => "righthand",
-        }
-    }
-    /// The hand joint (`HAL`, `HAR`).
-    pub fn joint(self) -> &'static str {
-        match self {
-            Hand::Left => "HAL",
-            Hand::Right => "HAR",
-        }
-    }
-    /// The `bodyPartsUsed` value (`LeftHand`, `RightHand`).
-    pub fn body_part(self) -> &'static str {
-        match self {
-            Hand::Left => "LeftHand",
-            Hand::Right => "RightHand",
-        }
-    }
-    fn index(self) -> usize {
-        self as usize
-    }
-}
+pub use crate::trajectory::Hand;
 
 /// One episode as read from its directory, all per-frame arrays of the same length.
 #[derive(Clone, Debug, PartialEq)]

@@ -6,6 +6,7 @@
 //! frame, end-point alignment), and [`StepSet`] holds the step vectors delta (eq. 2) of a whole set
 //! in the flat layout the clustering kernels use.
 
+mod hand;
 mod preprocess;
 mod spline;
 mod steps;
@@ -16,6 +17,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
 
+pub use hand::Hand;
 pub use preprocess::Preprocess;
 pub use spline::{resample_natural_cubic, resample_smoothing};
 pub use steps::{step_vectors, OwnedSteps, StepSet, Steps};
