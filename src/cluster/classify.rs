@@ -89,6 +89,16 @@ impl ClusterModel {
         Ok(m)
     }
 
+    /// Reads a model from a JSON file; errors name the file (and line).
+    pub fn read(path: &std::path::Path) -> Result<Self> {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        Self::from_json(&text).map_err(|e| match e {
+            Error::Parse { line, message, .. } => Error::parse(path.display().to_string(), line, message),
+            Error::Model(m) => Error::Model(format!("{}: {m}", path.display())),
+            e => e,
+        })
+    }
+
     /// The model as pretty JSON (byte-identical for identical trees).
     pub fn to_json(&self) -> String {
         serde_json::to_string_pretty(self).expect("models serialise")

@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use howmodels::{Assignment, ClusterModel, Error};
+use howmodels::{Assignment, ClusterModel};
 use rayon::prelude::*;
 
 use crate::common;
@@ -21,11 +21,7 @@ pub struct Args {
 }
 
 pub fn run(a: Args) -> howmodels::Result<()> {
-    let text = std::fs::read_to_string(&a.model).map_err(|e| Error::io(&a.model, e))?;
-    let model = ClusterModel::from_json(&text).map_err(|e| match e {
-        Error::Parse { line, message, .. } => Error::parse(a.model.display().to_string(), line, message),
-        e => e,
-    })?;
+    let model = ClusterModel::read(&a.model)?;
     let segments = howmodels::io::segments::read_segments(&a.input)?;
     let rows: Vec<Assignment> = segments
         .par_iter()

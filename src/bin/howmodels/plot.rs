@@ -54,11 +54,7 @@ fn read_input(a: &Args, model: &ClusterModel, path: &std::path::Path) -> howmode
 }
 
 pub fn run(a: Args) -> howmodels::Result<()> {
-    let text = std::fs::read_to_string(&a.model).map_err(|e| Error::io(&a.model, e))?;
-    let model = ClusterModel::from_json(&text).map_err(|e| match e {
-        Error::Parse { line, message, .. } => Error::parse(a.model.display().to_string(), line, message),
-        e => e,
-    })?;
+    let model = ClusterModel::read(&a.model)?;
     let segments = match &a.input {
         Some(p) => Some(read_input(&a, &model, p)?),
         None => None,
