@@ -28,9 +28,17 @@ pub struct Clustering {
     pub warnings: Vec<String>,
 }
 
+/// Called with the number of trajectories that have just reached a leaf (they add up to n).
+pub type Progress<'a> = &'a (dyn Fn(u64) + Sync);
+
 /// CLUSTERTRAJ on segments: preprocesses every segment (in parallel), builds the tree and
 /// assigns every segment, outliers included, to a leaf.
 pub fn cluster_traj(segments: &[Segment], params: &ClusterParams, preprocess: &Preprocess) -> Result<Clustering> {
+    cluster_traj_with_progress(segments, params, preprocess, &|_| {})
+}
+
+/// [`cluster_traj`] reporting progress (e.g. to a progress bar).
+pub fn cluster_traj_with_progress(segments: &[Segment], params: &ClusterParams, preprocess: &Preprocess, progress: Progress<'_>) -> Result<Clustering> {
     params.validate()?;
     preprocess.validate()?;
     let Some(first) = segments.first() else {
@@ -55,7 +63,7 @@ pub fn cluster_traj(segments: &[Segment], params: &ClusterParams, preprocess: &P
         }
     }
     let ids: Vec<String> = segments.iter().map(|s| s.id.clone()).collect();
-    let mut c = cluster_steps(&set, &ids, &last, params)?;
+    let mut c = cluster_steps_with_progress(&set, &ids, &last, params, progress)?;
     c.model.preprocess = preprocess.clone();
     let actions: std::collections::BTreeSet<&str> = segments.iter().map(|s| s.action.as_str()).filter(|a| !a.is_empty()).collect();
     if actions.len() == 1 {
@@ -67,6 +75,11 @@ pub fn cluster_traj(segments: &[Segment], params: &ClusterParams, preprocess: &P
 /// CLUSTERTRAJ on a prepared [`StepSet`]: `ids[i]` names trajectory i and `last[i]` is its last
 /// point (to place the centroid points). The model's `preprocess` is left at its default.
 pub fn cluster_steps(set: &StepSet, ids: &[String], last: &[Point], params: &ClusterParams) -> Result<Clustering> {
+    cluster_steps_with_progress(set, ids, last, params, &|_| {})
+}
+
+/// [`cluster_steps`] reporting progress.
+pub fn cluster_steps_with_progress(set: &StepSet, ids: &[String], last: &[Point], params: &ClusterParams, progress: Progress<'_>) -> Result<Clustering> {
     params.validate()?;
     assert_eq!(ids.len(), set.len());
     assert_eq!(last.len(), set.len());
@@ -74,7 +87,7 @@ pub fn cluster_steps(set: &StepSet, ids: &[String], last: &[Point], params: &Clu
     if set.len() < 2 {
         warnings.push(format!("{} trajectory: nothing to cluster, one leaf", set.len()));
     }
-    let builder = Builder { set, ids, last, params };
+    let builder = Builder { set, ids, last, params, progress };
     let members: Vec<usize> = (0..set.len()).collect();
     let (mut root, mut raw) = builder.node(&members, params.seed);
     let mut next_id = 0;
@@ -124,6 +137,7 @@ struct Builder<'a> {
     ids: &'a [String],
     last: &'a [Point],
     params: &'a ClusterParams,
+    progress: Progress<'a>,
 }
 
 /// (trajectory, leaf index in pre-order within the subtree, outlier?)
@@ -184,7 +198,9 @@ impl Builder<'_> {
             children: None,
         };
         let leaf = |node: Node, removed: &[usize]| {
+            let removed: std::collections::HashSet<usize> = removed.iter().copied().collect();
             let raw = input.iter().map(|&i| (i, 0, removed.contains(&i))).collect();
+            (self.progress)(input.len() as u64);
             (node, raw)
         };
         // 5) abort criteria (plus: too small to cluster).

@@ -73,8 +73,8 @@ impl Args {
 
 pub fn run(a: Args) -> howmodels::Result<()> {
     let (segments, tum) = common::read_input(&a.input, a.action.as_deref())?;
-    let pb = common::progress(1, "clustering");
-    let c = howmodels::cluster::cluster_traj(&segments, &a.params(), &a.preprocess())?;
+    let pb = common::progress(segments.len() as u64, "clustering");
+    let c = howmodels::cluster::cluster_traj_with_progress(&segments, &a.params(), &a.preprocess(), &|n| pb.inc(n))?;
     pb.finish_and_clear();
     for w in &c.warnings {
         eprintln!("howmodels: warning: {w}");

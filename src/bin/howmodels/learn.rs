@@ -79,8 +79,13 @@ pub fn run(a: Args) -> howmodels::Result<()> {
     let params = LearnParams { min_support: a.min_support, confidence_factor: a.confidence_factor, seed: a.seed };
     params.validate()?;
 
-    let pb = common::progress(1, "clustering");
-    let clustering = howmodels::cluster::cluster_traj(&segments, &ClusterParams { seed: a.seed, ..ClusterParams::default() }, &Preprocess::default())?;
+    let pb = common::progress(segments.len() as u64, "clustering");
+    let clustering = howmodels::cluster::cluster_traj_with_progress(
+        &segments,
+        &ClusterParams { seed: a.seed, ..ClusterParams::default() },
+        &Preprocess::default(),
+        &|n| pb.inc(n),
+    )?;
     pb.finish_and_clear();
     for w in &clustering.warnings {
         eprintln!("howmodels: warning: {w}");
