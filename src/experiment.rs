@@ -164,13 +164,72 @@ pub fn report(r: &ActionResult) -> String {
 
 /// Writes the OWL of a learned model as Turtle and RDF/XML into `dir`; returns the paths.
 pub fn write_owl(r: &ActionResult, dir: &Path) -> Result<Vec<PathBuf>> {
+    Ok(write_owl_counted(r, dir)?.0)
+}
+
+/// [`write_owl`], also returning the number of triples written (the same in both files).
+pub fn write_owl_counted(r: &ActionResult, dir: &Path) -> Result<(Vec<PathBuf>, usize)> {
     std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
     let triples = owl::model_triples(&r.spec, &r.model, &r.clustering.model);
     let ttl = dir.join(format!("{}.ttl", r.spec.name));
     let xml = dir.join(format!("{}.owl", r.spec.name));
     std::fs::write(&ttl, owl::to_turtle(&triples)?).map_err(|e| Error::io(&ttl, e))?;
     std::fs::write(&xml, owl::to_rdf_xml(&triples)?).map_err(|e| Error::io(&xml, e))?;
-    Ok(vec![ttl, xml])
+    Ok((vec![ttl, xml], triples.len()))
+}
+
+/// The observed shares of a trajectory the held-out evaluation reports.
+pub const FRACTIONS: [f64; 6] = [0.1, 0.2, 0.33, 0.5, 0.75, 1.0];
+
+/// Share of an action's segments held out by [`holdout_eval`].
+pub const HELD_OUT: f64 = 0.25;
+
+/// The held-out evaluation of human use (paper V, VI-A: the cluster is decided early in the
+/// motion).
+#[derive(Clone, Debug)]
+pub struct HoldoutEval {
+    pub action: String,
+    /// Segments clustered and learned on.
+    pub train: usize,
+    /// Clusters of the model learned on them.
+    pub clusters: usize,
+    /// One row per fraction, on the held-out segments.
+    pub rows: Vec<gram::FractionAccuracy>,
+}
+
+/// Splits `action`'s segments with [`gram::holdout_split`] (share [`HELD_OUT`], `seed`),
+/// clusters and learns on the training part as [`run_action`] does, and evaluates
+/// [`gram::accuracy_by_fraction`] at `fractions` on the held-out part.
+pub fn holdout_eval(segments: &[Segment], action: &str, name: &str, params: &ClusterParams, seed: u64, fractions: &[f64]) -> Result<HoldoutEval> {
+    let segs: Vec<&Segment> = segments.iter().filter(|s| s.action == action).collect();
+    let (train, test) = gram::holdout_split(segs.len(), HELD_OUT, seed)?;
+    let train: Vec<Segment> = train.iter().map(|&i| segs[i].clone()).collect();
+    let test: Vec<Segment> = test.iter().map(|&i| segs[i].clone()).collect();
+    let r = run_action(&train, action, name, None, params)?;
+    let rows = gram::accuracy_by_fraction(&r.model, &r.clustering.model, &test, fractions)?;
+    Ok(HoldoutEval { action: action.into(), train: train.len(), clusters: r.clustering.model.n_clusters, rows })
+}
+
+/// The table of a [`HoldoutEval`].
+pub fn holdout_text(e: &HoldoutEval) -> String {
+    let mut s = String::new();
+    let n = e.rows.first().map_or(0, |r| r.n);
+    let _ = writeln!(s, "Human use, held out: {} ({} clusters learned on {} segments, {} held out):", e.action, e.clusters, e.train, n);
+    let obs: Vec<&String> = e.rows.first().map(|r| r.observable_accuracy.keys().collect()).unwrap_or_default();
+    let _ = write!(s, "{:<10}{:<8}{:<10}", "fraction", "known", "cluster");
+    for o in &obs {
+        let _ = write!(s, "{o:<16}");
+    }
+    let _ = writeln!(s);
+    for r in &e.rows {
+        let _ = write!(s, "{:<10}{:<8}{:<10.3}", r.fraction, r.known, r.cluster_accuracy);
+        for o in &obs {
+            let _ = write!(s, "{:<16.3}", r.observable_accuracy[*o]);
+        }
+        let _ = writeln!(s);
+    }
+    let _ = writeln!(s, "(cluster: share assigned the cluster of the full trajectory; observables: share whose most probable value in that cluster is the actual one)");
+    s
 }
 
 /// Writes a top-level `index.html` in `out` linking each action's figure index.

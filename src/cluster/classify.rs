@@ -23,8 +23,13 @@ impl ClusterModel {
     }
 
     /// CLASSIFYTRAJ with the path taken. With `known = Some(c)` only the first `c` step
-    /// components count (a trajectory observed in part): at a node whose dims are all unknown
-    /// the larger child is taken (the prior).
+    /// components count (a trajectory observed in part). At each node the children's centroids
+    /// are compared on the node's split dims that are known; at a node none of whose split dims
+    /// is known, on all known components `0..c` instead (the centroids are means over every
+    /// component, so the observed beginning still says which child the trajectory resembles;
+    /// the split dims are only where the children differ most). Only with no known component
+    /// at all (`c = 0`) is the larger child taken (the prior). `known = None`, or `c` at least
+    /// the component count, is the full CLASSIFYTRAJ of Fig. 6.
     pub fn classify_detailed(&self, seg: &Segment, known: Option<usize>) -> Result<Classification> {
         let pts = self.preprocess.apply(seg)?;
         self.classify_points(&pts, known).map_err(|e| match e {
@@ -56,7 +61,10 @@ impl ClusterModel {
         let mut margins = Vec::new();
         while let Some(ch) = &node.children {
             let dims: Vec<usize> = match known {
-                Some(c) => node.dims.iter().copied().filter(|&d| d < c).collect(),
+                Some(c) => {
+                    let split: Vec<usize> = node.dims.iter().copied().filter(|&d| d < c).collect();
+                    if split.is_empty() { (0..c.min(self.components)).collect() } else { split }
+                }
                 None => node.dims.clone(),
             };
             let right = if dims.is_empty() {
@@ -116,5 +124,65 @@ impl ClusterModel {
             return Err(Error::Model(format!("leaf ids {ids:?} are not 1..={}", self.n_clusters)));
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cluster::{ClusterParams, MODEL_VERSION};
+    use crate::Preprocess;
+
+    fn node(size: usize, steps: Vec<Point>, id: Option<usize>) -> Node {
+        Node {
+            size,
+            cohesion: 0.1,
+            cohesion_error: 0.0,
+            hopkins: vec![0.5, 0.5],
+            centroid_points: vec![[0.0; 3]; steps.len() + 1],
+            centroid_steps: steps,
+            outliers: vec![],
+            dims: vec![],
+            cluster_id: id,
+            children: None,
+        }
+    }
+
+    /// Root split on component 1 only; the larger child 1 goes +x then +y, the smaller child 2
+    /// goes -x then -y.
+    fn model() -> ClusterModel {
+        let big = node(20, vec![[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]], Some(1));
+        let small = node(5, vec![[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0]], Some(2));
+        let root = Node { dims: vec![1], children: Some(Box::new([big, small])), ..node(25, vec![[0.0; 3]; 2], None) };
+        ClusterModel {
+            version: MODEL_VERSION,
+            action: None,
+            preprocess: Preprocess::default(),
+            params: ClusterParams::default(),
+            components: 2,
+            n_clusters: 2,
+            root,
+        }
+    }
+
+    #[test]
+    fn unknown_split_dims_fall_back_to_the_known_components() {
+        let m = model();
+        // Starts like the small child (-x), ends like the big one (+y).
+        let pts = [[0.0, 0.0, 0.0], [-1.0, 0.0, 0.0], [-1.0, 1.0, 0.0]];
+        // The split dim 1 is unknown with one known component: component 0 decides.
+        let c = m.classify_points(&pts, Some(1)).unwrap();
+        assert_eq!(c.cluster, 2);
+        assert!(c.margins[0] > 0.0, "{c:?}");
+        // Nothing known: the prior, the larger child.
+        assert_eq!(m.classify_points(&pts, Some(0)).unwrap().cluster, 1);
+        // Split dim known, or the whole trajectory: the split dim alone decides, as before.
+        assert_eq!(m.classify_points(&pts, Some(2)).unwrap().cluster, 1);
+        assert_eq!(m.classify_points(&pts, None).unwrap(), m.classify_points(&pts, Some(5)).unwrap());
+        assert_eq!(m.classify_points(&pts, None).unwrap().cluster, 1);
+        // A beginning like the big child's follows it.
+        let pts = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, -1.0, 0.0]];
+        assert_eq!(m.classify_points(&pts, Some(1)).unwrap().cluster, 1);
+        assert_eq!(m.classify_points(&pts, None).unwrap().cluster, 2);
     }
 }

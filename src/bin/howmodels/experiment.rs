@@ -14,8 +14,10 @@ use crate::common::emit;
 /// recorded ones with --data), cuts them into segments, clusters the Reaching and
 /// LoweringAnObject trajectories (CLUSTERTRAJ), learns which context uses which cluster (GrAM),
 /// prints the clustering tree (Fig. 8) and the learned table (Table I) with the adjusted Rand
-/// index against the simulator's families, and writes the models (JSON), the OWL (Turtle and
-/// RDF/XML) and the figures with an index.html into DIR.
+/// index against the simulator's families, evaluates human use on held-out Reaching segments
+/// (cluster and objectActedOn accuracy when only the first 10%..100% of a trajectory is seen),
+/// and writes the models (JSON), the OWL (Turtle and RDF/XML; the triple counts are printed)
+/// and the figures with an index.html into DIR.
 #[derive(clap::Args)]
 pub struct Args {
     /// Output directory (created if missing).
@@ -70,6 +72,7 @@ pub fn run(a: Args) -> howmodels::Result<()> {
     let params = ClusterParams { seed: a.seed, ..ClusterParams::default() };
     let mut results = Vec::new();
     let mut owl_files = Vec::new();
+    let mut owl_counts = Vec::new();
     for (action, name) in ACTIONS {
         let r = experiment::run_action(&loaded.segments, action, name, families.as_ref(), &params)?;
         for w in &r.clustering.warnings {
@@ -82,7 +85,14 @@ pub fn run(a: Args) -> howmodels::Result<()> {
         std::fs::write(&mj, r.clustering.model.to_json()).map_err(|e| Error::io(&mj, e))?;
         let aj = models.join(format!("{name}.rules.json"));
         std::fs::write(&aj, r.model.to_json()).map_err(|e| Error::io(&aj, e))?;
-        owl_files.extend(experiment::write_owl(&r, &a.out.join("owl"))?);
+        let (files, n) = experiment::write_owl_counted(&r, &a.out.join("owl"))?;
+        owl_files.extend(files);
+        owl_counts.push(format!("OWL triples: {name} {n}\n"));
+        if action == "Reaching" {
+            let e = experiment::holdout_eval(&loaded.segments, action, name, &params, a.seed, &experiment::FRACTIONS)?;
+            out += &experiment::holdout_text(&e);
+            out += "\n";
+        }
         results.push(r);
     }
     let pipeline = t.elapsed();
@@ -97,9 +107,10 @@ pub fn run(a: Args) -> howmodels::Result<()> {
         let index = experiment::write_index(&a.out, &indexed)?;
         out += &format!("Figures: {}\n", index.display());
     }
+    out += &owl_counts.concat();
     out += &format!("OWL: {}\n", owl_files.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(", "));
     out += &format!(
-        "Pipeline without simulation and figures (load {:.3} s, cluster + learn + OWL): {:.3} s\n",
+        "Pipeline without simulation and figures (load {:.3} s, cluster + learn + OWL + held-out evaluation): {:.3} s\n",
         load_time.as_secs_f64(),
         pipeline.as_secs_f64()
     );

@@ -1,0 +1,110 @@
+//! The learned OWL checked by tools other than our own parser: rdflib, SWI-Prolog semweb,
+//! owlready2 + HermiT with KnowRob (see `tests/owl_external/check.py`).
+//!
+//! Runs `tests/owl_external/run.sh` with this build's `howmodels` binary when
+//! `HOWMODELS_OWL_EXTERNAL=1`, or when `python3` and `java` are on the PATH (unless
+//! `HOWMODELS_OWL_EXTERNAL=0`); otherwise prints a skip note. Forced runs fail on missing
+//! prerequisites (run.sh exit status 3), automatic ones skip.
+
+use std::path::Path;
+use std::process::Command;
+
+use howmodels::cluster::{ClusterModel, ClusterParams, Node, MODEL_VERSION};
+use howmodels::gram::{self, Instance, LearnParams, Spec};
+use howmodels::kb::owl as hmowl;
+use howmodels::Preprocess;
+
+fn leaf(k: usize) -> Node {
+    let f = k as f64;
+    Node {
+        size: 10,
+        cohesion: 0.1,
+        cohesion_error: 0.0,
+        hopkins: vec![0.5, 0.5],
+        centroid_steps: vec![[f, 0.5, 0.0], [0.25, -f, 1.0]],
+        centroid_points: vec![[-f - 0.25, f - 0.5, -1.0], [-0.25, f, -1.0], [0.0, 0.0, 0.0]],
+        outliers: vec![],
+        dims: vec![],
+        cluster_id: Some(k),
+        children: None,
+    }
+}
+
+/// A cluster model with leaves 1..=n (only the leaves matter for the OWL).
+fn clusters(n: usize) -> ClusterModel {
+    let mut root = leaf(1);
+    for k in 2..=n {
+        root = Node { cluster_id: None, dims: vec![0], children: Some(Box::new([root, leaf(k)])), ..leaf(0) };
+    }
+    ClusterModel {
+        version: MODEL_VERSION,
+        action: Some("Reaching".into()),
+        preprocess: Preprocess::default(),
+        params: ClusterParams::default(),
+        components: 2,
+        n_clusters: n,
+        root,
+    }
+}
+
+/// Writes NAME.{owl,ttl,count} into `dir` for a model that the simulated kitchen does not
+/// produce: `unknown` values (`≤0 p`) and literal values (a datatype property, `p ∋ "v"`).
+fn write_unknown_and_literal_model(dir: &Path) -> std::path::PathBuf {
+    let s = Spec::new("unknownLiteralModel", "Reaching", &["objectActedOn", "graspHeight"]);
+    let mut data = Vec::new();
+    for (pairs, cluster) in [
+        (&[("objectActedOn", "Cup"), ("graspHeight", "0.8")][..], 1),
+        (&[("objectActedOn", "Cup"), ("graspHeight", "1.5")][..], 2),
+        (&[("graspHeight", "1.5")][..], 3),
+        (&[("objectActedOn", "DinnerPlate")][..], 1),
+    ] {
+        for _ in 0..5 {
+            let values = pairs.iter().map(|(k, v)| (k.to_string(), v.to_string())).collect();
+            data.push(Instance { id: format!("r{}", data.len()), values, cluster, outlier: false });
+        }
+    }
+    let model = gram::learn(&data, &s, &LearnParams::default()).unwrap();
+    let triples = hmowl::model_triples(&s, &model, &clusters(3));
+    let base = dir.join(&s.name);
+    std::fs::write(base.with_extension("owl"), hmowl::to_rdf_xml(&triples).unwrap()).unwrap();
+    std::fs::write(base.with_extension("ttl"), hmowl::to_turtle(&triples).unwrap()).unwrap();
+    std::fs::write(base.with_extension("count"), triples.len().to_string()).unwrap();
+    base.with_extension("owl")
+}
+
+fn on_path(tool: &str) -> bool {
+    std::env::var_os("PATH").is_some_and(|p| std::env::split_paths(&p).any(|d| d.join(tool).is_file()))
+}
+
+#[test]
+fn learned_owl_loads_and_classifies_in_external_tools() {
+    let forced = match std::env::var("HOWMODELS_OWL_EXTERNAL").as_deref() {
+        Ok("1") => true,
+        Ok("0") => {
+            eprintln!("skip: HOWMODELS_OWL_EXTERNAL=0");
+            return;
+        }
+        _ => false,
+    };
+    if !forced && !(on_path("python3") && on_path("java")) {
+        eprintln!("skip: python3 or java is not on the PATH (set HOWMODELS_OWL_EXTERNAL=1 to force)");
+        return;
+    }
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/owl_external/run.sh");
+    let tmp = tempfile::tempdir().unwrap();
+    let extra = write_unknown_and_literal_model(tmp.path());
+    let out = Command::new("bash").arg(&script).arg(env!("CARGO_BIN_EXE_howmodels")).arg(&extra).output().expect("bash runs");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    if out.status.code() == Some(3) && !forced {
+        eprintln!("skip: {}", stderr.trim());
+        return;
+    }
+    assert!(out.status.success(), "run.sh failed ({:?}):\n{stdout}\n{stderr}", out.status.code());
+    assert!(stdout.contains("all checks passed") && !stdout.contains("FAIL"), "{stdout}\n{stderr}");
+    // The checks that matter ran (not skipped): HermiT's consistency and classification.
+    assert!(stdout.contains("ok   HermiT: KnowRob") && stdout.contains("with 1 extra model"), "{stdout}");
+    assert!(stdout.contains("ok   unknownLiteralModel: the writer reported"), "{stdout}");
+    assert!(stdout.lines().filter(|l| l.starts_with("ok   reachTrajModel: a new Reaching with")).count() >= 2, "{stdout}");
+    println!("{stdout}");
+}
