@@ -47,9 +47,10 @@ fn clusters(n: usize) -> ClusterModel {
     }
 }
 
-/// Writes NAME.{owl,ttl,count} into `dir` for a model that the simulated kitchen does not
-/// produce: `unknown` values (`≤0 p`) and literal values (a datatype property, `p ∋ "v"`).
-fn write_unknown_and_literal_model(dir: &Path) -> std::path::PathBuf {
+/// Writes, in the experiment's layout under `dir` (models/NAME.{clusters,rules}.json,
+/// owl/NAME.{owl,ttl,count}), a model that the simulated kitchen does not produce: `unknown`
+/// values (`≤0 p`) and literal values (a datatype property, `p ∋ "v"`).
+fn write_unknown_and_literal_model(dir: &Path) {
     let s = Spec::new("unknownLiteralModel", "Reaching", &["objectActedOn", "graspHeight"]);
     let mut data = Vec::new();
     for (pairs, cluster) in [
@@ -64,12 +65,16 @@ fn write_unknown_and_literal_model(dir: &Path) -> std::path::PathBuf {
         }
     }
     let model = gram::learn(&data, &s, &LearnParams::default()).unwrap();
-    let triples = hmowl::model_triples(&s, &model, &clusters(3));
-    let base = dir.join(&s.name);
-    std::fs::write(base.with_extension("owl"), hmowl::to_rdf_xml(&triples).unwrap()).unwrap();
-    std::fs::write(base.with_extension("ttl"), hmowl::to_turtle(&triples).unwrap()).unwrap();
-    std::fs::write(base.with_extension("count"), triples.len().to_string()).unwrap();
-    base.with_extension("owl")
+    let cm = clusters(3);
+    let triples = hmowl::model_triples(&s, &model, &cm);
+    let (models, owl) = (dir.join("models"), dir.join("owl"));
+    std::fs::create_dir_all(&models).unwrap();
+    std::fs::create_dir_all(&owl).unwrap();
+    std::fs::write(models.join(format!("{}.clusters.json", s.name)), cm.to_json()).unwrap();
+    std::fs::write(models.join(format!("{}.rules.json", s.name)), model.to_json()).unwrap();
+    std::fs::write(owl.join(format!("{}.owl", s.name)), hmowl::to_rdf_xml(&triples).unwrap()).unwrap();
+    std::fs::write(owl.join(format!("{}.ttl", s.name)), hmowl::to_turtle(&triples).unwrap()).unwrap();
+    std::fs::write(owl.join(format!("{}.count", s.name)), triples.len().to_string()).unwrap();
 }
 
 fn on_path(tool: &str) -> bool {
@@ -92,8 +97,8 @@ fn learned_owl_loads_and_classifies_in_external_tools() {
     }
     let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/owl_external/run.sh");
     let tmp = tempfile::tempdir().unwrap();
-    let extra = write_unknown_and_literal_model(tmp.path());
-    let out = Command::new("bash").arg(&script).arg(env!("CARGO_BIN_EXE_howmodels")).arg(&extra).output().expect("bash runs");
+    write_unknown_and_literal_model(tmp.path());
+    let out = Command::new("bash").arg(&script).arg(env!("CARGO_BIN_EXE_howmodels")).arg(tmp.path()).output().expect("bash runs");
     let stdout = String::from_utf8_lossy(&out.stdout);
     let stderr = String::from_utf8_lossy(&out.stderr);
     if out.status.code() == Some(3) && !forced {
@@ -103,8 +108,9 @@ fn learned_owl_loads_and_classifies_in_external_tools() {
     assert!(out.status.success(), "run.sh failed ({:?}):\n{stdout}\n{stderr}", out.status.code());
     assert!(stdout.contains("all checks passed") && !stdout.contains("FAIL"), "{stdout}\n{stderr}");
     // The checks that matter ran (not skipped): HermiT's consistency and classification.
-    assert!(stdout.contains("ok   HermiT: KnowRob") && stdout.contains("with 1 extra model"), "{stdout}");
+    assert!(stdout.contains("ok   HermiT: KnowRob + 3 learned model(s)"), "{stdout}");
     assert!(stdout.contains("ok   unknownLiteralModel: the writer reported"), "{stdout}");
+    assert!(stdout.lines().filter(|l| l.starts_with("ok   unknownLiteralModel: a new Reaching with")).count() >= 4, "{stdout}");
     assert!(stdout.lines().filter(|l| l.starts_with("ok   reachTrajModel: a new Reaching with")).count() >= 2, "{stdout}");
     println!("{stdout}");
 }

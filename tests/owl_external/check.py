@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Checks the OWL that `howmodels experiment` writes with tools other than our own parser.
 
-For every model DIR/owl/NAME.{ttl,owl} (NAME from DIR/models/NAME.rules.json):
+For every model DIR/owl/NAME.{ttl,owl} (NAME from DIR/models/NAME.rules.json, with
+DIR/models/NAME.clusters.json):
 
 1. rdflib parses the Turtle and the RDF/XML; both hold the same number of triples, the number
    that `howmodels experiment` reported for the file (line `OWL triples: NAME N` of its output,
@@ -19,8 +20,9 @@ For every model DIR/owl/NAME.{ttl,owl} (NAME from DIR/models/NAME.rules.json):
    exactly one of the model's cluster classes, the cluster `howmodels select` prints for the
    context (run on the model's JSON files, --howmodels).
 
-Further models (--extra FILE.owl, e.g. written by tests/owl_external.rs with unknown and
-literal values that the simulated kitchen does not produce) get checks 1-3.
+Further model directories in the same layout (--dir again; e.g. written by
+tests/owl_external.rs with unknown and literal values that the simulated kitchen does not
+produce) get the same checks; their triple counts are read from DIR/owl/NAME.count.
 
 Exit status 0 when every check passes, 1 otherwise; each check prints one line.
 """
@@ -182,52 +184,46 @@ def test_individuals(action, cases, props):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--dir", required=True, help="output directory of `howmodels experiment`")
+    ap.add_argument("--dir", required=True, action="append",
+                    help="output directory of `howmodels experiment` (repeatable: the layout "
+                         "DIR/models/NAME.{clusters,rules}.json, DIR/owl/NAME.{ttl,owl})")
     ap.add_argument("--knowrob", required=True, help="KnowRob ontology (RDF/XML)")
     ap.add_argument("--howmodels", required=True, help="the howmodels binary (for `select`)")
     ap.add_argument("--report", help="the captured stdout of `howmodels experiment` (triple counts)")
-    ap.add_argument("--extra", action="append", default=[], metavar="FILE.owl",
-                    help="another model as RDF/XML (FILE.ttl next to it: the same in Turtle) for the "
-                         "reader, DL-profile and consistency checks; the triple count is expected in "
-                         "FILE.count when present")
     a = ap.parse_args()
 
-    owl_dir = os.path.join(a.dir, "owl")
-    models_dir = os.path.join(a.dir, "models")
-    names = sorted(f[: -len(".rules.json")] for f in os.listdir(models_dir) if f.endswith(".rules.json"))
-    check(bool(names), f"models found in {models_dir}: {', '.join(names) or 'none'}")
     counts = reported_counts(a.report)
+    models = []  # (name, models_dir, xml)
+    for d in a.dir:
+        owl_dir, models_dir = os.path.join(d, "owl"), os.path.join(d, "models")
+        names = sorted(f[: -len(".rules.json")] for f in os.listdir(models_dir) if f.endswith(".rules.json"))
+        check(bool(names), f"models found in {models_dir}: {', '.join(names) or 'none'}")
+        for name in names:
+            count = os.path.join(owl_dir, name + ".count")
+            if name not in counts and os.path.exists(count):
+                counts[name] = int(open(count).read())
+            models.append((name, models_dir, os.path.abspath(os.path.join(owl_dir, name + ".owl"))))
     work = tempfile.mkdtemp(prefix="howmodels-owl-")
 
-    # 1-2: plain RDF readers.
-    xml_files = []
-    for name in names:
-        ttl, xml = os.path.join(owl_dir, name + ".ttl"), os.path.join(owl_dir, name + ".owl")
-        n = check_rdflib(name, ttl, xml, counts.get(name))
+    # 1-2: plain RDF readers and the OWL 2 DL profile.
+    for name, _, xml in models:
+        n = check_rdflib(name, xml[: -len(".owl")] + ".ttl", xml, counts.get(name))
         check_swipl(name, xml, n)
-        xml_files.append(xml)
-
-    for xml in a.extra:
-        name = os.path.basename(xml)[: -len(".owl")]
-        count = xml[: -len(".owl")] + ".count"
-        expected = int(open(count).read()) if os.path.exists(count) else None
-        n = check_rdflib(name, xml[: -len(".owl")] + ".ttl", xml, expected)
-        check_swipl(name, xml, n)
-    check_dl_profile([os.path.abspath(f) for f in xml_files + a.extra])
+    check_dl_profile([xml for _, _, xml in models])
 
     # 3-4: owlready2 + HermiT, all models and all test individuals in one reasoner run.
     import owlready2
     world = owlready2.World()
     t = time.time()
     world.get_ontology("file://" + os.path.abspath(a.knowrob)).load()
-    for xml in xml_files + a.extra:
-        world.get_ontology("file://" + os.path.abspath(xml)).load()
-    print(f"info owlready2 loaded KnowRob and {len(xml_files) + len(a.extra)} model(s) in {time.time() - t:.2f} s "
+    for _, _, xml in models:
+        world.get_ontology("file://" + xml).load()
+    print(f"info owlready2 loaded KnowRob and {len(models)} model(s) in {time.time() - t:.2f} s "
           f"({len(world.graph)} quads)", flush=True)
 
     expected = {}
-    cases = []
-    for name in names:
+    g = rdflib.Graph()
+    for name, models_dir, _ in models:
         model, ctxs = contexts(os.path.join(models_dir, name + ".rules.json"))
         action = model["spec"]["action"]
         domains = model.get("domains", {})
@@ -236,19 +232,13 @@ def main():
         key = {"objectActedOn": "Cup", "bodyPartsUsed": "LeftHand"}
         if action == "Reaching" and key not in ctxs and set(key) <= set(domains):
             ctxs.append(key)  # the brief's key case, even when the table has no such row
+        cases = []
         for i, ctx in enumerate(ctxs):
             label = f"{name}_case{i + 1}"
-            want = selected_cluster(a.howmodels, models_dir, name, ctx, work)
-            expected[label] = (name, action, ctx, want)
-            cases.append((action, label, ctx, props))
-    by_action = {}
-    for action, label, ctx, props in cases:
-        by_action.setdefault(action, []).append((label, ctx, props))
+            expected[label] = (name, action, ctx, selected_cluster(a.howmodels, models_dir, name, ctx, work))
+            cases.append((label, ctx))
+        g += test_individuals(action, cases, props)
     test_xml = os.path.join(work, "test-individuals.owl")
-    g = rdflib.Graph()
-    for action, items in by_action.items():
-        props = items[0][2]
-        g += test_individuals(action, [(l, c) for l, c, _ in items], props)
     g.serialize(test_xml, format="xml")
     world.get_ontology("file://" + test_xml).load()
 
@@ -260,10 +250,8 @@ def main():
     except owlready2.OwlReadyInconsistentOntologyError as e:
         consistent = False
         print(f"info {e}")
-    took = time.time() - t
-    print(f"info HermiT took {took:.1f} s", flush=True)
-    check(consistent, "HermiT: KnowRob + the learned models + the test individuals are consistent"
-                      + (f" (with {len(a.extra)} extra model(s))" if a.extra else ""))
+    print(f"info HermiT took {time.time() - t:.1f} s", flush=True)
+    check(consistent, f"HermiT: KnowRob + {len(models)} learned model(s) + {len(expected)} test individual(s) are consistent")
     if not consistent:
         return finish(work)
 

@@ -2,11 +2,11 @@
 # Checks the learned OWL with tools other than our own parser (see check.py for the checks):
 # rdflib, SWI-Prolog semweb, owlready2 + HermiT together with KnowRob.
 #
-# Usage: tests/owl_external/run.sh [HOWMODELS_BINARY [EXTRA.owl...]]
+# Usage: tests/owl_external/run.sh [HOWMODELS_BINARY [EXTRA_DIR...]]
 #   HOWMODELS_BINARY  the howmodels binary (default: target/release/howmodels under
 #                     $CARGO_TARGET_DIR or ./target)
-#   EXTRA.owl         further models (RDF/XML, with EXTRA.ttl and optionally EXTRA.count next
-#                     to them) for the reader, DL-profile and consistency checks
+#   EXTRA_DIR         further models in the experiment's layout (EXTRA_DIR/models/NAME.
+#                     {clusters,rules}.json, EXTRA_DIR/owl/NAME.{ttl,owl,count}), checked alike
 # Exit status: 0 all checks passed, 1 a check failed, 3 a prerequisite is missing (python3,
 # java, the binary, KnowRob, or the venv could not be set up), else an error of a step.
 # Environment:
@@ -21,7 +21,7 @@ root="$(cd "$here/../.." && pwd)"
 bin="${1:-${CARGO_TARGET_DIR:-$root/target}/release/howmodels}"
 shift || true
 extra=()
-for f in "$@"; do extra+=(--extra "$f"); done
+for d in "$@"; do extra+=(--dir "$d"); done
 venv="${HOWMODELS_OWL_VENV:-$HOME/.cache/howmodels/owl-venv}"
 knowrob="${HOWMODELS_KNOWROB:-/work/shared/ontologies/knowrob.owl}"
 
