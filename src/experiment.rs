@@ -251,3 +251,32 @@ pub fn write_index(out: &Path, results: &[(ActionResult, PathBuf)]) -> Result<Pa
 fn html_escape(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::synth::SynthParams;
+
+    #[test]
+    fn holdout_eval_is_seeded_and_exact_on_whole_trajectories() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = SynthParams { episodes: 6, subjects: 2, seed: 3, ..SynthParams::default() };
+        crate::synth::write_dataset(dir.path(), &p).unwrap();
+        let segs = crate::io::tum::read_dataset(dir.path()).unwrap().segments;
+        let params = ClusterParams { seed: 3, ..ClusterParams::default() };
+        let e = holdout_eval(&segs, "Reaching", "reachTrajModel", &params, 3, &FRACTIONS).unwrap();
+        let reaching = segs.iter().filter(|s| s.action == "Reaching").count();
+        assert_eq!(e.rows.len(), FRACTIONS.len());
+        assert_eq!(e.train + e.rows[0].n, reaching);
+        assert_eq!(e.rows[0].n, (HELD_OUT * reaching as f64).round() as usize);
+        assert!(e.rows.windows(2).all(|w| w[0].known <= w[1].known));
+        // The whole trajectory is classified as the whole trajectory.
+        assert_eq!(e.rows.last().unwrap().cluster_accuracy, 1.0);
+        assert!(e.rows.iter().all(|r| (0.0..=1.0).contains(&r.cluster_accuracy) && r.observable_accuracy.len() == OBSERVABLES.len()));
+        let again = holdout_eval(&segs, "Reaching", "reachTrajModel", &params, 3, &FRACTIONS).unwrap();
+        assert_eq!(again.rows, e.rows);
+        let text = holdout_text(&e);
+        assert!(text.contains("objectActedOn") && text.lines().count() == FRACTIONS.len() + 3, "{text}");
+        assert!(holdout_eval(&segs, "NoSuchAction", "m", &params, 3, &FRACTIONS).is_err());
+    }
+}

@@ -12,7 +12,8 @@ DIR/models/NAME.clusters.json):
    The OWL API's OWL 2 DL profile checker (DlProfile.java, with the OWL API jar owlready2
    ships; when `javac` is on the PATH) finds no violation.
 3. owlready2 loads the RDF/XML together with the KnowRob ontology (--knowrob), and HermiT
-   (owlready2's `sync_reasoner`) finds the union consistent.
+   (owlready2's `sync_reasoner`) finds the union consistent and every learned class
+   satisfiable.
 4. For every context (objectActedOn, bodyPartsUsed) in the learned table, a new action
    individual asserted only with its context - `rdf:type` the model's action class,
    `objectActedOn` an individual of the object's class, `bodyPartsUsed` an individual of the
@@ -242,7 +243,9 @@ def main():
     g.serialize(test_xml, format="xml")
     world.get_ontology("file://" + test_xml).load()
 
+    import resource
     t = time.time()
+    cpu = resource.getrusage(resource.RUSAGE_CHILDREN)
     consistent = True
     try:
         with world.get_ontology("http://howmodels.org/ontology/owl-external-inferences.owl"):
@@ -250,10 +253,14 @@ def main():
     except owlready2.OwlReadyInconsistentOntologyError as e:
         consistent = False
         print(f"info {e}")
-    print(f"info HermiT took {time.time() - t:.1f} s", flush=True)
+    ru = resource.getrusage(resource.RUSAGE_CHILDREN)
+    print(f"info HermiT took {time.time() - t:.1f} s ({ru.ru_utime + ru.ru_stime - cpu.ru_utime - cpu.ru_stime:.1f} s CPU)", flush=True)
     check(consistent, f"HermiT: KnowRob + {len(models)} learned model(s) + {len(expected)} test individual(s) are consistent")
     if not consistent:
         return finish(work)
+
+    unsat = sorted(c.iri for c in world.inconsistent_classes() if c.iri.startswith(HM))
+    check(not unsat, f"HermiT: every learned cluster and rule class is satisfiable{': not ' + ', '.join(unsat) if unsat else ''}")
 
     cluster_re = re.compile(re.escape(HM) + r"(.+)_Cluster(\d+)$")
     for label, (name, action, ctx, want) in expected.items():
