@@ -8,18 +8,18 @@ DIR/models/NAME.clusters.json):
    that `howmodels experiment` reported for the file (line `OWL triples: NAME N` of its output,
    given with --report), and the two graphs are isomorphic.
 2. SWI-Prolog's semweb `rdf_load/1` loads the RDF/XML with the same triple count (when `swipl`
-   is on the PATH; skipped with a note otherwise).
-   The OWL API's OWL 2 DL profile checker (DlProfile.java, with the OWL API jar owlready2
+   is on the PATH; skipped with a note otherwise). The OWL API's OWL 2 DL profile checker (DlProfile.java, with the OWL API jar owlready2
    ships; when `javac` is on the PATH) finds no violation.
 3. owlready2 loads the RDF/XML together with the KnowRob ontology (--knowrob), and HermiT
    (owlready2's `sync_reasoner`) finds the union consistent and every learned class
    satisfiable.
-4. For every context (objectActedOn, bodyPartsUsed) in the learned table, a new action
-   individual asserted only with its context - `rdf:type` the model's action class,
-   `objectActedOn` an individual of the object's class, `bodyPartsUsed` an individual of the
-   hand's class (`objectActedOn max 0` for the value `unknown`) - is classified by HermiT into
-   exactly one of the model's cluster classes, the cluster `howmodels select` prints for the
-   context (run on the model's JSON files, --howmodels).
+4. For every context in the learned table (and, for Reaching, objectActedOn=Cup with
+   bodyPartsUsed=LeftHand even when the table lacks it), a new action individual asserted
+   only with its context - `rdf:type` the model's action class, per observable an individual
+   of the value's class (object properties: `objectActedOn x`, `x a knowrob:Cup`), the value
+   as a plain literal (datatype properties), or `p max 0` for the value `unknown` - is
+   classified by HermiT into exactly the cluster class that `howmodels select` prints for the
+   context (run on the model's JSON files, --howmodels), and into no other of the model's.
 
 Further model directories in the same layout (--dir again; e.g. written by
 tests/owl_external.rs with unknown and literal values that the simulated kitchen does not
@@ -39,7 +39,7 @@ import tempfile
 import time
 
 import rdflib
-from rdflib import RDF, OWL, XSD, BNode, Literal, URIRef
+from rdflib import RDF, RDFS, OWL, XSD, BNode, Literal, URIRef
 
 KNOWROB = "http://ias.cs.tum.edu/kb/knowrob.owl#"
 HM = "http://howmodels.org/ontology/howmodels.owl#"
@@ -129,6 +129,22 @@ def check_dl_profile(files):
             block = text[m.end():].split("\n", 1)[1] if "\n" in text[m.end():] else ""
             detail = ": " + "; ".join(l.strip() for l in block.splitlines()[:bad])
         check(bad == 0 and n > 0, f"OWL 2 DL profile (OWL API) of {os.path.basename(f)}: {n} axioms, {bad} violation(s){detail}")
+
+
+def named_superclasses(g, individual):
+    """The named classes of an individual: its types, closed under rdfs:subClassOf and
+    owl:equivalentClass (both ways) between named classes."""
+    todo = [t for t in g.objects(individual, RDF.type) if isinstance(t, URIRef)]
+    seen = set()
+    while todo:
+        c = todo.pop()
+        if c in seen:
+            continue
+        seen.add(c)
+        todo.extend(x for x in g.objects(c, RDFS.subClassOf) if isinstance(x, URIRef))
+        todo.extend(x for x in g.objects(c, OWL.equivalentClass) if isinstance(x, URIRef))
+        todo.extend(x for x in g.subjects(OWL.equivalentClass, c) if isinstance(x, URIRef))
+    return seen
 
 
 def contexts(rules_json):
@@ -263,11 +279,11 @@ def main():
     check(not unsat, f"HermiT: every learned cluster and rule class is satisfiable{': not ' + ', '.join(unsat) if unsat else ''}")
 
     cluster_re = re.compile(re.escape(HM) + r"(.+)_Cluster(\d+)$")
+    view = world.as_rdflib_graph()  # asserted and inferred triples (not owlready2's objects)
     for label, (name, action, ctx, want) in expected.items():
-        ind = world[TEST + label]
         got = set()
-        for c in ind.INDIRECT_is_a if ind is not None else []:
-            m = cluster_re.match(getattr(c, "iri", "") or "")
+        for c in named_superclasses(view, URIRef(TEST + label)):
+            m = cluster_re.match(str(c))
             if m and m.group(1) == name:
                 got.add(int(m.group(2)))
         ctx_text = ", ".join(f"{o}={v}" for o, v in ctx.items())
