@@ -91,7 +91,7 @@ fn learned_owl_loads_and_classifies_in_external_tools() {
         }
         _ => false,
     };
-    if !forced && !(on_path("python3") && on_path("java")) {
+    if !forced && (!on_path("python3") || !on_path("java")) {
         eprintln!("skip: python3 or java is not on the PATH (set HOWMODELS_OWL_EXTERNAL=1 to force)");
         return;
     }
