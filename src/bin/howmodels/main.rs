@@ -7,12 +7,14 @@
 mod classify;
 mod cluster;
 mod common;
+mod families;
 mod hopkins;
 mod plot;
 mod learn;
 mod predict;
 mod select;
 mod synth;
+mod steps;
 
 use clap::{Parser, Subcommand};
 
@@ -43,6 +45,10 @@ enum Command {
     Predict(predict::Args),
     /// Simulate a table-setting data set in the TUM Kitchen layout (with ground truth).
     Synth(synth::Args),
+    /// Labelled synthetic trajectory families (segments file + `id,family` CSV).
+    Families(families::Args),
+    /// The flattened step vectors (eq. 2) of preprocessed segments as CSV, for other tools.
+    Steps(steps::Args),
 }
 
 fn main() {
@@ -57,6 +63,8 @@ fn main() {
         Command::Select(a) => select::run(a),
         Command::Predict(a) => predict::run(a),
         Command::Synth(a) => synth::run(a),
+        Command::Families(a) => families::run(a),
+        Command::Steps(a) => steps::run(a),
     };
     if let Err(e) = result {
         eprintln!("howmodels: error: {e}");

@@ -1,0 +1,131 @@
+//! `howmodels steps INPUT.jsonl --out STEPS.csv`: the step vectors (eq. 2) of every segment after
+//! the default preprocessing, flattened, one row per segment: the very representation that
+//! CLUSTERTRAJ clusters, for other tools to cluster the same data (bench/peers).
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+use howmodels::trajectory::step_vectors;
+use howmodels::{Error, Preprocess, Segment};
+use rayon::prelude::*;
+
+/// Preprocesses every segment of a segments file as `howmodels cluster` does by default (trim
+/// 16% / 9%, smoothing-spline resampling to 100 points, shoulder frame, end at the origin) and
+/// writes its 99 step vectors (eq. 2) as CSV: `id,d0_x,d0_y,d0_z,d1_x,...,d98_z`. Values are
+/// written in `f32`, the precision the clustering kernels use.
+#[derive(clap::Args)]
+pub struct Args {
+    /// Segments file (JSON Lines).
+    input: PathBuf,
+    /// Where to write the step vectors (CSV).
+    #[arg(long)]
+    out: PathBuf,
+}
+
+pub fn run(a: Args) -> howmodels::Result<()> {
+    let segments = howmodels::io::segments::read_segments(&a.input)?;
+    let rows = step_rows(&segments, &Preprocess::default())?;
+    write_rows(&a.out, &segments, &rows)?;
+    let components = rows.first().map_or(0, Vec::len);
+    println!("{} segments, {components} step vectors each, written to {}", rows.len(), a.out.display());
+    Ok(())
+}
+
+/// The step vectors of every preprocessed segment; all segments must end up with the same
+/// number of points (they do whenever `preprocess` resamples).
+pub fn step_rows(segments: &[Segment], preprocess: &Preprocess) -> howmodels::Result<Vec<Vec<[f64; 3]>>> {
+    preprocess.validate()?;
+    let rows: Vec<Vec<[f64; 3]>> =
+        segments.par_iter().map(|s| preprocess.apply(s).map(|p| step_vectors(&p))).collect::<howmodels::Result<_>>()?;
+    if let Some(first) = rows.first() {
+        if let Some((s, r)) = segments.iter().zip(&rows).find(|(_, r)| r.len() != first.len()) {
+            return Err(Error::Segment {
+                id: s.id.clone(),
+                message: format!("{} step vectors after preprocessing, the first segment has {}", r.len(), first.len()),
+            });
+        }
+    }
+    Ok(rows)
+}
+
+/// Writes the CSV: a header, then `id` and the flattened step vectors of each segment.
+fn write_rows(path: &Path, segments: &[Segment], rows: &[Vec<[f64; 3]>]) -> howmodels::Result<()> {
+    let io = |e: std::io::Error| Error::io(path, e);
+    let f = std::fs::File::create(path).map_err(io)?;
+    let mut w = std::io::BufWriter::new(f);
+    let components = rows.first().map_or(0, Vec::len);
+    let mut header = String::from("id");
+    for k in 0..components {
+        header.push_str(&format!(",d{k}_x,d{k}_y,d{k}_z"));
+    }
+    writeln!(w, "{header}").map_err(io)?;
+    for (s, r) in segments.iter().zip(rows) {
+        // Ids come from JSON and may hold anything: quote them as CSV requires.
+        let mut line = csv_field(&s.id);
+        for d in r {
+            for v in d {
+                line.push(',');
+                line.push_str(&(*v as f32).to_string());
+            }
+        }
+        writeln!(w, "{line}").map_err(io)?;
+    }
+    w.flush().map_err(io)
+}
+
+/// A CSV field, quoted when it holds a comma, quote or line break.
+fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use howmodels::eval::families::{families, ALL};
+
+    #[test]
+    fn rows_are_the_step_vectors_of_the_preprocessed_points() {
+        let dir = tempfile::tempdir().unwrap();
+        let (input, out) = (dir.path().join("s.jsonl"), dir.path().join("steps.csv"));
+        let (segs, _) = families(&ALL, 2, 0, 3);
+        howmodels::io::segments::write_segments(&input, &segs).unwrap();
+        run(Args { input, out: out.clone() }).unwrap();
+        let text = std::fs::read_to_string(out).unwrap();
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines.len(), 9);
+        let header: Vec<&str> = lines[0].split(',').collect();
+        assert_eq!(header.len(), 1 + 99 * 3);
+        assert_eq!((header[0], header[1], header[297]), ("id", "d0_x", "d98_z"));
+        let pts = Preprocess::default().apply(&segs[5]).unwrap();
+        let row: Vec<&str> = lines[6].split(',').collect();
+        assert_eq!(row[0], segs[5].id);
+        for k in [0, 40, 98] {
+            for c in 0..3 {
+                let v: f32 = row[1 + 3 * k + c].parse().unwrap();
+                assert_eq!(v, (pts[k + 1][c] - pts[k][c]) as f32, "step {k} coordinate {c}");
+            }
+        }
+        // The steps add up to the whole motion, which ends at the origin (align_end).
+        let sum: f64 = (0..99).map(|k| row[1 + 3 * k].parse::<f64>().unwrap()).sum();
+        assert!((sum + pts[0][0]).abs() < 1e-4, "{sum} vs {}", pts[0][0]);
+    }
+
+    #[test]
+    fn a_segment_too_short_is_named() {
+        let mut segs = families(&ALL, 1, 0, 1).0;
+        segs[2].points.truncate(4);
+        let e = step_rows(&segs, &Preprocess::default()).unwrap_err().to_string();
+        assert!(e.contains(&segs[2].id), "{e}");
+    }
+
+    #[test]
+    fn ids_with_commas_are_quoted() {
+        assert_eq!(csv_field("a,b"), "\"a,b\"");
+        assert_eq!(csv_field("a\"b"), "\"a\"\"b\"");
+        assert_eq!(csv_field("t1"), "t1");
+    }
+}
