@@ -1,0 +1,473 @@
+#!/usr/bin/env python3
+"""Peer comparison: howmodels (CLUSTERTRAJ) against the tools users would pick instead.
+
+One data set per size is generated with `howmodels families` (four labelled reaching-like
+families, 1% tracking glitches); `howmodels steps` writes the very representation CLUSTERTRAJ
+clusters (99 step vectors per trajectory after the default preprocessing), flattened to 297
+numbers, and every peer clusters exactly those rows. Every run is a fresh process measured the
+same way: wall time of the process, peak resident memory (rusage of the child, ru_maxrss), and
+for the Python peers also the time of the fit alone (imports and data loading excluded).
+Agreement is the adjusted Rand index (ARI) against the known families.
+
+Usage: see bench/peers/README.md (normally `bash bench/peers/run.sh`). Run with the virtual
+environment that run.sh creates; `run.py worker ...` is the internal entry point of one
+measured peer run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import datetime as dt
+import json
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+# --------------------------------------------------------------------------------------------
+# One measured process
+# --------------------------------------------------------------------------------------------
+
+
+@dataclass
+class Run:
+    """The outcome of one measured process."""
+
+    status: str  # "ok", "timeout", "OOM", "failed (...)"
+    wall_s: float
+    peak_mib: float
+    stdout: str = ""
+    stderr: str = ""
+    extra: dict = field(default_factory=dict)
+
+    @property
+    def ok(self) -> bool:
+        return self.status == "ok"
+
+
+def _tree_rss_bytes(pid: int) -> int:
+    """Resident set size of a live process and all its descendants (0 when gone)."""
+    total = 0
+    try:
+        with open(f"/proc/{pid}/status") as f:
+            for line in f:
+                if line.startswith("VmRSS:"):
+                    total += int(line.split()[1]) * 1024
+        for task in os.listdir(f"/proc/{pid}/task"):
+            with open(f"/proc/{pid}/task/{task}/children") as f:
+                total += sum(_tree_rss_bytes(int(c)) for c in f.read().split())
+    except (FileNotFoundError, ProcessLookupError, PermissionError, ValueError):
+        pass
+    return total
+
+
+TIME = "/usr/bin/time"
+
+
+def measure(cmd: list[str], workdir: Path, tag: str, timeout_s: float, mem_limit_mib: float) -> Run:
+    """Runs `cmd` under GNU time; kills it past `timeout_s` or `mem_limit_mib` of RSS.
+
+    Peak memory is GNU time's %M (the child's ru_maxrss), so it is measured the same way for the
+    Rust binary and the Python peers, and a child forked from this (large) Python process does
+    not inherit this process's resident pages into its figure. The command runs in its own
+    process group, which is killed as a whole at a limit.
+    """
+    out_path, err_path, time_path = (workdir / f"{tag}.{s}" for s in ("stdout", "stderr", "time"))
+    time_path.unlink(missing_ok=True)
+    with open(out_path, "w") as out, open(err_path, "w") as err:
+        start = time.perf_counter()
+        proc = subprocess.Popen([TIME, "-f", "%M %e", "-o", str(time_path), *cmd], stdout=out, stderr=err, stdin=subprocess.DEVNULL, start_new_session=True)
+        killed = None
+        while proc.poll() is None:
+            elapsed = time.perf_counter() - start
+            if killed is None and elapsed > timeout_s:
+                killed = "timeout"
+            elif killed is None and _tree_rss_bytes(proc.pid) > mem_limit_mib * 2**20:
+                killed = "OOM"
+            if killed is not None:
+                os.killpg(proc.pid, signal.SIGKILL)
+                proc.wait()
+                break
+            time.sleep(0.02)
+        wall = time.perf_counter() - start
+    stdout, stderr = out_path.read_text(), err_path.read_text()
+    peak = 0.0
+    if time_path.exists():
+        # The last line is "%M %e"; a line before it may say "Command exited with non-zero status".
+        # The wall time is ours (perf_counter, finer than %e's 10 ms).
+        text = time_path.read_text().strip()
+        fields = text.splitlines()[-1].split() if text else []
+        if len(fields) == 2 and fields[0].isdigit():
+            peak = int(fields[0]) / 1024.0
+    if killed == "timeout":
+        return Run(f"timeout (> {timeout_s:.0f} s)", wall, peak, stdout, stderr)
+    if killed == "OOM":
+        return Run(f"OOM (> {mem_limit_mib / 1024:.0f} GiB)", wall, peak, stdout, stderr)
+    code = proc.returncode
+    status_line = re.search(r"Command (?:exited with non-zero status (\d+)|terminated by signal (\d+))", time_path.read_text() if time_path.exists() else "")
+    if status_line and status_line.group(1):
+        code = int(status_line.group(1))
+    elif status_line and status_line.group(2):
+        code = -int(status_line.group(2))
+    if code == 3 or "MemoryError" in stderr:
+        return Run("OOM (MemoryError)", wall, peak, stdout, stderr)
+    if code == -signal.SIGKILL:
+        return Run("OOM (killed by the kernel)", wall, peak, stdout, stderr)
+    if code != 0:
+        last = stderr.strip().splitlines()[-1] if stderr.strip() else ""
+        return Run(f"failed (exit {code}: {last[:120]})", wall, peak, stdout, stderr)
+    return Run("ok", wall, peak, stdout, stderr)
+
+
+# --------------------------------------------------------------------------------------------
+# The peers (run in a fresh process each: `run.py worker METHOD ...`)
+# --------------------------------------------------------------------------------------------
+
+PEERS = {
+    # name: (description, largest n it is run at, None = no limit)
+    "sklearn-bisecting-kmeans": ("scikit-learn BisectingKMeans (k = howmodels' k)", None),
+    "sklearn-kmeans": ("scikit-learn KMeans, k-means++ (k = howmodels' k)", None),
+    "sklearn-ward": ("scikit-learn AgglomerativeClustering, ward (k = howmodels' k)", 10_000),
+    "sklearn-hdbscan": ("scikit-learn HDBSCAN (finds k itself; min_cluster_size = 1% of n)", 10_000),
+    "tslearn-dtw-kmeans": ("tslearn TimeSeriesKMeans, DTW (k = howmodels' k)", 1_000),
+}
+
+
+def worker(argv: list[str]) -> int:
+    """One peer on one data set; writes `{"fit_s", "labels"}` (or the Hopkins value) as JSON."""
+    p = argparse.ArgumentParser(prog="run.py worker")
+    p.add_argument("method")
+    p.add_argument("data")
+    p.add_argument("out")
+    p.add_argument("--k", type=int, default=0)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--frame", default="hull")
+    p.add_argument("--samples", type=int, default=100)
+    p.add_argument("--repeats", type=int, default=10)
+    a = p.parse_args(argv)
+    try:
+        import numpy as np
+
+        X = np.load(a.data)
+        result: dict = {}
+        if a.method == "hopkins-statistic":
+            from hopkins_statistic import hopkins
+
+            rng = np.random.default_rng(a.seed)
+            t0 = time.perf_counter()
+            vals = [hopkins(X, m=a.samples, frame=a.frame, rng=rng) for _ in range(a.repeats)]
+            result = {"fit_s": time.perf_counter() - t0, "value": float(np.mean(vals))}
+        else:
+            fit = _peer(a.method, X, a.k, a.seed)
+            t0 = time.perf_counter()
+            labels = fit()
+            result = {"fit_s": time.perf_counter() - t0, "labels": [int(v) for v in labels]}
+        Path(a.out).write_text(json.dumps(result))
+        return 0
+    except MemoryError:
+        print("MemoryError", file=sys.stderr)
+        return 3
+
+
+def _peer(method: str, X, k: int, seed: int):
+    """Imports and configures a peer; returns the call that fits it and gives the labels."""
+    if method == "sklearn-bisecting-kmeans":
+        from sklearn.cluster import BisectingKMeans
+
+        return lambda: BisectingKMeans(n_clusters=k, random_state=seed).fit_predict(X)
+    if method == "sklearn-kmeans":
+        from sklearn.cluster import KMeans
+
+        return lambda: KMeans(n_clusters=k, n_init="auto", random_state=seed).fit_predict(X)
+    if method == "sklearn-ward":
+        from sklearn.cluster import AgglomerativeClustering
+
+        return lambda: AgglomerativeClustering(n_clusters=k, linkage="ward").fit_predict(X)
+    if method == "sklearn-hdbscan":
+        from sklearn.cluster import HDBSCAN
+
+        mcs = max(5, len(X) // 100)
+        return lambda: HDBSCAN(min_cluster_size=mcs, copy=True).fit_predict(X)
+    if method == "tslearn-dtw-kmeans":
+        from tslearn.clustering import TimeSeriesKMeans
+
+        series = X.reshape(len(X), -1, 3)  # (n, 99 steps, xyz)
+        # Compile tslearn's numba kernels on a few series first: the JIT is a one-off per
+        # installation and session, not a cost of the clustering (it is in the process time).
+        TimeSeriesKMeans(n_clusters=2, metric="dtw", max_iter=1, random_state=seed).fit(series[:8])
+        return lambda: TimeSeriesKMeans(n_clusters=k, metric="dtw", max_iter=10, n_init=1, random_state=seed).fit_predict(series)
+    raise SystemExit(f"unknown method {method}")
+
+
+# --------------------------------------------------------------------------------------------
+# Data sets
+# --------------------------------------------------------------------------------------------
+
+
+def find_binary() -> Path:
+    """The release CLI: $HOWMODELS_BIN, else $CARGO_TARGET_DIR/release, else target/release."""
+    if os.environ.get("HOWMODELS_BIN"):
+        return Path(os.environ["HOWMODELS_BIN"])
+    root = Path(__file__).resolve().parents[2]
+    target = Path(os.environ.get("CARGO_TARGET_DIR", root / "target"))
+    return target / "release" / "howmodels"
+
+
+def check(cmd: list[str]) -> str:
+    """Runs a preparation step that must succeed; returns its stdout."""
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        raise SystemExit(f"{' '.join(map(str, cmd))} failed ({r.returncode}):\n{r.stderr}")
+    return r.stdout
+
+
+@dataclass
+class DataSet:
+    n: int
+    segments: Path
+    labels: Path  # id,family
+    steps_npy: Path
+    family: list[str]  # per row of steps_npy
+    ids: list[str]
+    steps_run: Run | None  # `howmodels steps` as measured (None when reused)
+
+
+def make_dataset(hm: Path, n: int, seed: int, glitch_share: float, work: Path, reuse: bool, timeout: float, mem: float) -> DataSet:
+    import numpy as np
+
+    per_family = max(1, n // 4)
+    n = 4 * per_family
+    glitches = int(round(glitch_share * n))
+    stem = work / f"families-n{n}-g{glitches}-s{seed}"
+    seg, lab, steps_csv, npy = (Path(f"{stem}{s}") for s in (".jsonl", ".labels.csv", ".steps.csv", ".steps.npy"))
+    if not (reuse and seg.exists() and lab.exists()):
+        check([str(hm), "families", "--per-family", str(per_family), "--glitches", str(glitches), "--seed", str(seed), "--out", str(seg), "--labels", str(lab)])
+    steps_run = None
+    if not (reuse and npy.exists()):
+        steps_run = measure([str(hm), "steps", str(seg), "--out", str(steps_csv)], work, f"steps-n{n}", timeout, mem)
+        if not steps_run.ok:
+            raise SystemExit(f"howmodels steps failed: {steps_run.status}\n{steps_run.stderr}")
+        ids = np.loadtxt(steps_csv, delimiter=",", skiprows=1, usecols=0, dtype=str)
+        X = np.loadtxt(steps_csv, delimiter=",", skiprows=1, usecols=range(1, 298), dtype=np.float64)
+        np.save(npy, X)
+        Path(f"{stem}.ids.json").write_text(json.dumps(ids.tolist()))
+        steps_csv.unlink()  # large and no longer needed
+    ids = json.loads(Path(f"{stem}.ids.json").read_text())
+    with open(lab) as f:
+        fam = {row["id"]: row["family"] for row in csv.DictReader(f)}
+    if set(fam) != set(ids):
+        raise SystemExit(f"{lab}: ids differ from the steps file")
+    return DataSet(n, seg, lab, npy, [fam[i] for i in ids], ids, steps_run)
+
+
+def hopkins_points(work: Path, n: int, kind: str, seed: int) -> tuple[Path, Path]:
+    """A 2-D point set (CSV for howmodels, .npy for the package): two Gaussians or uniform."""
+    import numpy as np
+
+    # A seed sequence of its own: with the plain seed, the package's reference points (drawn
+    # with default_rng(seed) too) would replay the data points and give H ~ 0.
+    rng = np.random.default_rng([seed, 0x5EED])
+    if kind == "two-gaussians":
+        half = n // 2
+        X = np.vstack([rng.normal([0.0, 0.0], 1.0, (half, 2)), rng.normal([6.0, 3.0], 1.0, (n - half, 2))])
+    else:
+        X = rng.uniform(0.0, 10.0, (n, 2))
+    base = work / f"hopkins-{kind}-n{n}-s{seed}"
+    np.savetxt(f"{base}.csv", X, delimiter=",", header="x,y", comments="", fmt="%.17g")
+    np.save(f"{base}.npy", X)
+    return Path(f"{base}.csv"), Path(f"{base}.npy")
+
+
+# --------------------------------------------------------------------------------------------
+# The comparison
+# --------------------------------------------------------------------------------------------
+
+
+def ari(truth: list[str], labels: list) -> float:
+    from sklearn.metrics import adjusted_rand_score
+
+    return float(adjusted_rand_score(truth, labels))
+
+
+def fmt_s(v: float | None) -> str:
+    if v is None:
+        return "–"
+    return f"{v:.2f}" if v < 100 else f"{v:.0f}"
+
+
+def cluster_rows(hm: Path, ds: DataSet, args, py: str) -> list[dict]:
+    """howmodels and every peer on one data set; one table row each."""
+    work = args.work
+    rows = []
+    if ds.steps_run is not None:
+        rows.append(dict(n=ds.n, tool="howmodels steps (preprocessing only: trim, spline, shoulder frame)", k="–", wall=ds.steps_run.wall_s, fit=None, mib=ds.steps_run.peak_mib, ari=None, note="writes the peers' input"))
+    model, asg = work / f"model-n{ds.n}.json", work / f"asg-n{ds.n}.csv"
+    cmd = [str(hm), "cluster", str(ds.segments), "--out", str(model), "--assignments", str(asg), "--seed", str(args.seed)]
+    r = measure(cmd, work, f"howmodels-n{ds.n}", args.timeout, args.mem_limit_mib)
+    k = None
+    if r.ok:
+        m = re.search(r"(\d+) segments, (\d+) clusters, (\d+) outliers", r.stdout)
+        k, outliers = int(m.group(2)), int(m.group(3))
+        with open(asg) as f:
+            cl = {row["id"]: row["cluster"] for row in csv.DictReader(f)}
+        rows.append(dict(n=ds.n, tool="**howmodels cluster** (CLUSTERTRAJ, defaults)", k=k, wall=r.wall_s, fit=None, mib=r.peak_mib, ari=ari(ds.family, [cl[i] for i in ds.ids]), note=f"{outliers} outliers, reads JSON + preprocesses"))
+    else:
+        rows.append(dict(n=ds.n, tool="**howmodels cluster**", k="–", wall=r.wall_s, fit=None, mib=r.peak_mib, ari=None, note=r.status))
+    k_peer = k if k is not None else 4
+    for name, (desc, max_n) in PEERS.items():
+        if args.only and name not in args.only:
+            continue
+        if max_n is not None and ds.n > max_n:
+            rows.append(dict(n=ds.n, tool=desc, k="–", wall=None, fit=None, mib=None, ari=None, note=f"skipped (run at n ≤ {max_n:,} only)"))
+            continue
+        out = work / f"{name}-n{ds.n}.json"
+        out.unlink(missing_ok=True)
+        cmd = [py, str(Path(__file__).resolve()), "worker", name, str(ds.steps_npy), str(out), "--k", str(k_peer), "--seed", str(args.seed)]
+        r = measure(cmd, work, f"{name}-n{ds.n}", args.timeout, args.mem_limit_mib)
+        if r.ok:
+            res = json.loads(out.read_text())
+            found = len(set(res["labels"]) - {-1})
+            note = ""
+            if name == "sklearn-hdbscan":
+                noise = sum(1 for v in res["labels"] if v == -1)
+                note = f"{noise} noise points (one label for the ARI)"
+            rows.append(dict(n=ds.n, tool=desc, k=found, wall=r.wall_s, fit=res["fit_s"], mib=r.peak_mib, ari=ari(ds.family, res["labels"]), note=note))
+        else:
+            rows.append(dict(n=ds.n, tool=desc, k="–", wall=r.wall_s, fit=None, mib=r.peak_mib, ari=None, note=r.status))
+        print(f"  n={ds.n} {name}: {r.status}, {r.wall_s:.1f} s", file=sys.stderr)
+    return rows
+
+
+def hopkins_rows(hm: Path, args, py: str) -> list[dict]:
+    rows = []
+    for n in args.hopkins_sizes:
+        for kind in ("two-gaussians", "uniform"):
+            csv_path, npy = hopkins_points(args.work, n, kind, args.seed)
+            m = min(n, max(10, min(100, n // 10)))  # howmodels' default sample size
+            for frame in ("hull", "bbox"):
+                tag = f"hopkins-{kind}-n{n}-{frame}"
+                r = measure([str(hm), "hopkins", str(csv_path), "--k", "1", "--frame", frame, "--repeats", "10", "--seed", str(args.seed)], args.work, f"hm-{tag}", args.timeout, args.mem_limit_mib)
+                hv = float(r.stdout.strip().splitlines()[-1]) if r.ok else None
+                out = args.work / f"{tag}.json"
+                p = measure([py, str(Path(__file__).resolve()), "worker", "hopkins-statistic", str(npy), str(out), "--frame", frame, "--samples", str(m), "--repeats", "10", "--seed", str(args.seed)], args.work, f"py-{tag}", args.timeout, args.mem_limit_mib)
+                pres = json.loads(out.read_text()) if p.ok else {}
+                rows.append(dict(n=n, kind=kind, frame=frame, m=m, hm=hv, hm_wall=r.wall_s, hm_mib=r.peak_mib, hm_status=r.status, py=pres.get("value"), py_wall=p.wall_s, py_fit=pres.get("fit_s"), py_mib=p.peak_mib, py_status=p.status))
+    return rows
+
+
+def machine() -> str:
+    def sh(c: str) -> str:
+        return subprocess.run(c, shell=True, capture_output=True, text=True).stdout.strip()
+
+    mem = sh("free -h | awk '/Mem:/ {print $2}'")
+    return "\n".join([
+        f"- date: {dt.datetime.now(dt.timezone.utc).strftime('%Y-%m-%d %H:%M UTC')}",
+        f"- nproc: {sh('nproc')}",
+        f"- memory: {mem} total",
+        f"- load at the start (`uptime`): {sh('uptime')}",
+        "- `lscpu | head`:",
+        "",
+        "```",
+        sh("lscpu | head"),
+        "```",
+    ])
+
+
+def markdown(crows: list[dict], hrows: list[dict], args, hm: Path, start_machine: str, end_load: str) -> str:
+    def num(v, f="{:.3f}"):
+        return "–" if v is None else f.format(v)
+
+    lines = [
+        "# Peer comparison: howmodels against scikit-learn and tslearn",
+        "",
+        "Generated by `bash bench/peers/run.sh` (bench/peers/run.py); see README.md for what is measured.",
+        "",
+        "## Machine",
+        "",
+        start_machine,
+        f"- load at the end (`uptime`): {end_load}",
+        f"- howmodels binary: `{hm}` ({'debug' if '/debug/' in str(hm) else 'release'} build)",
+        f"- settings: seed {args.seed}, {args.glitches:.0%} glitched trajectories, time limit {args.timeout:.0f} s, memory limit {args.mem_limit_mib / 1024:.0f} GiB per run",
+        "",
+        "## Clustering the same trajectories",
+        "",
+        "Wall = the whole process (start, imports, reading the data, fit, writing); fit = the fit",
+        "call alone (Python peers; their input is the .npy of the step vectors). Peak = ru_maxrss.",
+        "ARI = adjusted Rand index against the four known families (1 = the families exactly).",
+        "",
+        "| n | tool | k | wall s | fit s | peak MiB | ARI | note |",
+        "|---:|---|---:|---:|---:|---:|---:|---|",
+    ]
+    for r in crows:
+        lines.append(f"| {r['n']:,} | {r['tool']} | {r['k']} | {fmt_s(r['wall'])} | {fmt_s(r['fit'])} | {num(r['mib'], '{:.0f}')} | {num(r['ari'])} | {r['note']} |")
+    if hrows:
+        lines += [
+            "",
+            "## Hopkins index alone (k = 1), 2-D point sets",
+            "",
+            "Both: m = clamp(n/10, 10, 100) sample points, the mean of 10 draws, exponent = dimension,",
+            "reference points uniform in the convex hull (`hull`) or the bounding box (`bbox`).",
+            "howmodels: `howmodels hopkins POINTS.csv --k 1 --frame F --repeats 10` (wall includes",
+            "reading the CSV); hopkins-statistic: `hopkins(X, m=m, frame=F)` 10 times (fit = those calls).",
+            "",
+            "| n | points | frame | howmodels H | wall s | peak MiB | hopkins-statistic H | wall s | fit s | peak MiB |",
+            "|---:|---|---|---:|---:|---:|---:|---:|---:|---:|",
+        ]
+        for r in hrows:
+            hm_v = num(r["hm"]) if r["hm_status"] == "ok" else r["hm_status"]
+            py_v = num(r["py"]) if r["py_status"] == "ok" else r["py_status"]
+            lines.append(f"| {r['n']:,} | {r['kind']} | {r['frame']} | {hm_v} | {fmt_s(r['hm_wall'])} | {num(r['hm_mib'], '{:.0f}')} | {py_v} | {fmt_s(r['py_wall'])} | {fmt_s(r['py_fit'])} | {num(r['py_mib'], '{:.0f}')} |")
+    return "\n".join(lines) + "\n"
+
+
+def main() -> int:
+    if len(sys.argv) > 1 and sys.argv[1] == "worker":
+        return worker(sys.argv[2:])
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--sizes", default="1000,10000,100000", help="trajectory counts, comma-separated (rounded down to multiples of 4)")
+    p.add_argument("--hopkins-sizes", default="1000,100000", help="point counts of the Hopkins comparison ('' = none)")
+    p.add_argument("--timeout", type=float, default=300.0, help="seconds per run before it is killed")
+    p.add_argument("--mem-limit-gib", type=float, default=8.0, help="resident memory per run before it is killed")
+    p.add_argument("--glitches", type=float, default=0.01, help="share of trajectories with a tracking glitch")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--work", type=Path, default=None, help="scratch directory (default: <target>/peers-work)")
+    p.add_argument("--reuse", action="store_true", help="reuse data sets already in the scratch directory")
+    p.add_argument("--only", default="", help="peers to run, comma-separated (default all): " + ", ".join(PEERS))
+    p.add_argument("--results", type=Path, default=None, help="also write the Markdown here (e.g. bench/peers/RESULTS.md)")
+    args = p.parse_args()
+    args.sizes = [int(s) for s in args.sizes.split(",") if s.strip()]
+    args.hopkins_sizes = [int(s) for s in args.hopkins_sizes.split(",") if s.strip()]
+    args.mem_limit_mib = args.mem_limit_gib * 1024
+    args.only = [s for s in args.only.split(",") if s]
+    unknown = set(args.only) - set(PEERS)
+    if unknown:
+        p.error(f"unknown peers: {', '.join(sorted(unknown))}")
+    hm = find_binary()
+    if not hm.exists():
+        p.error(f"{hm} not found: build it with `cargo build --release` or set HOWMODELS_BIN")
+    args.work = args.work or hm.parent.parent / "peers-work"
+    args.work.mkdir(parents=True, exist_ok=True)
+    py = sys.executable
+    start_machine = machine()
+    crows: list[dict] = []
+    for n in args.sizes:
+        print(f"n = {n}: data", file=sys.stderr)
+        ds = make_dataset(hm, n, args.seed, args.glitches, args.work, args.reuse, args.timeout, args.mem_limit_mib)
+        crows += cluster_rows(hm, ds, args, py)
+    print("Hopkins", file=sys.stderr)
+    hrows = hopkins_rows(hm, args, py)
+    end_load = subprocess.run(["uptime"], capture_output=True, text=True).stdout.strip()
+    md = markdown(crows, hrows, args, hm, start_machine, end_load)
+    print(md)
+    if args.results:
+        args.results.write_text(md)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
