@@ -234,7 +234,17 @@ class DataSet:
     steps_npy: Path
     family: list[str]  # per row of steps_npy
     ids: list[str]
-    steps_run: Run | None  # `howmodels steps` as measured (None when reused)
+    steps_run: Run  # `howmodels steps` as measured
+
+
+def _sha256(path: Path) -> str:
+    import hashlib
+
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
 
 
 def make_dataset(hm: Path, n: int, seed: int, glitch_share: float, work: Path, reuse: bool, timeout: float, mem: float) -> DataSet:
@@ -247,16 +257,21 @@ def make_dataset(hm: Path, n: int, seed: int, glitch_share: float, work: Path, r
     seg, lab, steps_csv, npy = (Path(f"{stem}{s}") for s in (".jsonl", ".labels.csv", ".steps.csv", ".steps.npy"))
     if not (reuse and seg.exists() and lab.exists()):
         check([str(hm), "families", "--per-family", str(per_family), "--glitches", str(glitches), "--seed", str(seed), "--out", str(seg), "--labels", str(lab)])
-    steps_run = None
-    if not (reuse and npy.exists()):
-        steps_run = measure([str(hm), "steps", str(seg), "--out", str(steps_csv)], work, f"steps-n{n}", timeout, mem)
-        if not steps_run.ok:
-            raise SystemExit(f"howmodels steps failed: {steps_run.status}\n{steps_run.stderr}")
-        ids = np.loadtxt(steps_csv, delimiter=",", skiprows=1, usecols=0, dtype=str)
-        X = np.loadtxt(steps_csv, delimiter=",", skiprows=1, usecols=range(1, 298), dtype=np.float64)
+    # The preprocessing is timed on every run; only the conversion to .npy is reused.
+    steps_run = measure([str(hm), "steps", str(seg), "--out", str(steps_csv)], work, f"steps-n{n}", timeout, mem)
+    if not steps_run.ok:
+        raise SystemExit(f"howmodels steps failed: {steps_run.status}\n{steps_run.stderr}")
+    digest = _sha256(steps_csv)
+    sha_path = Path(f"{stem}.steps.sha256")
+    if not (reuse and npy.exists() and sha_path.exists() and sha_path.read_text() == digest):
+        with open(steps_csv) as f:
+            width = len(f.readline().split(","))
+        ids = np.loadtxt(steps_csv, delimiter=",", skiprows=1, usecols=0, dtype=str, ndmin=1)
+        X = np.loadtxt(steps_csv, delimiter=",", skiprows=1, usecols=range(1, width), dtype=np.float64, ndmin=2)
         np.save(npy, X)
         Path(f"{stem}.ids.json").write_text(json.dumps(ids.tolist()))
-        steps_csv.unlink()  # large and no longer needed
+        sha_path.write_text(digest)
+    steps_csv.unlink()  # large and no longer needed
     ids = json.loads(Path(f"{stem}.ids.json").read_text())
     with open(lab) as f:
         fam = {row["id"]: row["family"] for row in csv.DictReader(f)}
@@ -304,7 +319,7 @@ def cluster_rows(hm: Path, ds: DataSet, args, py: str) -> list[dict]:
     """howmodels and every peer on one data set; one table row each."""
     work = args.work
     rows = []
-    if ds.steps_run is not None:
+    if ds.steps_run.ok:
         rows.append(dict(n=ds.n, tool="howmodels steps (preprocessing only: trim, spline, shoulder frame)", k="–", wall=ds.steps_run.wall_s, fit=None, mib=ds.steps_run.peak_mib, ari=None, note="writes the peers' input"))
     model, asg = work / f"model-n{ds.n}.json", work / f"asg-n{ds.n}.csv"
     cmd = [str(hm), "cluster", str(ds.segments), "--out", str(model), "--assignments", str(asg), "--seed", str(args.seed)]

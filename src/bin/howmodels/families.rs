@@ -47,16 +47,15 @@ pub fn run(a: Args) -> howmodels::Result<()> {
     howmodels::io::segments::write_segments(&a.out, &segs)?;
     let ids: Vec<&str> = segs.iter().map(|s| s.id.as_str()).collect();
     write_labels(&a.labels, &ids, &labels)?;
-    println!(
-        "{} segments ({} families x {}, {} glitches) written to {}, labels to {}",
+    crate::common::emit(&format!(
+        "{} segments ({} families x {}, {} glitches) written to {}, labels to {}\n",
         segs.len(),
         ALL.len(),
         a.per_family,
         a.glitches.min(segs.len()),
         a.out.display(),
         a.labels.display()
-    );
-    Ok(())
+    ))
 }
 
 /// Writes `id,family` rows.

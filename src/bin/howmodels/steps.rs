@@ -27,8 +27,7 @@ pub fn run(a: Args) -> howmodels::Result<()> {
     let rows = step_rows(&segments, &Preprocess::default())?;
     write_rows(&a.out, &segments, &rows)?;
     let components = rows.first().map_or(0, Vec::len);
-    println!("{} segments, {components} step vectors each, written to {}", rows.len(), a.out.display());
-    Ok(())
+    crate::common::emit(&format!("{} segments, {components} step vectors each, written to {}\n", rows.len(), a.out.display()))
 }
 
 /// The step vectors of every preprocessed segment; all segments must end up with the same
