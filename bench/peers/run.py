@@ -40,7 +40,7 @@ class Run:
 
     status: str  # "ok", "timeout", "OOM", "failed (...)"
     wall_s: float
-    peak_mib: float
+    peak_mib: float | None  # None when the run was killed before GNU time could report
     stdout: str = ""
     stderr: str = ""
     extra: dict = field(default_factory=dict)
@@ -96,7 +96,7 @@ def measure(cmd: list[str], workdir: Path, tag: str, timeout_s: float, mem_limit
             time.sleep(0.02)
         wall = time.perf_counter() - start
     stdout, stderr = out_path.read_text(), err_path.read_text()
-    peak = 0.0
+    peak = None
     if time_path.exists():
         # The last line is "%M %e"; a line before it may say "Command exited with non-zero status".
         # The wall time is ours (perf_counter, finer than %e's 10 ms).
@@ -107,7 +107,7 @@ def measure(cmd: list[str], workdir: Path, tag: str, timeout_s: float, mem_limit
     if killed == "timeout":
         return Run(f"timeout (> {timeout_s:.0f} s)", wall, peak, stdout, stderr)
     if killed == "OOM":
-        return Run(f"OOM (> {mem_limit_mib / 1024:.0f} GiB)", wall, peak, stdout, stderr)
+        return Run(f"OOM (> {mem_limit_mib / 1024:g} GiB)", wall, peak, stdout, stderr)
     code = proc.returncode
     status_line = re.search(r"Command (?:exited with non-zero status (\d+)|terminated by signal (\d+))", time_path.read_text() if time_path.exists() else "")
     if status_line and status_line.group(1):
