@@ -452,6 +452,7 @@ def main() -> int:
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--work", type=Path, default=None, help="scratch directory (default: <target>/peers-work)")
     p.add_argument("--reuse", action="store_true", help="reuse data sets already in the scratch directory")
+    p.add_argument("--prepare", action="store_true", help="only generate the data sets (for a later --reuse) and exit")
     p.add_argument("--only", default="", help="peers to run, comma-separated (default all): " + ", ".join(PEERS))
     p.add_argument("--results", type=Path, default=None, help="also write the Markdown here (e.g. bench/peers/RESULTS.md)")
     args = p.parse_args()
@@ -473,7 +474,11 @@ def main() -> int:
     for n in args.sizes:
         print(f"n = {n}: data", file=sys.stderr)
         ds = make_dataset(hm, n, args.seed, args.glitches, args.work, args.reuse, args.timeout, args.mem_limit_mib)
-        crows += cluster_rows(hm, ds, args, py)
+        if not args.prepare:
+            crows += cluster_rows(hm, ds, args, py)
+    if args.prepare:
+        print(f"data sets ready in {args.work}", file=sys.stderr)
+        return 0
     print("Hopkins", file=sys.stderr)
     hrows = hopkins_rows(hm, args, py)
     end_load = subprocess.run(["uptime"], capture_output=True, text=True).stdout.strip()
