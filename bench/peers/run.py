@@ -131,7 +131,8 @@ def measure(cmd: list[str], workdir: Path, tag: str, timeout_s: float, mem_limit
 PEERS = {
     # name: (description, largest n it is run at, None = no limit)
     "sklearn-bisecting-kmeans": ("scikit-learn BisectingKMeans (k = howmodels' k)", None),
-    "sklearn-kmeans": ("scikit-learn KMeans, k-means++ (k = howmodels' k)", None),
+    "sklearn-kmeans": ("scikit-learn KMeans, k-means++, default n_init (k = howmodels' k)", None),
+    "sklearn-kmeans-10": ("scikit-learn KMeans, k-means++, best of n_init=10 (k = howmodels' k)", None),
     "sklearn-ward": ("scikit-learn AgglomerativeClustering, ward (k = howmodels' k)", 10_000),
     "sklearn-hdbscan": ("scikit-learn HDBSCAN (finds k itself; min_cluster_size = 1% of n)", 10_000),
     "tslearn-dtw-kmeans": ("tslearn TimeSeriesKMeans, DTW (k = howmodels' k)", 1_000),
@@ -184,6 +185,10 @@ def _peer(method: str, X, k: int, seed: int):
         from sklearn.cluster import KMeans
 
         return lambda: KMeans(n_clusters=k, n_init="auto", random_state=seed).fit_predict(X)
+    if method == "sklearn-kmeans-10":
+        from sklearn.cluster import KMeans
+
+        return lambda: KMeans(n_clusters=k, n_init=10, random_state=seed).fit_predict(X)
     if method == "sklearn-ward":
         from sklearn.cluster import AgglomerativeClustering
 
