@@ -90,7 +90,10 @@ def measure(cmd: list[str], workdir: Path, tag: str, timeout_s: float, mem_limit
             elif killed is None and _tree_rss_bytes(proc.pid) > mem_limit_mib * 2**20:
                 killed = "OOM"
             if killed is not None:
-                os.killpg(proc.pid, signal.SIGKILL)
+                try:
+                    os.killpg(proc.pid, signal.SIGKILL)
+                except ProcessLookupError:
+                    pass  # it ended in the meantime
                 proc.wait()
                 break
             time.sleep(0.02)
@@ -352,7 +355,7 @@ def cluster_rows(hm: Path, ds: DataSet, args, py: str) -> list[dict]:
         if r.ok:
             res = json.loads(out.read_text())
             found = len(set(res["labels"]) - {-1})
-            note = ""
+            note = "" if k is not None else "k = 4, the true number: howmodels gave none"
             if name == "sklearn-hdbscan":
                 noise = sum(1 for v in res["labels"] if v == -1)
                 note = f"{noise} noise points (one label for the ARI)"
