@@ -244,8 +244,10 @@ kb_size(N) :-
 
 kb_set_option(Option) :-
     must_be(compound, Option),
-    Option =.. [Name, Value],
-    hm_set_option(Name, Value).
+    (   Option =.. [Name, Value]
+    ->  hm_set_option(Name, Value)
+    ;   domain_error(option, Option)        % not Name(Value): an error, not a silent failure
+    ).
 
 %!  kb_option(?Option) is nondet.
 %
@@ -381,20 +383,26 @@ kb_load_tum(Dir) :-
 
 action_model(M) :-
     (   nonvar(M)
-    ->  hm_resolve(M, I),
+    ->  resolve_in(M, I, action_model/1),
         hm_models(Ms),
         memberchk(I, Ms)
     ;   hm_models(Ms),
         member(M, Ms)
     ).
 
-model(M, I) :-
+model(M, I, PI) :-
     (   var(M)
     ->  hm_models(Ms),
         member(M, Ms),
         I = M
-    ;   hm_resolve(M, I)
+    ;   resolve_in(M, I, PI)
     ).
+
+%   hm_resolve/2, its errors reported as errors of the public predicate PI.
+resolve_in(Name, IRI, PI) :-
+    catch(hm_resolve(Name, IRI),
+          error(Formal, context(_, Msg)),
+          throw(error(Formal, context(PI, Msg)))).
 
 %!  action_model_status(+Model, -Status) is det.
 %
@@ -418,7 +426,7 @@ action_model_learn(M) :-
 %   class).
 
 action_model_rule(M, Conds, Cluster) :-
-    model(M, I),
+    model(M, I, action_model_rule/3),
     hm_rules(I, Rules),
     member(rule(Conds, Cluster, _, _), Rules).
 
@@ -428,11 +436,11 @@ action_model_rule(M, Conds, Cluster) :-
 %   instances(N) (training instances assigned), cohesion(C) (eq. 11) and mean(Trajectory).
 
 action_model_cluster(M, Cluster, Info) :-
-    model(M, I),
+    model(M, I, action_model_cluster/3),
     hm_clusters(I, Cs),
     (   var(Cluster)
     ->  member(cluster(Cluster, Info), Cs)
-    ;   hm_resolve(Cluster, CI),
+    ;   resolve_in(Cluster, CI, action_model_cluster/3),
         member(cluster(CI, Info), Cs)
     ).
 

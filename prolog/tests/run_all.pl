@@ -13,7 +13,9 @@
                 hm_tests(test_files),
                 hm_tests(test_errors),
                 hm_tests(test_concurrency),
-                hm_tests(test_persistence)
+                hm_tests(test_persistence),
+                hm_tests(test_bad_inputs),
+                hm_tests(test_reliability)
               ], [if(not_loaded)]).
 
 main :-

@@ -95,4 +95,95 @@ test(sparql_is_read_only, [nondet]) :-
     kb_size(N),
     N > 0.
 
+
+%   Hostile texts: syntax of N-Triples, Turtle and SPARQL, control characters, unicode, length.
+hostile('a> <b').
+hostile('"x" .').
+hostile('}').
+hostile('a\nb').
+hostile('a\rb').
+hostile('a\tb').
+hostile('x\u0000y').
+hostile('ünïcödé').
+hostile('名前').
+hostile('a;b').
+hostile('a#b').
+hostile('<http://x>').
+hostile('_:b0').
+hostile('?s').
+hostile('a\\u003eb').
+hostile('\' .').
+hostile('') .
+hostile(' ').
+hostile(Long) :- length(L, 100000), maplist(=(0'a), L), atom_codes(Long, L).
+hostile(LongEvil) :- length(L, 5000), maplist(=(0'>), L), atom_codes(LongEvil, L).
+
+dump_all(D) :- findall(t(S, P, O), owl_has(S, P, O), L), msort(L, D).
+
+%   As a name: refused with howmodels_error(kb) and nothing changed, or accepted as exactly
+%   one new triple whose subject is the name's resolution.
+test(hostile_names, [forall(hostile(H))]) :-
+    dump_all(Before),
+    length(Before, N0),
+    catch(( owl_assert(H, type, 'Cup'), R = ok ), E, R = E),
+    dump_all(After),
+    (   R == ok
+    ->  kb_short(I, H),
+        atom(I),
+        owl_has(I, _, _),
+        length(After, N1), N1 =:= N0 + 1,
+        subtract(After, Before, [t(S, _, _)]), S == I,
+        owl_retract(H, type, 'Cup')
+    ;   assertion(subsumes_term(error(howmodels_error(kb), _), R)),
+        assertion(After == Before)
+    ).
+
+%   As an IRI's tail or a prefixed name's local part: the same.
+test(hostile_iris, [forall((hostile(H), member(Make, [iri, prefixed])))]) :-
+    (   Make == iri -> atom_concat('http://example.org/', H, X) ; X = knowrob:H ),
+    dump_all(Before),
+    catch(( owl_assert(probe, seeAlso, X), R = ok ), E, R = E),
+    dump_all(After),
+    (   R == ok
+    ->  length(Before, N0), length(After, N1), N1 =:= N0 + 1,
+        owl_retract(probe, seeAlso, X)
+    ;   assertion(subsumes_term(error(howmodels_error(kb), _), R)),
+        assertion(After == Before)
+    ).
+
+%   As literal text (and language-tagged text): always kept, byte for byte, as one triple.
+test(hostile_literals, [forall(hostile(H))]) :-
+    atom_string(H, Str),
+    kb_size(N0),
+    owl_assert(lit_probe, comment, Str),
+    kb_size(N1), N1 =:= N0 + 1,
+    owl_has(lit_probe, comment, V^^_), V == Str,
+    kb_sparql("SELECT (COUNT(*) AS ?n) WHERE { ?s ?p ?o }", row(Count^^_)),
+    Count =:= N1,
+    owl_retract(lit_probe, comment, Str),
+    kb_size(N0).
+
+test(hostile_language_tags, [forall(hostile(H))]) :-
+    kb_size(N0),
+    catch(( owl_assert(lit_probe, comment, "x"@H), R = ok ), E, R = E),
+    (   R == ok
+    ->  kb_size(N1), N1 =:= N0 + 1, owl_retract(lit_probe, comment, "x"@H)
+    ;   assertion(subsumes_term(error(howmodels_error(kb), _), R))
+    ),
+    kb_size(N0).
+
+%   File names are used as given: nothing in them is run by a shell.
+test(file_names_are_not_commands) :-
+    tmp_file_stream(text, T, S), close(S), delete_file(T),
+    atom_concat(T, '_pwned', Marker),
+    format(atom(Evil), '~w; touch ~w.ttl', [T, Marker]),
+    catch(kb_load(Evil), _, true),
+    catch(kb_save(Evil), _, true),
+    format(atom(Evil2), '$(touch ~w).ttl', [Marker]),
+    catch(kb_save(Evil2), _, true),
+    atom_concat(Marker, '.ttl', M1),
+    assertion(\+ exists_file(M1)),
+    assertion(\+ exists_file(Marker)),
+    (   exists_file(Evil2) -> delete_file(Evil2) ; true ).
+
 :- end_tests(names).

@@ -81,10 +81,12 @@ impl ClusterModel {
 
     /// Reads a model from JSON, checking its version and shape.
     pub fn from_json(text: &str) -> Result<Self> {
-        let m: ClusterModel = serde_json::from_str(text).map_err(|e| Error::parse("model", e.line(), e.to_string()))?;
+        let m: ClusterModel =
+            serde_json::from_str(text).map_err(|e| Error::parse("model", e.line(), format!("column {}: {}", e.column(), crate::io::json_message(&e))))?;
         if m.version != super::MODEL_VERSION {
             return Err(Error::Model(format!("model version {} is not supported (expected {})", m.version, super::MODEL_VERSION)));
         }
+        m.preprocess.validate()?;
         m.check()?;
         Ok(m)
     }

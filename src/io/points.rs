@@ -4,11 +4,17 @@ use std::path::Path;
 
 use crate::error::{Error, Result};
 
+/// Largest points CSV accepted (bytes).
+pub const MAX_FILE_BYTES: u64 = 1 << 30;
+
+/// Most points (rows) accepted in one points CSV.
+pub const MAX_POINTS: usize = 10_000_000;
+
 /// Reads points from a CSV file: one point per row, every row of the same width, numbers
 /// only; a first row that is not numeric is taken as a header. Returns `(flat values, dim)`.
 pub fn read_points(path: &Path) -> Result<(Vec<f64>, usize)> {
     let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+    let text = super::read_text(path, MAX_FILE_BYTES)?;
     parse_points(&text, &file)
 }
 
@@ -40,6 +46,9 @@ pub fn parse_points(text: &str, file: &str) -> Result<(Vec<f64>, usize)> {
             dim = row.len();
         } else if row.len() != dim {
             return Err(Error::parse(file, line, format!("{} values, earlier rows have {dim}", row.len())));
+        }
+        if rows == MAX_POINTS {
+            return Err(Error::parse(file, line, format!("more than {MAX_POINTS} points (the limit)")));
         }
         values.extend(row);
         rows += 1;

@@ -14,18 +14,18 @@ use crate::trajectory::Segment;
 /// Largest segments file accepted (bytes).
 pub const MAX_FILE_BYTES: u64 = 4 << 30;
 
+/// Most points accepted in one segment (`points`; the shoulders must match it).
+pub const MAX_POINTS_PER_SEGMENT: usize = 1_000_000;
+
 /// Reads and validates a segments file.
 pub fn read_segments(path: &Path) -> Result<Vec<Segment>> {
-    let meta = std::fs::metadata(path).map_err(|e| Error::io(path, e))?;
-    if meta.len() > MAX_FILE_BYTES {
-        return Err(Error::parse(path.display().to_string(), 0, format!("{} bytes is over the limit of {MAX_FILE_BYTES}", meta.len())));
-    }
-    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+    let text = super::read_text(path, MAX_FILE_BYTES)?;
     parse_segments(&text, &path.display().to_string())
 }
 
 /// [`read_segments`] on text; `file` names it in errors.
 pub fn parse_segments(text: &str, file: &str) -> Result<Vec<Segment>> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut out: Vec<Segment> = Vec::new();
     let mut seen = HashSet::new();
     for (i, line) in text.lines().enumerate() {
@@ -33,8 +33,18 @@ pub fn parse_segments(text: &str, file: &str) -> Result<Vec<Segment>> {
         if line.trim().is_empty() {
             continue;
         }
+        if !line.trim_start().starts_with('{') {
+            return Err(Error::parse(file, line_no, "a segment must be a JSON object `{...}`"));
+        }
         let seg: Segment = serde_json::from_str(line)
-            .map_err(|e| Error::parse(file, line_no, format!("column {}: {e}", e.column())))?;
+            .map_err(|e| Error::parse(file, line_no, format!("column {}: {}", e.column(), super::json_message(&e))))?;
+        if seg.points.len() > MAX_POINTS_PER_SEGMENT {
+            return Err(Error::parse(
+                file,
+                line_no,
+                format!("segment {}: {} points is over the limit of {MAX_POINTS_PER_SEGMENT}", seg.id, seg.points.len()),
+            ));
+        }
         seg.validate().map_err(|e| Error::parse(file, line_no, e.to_string()))?;
         if !seen.insert(seg.id.clone()) {
             return Err(Error::parse(file, line_no, format!("id: `{}` appears twice", seg.id)));

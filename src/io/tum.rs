@@ -38,6 +38,9 @@ pub const JOINTS: [&str; 28] = [
     "FUR", "FBR", "SBL", "OAL", "UAL", "HAL", "FIL", "SBR", "OAR", "UAR", "HAR", "FIR",
 ];
 
+/// Largest poses / labels / objects file accepted (bytes).
+pub const MAX_FILE_BYTES: u64 = 4 << 30;
+
 /// The joints a segment needs: both hands and both shoulders.
 pub const NEEDED_JOINTS: [&str; 4] = ["HAL", "HAR", "SBL", "SBR"];
 
@@ -262,8 +265,7 @@ struct Table {
 impl Table {
     fn read(path: &Path) -> Result<Table> {
         let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
-        let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
+        let text = super::read_text(path, MAX_FILE_BYTES)?;
         let mut rdr =
             csv::ReaderBuilder::new().has_headers(false).flexible(true).trim(csv::Trim::All).from_reader(text.as_bytes());
         let mut header: Option<Vec<String>> = None;

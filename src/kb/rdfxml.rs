@@ -9,6 +9,13 @@
 
 use crate::error::{Error, Result};
 
+/// Longest entity value accepted after expansion (bytes). Entity values may refer to earlier
+/// entities; this bound (with [`MAX_EXPANDED_BYTES`]) stops "billion laughs" documents.
+pub const MAX_ENTITY_BYTES: usize = 64 << 10;
+
+/// Longest document accepted after entity expansion (bytes).
+pub const MAX_EXPANDED_BYTES: usize = 512 << 20;
+
 /// The document with its DOCTYPE removed and its internal entities expanded; unchanged when it
 /// has no DOCTYPE. `file` names the input in errors.
 pub fn expand_doctype(text: &str, file: &str) -> Result<String> {
@@ -69,7 +76,8 @@ pub fn expand_doctype(text: &str, file: &str) -> Result<String> {
                 }
                 i += close + 1;
                 // Values may refer to earlier entities.
-                let value = substitute(value, &entities);
+                let value = substitute(value, &entities, MAX_ENTITY_BYTES)
+                    .ok_or_else(|| err(decl_start, format!("entity {name}: expands to more than {MAX_ENTITY_BYTES} bytes")))?;
                 entities.push((name.to_string(), value));
                 continue;
             }
@@ -88,13 +96,15 @@ pub fn expand_doctype(text: &str, file: &str) -> Result<String> {
     if i >= bytes.len() || bytes[i] != b'>' {
         return Err(err(start, "DOCTYPE not closed by '>'".into()));
     }
-    let body = substitute(&text[i + 1..], &entities);
+    let body = substitute(&text[i + 1..], &entities, MAX_EXPANDED_BYTES)
+        .ok_or_else(|| err(start, format!("the document expands to more than {MAX_EXPANDED_BYTES} bytes")))?;
     Ok(format!("{}{}", &text[..start], body))
 }
 
-fn substitute(text: &str, entities: &[(String, String)]) -> String {
+/// `text` with the entity references replaced; `None` when the result would exceed `limit` bytes.
+fn substitute(text: &str, entities: &[(String, String)], limit: usize) -> Option<String> {
     if entities.is_empty() || !text.contains('&') {
-        return text.to_string();
+        return Some(text.to_string());
     }
     let mut out = String::with_capacity(text.len());
     let mut rest = text;
@@ -107,6 +117,9 @@ fn substitute(text: &str, entities: &[(String, String)]) -> String {
         });
         match hit {
             Some((e, v)) => {
+                if out.len() + v.len() > limit {
+                    return None;
+                }
                 out.push_str(v);
                 rest = &tail[e + 1..];
             }
@@ -117,7 +130,7 @@ fn substitute(text: &str, entities: &[(String, String)]) -> String {
         }
     }
     out.push_str(rest);
-    out
+    (out.len() <= limit).then_some(out)
 }
 
 #[cfg(test)]
@@ -132,6 +145,17 @@ mod tests {
         assert!(out.contains("a=\"http://www.w3.org/2002/07/owl#Class\""));
         assert!(out.contains("b=\"http://www.w3.org/2002/07/owl#X\""));
         assert!(out.contains("c=\"&amp;\""));
+    }
+
+    #[test]
+    fn refuses_exponential_entities() {
+        let mut doc = String::from("<!DOCTYPE r [ <!ENTITY l0 'lollollollol'>");
+        for i in 1..10 {
+            doc += &format!(" <!ENTITY l{i} '{}'>", format!("&l{};", i - 1).repeat(10));
+        }
+        doc += " ]><r>&l9;</r>";
+        let e = expand_doctype(&doc, "t.rdf").unwrap_err().to_string();
+        assert!(e.contains("t.rdf:1: entity l5: expands to more than"), "{e}");
     }
 
     #[test]

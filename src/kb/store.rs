@@ -4,7 +4,7 @@
 
 use std::collections::BTreeMap;
 use std::fs::File;
-use std::io::{BufReader, BufWriter, Read, Write};
+use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Mutex;
@@ -26,6 +26,9 @@ pub enum Location {
     /// A RocksDB directory (feature `rocksdb`).
     Directory(PathBuf),
 }
+
+/// Largest RDF file [`Kb::load`] accepts (bytes).
+pub const MAX_RDF_BYTES: u64 = 4 << 30;
 
 /// The knowledge base.
 pub struct Kb {
@@ -171,15 +174,12 @@ impl Kb {
         Ok(self.len()? == 0)
     }
 
-    /// Loads an RDF file into the default graph in one transaction. The format comes from the
+    /// Loads an RDF file (at most [`MAX_RDF_BYTES`]) into the default graph in one transaction. The format comes from the
     /// extension: `.ttl` Turtle, `.nt` N-Triples, `.rdf` / `.owl` / `.xml` RDF/XML (whose
     /// DOCTYPE entities are expanded first, see [`super::rdfxml`]), `.nq`, `.trig`, `.n3`.
     pub fn load(&self, path: &Path) -> Result<usize> {
         let format = format_of(path)?;
-        let mut text = String::new();
-        File::open(path)
-            .and_then(|f| BufReader::new(f).read_to_string(&mut text))
-            .map_err(|e| Error::io(path, e))?;
+        let mut text = crate::io::read_text(path, MAX_RDF_BYTES)?;
         let file = path.display().to_string();
         if format == RdfFormat::RdfXml {
             text = super::rdfxml::expand_doctype(&text, &file)?;

@@ -107,6 +107,9 @@ fn trajectory(kb: &Kb, p: &Pl) -> R<Segment> {
             Pl::Str(s) | Pl::Atom(s) => Ok(Segment::new("query", crate::kb::compat::parse_trajectory(s)?)),
             _ => Err(bad("trajectory", p, "a trajectory literal's lexical form must be a string")),
         },
+        Pl::Compound(n, _) if n == super::term::PARTIAL_LIST => {
+            Err(bad("trajectory", p, format!("{} is a partial list (its tail is unbound)", show(p))))
+        }
         Pl::Atom(_) | Pl::Compound(..) => {
             let s = subject(p)?;
             kb.segment_of(&s, None)?
@@ -150,6 +153,13 @@ predicates! {
     #[name("$hm_panic")]
     semidet fn hm_panic(_context) {
         panic!("deliberate panic for the tests")
+    }
+
+    /// Internal: the same unwinding as `$hm_panic` without running the panic hook (which
+    /// prints a message, and a backtrace under RUST_BACKTRACE), for tests that panic often.
+    #[name("$hm_panic_quiet")]
+    semidet fn hm_panic_quiet(_context) {
+        std::panic::resume_unwind(Box::new("deliberate quiet panic for the tests"))
     }
 
     semidet fn hm_open_memory(context) {
@@ -479,6 +489,7 @@ fn load_tum(dir: &std::path::Path) -> crate::Result<Vec<Segment>> {
 
 pub(super) fn register_all() {
     register_hm_panic();
+    register_hm_panic_quiet();
     register_hm_open_memory();
     register_hm_open_directory();
     register_hm_close();

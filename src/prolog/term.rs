@@ -26,6 +26,11 @@ pub enum Pl {
     List(Vec<Pl>),
 }
 
+/// The functor of a partial list as read: its elements, then its tail (`[A, B|T]` is
+/// `$partial_list(A, B, T)`), so that callers reject it; [`put`] and [`show`] write it back as
+/// the list.
+pub const PARTIAL_LIST: &str = "$partial_list";
+
 /// Why a term could not be read or converted: the culprit's text and the expected type.
 #[derive(Debug)]
 pub struct Bad {
@@ -68,7 +73,7 @@ pub fn read<C: QueryableContextType>(ctx: &Context<'_, C>, t: &Term) -> PrologRe
                     other => {
                         // A partial list: keep it as a compound so that callers reject it.
                         items.push(other);
-                        return Ok(Pl::Compound("$partial_list".into(), items));
+                        return Ok(Pl::Compound(PARTIAL_LIST.into(), items));
                     }
                 }
             }
@@ -91,6 +96,19 @@ pub fn put<'a, C: QueryableContextType>(ctx: &'a Context<'a, C>, p: &Pl) -> Prol
         Pl::Str(s) => t.unify(s.as_str())?,
         Pl::Int(i) => t.unify(*i)?,
         Pl::Float(f) => t.unify(*f)?,
+        // A partial list read by `read`: put back as the list it was (`[A, B|Tail]`).
+        Pl::Compound(name, args) if name == PARTIAL_LIST && !args.is_empty() => {
+            let mut tail = put(ctx, &args[args.len() - 1])?;
+            for a in args[..args.len() - 1].iter().rev() {
+                let cell = ctx.new_term_ref();
+                cell.unify(Functor::new(atomable("[|]"), 2))?;
+                let head = put(ctx, a)?;
+                cell.unify_arg(1, &head)?;
+                cell.unify_arg(2, &tail)?;
+                tail = cell;
+            }
+            return Ok(tail);
+        }
         Pl::Compound(name, args) => {
             let arity = u16::try_from(args.len()).map_err(|_| PrologError::Failure)?;
             t.unify(Functor::new(atomable(name.as_str()), arity))?;
@@ -177,6 +195,10 @@ pub fn show(p: &Pl) -> String {
         Pl::Str(s) => format!("{s:?}"),
         Pl::Int(i) => i.to_string(),
         Pl::Float(f) => format!("{f:?}"),
+        Pl::Compound(n, a) if n == PARTIAL_LIST && !a.is_empty() => {
+            let items: Vec<String> = a[..a.len() - 1].iter().map(show).collect();
+            format!("[{}|{}]", items.join(","), show(&a[a.len() - 1]))
+        }
         Pl::Compound(n, a) => format!("{n}({})", a.iter().map(show).collect::<Vec<_>>().join(",")),
         Pl::List(a) => format!("[{}]", a.iter().map(show).collect::<Vec<_>>().join(",")),
     }

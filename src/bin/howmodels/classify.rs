@@ -24,6 +24,8 @@ pub fn run(a: Args) -> howmodels::Result<()> {
     let text = std::fs::read_to_string(&a.model).map_err(|e| Error::io(&a.model, e))?;
     let model = ClusterModel::from_json(&text).map_err(|e| match e {
         Error::Parse { line, message, .. } => Error::parse(a.model.display().to_string(), line, message),
+        Error::Model(m) => Error::Model(format!("{}: {m}", a.model.display())),
+        Error::Param { name, message } => Error::Param { name, message: format!("{}: {message}", a.model.display()) },
         e => e,
     })?;
     let segments = howmodels::io::segments::read_segments(&a.input)?;

@@ -1,0 +1,185 @@
+:- module(test_reliability, []).
+:- use_module(library(plunit)).
+:- use_module(library(thread)).
+:- use_module(library(readutil)).
+:- use_module(library(apply)).
+:- use_module(library(lists)).
+:- use_module('../how_models').
+:- use_module(gen_segments).
+
+/** <module> Faults and load: panics, many threads, many calls
+
+  - a Rust panic inside a foreign predicate is a Prolog exception, 1000 times in a row, and the
+    library keeps working (between panics and after them);
+  - 8 threads x 500 operations assert, retract, query and trigger learning at once: no deadlock
+    (the workers report to a message queue; a generous timeout turns a hang into a failure, not
+    a stuck test run), no lost triple, exact counts at the end;
+  - 100,000 foreign calls do not grow the resident memory by more than a leak of one small
+    term or blob per call would.
+*/
+
+:- begin_tests(panics, [setup(kb_open([])), cleanup(kb_close)]).
+
+test(thousand_panics_in_a_row) :-
+    owl_assert(before_panics, type, 'Cup'),
+    forall(between(1, 1000, I),
+           ( catch(how_models:'$hm_panic_quiet', E, true),
+             assertion(subsumes_term(error(rust_error(panic(_)), _), E)),
+             (   I mod 100 =:= 0                     % the library still answers in between
+             ->  format(atom(X), 'after_panic_~w', [I]),
+                 owl_assert(X, type, 'Cup'),
+                 once(owl_has(X, type, _))
+             ;   true
+             ))),
+    aggregate_all(count, owl_has(_, type, 'Cup'), N),
+    N =:= 11,
+    kb_size(N).
+
+test(panics_in_threads) :-
+    concurrent_forall(between(1, 200, _),
+                      ( catch(how_models:'$hm_panic_quiet', E, true),
+                        subsumes_term(error(rust_error(panic(_)), _), E)
+                      ),
+                      [threads(4)]),
+    owl_assert(after_thread_panics, type, 'Cup'),
+    owl_has(after_thread_panics, type, _).
+
+:- end_tests(panics).
+
+		 /*******************************
+		 *          STRESS              *
+		 *******************************/
+
+threads(8).
+ops(500).
+
+%   Worker W, operation I: asserts mark(W, I); retracts it again when I mod 5 =:= 0; queries
+%   every time; every 100th operation selects a trajectory and then relearns the model (even
+%   workers) or classifies a trajectory (odd workers).
+op(W, I) :-
+    format(atom(X), 'stress_~w_~w', [W, I]),
+    owl_assert(X, stressedBy, W),
+    assertion(once(owl_has(X, stressedBy, _))),
+    (   I mod 5 =:= 0
+    ->  owl_retract(X, stressedBy, W),
+        assertion(\+ owl_has(X, stressedBy, _))
+    ;   true
+    ),
+    once(owl_has(_, stressedBy, _)),
+    kb_size(_),
+    (   I mod 100 =:= 0
+    ->  F is W mod 3,
+        family_context(F, Ctx),
+        select_trajectory(reachTrajModel, Ctx, _, _),
+        (   W mod 2 =:= 0
+        ->  action_model_learn(reachTrajModel)
+        ;   family_points(F, Pts),
+            classify_trajectory(reachTrajModel, Pts, _)
+        )
+    ;   true
+    ).
+
+worker(Q, W) :-
+    ops(N),
+    catch(( forall(between(1, N, I), op(W, I)), R = ok ), E, R = error(E)),
+    thread_send_message(Q, done(W, R)).
+
+collect(_, 0, []) :- !.
+collect(Q, K, [W-R|Rs]) :-
+    (   thread_get_message(Q, done(W, R), [timeout(600)])
+    ->  K1 is K - 1,
+        collect(Q, K1, Rs)
+    ;   Rs = [], W = timeout, R = timeout
+    ).
+
+:- begin_tests(stress, [cleanup(kb_close)]).
+
+test(threads_assert_query_learn) :-
+    kb_open([]),
+    tmp_file_stream(text, File, S), close(S),
+    write_reaching_segments(File, 6),
+    kb_load_segments(File),
+    paper_listing,
+    action_model_status(reachTrajModel, learned),
+    threads(T), ops(N),
+    message_queue_create(Q),
+    findall(Id, (between(1, T, W), thread_create(worker(Q, W), Id, [])), Ids),
+    collect(Q, T, Results),
+    message_queue_destroy(Q),
+    assertion(\+ memberchk(timeout-_, Results)),
+    maplist([Id]>>thread_join(Id, _), Ids),
+    forall(member(W-R, Results), assertion(R == ok)),
+    % exact counts: each worker keeps the 4 of 5 marks it did not retract
+    Kept is T * (N - N // 5),
+    aggregate_all(count, owl_has(_, stressedBy, _), Marks),
+    assertion(Marks =:= Kept),
+    forall(between(1, T, W),
+           ( aggregate_all(count, owl_has(_, stressedBy, W), MW),
+             assertion(MW =:= N - N // 5))),
+    kb_sparql("SELECT (COUNT(*) AS ?n) WHERE { ?s ?p ?o }", row(Size^^_)),
+    kb_size(Size),
+    select_trajectory(reachTrajModel, [objectActedOn='Cup'], _, _),
+    action_model_status(reachTrajModel, learned).
+
+:- end_tests(stress).
+
+		 /*******************************
+		 *          RESOURCES           *
+		 *******************************/
+
+rss_kb(KB) :-
+    read_file_to_string('/proc/self/status', S, []),
+    split_string(S, "\n", "", Lines),
+    member(L, Lines),
+    sub_string(L, 0, _, _, "VmRSS:"), !,
+    split_string(L, " \t", " \t", Parts),
+    include([X]>>(X \== ""), Parts, [_, V|_]),
+    number_string(KB, V).
+
+calls(N) :-
+    forall(between(1, N, I),
+           ( K is I mod 8,
+             call_kind(K, I)
+           )).
+
+call_kind(0, _) :- kb_size(_).
+call_kind(1, _) :- once(owl_has(leak_probe, type, _)).
+call_kind(2, _) :- kb_short('http://ias.cs.tum.edu/kb/knowrob.owl#Cup', _).
+call_kind(3, _) :- catch(owl_assert(f(x), type, 'Cup'), error(type_error(_, _), _), true).
+call_kind(4, _) :- owl_assert(leak_probe, type, 'Cup').              % already there: no change
+call_kind(6, _) :- kb_sparql("SELECT ?o WHERE { ?s ?p ?o }", _).
+call_kind(7, _) :- catch(classify_trajectory(leak_probe, [[1, 2, 3]], _), error(howmodels_error(_), _), true).
+call_kind(5, _) :- action_model_status(leak_probe, _).
+
+settle :-
+    garbage_collect,
+    garbage_collect_atoms,
+    garbage_collect_clauses.
+
+:- begin_tests(resources, [setup(kb_open([])), cleanup(kb_close)]).
+
+test(no_growth_over_100000_calls, [condition(exists_file('/proc/self/status'))]) :-
+    owl_assert(leak_probe, type, 'Cup'),
+    calls(20000),                            % warm-up: allocator pools, atom table, caches
+    settle,
+    rss_kb(Before),
+    calls(100000),
+    settle,
+    rss_kb(After),
+    Growth is After - Before,
+    % a leak of one 48-byte blob per call is 4,800 KB over 100,000 calls
+    assertion(Growth < 4096),
+    kb_size(1).
+
+%   Known limitation of the store, not of this library: oxigraph 0.5's in-memory store keeps
+%   every removed triple (with its version history: "TODO: garbage collection" in
+%   oxigraph/src/storage/memory.rs), so assert/retract churn grows memory, by about 90 bytes per
+%   assert/retract pair of one triple and 350 per pair of distinct triples.
+test(assert_retract_churn_is_freed, [blocked('oxigraph 0.5 memory store never frees removed triples')]) :-
+    owl_assert(leak_probe, type, 'Cup'),
+    Churn = forall(between(1, 100000, I), (J is I mod 50, owl_assert(leak_probe, label, J), owl_retract(leak_probe, label, J))),
+    call(Churn), settle, rss_kb(Before),
+    call(Churn), settle, rss_kb(After),
+    assertion(After - Before < 4096).
+
+:- end_tests(resources).
