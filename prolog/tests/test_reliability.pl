@@ -14,6 +14,7 @@
   - 8 threads x 500 operations assert, retract, query and trigger learning at once: no deadlock
     (the workers report to a message queue; a generous timeout turns a hang into a failure, not
     a stuck test run), no lost triple, exact counts at the end;
+  - long lists (100,000 points) are read, deeply nested terms are refused with an error;
   - 100,000 foreign calls do not grow the resident memory by more than a leak of one small
     term or blob per call would.
 */
@@ -53,9 +54,10 @@ test(panics_in_threads) :-
 threads(8).
 ops(500).
 
-%   Worker W, operation I: asserts mark(W, I); retracts it again when I mod 5 =:= 0; queries
-%   every time; every 100th operation selects a trajectory and then relearns the model (even
-%   workers) or classifies a trajectory (odd workers).
+%   Worker W, operation I: asserts mark(W, I) and reads it back; retracts it again when
+%   I mod 5 =:= 0; every 50th operation reads all marks and the store size; every 250th selects
+%   a trajectory and then relearns the model (even workers) or classifies a trajectory (odd
+%   workers), while the others keep writing.
 op(W, I) :-
     format(atom(X), 'stress_~w_~w', [W, I]),
     owl_assert(X, stressedBy, W),
@@ -65,9 +67,13 @@ op(W, I) :-
         assertion(\+ owl_has(X, stressedBy, _))
     ;   true
     ),
-    once(owl_has(_, stressedBy, _)),
-    kb_size(_),
-    (   I mod 100 =:= 0
+    (   I mod 50 =:= 0
+    ->  aggregate_all(count, owl_has(_, stressedBy, W), Mine),
+        assertion(Mine =:= I - I // 5),
+        kb_size(_)
+    ;   true
+    ),
+    (   I mod 250 =:= 0
     ->  F is W mod 3,
         family_context(F, Ctx),
         select_trajectory(reachTrajModel, Ctx, _, _),
@@ -122,6 +128,52 @@ test(threads_assert_query_learn) :-
     action_model_status(reachTrajModel, learned).
 
 :- end_tests(stress).
+
+		 /*******************************
+		 *          BIG TERMS           *
+		 *******************************/
+
+%   Terms are read into Rust without recursion on list tails, and compounds nested deeper than
+%   1000 levels are refused: before, a 100,000-point list crashed the process (C stack).
+
+nested(0, x) :- !.
+nested(N, f(T)) :- N1 is N - 1, nested(N1, T).
+
+long_trajectory(N, Pts) :-
+    numlist(1, N, Is),
+    maplist([I, [X, Y, 0.0]]>>(X is I / N, Y is sin(pi * I / N) * 0.4), Is, Pts).
+
+:- begin_tests(big_terms, [cleanup(kb_close)]).
+
+test(long_lists_are_read) :-
+    kb_open([]),
+    tmp_file_stream(text, File, S), close(S),
+    write_reaching_segments(File, 6),
+    kb_load_segments(File),
+    paper_listing,
+    long_trajectory(100000, Pts),
+    classify_trajectory(reachTrajModel, Pts, C),
+    atom(C),
+    predict_context(reachTrajModel, Pts, D),
+    D = [_|_].
+
+test(deep_terms_are_refused) :-
+    nested(100000, T),
+    kb_size(N),
+    catch(owl_assert(T, type, 'Cup'), error(type_error(rdf_term, _), context(owl_assert/3, Msg)), true),
+    once(sub_string(Msg, _, _, _, "nested deeper than 1000 levels")),
+    catch(classify_trajectory(reachTrajModel, [T], _), error(type_error(trajectory, _), _), true),
+    kb_size(N).
+
+test(long_atoms_and_strings) :-
+    length(Cs, 1000000), maplist(=(0'a), Cs),
+    string_codes(Str, Cs),
+    owl_assert(big_literal, comment, Str),
+    owl_has(big_literal, comment, V^^_),
+    V == Str,
+    owl_retract(big_literal, comment, Str).
+
+:- end_tests(big_terms).
 
 		 /*******************************
 		 *          RESOURCES           *

@@ -44,8 +44,24 @@ fn bad(expected: &'static str, message: impl Into<String>) -> Bad {
     Bad { expected, message: message.into() }
 }
 
-/// Reads a term (deeply).
+/// Deepest nesting of compounds (and lists in lists) that [`read`] accepts. Names, literals and
+/// trajectories need 3 levels; the bound keeps a hostile term from overflowing the C stack.
+pub const MAX_DEPTH: usize = 1000;
+
+/// What [`read`] gives for a term nested deeper than [`MAX_DEPTH`]: callers reject it as a
+/// culprit shown as `a term nested deeper than 1000 levels`.
+pub const TOO_DEEP: &str = "$too_deep";
+
+/// Reads a term (deeply). Lists are walked iteratively (any length); compounds and nested lists
+/// deeper than [`MAX_DEPTH`] become [`TOO_DEEP`].
 pub fn read<C: QueryableContextType>(ctx: &Context<'_, C>, t: &Term) -> PrologResult<Pl> {
+    read_at(ctx, t, 0)
+}
+
+fn read_at<C: QueryableContextType>(ctx: &Context<'_, C>, t: &Term, depth: usize) -> PrologResult<Pl> {
+    if depth > MAX_DEPTH {
+        return Ok(Pl::Compound(TOO_DEEP.into(), vec![]));
+    }
     Ok(match t.term_type() {
         TermType::Variable => Pl::Var,
         TermType::Atom => Pl::Atom(t.get_atom_name(|s| s.unwrap_or_default().to_string())?),
@@ -58,21 +74,20 @@ pub fn read<C: QueryableContextType>(ctx: &Context<'_, C>, t: &Term) -> PrologRe
         TermType::Float => Pl::Float(t.get::<f64>()?),
         TermType::ListPair => {
             let mut items = Vec::new();
-            let mut cur = Pl::Compound("[|]".into(), ctx.compound_terms_vec(t)?.iter().map(|a| read(ctx, a)).collect::<PrologResult<_>>()?);
+            let mut cur = t.clone();
             loop {
-                match cur {
-                    Pl::Compound(ref n, ref mut a) if n == "[|]" && a.len() == 2 => {
-                        let tail = a.pop().expect("2 args");
-                        items.push(a.pop().expect("2 args"));
+                match cur.term_type() {
+                    TermType::ListPair => {
+                        let mut cell = ctx.compound_terms_vec(&cur)?;
+                        let tail = cell.pop().expect("2 args");
+                        let head = cell.pop().expect("2 args");
+                        items.push(read_at(ctx, &head, depth + 1)?);
                         cur = tail;
                     }
-                    Pl::List(rest) => {
-                        items.extend(rest);
-                        return Ok(Pl::List(items));
-                    }
-                    other => {
+                    TermType::Nil => return Ok(Pl::List(items)),
+                    _ => {
                         // A partial list: keep it as a compound so that callers reject it.
-                        items.push(other);
+                        items.push(read_at(ctx, &cur, depth + 1)?);
                         return Ok(Pl::Compound(PARTIAL_LIST.into(), items));
                     }
                 }
@@ -80,7 +95,7 @@ pub fn read<C: QueryableContextType>(ctx: &Context<'_, C>, t: &Term) -> PrologRe
         }
         TermType::CompoundTerm => {
             let f: Functor = t.get()?;
-            let args = ctx.compound_terms_vec(t)?.iter().map(|a| read(ctx, a)).collect::<PrologResult<_>>()?;
+            let args = ctx.compound_terms_vec(t)?.iter().map(|a| read_at(ctx, a, depth + 1)).collect::<PrologResult<_>>()?;
             Pl::Compound(f.name_string(), args)
         }
         _ => Pl::Compound("$unsupported".into(), vec![]),
@@ -195,6 +210,7 @@ pub fn show(p: &Pl) -> String {
         Pl::Str(s) => format!("{s:?}"),
         Pl::Int(i) => i.to_string(),
         Pl::Float(f) => format!("{f:?}"),
+        Pl::Compound(n, _) if n == TOO_DEEP => format!("a term nested deeper than {MAX_DEPTH} levels"),
         Pl::Compound(n, a) if n == PARTIAL_LIST && !a.is_empty() => {
             let items: Vec<String> = a[..a.len() - 1].iter().map(show).collect();
             format!("[{}|{}]", items.join(","), show(&a[a.len() - 1]))
