@@ -155,7 +155,7 @@ mod tests {
         }
         doc += " ]><r>&l9;</r>";
         let e = expand_doctype(&doc, "t.rdf").unwrap_err().to_string();
-        assert!(e.contains("t.rdf:1: entity l5: expands to more than"), "{e}");
+        assert!(e.contains("t.rdf:1: entity l4: expands to more than 65536 bytes"), "{e}");
     }
 
     #[test]
