@@ -16,7 +16,7 @@ for t in segments points trajectory names model_json; do
         model_json) cp ../tests/bad_inputs/model/*.json "corpus/$t/" 2>/dev/null ;;
     esac
     log="fuzz-$t.log"
-    if cargo fuzz run "$t" -- -max_total_time="$secs" -rss_limit_mb=2048 >"$log" 2>&1; then
+    if cargo fuzz run -O "$t" -- -max_total_time="$secs" -rss_limit_mb=2048 >"$log" 2>&1; then
         result=ok
     else
         result="CRASH (see $log and artifacts/$t)"
