@@ -22,7 +22,7 @@ for t in segments points trajectory names model_json; do
         result="CRASH (see $log and artifacts/$t)"
         status=1
     fi
-    execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1)
+    execs=$(grep -o 'Done [0-9]* runs' "$log" | grep -o '[0-9]*' | tail -1)
     [ -n "$execs" ] || execs=$(grep -o '^#[0-9]*' "$log" | tail -1 | tr -d '#')
     echo "$t: ${execs:-?} executions, $result"
 done
