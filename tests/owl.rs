@@ -324,7 +324,7 @@ fn output_is_deterministic() {
     let a = hmowl::to_turtle(&hmowl::model_triples(&spec(), &model, &clusters(5))).unwrap();
     let b = hmowl::to_turtle(&hmowl::model_triples(&spec(), &model, &clusters(5))).unwrap();
     assert_eq!(a, b);
-    assert!(a.contains("@prefix hm: <http://howmodels.org/ontology/howmodels.owl#>"), "{a}");
+    assert!(a.contains("@prefix howmodels: <http://howmodels.org/ontology/howmodels.owl#>"), "{a}");
 }
 
 #[test]

@@ -63,6 +63,21 @@ pub const PREFIXES: &[(&str, &str)] = &[
     ("inst", vocab::instance::NS),
 ];
 
+/// A serializer for `format` declaring the canonical prefix of every known namespace (the
+/// first of [`PREFIXES`] for it), as `kb_save/1` and the learned OWL files write them.
+pub fn serializer(format: oxigraph::io::RdfFormat) -> crate::Result<oxigraph::io::RdfSerializer> {
+    let mut ser = oxigraph::io::RdfSerializer::from_format(format);
+    let mut seen: Vec<&str> = Vec::new();
+    for (p, ns) in PREFIXES {
+        if seen.contains(ns) {
+            continue;
+        }
+        seen.push(ns);
+        ser = ser.with_prefix(*p, *ns).map_err(|e| crate::Error::Kb(format!("prefix {p}: {e}")))?;
+    }
+    Ok(ser)
+}
+
 /// The namespace of a known prefix.
 pub fn prefix_ns(prefix: &str) -> Option<&'static str> {
     PREFIXES.iter().find(|(p, _)| *p == prefix).map(|(_, ns)| *ns)

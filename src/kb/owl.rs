@@ -49,7 +49,7 @@
 use std::collections::BTreeSet;
 use std::io::Write;
 
-use oxigraph::io::{RdfFormat, RdfSerializer};
+use oxigraph::io::RdfFormat;
 use oxigraph::model::{BlankNode, Literal, NamedNode, Term, Triple};
 
 use super::vocab::{actionmodel, howmodels, knowrob, owl, rdf, rdfs, xsd};
@@ -354,19 +354,7 @@ pub fn model_triples(spec: &Spec, model: &ActionModel, clusters: &ClusterModel) 
 /// Writes triples in `format` with the project's prefixes; `what` names the target in errors.
 pub fn write_triples(triples: &[Triple], format: RdfFormat, w: impl Write, what: &str) -> Result<()> {
     let io = |e: std::io::Error| Error::Kb(format!("{what}: {e}"));
-    let mut ser = RdfSerializer::from_format(format);
-    for (p, ns) in [
-        ("rdf", rdf::NS),
-        ("rdfs", rdfs::NS),
-        ("owl", owl::NS),
-        ("xsd", xsd::NS),
-        ("knowrob", knowrob::NS),
-        ("actionmodel", actionmodel::NS),
-        ("hm", howmodels::NS),
-    ] {
-        ser = ser.with_prefix(p, ns).map_err(|e| Error::Kb(format!("prefix {p}: {e}")))?;
-    }
-    let mut w = ser.for_writer(w);
+    let mut w = super::names::serializer(format)?.for_writer(w);
     for t in triples {
         w.serialize_triple(t).map_err(io)?;
     }

@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Mutex;
 
-use oxigraph::io::{RdfFormat, RdfParser, RdfSerializer};
+use oxigraph::io::{RdfFormat, RdfParser};
 use oxigraph::model::{GraphNameRef, NamedNode, NamedOrBlankNode, Quad, Term, Triple};
 use oxigraph::sparql::{QueryResults, SparqlEvaluator};
 use oxigraph::store::Store;
@@ -207,13 +207,7 @@ impl Kb {
     /// known prefixes declared.
     pub fn save(&self, path: &Path) -> Result<usize> {
         let format = format_of(path)?;
-        let mut ser = RdfSerializer::from_format(format);
-        for (p, ns) in PREFIXES {
-            if matches!(*p, "am" | "hm") {
-                continue;
-            }
-            ser = ser.with_prefix(*p, *ns).map_err(|e| kb_err("prefix", e))?;
-        }
+        let ser = super::names::serializer(format)?;
         let f = File::create(path).map_err(|e| Error::io(path, e))?;
         let mut w = ser.for_writer(BufWriter::new(f));
         let mut n = 0;
