@@ -4,8 +4,9 @@ use std::collections::BTreeMap;
 
 use howmodels::gram::{self, Instance, LearnParams, Spec, UNKNOWN};
 
-const OBJ: &str = "objectActedOn";
-const HAND: &str = "bodyPartsUsed";
+mod common;
+
+use common::{table_i, HAND, OBJ};
 
 fn spec() -> Spec {
     Spec::new("reachTrajModel", "Reaching", &[OBJ, HAND])
@@ -13,35 +14,8 @@ fn spec() -> Spec {
 
 /// `n` instances with the given values in `cluster`; a `None` value is absent.
 fn push(out: &mut Vec<Instance>, obj: Option<&str>, hand: Option<&str>, cluster: usize, n: usize) {
-    for _ in 0..n {
-        let mut values = BTreeMap::new();
-        if let Some(o) = obj {
-            values.insert(OBJ.to_string(), o.to_string());
-        }
-        if let Some(h) = hand {
-            values.insert(HAND.to_string(), h.to_string());
-        }
-        out.push(Instance { id: format!("r{}", out.len()), values, cluster, outlier: false });
-    }
-}
-
-/// Table I of the paper, with 3 to 6 instances per combination.
-fn table_i() -> Vec<Instance> {
-    let rows = [
-        ("PlaceMat", 3, 3),
-        ("Cup", 4, 4),
-        ("DinnerPlate", 4, 4),
-        ("Napkin", 3, 3),
-        ("SilverwarePiece", 2, 5),
-        ("Drawer", 3, 3),
-        ("Cupboard", 1, 1),
-    ];
-    let mut out = Vec::new();
-    for (k, (obj, left, right)) in rows.iter().enumerate() {
-        push(&mut out, Some(obj), Some("LeftHand"), *left, 3 + k % 4);
-        push(&mut out, Some(obj), Some("RightHand"), *right, 3 + (k + 2) % 4);
-    }
-    out
+    let pairs: Vec<(&str, &str)> = [(OBJ, obj), (HAND, hand)].into_iter().filter_map(|(k, v)| v.map(|v| (k, v))).collect();
+    common::push(out, &pairs, cluster, n);
 }
 
 fn ctx(pairs: &[(&str, &str)]) -> BTreeMap<String, String> {

@@ -4,79 +4,18 @@
 
 use std::collections::{BTreeMap, BTreeSet};
 
-use howmodels::cluster::{ClusterModel, ClusterParams, Node, MODEL_VERSION};
-use howmodels::gram::{self, ActionModel, Instance, LearnParams, Spec, UNKNOWN};
+use howmodels::cluster::ClusterModel;
+use howmodels::gram::{self, ActionModel, LearnParams, Spec, UNKNOWN};
 use howmodels::kb::owl as hmowl;
 use howmodels::kb::vocab::{actionmodel, howmodels as hm, knowrob, owl, rdf, rdfs};
-use howmodels::Preprocess;
 use oxigraph::io::{RdfFormat, RdfParser};
 use oxigraph::model::graph::CanonicalizationAlgorithm;
 use oxigraph::model::{Graph, NamedNodeRef, Term, TermRef, Triple};
 
-const OBJ: &str = "objectActedOn";
-const HAND: &str = "bodyPartsUsed";
+mod common;
 
-fn leaf(k: usize) -> Node {
-    let f = k as f64;
-    Node {
-        size: 10,
-        cohesion: 0.1,
-        cohesion_error: 0.0,
-        hopkins: vec![0.5, 0.5],
-        centroid_steps: vec![[f, 0.5, 0.0], [0.25, -f, 1.0]],
-        centroid_points: vec![[-f - 0.25, f - 0.5, -1.0], [-0.25, f, -1.0], [0.0, 0.0, 0.0]],
-        outliers: vec![],
-        dims: vec![],
-        cluster_id: Some(k),
-        children: None,
-    }
-}
+use common::{clusters, push, table_i, HAND, OBJ};
 
-fn inner(a: Node, b: Node) -> Node {
-    Node { cluster_id: None, dims: vec![0], children: Some(Box::new([a, b])), ..leaf(0) }
-}
-
-/// A cluster model with leaves 1..=n (the tree's shape does not matter for the OWL).
-fn clusters(n: usize) -> ClusterModel {
-    let mut root = leaf(1);
-    for k in 2..=n {
-        root = inner(root, leaf(k));
-    }
-    ClusterModel {
-        version: MODEL_VERSION,
-        action: Some("Reaching".into()),
-        preprocess: Preprocess::default(),
-        params: ClusterParams::default(),
-        components: 2,
-        n_clusters: n,
-        root,
-    }
-}
-
-fn push(out: &mut Vec<Instance>, pairs: &[(&str, &str)], cluster: usize, n: usize) {
-    for _ in 0..n {
-        let values = pairs.iter().map(|(k, v)| (k.to_string(), v.to_string())).collect();
-        out.push(Instance { id: format!("r{}", out.len()), values, cluster, outlier: false });
-    }
-}
-
-fn table_i() -> Vec<Instance> {
-    let rows = [
-        ("PlaceMat", 3, 3),
-        ("Cup", 4, 4),
-        ("DinnerPlate", 4, 4),
-        ("Napkin", 3, 3),
-        ("SilverwarePiece", 2, 5),
-        ("Drawer", 3, 3),
-        ("Cupboard", 1, 1),
-    ];
-    let mut out = Vec::new();
-    for (k, (obj, l, r)) in rows.iter().enumerate() {
-        push(&mut out, &[(OBJ, obj), (HAND, "LeftHand")], *l, 3 + k % 4);
-        push(&mut out, &[(OBJ, obj), (HAND, "RightHand")], *r, 3 + (k + 2) % 4);
-    }
-    out
-}
 
 fn spec() -> Spec {
     Spec::new("reachTrajModel", "Reaching", &[OBJ, HAND])

@@ -6,46 +6,14 @@
 //! `HOWMODELS_OWL_EXTERNAL=0`); otherwise prints a skip note. Forced runs fail on missing
 //! prerequisites (run.sh exit status 3), automatic ones skip.
 
+mod common;
+
 use std::path::Path;
 use std::process::Command;
 
-use howmodels::cluster::{ClusterModel, ClusterParams, Node, MODEL_VERSION};
 use howmodels::gram::{self, Instance, LearnParams, Spec};
 use howmodels::kb::owl as hmowl;
-use howmodels::Preprocess;
-
-fn leaf(k: usize) -> Node {
-    let f = k as f64;
-    Node {
-        size: 10,
-        cohesion: 0.1,
-        cohesion_error: 0.0,
-        hopkins: vec![0.5, 0.5],
-        centroid_steps: vec![[f, 0.5, 0.0], [0.25, -f, 1.0]],
-        centroid_points: vec![[-f - 0.25, f - 0.5, -1.0], [-0.25, f, -1.0], [0.0, 0.0, 0.0]],
-        outliers: vec![],
-        dims: vec![],
-        cluster_id: Some(k),
-        children: None,
-    }
-}
-
-/// A cluster model with leaves 1..=n (only the leaves matter for the OWL).
-fn clusters(n: usize) -> ClusterModel {
-    let mut root = leaf(1);
-    for k in 2..=n {
-        root = Node { cluster_id: None, dims: vec![0], children: Some(Box::new([root, leaf(k)])), ..leaf(0) };
-    }
-    ClusterModel {
-        version: MODEL_VERSION,
-        action: Some("Reaching".into()),
-        preprocess: Preprocess::default(),
-        params: ClusterParams::default(),
-        components: 2,
-        n_clusters: n,
-        root,
-    }
-}
+use common::clusters;
 
 /// Writes, in the experiment's layout under `dir` (models/NAME.{clusters,rules}.json,
 /// owl/NAME.{owl,ttl,count}), a model that the simulated kitchen does not produce: `unknown`
