@@ -5,7 +5,6 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use howmodels::experiment::{self, ACTIONS};
-use howmodels::synth::SynthParams;
 use howmodels::{ClusterParams, Error};
 
 use crate::common::emit;
@@ -26,15 +25,9 @@ pub struct Args {
     /// Use the episodes in this TUM-layout directory instead of simulating.
     #[arg(long)]
     data: Option<PathBuf>,
-    /// Episodes to simulate.
-    #[arg(long, default_value_t = 20)]
-    episodes: usize,
-    /// Subjects to simulate.
-    #[arg(long, default_value_t = 4)]
-    subjects: usize,
-    /// Seed of the simulation and the clustering.
-    #[arg(long, default_value_t = 0)]
-    seed: u64,
+    /// The simulation (its seed also seeds the clustering).
+    #[command(flatten)]
+    sim: crate::synth::SimArgs,
     /// Skip the figures.
     #[arg(long)]
     no_plots: bool,
@@ -48,7 +41,7 @@ pub fn run(a: Args) -> howmodels::Result<()> {
         None => {
             let dir = a.out.join("data");
             let t = Instant::now();
-            let p = SynthParams { episodes: a.episodes, subjects: a.subjects, seed: a.seed, ..SynthParams::default() };
+            let p = a.sim.params();
             let s = howmodels::synth::write_dataset(&dir, &p)?;
             out += &format!(
                 "Simulated {} episodes ({} frames, {} labelled segments) into {} in {:.2} s\n\n",
@@ -69,7 +62,7 @@ pub fn run(a: Args) -> howmodels::Result<()> {
     let gt_path = data.join("ground_truth.csv");
     let families = if gt_path.exists() { Some(experiment::read_ground_truth(&gt_path)?) } else { None };
     let load_time = t.elapsed();
-    let params = ClusterParams { seed: a.seed, ..ClusterParams::default() };
+    let params = ClusterParams { seed: a.sim.seed, ..ClusterParams::default() };
     let mut results = Vec::new();
     let mut owl_files = Vec::new();
     let mut owl_counts = Vec::new();
@@ -89,7 +82,7 @@ pub fn run(a: Args) -> howmodels::Result<()> {
         owl_files.extend(files);
         owl_counts.push(format!("OWL triples: {name} {n}\n"));
         if action == "Reaching" {
-            let e = experiment::holdout_eval(&loaded.segments, action, name, &params, a.seed, &experiment::FRACTIONS)?;
+            let e = experiment::holdout_eval(&loaded.segments, action, name, &params, a.sim.seed, &experiment::FRACTIONS)?;
             out += &experiment::holdout_text(&e);
             out += "\n";
         }

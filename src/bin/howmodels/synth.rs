@@ -13,30 +13,51 @@ pub struct Args {
     /// Output directory (created if needed; existing episode files are overwritten).
     #[arg(long)]
     out: PathBuf,
+    #[command(flatten)]
+    sim: SimArgs,
+}
+
+/// What to simulate (shared by `synth` and `experiment`).
+#[derive(clap::Args)]
+pub struct SimArgs {
     /// Number of episodes, assigned to the subjects in contiguous blocks.
     #[arg(long, default_value_t = 20)]
-    episodes: usize,
+    pub episodes: usize,
     /// Number of subjects (1-4).
     #[arg(long, default_value_t = 4)]
-    subjects: usize,
+    pub subjects: usize,
     /// Seed of every random choice.
     #[arg(long, default_value_t = 0)]
-    seed: u64,
+    pub seed: u64,
     /// Per-joint tracking noise (drifting part), standard deviation in mm.
     #[arg(long, default_value_t = 3.0)]
-    noise_mm: f64,
+    pub noise_mm: f64,
     /// Probability that a labelled segment contains a tracking glitch.
     #[arg(long, default_value_t = 0.025)]
-    glitch_rate: f64,
+    pub glitch_rate: f64,
     /// Label runs match the motions exactly (no boundary noise).
     #[arg(long)]
-    exact_labels: bool,
+    pub exact_labels: bool,
+}
+
+impl SimArgs {
+    /// The simulator's parameters.
+    pub fn params(&self) -> SynthParams {
+        let mut p = SynthParams {
+            episodes: self.episodes,
+            subjects: self.subjects,
+            seed: self.seed,
+            label_noise: !self.exact_labels,
+            ..SynthParams::default()
+        };
+        p.noise.drift_sd = self.noise_mm;
+        p.noise.glitch_rate = self.glitch_rate;
+        p
+    }
 }
 
 pub fn run(a: Args) -> howmodels::Result<()> {
-    let mut p = SynthParams { episodes: a.episodes, subjects: a.subjects, seed: a.seed, label_noise: !a.exact_labels, ..SynthParams::default() };
-    p.noise.drift_sd = a.noise_mm;
-    p.noise.glitch_rate = a.glitch_rate;
+    let p = a.sim.params();
     let s = write_dataset(&a.out, &p)?;
     println!(
         "{}: {} episodes, {} frames, {} labelled segments ({} Reaching), {} glitches",
