@@ -2,7 +2,7 @@
 
 
 use howmodels::eval::families::{families, Family, ALL};
-use howmodels::cluster::cluster_traj;
+use howmodels::cluster::{cluster_traj, ClassifyRule};
 use howmodels::eval::adjusted_rand_index;
 use howmodels::{ClusterModel, ClusterParams, Preprocess};
 
@@ -97,4 +97,26 @@ fn impossible_sets_give_one_leaf_with_a_warning() {
     let c = cluster_traj(&same, &ClusterParams::default(), &Preprocess::default()).unwrap();
     assert_eq!(c.model.n_clusters, 1);
     assert!(c.assignments.iter().all(|a| a.cluster == 1));
+}
+
+#[test]
+fn removed_outliers_get_the_cluster_classify_gives_them() {
+    let (segs, labels) = families(&ALL, 300, 12, 4);
+    for rule in [ClassifyRule::NearestLeaf, ClassifyRule::Tree] {
+        let params = ClusterParams { classify: rule, ..ClusterParams::default() };
+        let c = cluster_traj(&segs, &params, &Preprocess::default()).unwrap();
+        let outliers: Vec<usize> = (0..segs.len()).filter(|&i| c.assignments[i].outlier).collect();
+        assert!(outliers.len() >= 12, "{rule:?}: only {} outliers", outliers.len());
+        for &i in &outliers {
+            assert_eq!(c.assignments[i].cluster, c.model.classify(&segs[i]).unwrap(), "{rule:?}: {}", segs[i].id);
+        }
+        let got: Vec<usize> = c.assignments.iter().map(|a| a.cluster).collect();
+        let a = adjusted_rand_index(&got, &labels);
+        // The nearest leaf places every removed outlier in its family's cluster here; Fig. 6's
+        // five split components do not.
+        match rule {
+            ClassifyRule::NearestLeaf => assert!(a > 0.995, "{rule:?}: ARI {a}"),
+            ClassifyRule::Tree => assert!(a > 0.9, "{rule:?}: ARI {a}"),
+        }
+    }
 }

@@ -1,9 +1,157 @@
 //! Fig. 6: CLASSIFYTRAJ, unseen trajectories down the tree.
+//!
+//! Two rules ([`ClassifyRule`]): the paper's descent comparing the children's centroids on each
+//! node's d split components, and (the default) the nearest leaf centroid by d_tau over all
+//! components. Both also place the outliers CLUSTERTRAJ removed (eq. 12) in the subtree of the
+//! node that removed them.
+
+use serde::{Deserialize, Serialize};
 
 use super::model::{ClusterModel, Node};
 use super::two_means::Centroid;
 use crate::error::{Error, Result};
-use crate::trajectory::{step_vectors, Point, Segment, StepSet};
+use crate::metric::Metric;
+use crate::trajectory::{step_vectors, OwnedSteps, Point, Segment, StepSet};
+
+/// How CLASSIFYTRAJ picks the leaf of a trajectory.
+///
+/// Fig. 6 walks from the root and, at each node, compares the trajectory with the two
+/// children's centroids on that node's d split components only. Those components are where the
+/// children differ most on average, but five components of one trajectory are few: a tracking
+/// glitch or a trajectory from the tail of its cluster (what eq. 12 removes) is easily sent the
+/// wrong way. Measured on the four noisy families (`examples/classify_rules.rs`, n = 10,000,
+/// seed 0): of the 706 outliers CLUSTERTRAJ removed, Fig. 6 put 628 in their family's cluster
+/// and the nearest leaf centroid on all 99 components 706 (ARI 0.979 -> 1.000); of 4,000 unseen
+/// trajectories (10 % glitched) Fig. 6 classified 94.4 % right, a descent comparing the children
+/// on all components 97.5 %, the nearest leaf 100 %. So the nearest leaf is the default, and
+/// `Tree` keeps the paper's rule.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ClassifyRule {
+    /// The leaf whose centroid is nearest by d_tau over all (known) components.
+    #[default]
+    NearestLeaf,
+    /// Fig. 6 verbatim: down the tree, comparing the children on the node's split components.
+    Tree,
+}
+
+impl std::str::FromStr for ClassifyRule {
+    type Err = String;
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        match s {
+            "nearest-leaf" | "nearest" => Ok(ClassifyRule::NearestLeaf),
+            "tree" | "fig6" => Ok(ClassifyRule::Tree),
+            _ => Err(format!("unknown classify rule `{s}` (nearest-leaf | tree)")),
+        }
+    }
+}
+
+/// Where a trajectory lands in a (sub)tree.
+pub(crate) struct Route<'a> {
+    /// The leaf.
+    pub leaf: &'a Node,
+    /// Its index among the subtree's leaves in pre-order (Fig. 5's numbering).
+    pub index: usize,
+    /// From the subtree's root: `false` = left, `true` = right.
+    pub path: Vec<bool>,
+    /// See [`Classification::margins`].
+    pub margins: Vec<f64>,
+}
+
+/// CLASSIFYTRAJ of trajectory `i` of `set` in the subtree `root`, by `rule`; `known` as in
+/// [`ClusterModel::classify_detailed`].
+pub(crate) fn route<'a>(root: &'a Node, set: &StepSet, i: usize, metric: Metric, rule: ClassifyRule, known: Option<usize>) -> Route<'a> {
+    match rule {
+        ClassifyRule::Tree => descend(root, set, i, metric, known),
+        ClassifyRule::NearestLeaf => nearest_leaf(root, set, i, metric, known),
+    }
+}
+
+/// Fig. 6, with the partial-trajectory fallback documented at
+/// [`ClusterModel::classify_detailed`].
+fn descend<'a>(root: &'a Node, set: &StepSet, i: usize, metric: Metric, known: Option<usize>) -> Route<'a> {
+    let components = set.components();
+    let (mut node, mut index) = (root, 0);
+    let (mut path, mut margins) = (Vec::new(), Vec::new());
+    while let Some(ch) = &node.children {
+        let dims: Vec<usize> = match known {
+            Some(c) => {
+                let split: Vec<usize> = node.dims.iter().copied().filter(|&d| d < c).collect();
+                if split.is_empty() { (0..c.min(components)).collect() } else { split }
+            }
+            None => node.dims.clone(),
+        };
+        let right = if dims.is_empty() {
+            margins.push(0.0);
+            ch[1].size > ch[0].size
+        } else {
+            let l = Centroid::from_steps(&ch[0].centroid_steps).distance(metric, &dims, set, i);
+            let r = Centroid::from_steps(&ch[1].centroid_steps).distance(metric, &dims, set, i);
+            margins.push(f64::from((l - r).abs()));
+            r < l
+        };
+        if right {
+            index += leaf_count(&ch[0]);
+        }
+        path.push(right);
+        node = &ch[usize::from(right)];
+    }
+    Route { leaf: node, index, path, margins }
+}
+
+/// The leaf of the subtree whose centroid is nearest on the known components (all with
+/// `known = None`; ties go to the earlier leaf). With no known component the largest leaf is
+/// taken (the prior). The one margin is the runner-up's distance minus the nearest's.
+fn nearest_leaf<'a>(root: &'a Node, set: &StepSet, i: usize, metric: Metric, known: Option<usize>) -> Route<'a> {
+    let c = known.unwrap_or(usize::MAX).min(set.components());
+    let mut leaves = Vec::new();
+    collect_leaves(root, &mut Vec::new(), &mut leaves);
+    let t = set.view(i).prefix(c);
+    let mut best: Option<(usize, f32)> = None;
+    let mut second = f32::INFINITY;
+    for (k, (leaf, _)) in leaves.iter().enumerate() {
+        let d = if c == 0 {
+            // The prior: the larger the leaf, the "nearer".
+            -(leaf.size as f32)
+        } else {
+            metric.distance(t, OwnedSteps::from_steps(&leaf.centroid_steps[..c]).view())
+        };
+        match best {
+            Some((_, bd)) if d >= bd => second = second.min(d),
+            _ => {
+                if let Some((_, bd)) = best {
+                    second = second.min(bd);
+                }
+                best = Some((k, d));
+            }
+        }
+    }
+    let (k, d) = best.expect("a tree has at least one leaf");
+    let (leaf, path) = leaves.swap_remove(k);
+    let margin = if c == 0 || !second.is_finite() { 0.0 } else { f64::from(second - d) };
+    Route { leaf, index: k, path, margins: vec![margin] }
+}
+
+/// The leaves of `node` in pre-order with their paths.
+fn collect_leaves<'a>(node: &'a Node, path: &mut Vec<bool>, out: &mut Vec<(&'a Node, Vec<bool>)>) {
+    match &node.children {
+        None => out.push((node, path.clone())),
+        Some(ch) => {
+            for (side, child) in ch.iter().enumerate() {
+                path.push(side == 1);
+                collect_leaves(child, path, out);
+                path.pop();
+            }
+        }
+    }
+}
+
+fn leaf_count(n: &Node) -> usize {
+    match &n.children {
+        None => 1,
+        Some(ch) => leaf_count(&ch[0]) + leaf_count(&ch[1]),
+    }
+}
 
 /// Where an unseen trajectory ended up.
 #[derive(Clone, Debug, PartialEq)]
@@ -12,7 +160,9 @@ pub struct Classification {
     pub cluster: usize,
     /// The decisions taken from the root: `false` = left, `true` = right.
     pub path: Vec<bool>,
-    /// At each decision, how clearly the trajectory chose: `(d_other - d_chosen)`, in `[0, 1]`.
+    /// How clearly the trajectory chose, in `[0, 1]`: with [`ClassifyRule::Tree`] one value per
+    /// decision, `d_other - d_chosen`; with [`ClassifyRule::NearestLeaf`] one value, the
+    /// runner-up leaf's distance minus the nearest's (0 for a one-leaf tree).
     pub margins: Vec<f64>,
 }
 
@@ -23,13 +173,14 @@ impl ClusterModel {
     }
 
     /// CLASSIFYTRAJ with the path taken. With `known = Some(c)` only the first `c` step
-    /// components count (a trajectory observed in part). At each node the children's centroids
+    /// components count (a trajectory observed in part). [`ClassifyRule::NearestLeaf`] compares
+    /// the leaves on those components. [`ClassifyRule::Tree`]: at each node the children's centroids
     /// are compared on the node's split dims that are known; at a node none of whose split dims
     /// is known, on all known components `0..c` instead (the centroids are means over every
     /// component, so the observed beginning still says which child the trajectory resembles;
     /// the split dims are only where the children differ most). Only with no known component
     /// at all (`c = 0`) is the larger child taken (the prior). `known = None`, or `c` at least
-    /// the component count, is the full CLASSIFYTRAJ of Fig. 6.
+    /// the component count, is the full rule (with `Tree`, Fig. 6 itself).
     pub fn classify_detailed(&self, seg: &Segment, known: Option<usize>) -> Result<Classification> {
         let pts = self.preprocess.apply(seg)?;
         self.classify_points(&pts, known).map_err(|e| match e {
@@ -52,91 +203,17 @@ impl ClusterModel {
         Ok(self.classify_in(&one, 0, known))
     }
 
-    /// CLASSIFYTRAJ of trajectory `i` of a step set with the model's component count.
+    /// CLASSIFYTRAJ of trajectory `i` of a step set with the model's component count, by the
+    /// model's [`ClassifyRule`].
     pub fn classify_in(&self, set: &StepSet, i: usize, known: Option<usize>) -> Classification {
         assert_eq!(set.components(), self.components, "step set and model disagree on components");
-        let metric = self.params.metric;
-        let mut node: &Node = &self.root;
-        let mut path = Vec::new();
-        let mut margins = Vec::new();
-        while let Some(ch) = &node.children {
-            let dims: Vec<usize> = match known {
-                Some(c) => {
-                    let split: Vec<usize> = node.dims.iter().copied().filter(|&d| d < c).collect();
-                    if split.is_empty() { (0..c.min(self.components)).collect() } else { split }
-                }
-                None => node.dims.clone(),
-            };
-            let right = if dims.is_empty() {
-                margins.push(0.0);
-                ch[1].size > ch[0].size
-            } else {
-                let l = Centroid::from_steps(&ch[0].centroid_steps).distance(metric, &dims, set, i);
-                let r = Centroid::from_steps(&ch[1].centroid_steps).distance(metric, &dims, set, i);
-                margins.push(f64::from((l - r).abs()));
-                r < l
-            };
-            path.push(right);
-            node = &ch[usize::from(right)];
-        }
-        Classification { cluster: node.cluster_id.expect("leaves carry cluster ids"), path, margins }
+        let r = route(&self.root, set, i, self.params.metric, self.params.classify, known);
+        Classification { cluster: r.leaf.cluster_id.expect("leaves carry cluster ids"), path: r.path, margins: r.margins }
     }
 
     /// The leaf with cluster id `id`.
     pub fn leaf(&self, id: usize) -> Option<&Node> {
         self.root.leaves().into_iter().find(|n| n.cluster_id == Some(id))
-    }
-
-    /// Reads a model from JSON, checking its version and shape.
-    pub fn from_json(text: &str) -> Result<Self> {
-        let m: ClusterModel =
-            serde_json::from_str(text).map_err(|e| Error::parse("model", e.line(), format!("column {}: {}", e.column(), crate::io::json_message(&e))))?;
-        if m.version != super::MODEL_VERSION {
-            return Err(Error::Model(format!("model version {} is not supported (expected {})", m.version, super::MODEL_VERSION)));
-        }
-        m.preprocess.validate()?;
-        m.check()?;
-        Ok(m)
-    }
-
-    /// Reads a model from a JSON file; errors name the file (and line).
-    pub fn read(path: &std::path::Path) -> Result<Self> {
-        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
-        Self::from_json(&text).map_err(|e| match e {
-            Error::Parse { line, message, .. } => Error::parse(path.display().to_string(), line, message),
-            Error::Model(m) => Error::Model(format!("{}: {m}", path.display())),
-            Error::Param { name, message } => Error::Param { name, message: format!("{}: {message}", path.display()) },
-            e => e,
-        })
-    }
-
-    /// The model as pretty JSON (byte-identical for identical trees).
-    pub fn to_json(&self) -> String {
-        serde_json::to_string_pretty(self).expect("models serialise")
-    }
-
-    /// Structural checks of a loaded model: every inner node has dims inside the component
-    /// range and centroids of the right length; leaf ids are 1..=n_clusters, each once.
-    pub fn check(&self) -> Result<()> {
-        let mut ids = Vec::new();
-        for n in self.root.walk() {
-            if n.centroid_steps.len() != self.components {
-                return Err(Error::Model(format!("a node has {} centroid steps, expected {}", n.centroid_steps.len(), self.components)));
-            }
-            match (&n.children, n.cluster_id) {
-                (Some(_), _) if n.dims.is_empty() || n.dims.iter().any(|&d| d >= self.components) => {
-                    return Err(Error::Model(format!("an inner node has dims {:?} outside 0..{}", n.dims, self.components)));
-                }
-                (None, Some(id)) => ids.push(id),
-                (None, None) => return Err(Error::Model("a leaf has no cluster id".into())),
-                _ => {}
-            }
-        }
-        ids.sort_unstable();
-        if ids != (1..=self.n_clusters).collect::<Vec<_>>() {
-            return Err(Error::Model(format!("leaf ids {ids:?} are not 1..={}", self.n_clusters)));
-        }
-        Ok(())
     }
 }
 
@@ -164,6 +241,10 @@ mod tests {
     /// Root split on component 1 only; the larger child 1 goes +x then +y, the smaller child 2
     /// goes -x then -y.
     fn model() -> ClusterModel {
+        ClusterModel { params: ClusterParams { classify: ClassifyRule::Tree, ..ClusterParams::default() }, ..nearest_model() }
+    }
+
+    fn nearest_model() -> ClusterModel {
         let big = node(20, vec![[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]], Some(1));
         let small = node(5, vec![[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0]], Some(2));
         let root = Node { dims: vec![1], children: Some(Box::new([big, small])), ..node(25, vec![[0.0; 3]; 2], None) };
@@ -197,5 +278,33 @@ mod tests {
         let pts = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, -1.0, 0.0]];
         assert_eq!(m.classify_points(&pts, Some(1)).unwrap().cluster, 1);
         assert_eq!(m.classify_points(&pts, None).unwrap().cluster, 2);
+    }
+
+    #[test]
+    fn nearest_leaf_uses_every_component() {
+        let m = nearest_model();
+        // Component 0 like the small child (-x), component 1 (+x, a little +y) about orthogonal
+        // to both: all components make it the small child's although the split dim 1 alone is
+        // (just) nearer the big child.
+        let pts = [[0.0, 0.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.01, 0.0]];
+        let c = m.classify_points(&pts, None).unwrap();
+        assert_eq!(c.cluster, 2, "{c:?}");
+        assert_eq!(c.path, vec![true]);
+        assert_eq!(c.margins.len(), 1);
+        assert!(c.margins[0] > 0.2, "{c:?}");
+        // The paper's descent decides on dim 1 alone: the big child.
+        assert_eq!(model().classify_points(&pts, None).unwrap().cluster, 1);
+        // Known prefix: component 0 alone, the small child; nothing known: the larger leaf.
+        assert_eq!(m.classify_points(&pts, Some(1)).unwrap().cluster, 2);
+        let prior = m.classify_points(&pts, Some(0)).unwrap();
+        assert_eq!((prior.cluster, prior.path.clone(), prior.margins.clone()), (1, vec![false], vec![0.0]));
+    }
+
+    #[test]
+    fn rules_parse_and_serialise() {
+        assert_eq!("tree".parse::<ClassifyRule>().unwrap(), ClassifyRule::Tree);
+        assert_eq!("nearest-leaf".parse::<ClassifyRule>().unwrap(), ClassifyRule::NearestLeaf);
+        assert!("nearest-neighbour".parse::<ClassifyRule>().unwrap_err().contains("nearest-leaf | tree"));
+        assert_eq!(serde_json::to_string(&ClassifyRule::NearestLeaf).unwrap(), "\"nearest-leaf\"");
     }
 }

@@ -12,7 +12,7 @@ mod params;
 mod tree;
 mod two_means;
 
-pub use classify::Classification;
+pub use classify::{ClassifyRule, Classification};
 pub use cohesion::{cohesion, member_mean_distances, Cohesion};
 pub use model::{Assignment, ClusterModel, Node, MODEL_VERSION};
 pub use outliers::outliers;

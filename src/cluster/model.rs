@@ -3,6 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::ClusterParams;
+use crate::error::{Error, Result};
 use crate::trajectory::{Point, Preprocess};
 
 /// Version of the model's JSON layout.
@@ -26,6 +27,60 @@ pub struct ClusterModel {
     pub n_clusters: usize,
     /// The tree.
     pub root: Node,
+}
+
+impl ClusterModel {
+    /// Reads a model from JSON, checking its version and shape.
+    pub fn from_json(text: &str) -> Result<Self> {
+        let m: ClusterModel =
+            serde_json::from_str(text).map_err(|e| Error::parse("model", e.line(), format!("column {}: {}", e.column(), crate::io::json_message(&e))))?;
+        if m.version != super::MODEL_VERSION {
+            return Err(Error::Model(format!("model version {} is not supported (expected {})", m.version, super::MODEL_VERSION)));
+        }
+        m.preprocess.validate()?;
+        m.check()?;
+        Ok(m)
+    }
+
+    /// Reads a model from a JSON file; errors name the file (and line).
+    pub fn read(path: &std::path::Path) -> Result<Self> {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        Self::from_json(&text).map_err(|e| match e {
+            Error::Parse { line, message, .. } => Error::parse(path.display().to_string(), line, message),
+            Error::Model(m) => Error::Model(format!("{}: {m}", path.display())),
+            Error::Param { name, message } => Error::Param { name, message: format!("{}: {message}", path.display()) },
+            e => e,
+        })
+    }
+
+    /// The model as pretty JSON (byte-identical for identical trees).
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).expect("models serialise")
+    }
+
+    /// Structural checks of a loaded model: every inner node has dims inside the component
+    /// range and centroids of the right length; leaf ids are 1..=n_clusters, each once.
+    pub fn check(&self) -> Result<()> {
+        let mut ids = Vec::new();
+        for n in self.root.walk() {
+            if n.centroid_steps.len() != self.components {
+                return Err(Error::Model(format!("a node has {} centroid steps, expected {}", n.centroid_steps.len(), self.components)));
+            }
+            match (&n.children, n.cluster_id) {
+                (Some(_), _) if n.dims.is_empty() || n.dims.iter().any(|&d| d >= self.components) => {
+                    return Err(Error::Model(format!("an inner node has dims {:?} outside 0..{}", n.dims, self.components)));
+                }
+                (None, Some(id)) => ids.push(id),
+                (None, None) => return Err(Error::Model("a leaf has no cluster id".into())),
+                _ => {}
+            }
+        }
+        ids.sort_unstable();
+        if ids != (1..=self.n_clusters).collect::<Vec<_>>() {
+            return Err(Error::Model(format!("leaf ids {ids:?} are not 1..={}", self.n_clusters)));
+        }
+        Ok(())
+    }
 }
 
 /// One node of the clustering tree.
@@ -86,7 +141,7 @@ pub struct Assignment {
     pub id: String,
     /// Leaf cluster id.
     pub cluster: usize,
-    /// True when a node removed the segment as an outlier (it was then classified down the
-    /// rest of the tree with CLASSIFYTRAJ).
+    /// True when a node removed the segment as an outlier (eq. 12); its cluster is then the one
+    /// CLASSIFYTRAJ gives it with the finished tree, as for an unseen segment.
     pub outlier: bool,
 }

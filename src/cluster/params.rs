@@ -2,6 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::ClassifyRule;
 use crate::error::{Error, Result};
 use crate::hopkins::HopkinsParams;
 use crate::metric::Metric;
@@ -34,6 +35,9 @@ pub struct ClusterParams {
     pub precluster_fraction: f64,
     /// Iteration cap of each 2-means run.
     pub kmeans_iterations: usize,
+    /// How CLASSIFYTRAJ picks a leaf, for unseen trajectories and for the outliers removed
+    /// while building the tree.
+    pub classify: ClassifyRule,
     /// Seed of every random step; the same seed gives the same tree.
     pub seed: u64,
 }
@@ -53,6 +57,7 @@ impl Default for ClusterParams {
             sample_refs: 256,
             precluster_fraction: 0.1,
             kmeans_iterations: 50,
+            classify: ClassifyRule::default(),
             seed: 0,
         }
     }

@@ -5,7 +5,7 @@ use rayon::prelude::*;
 use super::cohesion::member_mean_distances;
 use super::model::{Assignment, ClusterModel, Node, MODEL_VERSION};
 use super::outliers::outliers;
-use super::two_means::{two_means, Centroid};
+use super::two_means::two_means;
 use super::ClusterParams;
 use crate::error::{Error, Result};
 use crate::hopkins::{hopkins_components, mix};
@@ -95,8 +95,21 @@ pub fn cluster_steps_with_progress(set: &StepSet, ids: &[String], last: &[Point]
     // Leaves were given provisional ids (pre-order leaf index) during the parallel build;
     // `number_leaves` numbers them in creation order, which is the same pre-order.
     let mut assignments: Vec<Option<Assignment>> = vec![None; set.len()];
+    // Eq. 12 removes an outlier "from the data set without substitution"; so that every input
+    // still gets a cluster, each one is classified with the finished tree exactly as an unseen
+    // trajectory would be (CLASSIFYTRAJ by `params.classify`): its assignment is what the saved
+    // model's `classify` gives for it. (Placing it only within the subtree of the node that
+    // removed it cannot undo the 2-means split above that node that sent it the wrong way.)
+    let placed: Vec<(usize, usize)> = raw
+        .par_iter()
+        .filter(|r| r.2)
+        .map(|&(i, _, _)| (i, super::classify::route(&root, set, i, params.metric, params.classify, None).index))
+        .collect();
     for (i, leaf, outlier) in raw.drain(..) {
         assignments[i] = Some(Assignment { id: ids[i].clone(), cluster: leaf + 1, outlier });
+    }
+    for (i, leaf) in placed {
+        assignments[i] = Some(Assignment { id: ids[i].clone(), cluster: leaf + 1, outlier: true });
     }
     if next_id == 1 && set.len() >= 2 && root.cohesion >= params.threshold {
         warnings.push(format!(
@@ -230,11 +243,8 @@ impl Builder<'_> {
         let mut raw: Raw = lraw;
         raw.extend(rraw.into_iter().map(|(i, leaf, o)| (i, leaf + left_leaves, o)));
         node.children = Some(Box::new([l, r]));
-        // Outliers removed here go down the subtree they were removed from (CLASSIFYTRAJ).
-        for &i in &removed {
-            let leaf = local_leaf(&node, self.set, i, metric);
-            raw.push((i, leaf, true));
-        }
+        // Outliers removed here are placed once the whole tree exists (see `cluster_steps`).
+        raw.extend(removed.iter().map(|&i| (i, 0, true)));
         node.outliers = self.names(&removed);
         (node, raw)
     }
@@ -292,21 +302,4 @@ fn count_leaves(n: &Node) -> usize {
         None => 1,
         Some(ch) => count_leaves(&ch[0]) + count_leaves(&ch[1]),
     }
-}
-
-/// CLASSIFYTRAJ within a subtree under construction, returning the pre-order leaf index.
-fn local_leaf(node: &Node, set: &StepSet, i: usize, metric: crate::metric::Metric) -> usize {
-    let mut n = node;
-    let mut offset = 0;
-    while let Some(ch) = &n.children {
-        let l = Centroid::from_steps(&ch[0].centroid_steps);
-        let r = Centroid::from_steps(&ch[1].centroid_steps);
-        if r.distance(metric, &n.dims, set, i) < l.distance(metric, &n.dims, set, i) {
-            offset += count_leaves(&ch[0]);
-            n = &ch[1];
-        } else {
-            n = &ch[0];
-        }
-    }
-    offset
 }

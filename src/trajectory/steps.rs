@@ -118,6 +118,14 @@ pub struct Steps<'a> {
     pub len: &'a [f32],
 }
 
+impl<'a> Steps<'a> {
+    /// The first `c` components (all of them when `c` is at least their number).
+    pub fn prefix(self, c: usize) -> Steps<'a> {
+        let c = c.min(self.len.len());
+        Steps { x: &self.x[..c], y: &self.y[..c], z: &self.z[..c], len: &self.len[..c] }
+    }
+}
+
 /// Owned [`Steps`] (e.g. a centroid).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct OwnedSteps {

@@ -2,6 +2,7 @@
 
 use std::path::PathBuf;
 
+use howmodels::cluster::ClassifyRule;
 use howmodels::hopkins::Frame;
 use howmodels::{ClusterParams, Error, Metric, Preprocess};
 
@@ -41,6 +42,11 @@ pub struct Args {
     /// Reference points for the Hopkins index: hull or bbox.
     #[arg(long, default_value = "hull")]
     frame: Frame,
+    /// How CLASSIFYTRAJ picks a leaf (unseen trajectories and removed outliers):
+    /// nearest-leaf (nearest leaf centroid on all components) or tree (Fig. 6: down the tree on
+    /// each node's split components).
+    #[arg(long, default_value = "nearest-leaf")]
+    classify: ClassifyRule,
     /// Keep outliers in the data (skip eq. 12).
     #[arg(long)]
     keep_outliers: bool,
@@ -60,7 +66,7 @@ pub struct Args {
 
 impl Args {
     pub fn params(&self) -> ClusterParams {
-        let mut p = ClusterParams { threshold: self.threshold, dims: self.dims, metric: self.metric, seed: self.seed, ..ClusterParams::default() };
+        let mut p = ClusterParams { threshold: self.threshold, dims: self.dims, metric: self.metric, classify: self.classify, seed: self.seed, ..ClusterParams::default() };
         p.hopkins.k = self.k;
         p.hopkins.frame = self.frame;
         p.remove_outliers = !self.keep_outliers;
