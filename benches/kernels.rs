@@ -16,6 +16,7 @@ use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Through
 use howmodels::cluster::{cluster_traj, two_means};
 use howmodels::eval::families::{families, ALL};
 use howmodels::hopkins::{hopkins_index, HopkinsParams};
+use howmodels::trajectory::Steps;
 use howmodels::{ClusterParams, Metric, Preprocess, StepSet};
 
 fn step_set(n: usize) -> StepSet {
@@ -23,6 +24,40 @@ fn step_set(n: usize) -> StepSet {
     let p = Preprocess::default();
     let trajs: Vec<Vec<[f64; 3]>> = segs.iter().map(|s| p.apply(s).unwrap()).collect();
     StepSet::from_trajectories(trajs.iter().map(|t| &t[..]), 99)
+}
+
+/// A plain SIMD-friendly loop over the same data: the three loads and the dot product of each
+/// component, then one square root, in the same 8 lanes as the kernel.
+#[inline(always)]
+fn reference_lanes(a: Steps<'_>, b: Steps<'_>) -> f32 {
+    let c = a.len.len();
+    let (ax, ay, az) = (&a.x[..c], &a.y[..c], &a.z[..c]);
+    let (bx, by, bz) = (&b.x[..c], &b.y[..c], &b.z[..c]);
+    let mut acc = [0.0f32; 8];
+    for base in (0..c - c % 8).step_by(8) {
+        let chunk = |s: &[f32]| -> [f32; 8] { s[base..base + 8].try_into().expect("8 lanes") };
+        let (x1, y1, z1, x2, y2, z2) = (chunk(ax), chunk(ay), chunk(az), chunk(bx), chunk(by), chunk(bz));
+        for l in 0..8 {
+            let d = x1[l] * x2[l] + y1[l] * y2[l] + z1[l] * z2[l];
+            acc[l] += (1.0 - d.abs().min(1.0)).sqrt();
+        }
+    }
+    acc.iter().sum::<f32>()
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn reference_avx2(a: Steps<'_>, b: Steps<'_>) -> f32 {
+    reference_lanes(a, b)
+}
+
+fn reference(a: Steps<'_>, b: Steps<'_>) -> f32 {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2.
+        return unsafe { reference_avx2(a, b) };
+    }
+    reference_lanes(a, b)
 }
 
 fn d_tau(c: &mut Criterion) {
@@ -35,27 +70,9 @@ fn d_tau(c: &mut Criterion) {
             b.iter(|| pairs.iter().map(|&(i, j)| m.distance(set.view(i), set.view(j))).sum::<f32>())
         });
     }
-    // Reference: the same loads and dot products, a square root, nothing else.
-    g.bench_function("reference dot+sqrt", |b| {
-        b.iter(|| {
-            pairs
-                .iter()
-                .map(|&(i, j)| {
-                    let (a, bb) = (set.view(i), set.view(j));
-                    let mut acc = [0.0f32; 8];
-                    let n = a.len.len() - a.len.len() % 8;
-                    for base in (0..n).step_by(8) {
-                        for (l, acc) in acc.iter_mut().enumerate() {
-                            let k = base + l;
-                            let d = a.x[k] * bb.x[k] + a.y[k] * bb.y[k] + a.z[k] * bb.z[k];
-                            *acc += (1.0 - d.abs().min(1.0)).sqrt();
-                        }
-                    }
-                    acc.iter().sum::<f32>()
-                })
-                .sum::<f32>()
-        })
-    });
+    // Reference: the same loads and dot products, a square root, nothing else, compiled for the
+    // same vector unit as the kernel (AVX2 when the CPU has it).
+    g.bench_function("reference dot+sqrt", |b| b.iter(|| pairs.iter().map(|&(i, j)| reference(set.view(i), set.view(j))).sum::<f32>()));
     g.finish();
 }
 

@@ -97,11 +97,7 @@ impl Metric {
         if c == 0 {
             return 0.0;
         }
-        let sum = match self {
-            Metric::Angle => lanes(a, b, |dot, _, _| dot_term(dot)),
-            Metric::AngleLength => lanes(a, b, |dot, la, lb| 0.5 * (dot_term(dot) + fast_length_term(la, lb))),
-        };
-        sum / c as f32
+        simd::sum(self, a, b) / c as f32
     }
 
     /// Eq. 5 / 6 restricted to the components `dims` (CLUSTERTRAJ steps 6-8, CLASSIFYTRAJ).
@@ -130,6 +126,47 @@ fn fast_length_term(la: f32, lb: f32) -> f32 {
     let hi = la.max(lb);
     let lo = la.min(lb);
     if hi > 0.0 { 1.0 - lo / hi } else { 0.0 }
+}
+
+/// The sum over the components of eq. 5 / 6's summands, in the widest vector unit the CPU has.
+#[inline(always)]
+fn component_sum(m: Metric, a: Steps<'_>, b: Steps<'_>) -> f32 {
+    match m {
+        Metric::Angle => lanes(a, b, |dot, _, _| dot_term(dot)),
+        Metric::AngleLength => lanes(a, b, |dot, la, lb| 0.5 * (dot_term(dot) + fast_length_term(la, lb))),
+    }
+}
+
+/// Runtime dispatch of [`component_sum`]: the same code compiled for AVX2 (8 lanes in one
+/// register) when the CPU has it, for the baseline x86-64 (two SSE registers per 8 lanes)
+/// otherwise. The arithmetic is the same either way: no fused multiply-add, so the result is
+/// bit-identical whichever is taken (the tests compare them).
+mod simd {
+    use super::{component_sum, Metric, Steps};
+
+    #[inline]
+    pub(super) fn sum(m: Metric, a: Steps<'_>, b: Steps<'_>) -> f32 {
+        #[cfg(target_arch = "x86_64")]
+        {
+            if std::arch::is_x86_feature_detected!("avx2") {
+                // SAFETY: the CPU has AVX2 (checked just above).
+                return unsafe { sum_avx2(m, a, b) };
+            }
+        }
+        component_sum(m, a, b)
+    }
+
+    /// The baseline code path, for the tests.
+    #[cfg(test)]
+    pub(super) fn sum_baseline(m: Metric, a: Steps<'_>, b: Steps<'_>) -> f32 {
+        component_sum(m, a, b)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn sum_avx2(m: Metric, a: Steps<'_>, b: Steps<'_>) -> f32 {
+        component_sum(m, a, b)
+    }
 }
 
 /// Sums `f(dot, len_a, len_b)` over the components in 8 independent lanes; a component where
@@ -212,6 +249,27 @@ mod tests {
             assert!((slow - fast).abs() < 5e-5, "{m:?}: {slow} vs {fast}");
             let all: Vec<usize> = (0..19).collect();
             assert!((m.distance_on(&all, s.view(0), s.view(1)) - slow).abs() < 1e-6);
+        }
+    }
+
+    #[test]
+    fn every_code_path_gives_the_same_bits() {
+        use crate::trajectory::StepSet;
+        let mut s = StepSet::with_components(99);
+        for t in 0..20 {
+            let steps: Vec<[f64; 3]> = (0..99).map(|k| {
+                let a = (t * 31 + k * 7) as f64;
+                if (t + k) % 13 == 0 { [0.0; 3] } else { [a.sin(), a.cos() * 0.5, (a * 0.3).sin() * 0.2] }
+            }).collect();
+            s.push(&steps);
+        }
+        for m in [Metric::Angle, Metric::AngleLength] {
+            for i in 0..20 {
+                for j in 0..20 {
+                    let (a, b) = (s.view(i), s.view(j));
+                    assert_eq!(simd::sum(m, a, b).to_bits(), simd::sum_baseline(m, a, b).to_bits(), "{m:?} {i} {j}");
+                }
+            }
         }
     }
 

@@ -62,49 +62,105 @@ pub fn member_mean_distances(
         let x = sums.iter().map(|s| s / (n - 1) as f64).collect();
         return (x, Cohesion { value: total / (n * n) as f64, error: 0.0 });
     }
+    let r = reference_sample(n, refs, seed);
+    let (rows, cols) = row_sums(set, members, metric, &(0..n).collect::<Vec<_>>(), &r);
+    let x = rows.iter().map(RowSums::mean).collect();
+    (x, sampled_cohesion(&cols, n))
+}
+
+/// `refs` reference positions among `n` members, drawn without replacement (seeded), in the
+/// order drawn: any prefix is itself a uniform sample.
+pub(crate) fn reference_sample(n: usize, refs: usize, seed: u64) -> Vec<usize> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let r: Vec<usize> = sample(&mut rng, n, refs.min(n)).into_vec();
-    // Row means (x_k) and per-reference column sums in one pass, without storing the n x refs
-    // distances: each worker folds its rows into its own column-sum vector.
-    let nr = r.len();
-    let (x, col_sums) = members
+    sample(&mut rng, n, refs.min(n)).into_vec()
+}
+
+/// One member's distances to a set of reference members (itself excluded).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(crate) struct RowSums {
+    pub sum: f64,
+    pub squares: f64,
+    pub count: usize,
+}
+
+impl RowSums {
+    /// The mean distance (the estimate of x_k).
+    pub fn mean(&self) -> f64 {
+        self.sum / self.count.max(1) as f64
+    }
+
+    /// The squared standard error of [`mean`](Self::mean) as an estimate of the row mean over
+    /// all members (the references are a uniform sample of them).
+    pub fn variance_of_mean(&self) -> f64 {
+        if self.count < 2 {
+            return 0.0;
+        }
+        let c = self.count as f64;
+        let m = self.sum / c;
+        ((self.squares / c - m * m).max(0.0) * c / (c - 1.0)) / c
+    }
+
+    fn add(&mut self, o: RowSums) {
+        self.sum += o.sum;
+        self.squares += o.squares;
+        self.count += o.count;
+    }
+}
+
+/// The distances of the members at positions `rows` to those at positions `refs`: per row its
+/// [`RowSums`] (in `rows` order) and per reference the sum over the rows. Parallel, without
+/// storing the `rows x refs` distances (each worker folds into its own column sums).
+pub(crate) fn row_sums(set: &StepSet, members: &[usize], metric: Metric, rows: &[usize], refs: &[usize]) -> (Vec<RowSums>, Vec<f64>) {
+    let nr = refs.len();
+    let (mut out, cols) = rows
         .par_iter()
         .enumerate()
         .fold(
             || (Vec::new(), vec![0.0f64; nr]),
-            |(mut xs, mut cols), (k, &mk)| {
-                let (mut s, mut c) = (0.0, 0usize);
-                for (j, &rj) in r.iter().enumerate() {
+            |(mut out, mut cols), (pos, &k)| {
+                let a = set.view(members[k]);
+                let mut r = RowSums::default();
+                for (j, &rj) in refs.iter().enumerate() {
                     if rj != k {
-                        let d = dist(mk, members[rj]);
-                        s += d;
-                        c += 1;
+                        let d = f64::from(metric.distance(a, set.view(members[rj])));
+                        r.sum += d;
+                        r.squares += d * d;
+                        r.count += 1;
                         cols[j] += d;
                     }
                 }
-                xs.push((k, s / c.max(1) as f64));
-                (xs, cols)
+                out.push((pos, r));
+                (out, cols)
             },
         )
         .reduce(
             || (Vec::new(), vec![0.0f64; nr]),
-            |(mut xa, mut ca), (xb, cb)| {
-                xa.extend(xb);
+            |(mut oa, mut ca), (ob, cb)| {
+                oa.extend(ob);
                 ca.iter_mut().zip(cb).for_each(|(a, b)| *a += b);
-                (xa, ca)
+                (oa, ca)
             },
         );
-    let mut xs = vec![0.0; n];
-    for (k, v) in x {
-        xs[k] = v;
+    out.sort_unstable_by_key(|(pos, _)| *pos);
+    (out.into_iter().map(|(_, r)| r).collect(), cols)
+}
+
+/// Adds the distances to `refs` to the [`RowSums`] of the members at positions `rows`.
+pub(crate) fn extend_rows(set: &StepSet, members: &[usize], metric: Metric, rows: &[usize], sums: &mut [RowSums], refs: &[usize]) {
+    let (more, _) = row_sums(set, members, metric, rows, refs);
+    for (&k, m) in rows.iter().zip(more) {
+        sums[k].add(m);
     }
-    // Per-reference column means: independent draws whose average estimates the cohesion.
+}
+
+/// Eq. 11 from the column sums of sampled references over all `n` members: the mean of the
+/// per-reference means (independent draws), with three standard errors from their spread.
+pub(crate) fn sampled_cohesion(col_sums: &[f64], n: usize) -> Cohesion {
     let cols: Vec<f64> = col_sums.iter().map(|s| s / (n - 1) as f64).collect();
     let mean = cols.iter().sum::<f64>() / cols.len() as f64;
     let var = cols.iter().map(|c| (c - mean).powi(2)).sum::<f64>() / (cols.len() - 1).max(1) as f64;
     let scale = (n - 1) as f64 / n as f64; // eq. 11 counts the zero diagonal
-    let x = xs;
-    (x, Cohesion { value: mean * scale, error: 3.0 * (var / cols.len() as f64).sqrt() * scale })
+    Cohesion { value: mean * scale, error: 3.0 * (var / cols.len() as f64).sqrt() * scale }
 }
 
 /// Eq. 11 for the members of a set (exact up to `exact_limit`, sampled above).

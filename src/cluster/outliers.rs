@@ -1,5 +1,9 @@
 //! Eq. 12: outlier detection.
 
+use super::cohesion::{extend_rows, member_mean_distances, reference_sample, row_sums, sampled_cohesion, Cohesion, RowSums};
+use crate::metric::Metric;
+use crate::trajectory::StepSet;
+
 /// Eq. 12, read as in `notes/paper-readings.md`: `x_k` is trajectory k's mean distance to the
 /// other members (the row mean of eq. 11's distance matrix, "the mean distances within a cluster
 /// computed by (11) are used"), and k is an outlier when `x_k` lies more than `sigma` standard
@@ -22,9 +26,92 @@ pub fn outliers(x: &[f64], sigma: f64, min_n: usize) -> Vec<usize> {
     (0..n).filter(|&k| (x[k] - mean) / sd > sigma).collect()
 }
 
+/// The result of [`scan`]: eq. 12's outliers and eq. 11's statistics of the whole input.
+#[derive(Clone, Debug)]
+pub struct Scan {
+    /// Positions (in the input) of the outliers, ascending.
+    pub outliers: Vec<usize>,
+    /// Every member's mean distance to the others, x_k (exact, or estimated).
+    pub x: Vec<f64>,
+    /// Eq. 11 of the whole input.
+    pub cohesion: Cohesion,
+    /// Rows whose estimate was refined with every reference (0 when exact).
+    pub refined: usize,
+}
+
+/// Eq. 11 and eq. 12 over `members`: exact up to `exact_limit` members (every pair once), above
+/// it by sequential sampling.
+///
+/// Sampling: the eq. 12 decision needs each x_k only precisely enough to tell on which side of
+/// `mean + sigma sd` it lies. Every x_k is first estimated from a quarter of the `refs` seeded
+/// reference members (at least 16); the mean and the standard deviation of the row means are
+/// taken over all n estimates, the sd with the estimates' own sampling variance subtracted
+/// (`var(x) = var(x_hat) - mean(se_k^2)`, so it estimates the sd of the exact row means rather
+/// than inflating it); the members whose estimate lies within three of its standard errors of
+/// the threshold are then re-estimated from all `refs` references and decided on that. The
+/// others are decided with an error probability of about 0.1 % each, as sure as the full
+/// sample would decide the borderline ones; the work drops from `n refs` distances to about
+/// `n refs / 4` plus the borderline rows.
+pub fn scan(set: &StepSet, members: &[usize], metric: Metric, exact_limit: usize, refs: usize, sigma: f64, min_n: usize, seed: u64) -> Scan {
+    let n = members.len();
+    if n <= exact_limit || n < 2 {
+        let (x, cohesion) = member_mean_distances(set, members, metric, exact_limit, refs, seed);
+        return Scan { outliers: outliers(&x, sigma, min_n), x, cohesion, refined: 0 };
+    }
+    let all = reference_sample(n, refs, seed);
+    let first = (refs / 4).max(16).min(all.len());
+    let rows: Vec<usize> = (0..n).collect();
+    let (mut sums, cols) = row_sums(set, members, metric, &rows, &all[..first]);
+    let cohesion = sampled_cohesion(&cols, n);
+    let x: Vec<f64> = sums.iter().map(RowSums::mean).collect();
+    let mean = x.iter().sum::<f64>() / n as f64;
+    let raw_var = x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n as f64;
+    let noise = sums.iter().map(RowSums::variance_of_mean).sum::<f64>() / n as f64;
+    let sd = (raw_var - noise).max(0.0).sqrt();
+    if n < min_n.max(3) || sd <= 1e-12 {
+        return Scan { outliers: Vec::new(), x, cohesion, refined: 0 };
+    }
+    let threshold = mean + sigma * sd;
+    let borderline: Vec<usize> = (0..n).filter(|&k| (x[k] - threshold).abs() < 3.0 * sums[k].variance_of_mean().sqrt()).collect();
+    extend_rows(set, members, metric, &borderline, &mut sums, &all[first..]);
+    let x: Vec<f64> = sums.iter().map(RowSums::mean).collect();
+    let out = (0..n).filter(|&k| x[k] > threshold).collect();
+    Scan { outliers: out, x, cohesion, refined: borderline.len() }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Four noisy families (two of them only a few) with glitches: a lopsided set with real
+    /// outliers, as at a deep node.
+    fn families_set() -> StepSet {
+        use crate::eval::families::{families, Family};
+        let (mut segs, _) = families(&[Family::Straight, Family::CurvedLeft], 300, 30, 3);
+        segs.extend(families(&[Family::Up], 40, 0, 4).0);
+        let p = crate::Preprocess::default();
+        let trajs: Vec<Vec<[f64; 3]>> = segs.iter().map(|s| p.apply(s).unwrap()).collect();
+        StepSet::from_trajectories(trajs.iter().map(|t| &t[..]), 99)
+    }
+
+    #[test]
+    fn sequential_sampling_decides_as_the_exact_rows_do() {
+        let set = families_set();
+        let members: Vec<usize> = (0..set.len()).collect();
+        let exact = scan(&set, &members, Metric::Angle, usize::MAX, 256, 2.0, 10, 1);
+        assert_eq!(exact.refined, 0);
+        assert!(exact.outliers.len() >= 30, "{} outliers", exact.outliers.len());
+        for seed in 0..3 {
+            let s = scan(&set, &members, Metric::Angle, 100, 256, 2.0, 10, seed);
+            // Only the rows near the threshold got the full sample.
+            assert!(s.refined > 0 && s.refined < members.len() / 2, "{} refined", s.refined);
+            let missed = exact.outliers.iter().filter(|k| !s.outliers.contains(k)).count();
+            let extra = s.outliers.iter().filter(|k| !exact.outliers.contains(k)).count();
+            assert!(missed + extra <= 3, "seed {seed}: {missed} missed, {extra} extra of {}", exact.outliers.len());
+            assert!((s.cohesion.value - exact.cohesion.value).abs() <= s.cohesion.error.max(1e-3), "{:?} vs {:?}", s.cohesion, exact.cohesion);
+            assert!(s.cohesion.error > 0.0);
+        }
+    }
 
     #[test]
     fn flags_only_the_far_one() {

@@ -4,7 +4,6 @@ use rayon::prelude::*;
 
 use super::cohesion::member_mean_distances;
 use super::model::{Assignment, ClusterModel, Node, MODEL_VERSION};
-use super::outliers::outliers;
 use super::two_means::two_means;
 use super::ClusterParams;
 use crate::error::{Error, Result};
@@ -167,13 +166,18 @@ impl Builder<'_> {
         let metric = p.metric;
         let t0 = std::time::Instant::now();
         // 1) removeOutliers(T), with the mean distances of eq. 11 (exact or sampled).
-        let (x, coh0) = member_mean_distances(self.set, input, metric, p.exact_limit, p.sample_refs, mix(seed, 1));
-        let out_pos = if p.remove_outliers { outliers(&x, p.outlier_sigma, OUTLIER_MIN_N) } else { Vec::new() };
+        let (x, coh0, out_pos, refined) = if p.remove_outliers {
+            let s = super::outliers::scan(self.set, input, metric, p.exact_limit, p.sample_refs, p.outlier_sigma, OUTLIER_MIN_N, mix(seed, 1));
+            (s.x, s.cohesion, s.outliers, s.refined)
+        } else {
+            let (x, c) = member_mean_distances(self.set, input, metric, p.exact_limit, p.sample_refs, mix(seed, 1));
+            (x, c, Vec::new(), 0)
+        };
+        let mut is_out = vec![false; input.len()];
+        out_pos.iter().for_each(|&k| is_out[k] = true);
         let (members, removed): (Vec<usize>, Vec<usize>) = if out_pos.is_empty() {
             (input.to_vec(), Vec::new())
         } else {
-            let mut is_out = vec![false; input.len()];
-            out_pos.iter().for_each(|&k| is_out[k] = true);
             let (m, r): (Vec<_>, Vec<_>) = input.iter().enumerate().partition(|(k, _)| !is_out[*k]);
             (m.into_iter().map(|(_, &i)| i).collect(), r.into_iter().map(|(_, &i)| i).collect())
         };
@@ -183,7 +187,7 @@ impl Builder<'_> {
         } else if input.len() <= p.exact_limit {
             self.exact_cohesion_after_removal(input, &x, &out_pos)
         } else {
-            let kept: Vec<f64> = (0..input.len()).filter(|k| !out_pos.contains(k)).map(|k| x[k]).collect();
+            let kept: Vec<f64> = (0..input.len()).filter(|&k| !is_out[k]).map(|k| x[k]).collect();
             let n = kept.len() as f64;
             super::Cohesion { value: kept.iter().sum::<f64>() / n * (n - 1.0) / n, error: coh0.error }
         };
@@ -191,9 +195,10 @@ impl Builder<'_> {
         // 2) Hopkins index per component, 4) centroid.
         let hopkins = hopkins_components(self.set, &members, &p.hopkins, mix(seed, 2));
         log::debug!(
-            "node of {} trajectories: cohesion and outliers {:.3} s, Hopkins {:.3} s, {} outliers",
+            "node of {} trajectories: cohesion and outliers {:.3} s ({} rows refined), Hopkins {:.3} s, {} outliers",
             input.len(),
             t_cohesion.as_secs_f64(),
+            refined,
             (t0.elapsed() - t_cohesion).as_secs_f64(),
             removed.len()
         );
