@@ -17,5 +17,5 @@ pub use cohesion::{cohesion, member_mean_distances, Cohesion};
 pub use model::{Assignment, ClusterModel, Node, MODEL_VERSION};
 pub use outliers::outliers;
 pub use params::ClusterParams;
-pub use tree::{cluster_steps, cluster_steps_with_progress, cluster_traj, cluster_traj_with_progress, Clustering, Progress};
+pub use tree::{cluster_steps, Prepared, cluster_steps_with_progress, cluster_traj, cluster_traj_with_progress, Clustering, Progress};
 pub use two_means::{two_means, TwoMeans};

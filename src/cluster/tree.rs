@@ -39,36 +39,76 @@ pub fn cluster_traj(segments: &[Segment], params: &ClusterParams, preprocess: &P
 /// [`cluster_traj`] reporting progress (e.g. to a progress bar).
 pub fn cluster_traj_with_progress(segments: &[Segment], params: &ClusterParams, preprocess: &Preprocess, progress: Progress<'_>) -> Result<Clustering> {
     params.validate()?;
-    preprocess.validate()?;
-    let Some(first) = segments.first() else {
-        return Err(Error::Model("no segments to cluster".into()));
-    };
-    let m = preprocess.apply(first)?.len();
-    // Preprocess in parallel chunks straight into the step set: the 100-point trajectories of
-    // the whole set are never held at once.
-    let mut set = StepSet::with_components(m - 1);
-    let mut last: Vec<Point> = Vec::with_capacity(segments.len());
-    for (c, chunk) in segments.chunks(PREPROCESS_CHUNK).enumerate() {
-        let trajs: Vec<Vec<Point>> = chunk.par_iter().map(|s| preprocess.apply(s)).collect::<Result<_>>()?;
-        for (i, t) in trajs.iter().enumerate() {
-            if t.len() != m {
+    let mut prepared = Prepared::new(preprocess)?;
+    for chunk in segments.chunks(PREPROCESS_CHUNK) {
+        prepared.push(chunk)?;
+    }
+    prepared.cluster(params, progress)
+}
+
+/// Segments preprocessed into the step set CLUSTERTRAJ works on, added chunk by chunk: the raw
+/// segments (and their 100-point trajectories) need never be held all at once, e.g. when a
+/// segments file is read in chunks ([`crate::io::segments::for_each_chunk`]).
+pub struct Prepared {
+    preprocess: Preprocess,
+    set: Option<StepSet>,
+    ids: Vec<String>,
+    last: Vec<Point>,
+    actions: std::collections::BTreeSet<String>,
+}
+
+impl Prepared {
+    /// An empty set that will preprocess with `preprocess` (validated here).
+    pub fn new(preprocess: &Preprocess) -> Result<Self> {
+        preprocess.validate()?;
+        Ok(Prepared { preprocess: preprocess.clone(), set: None, ids: Vec::new(), last: Vec::new(), actions: Default::default() })
+    }
+
+    /// Preprocesses `segments` (in parallel) and adds them. Every trajectory must have as many
+    /// points after preprocessing as the first one.
+    pub fn push(&mut self, segments: &[Segment]) -> Result<()> {
+        let trajs: Vec<Vec<Point>> = segments.par_iter().map(|s| self.preprocess.apply(s)).collect::<Result<_>>()?;
+        for (seg, t) in segments.iter().zip(&trajs) {
+            let set = self.set.get_or_insert_with(|| StepSet::with_components(t.len().saturating_sub(1)));
+            if t.len() != set.components() + 1 {
                 return Err(Error::Segment {
-                    id: segments[c * PREPROCESS_CHUNK + i].id.clone(),
-                    message: format!("{} points after preprocessing, the first segment has {m}; resample to a common length", t.len()),
+                    id: seg.id.clone(),
+                    message: format!("{} points after preprocessing, the first segment has {}; resample to a common length", t.len(), set.components() + 1),
                 });
             }
             set.push(&crate::trajectory::step_vectors(t));
-            last.push(t[m - 1]);
+            self.last.push(t[t.len() - 1]);
+            self.ids.push(seg.id.clone());
+            if !seg.action.is_empty() {
+                self.actions.insert(seg.action.clone());
+            }
         }
+        Ok(())
     }
-    let ids: Vec<String> = segments.iter().map(|s| s.id.clone()).collect();
-    let mut c = cluster_steps_with_progress(&set, &ids, &last, params, progress)?;
-    c.model.preprocess = preprocess.clone();
-    let actions: std::collections::BTreeSet<&str> = segments.iter().map(|s| s.action.as_str()).filter(|a| !a.is_empty()).collect();
-    if actions.len() == 1 {
-        c.model.action = actions.into_iter().next().map(str::to_string);
+
+    /// Trajectories added so far.
+    pub fn len(&self) -> usize {
+        self.ids.len()
     }
-    Ok(c)
+
+    /// True before anything was added.
+    pub fn is_empty(&self) -> bool {
+        self.ids.is_empty()
+    }
+
+    /// CLUSTERTRAJ on everything added; the model records the preprocessing and, when every
+    /// segment had the same action class, that class.
+    pub fn cluster(&self, params: &ClusterParams, progress: Progress<'_>) -> Result<Clustering> {
+        let Some(set) = &self.set else {
+            return Err(Error::Model("no segments to cluster".into()));
+        };
+        let mut c = cluster_steps_with_progress(set, &self.ids, &self.last, params, progress)?;
+        c.model.preprocess = self.preprocess.clone();
+        if self.actions.len() == 1 {
+            c.model.action = self.actions.iter().next().cloned();
+        }
+        Ok(c)
+    }
 }
 
 /// CLUSTERTRAJ on a prepared [`StepSet`]: `ids[i]` names trajectory i and `last[i]` is its last

@@ -5,10 +5,12 @@
 //! ignored, blank lines skipped, ids must be unique.
 
 use std::collections::HashSet;
-use std::io::Write;
+use std::io::{BufRead, Write};
 use std::path::Path;
 
 use crate::error::{Error, Result};
+use rayon::prelude::*;
+
 use crate::trajectory::Segment;
 
 /// Largest segments file accepted (bytes).
@@ -17,10 +19,70 @@ pub const MAX_FILE_BYTES: u64 = 4 << 30;
 /// Most points accepted in one segment (`points`; the shoulders must match it).
 pub const MAX_POINTS_PER_SEGMENT: usize = 1_000_000;
 
+/// Lines parsed at a time by [`for_each_chunk`] (in parallel within a chunk).
+pub const CHUNK_LINES: usize = 4096;
+
 /// Reads and validates a segments file.
 pub fn read_segments(path: &Path) -> Result<Vec<Segment>> {
-    let text = super::read_text(path, MAX_FILE_BYTES)?;
-    parse_segments(&text, &path.display().to_string())
+    let mut out = Vec::new();
+    for_each_chunk(path, CHUNK_LINES, |chunk| {
+        out.extend(chunk);
+        Ok(())
+    })?;
+    Ok(out)
+}
+
+/// Reads a segments file chunk by chunk, so that it is never held whole: about `chunk_lines`
+/// lines are read, parsed and validated in parallel, and handed to `f` in file order. Errors
+/// are those of [`read_segments`] (the first bad line in file order, named `file:line`);
+/// returns the number of segments.
+pub fn for_each_chunk(path: &Path, chunk_lines: usize, mut f: impl FnMut(Vec<Segment>) -> Result<()>) -> Result<usize> {
+    let file = path.display().to_string();
+    let meta = std::fs::metadata(path).map_err(|e| Error::io(path, e))?;
+    if meta.len() > MAX_FILE_BYTES {
+        return Err(Error::parse(file, 0, format!("{} bytes is over the limit of {MAX_FILE_BYTES} bytes", meta.len())));
+    }
+    let mut r = std::io::BufReader::with_capacity(1 << 20, std::fs::File::open(path).map_err(|e| Error::io(path, e))?);
+    let mut seen = HashSet::new();
+    let (mut line_no, mut offset, mut total) = (0usize, 0usize, 0usize);
+    loop {
+        let mut lines: Vec<(usize, String)> = Vec::with_capacity(chunk_lines);
+        while lines.len() < chunk_lines.max(1) {
+            let mut buf = Vec::new();
+            let got = r.read_until(b'\n', &mut buf).map_err(|e| Error::io(path, e))?;
+            if got == 0 {
+                break;
+            }
+            line_no += 1;
+            let text = String::from_utf8(buf).map_err(|e| {
+                Error::parse(file.clone(), line_no, format!("invalid UTF-8 at byte {}", offset + e.utf8_error().valid_up_to()))
+            })?;
+            offset += got;
+            let text = if line_no == 1 { text.strip_prefix('\u{feff}').map(str::to_string).unwrap_or(text) } else { text };
+            lines.push((line_no, text));
+        }
+        if lines.is_empty() {
+            break;
+        }
+        let parsed: Vec<Result<Option<Segment>>> = lines.par_iter().map(|(no, l)| parse_line(l, &file, *no)).collect();
+        let mut chunk = Vec::with_capacity(parsed.len());
+        for ((no, _), seg) in lines.iter().zip(parsed) {
+            if let Some(seg) = seg? {
+                if !seen.insert(seg.id.clone()) {
+                    return Err(Error::parse(file, *no, format!("id: `{}` appears twice", seg.id)));
+                }
+                chunk.push(seg);
+            }
+        }
+        total += chunk.len();
+        if !chunk.is_empty() {
+            f(chunk)?;
+        }
+    }
+    if total == 0 {
+        return Err(Error::parse(file, 1, "no segments in the file"));
+    }
+    Ok(total)
 }
 
 /// [`read_segments`] on text; `file` names it in errors.
@@ -29,32 +91,38 @@ pub fn parse_segments(text: &str, file: &str) -> Result<Vec<Segment>> {
     let mut out: Vec<Segment> = Vec::new();
     let mut seen = HashSet::new();
     for (i, line) in text.lines().enumerate() {
-        let line_no = i + 1;
-        if line.trim().is_empty() {
-            continue;
+        if let Some(seg) = parse_line(line, file, i + 1)? {
+            if !seen.insert(seg.id.clone()) {
+                return Err(Error::parse(file, i + 1, format!("id: `{}` appears twice", seg.id)));
+            }
+            out.push(seg);
         }
-        if !line.trim_start().starts_with('{') {
-            return Err(Error::parse(file, line_no, "a segment must be a JSON object `{...}`"));
-        }
-        let seg: Segment = serde_json::from_str(line)
-            .map_err(|e| Error::parse(file, line_no, format!("column {}: {}", e.column(), super::json_message(&e))))?;
-        if seg.points.len() > MAX_POINTS_PER_SEGMENT {
-            return Err(Error::parse(
-                file,
-                line_no,
-                format!("segment {}: {} points is over the limit of {MAX_POINTS_PER_SEGMENT}", seg.id, seg.points.len()),
-            ));
-        }
-        seg.validate().map_err(|e| Error::parse(file, line_no, e.to_string()))?;
-        if !seen.insert(seg.id.clone()) {
-            return Err(Error::parse(file, line_no, format!("id: `{}` appears twice", seg.id)));
-        }
-        out.push(seg);
     }
     if out.is_empty() {
         return Err(Error::parse(file, 1, "no segments in the file"));
     }
     Ok(out)
+}
+
+/// One line of a segments file: `None` for a blank line, else a validated segment.
+fn parse_line(line: &str, file: &str, line_no: usize) -> Result<Option<Segment>> {
+    if line.trim().is_empty() {
+        return Ok(None);
+    }
+    if !line.trim_start().starts_with('{') {
+        return Err(Error::parse(file, line_no, "a segment must be a JSON object `{...}`"));
+    }
+    let seg: Segment = serde_json::from_str(line)
+        .map_err(|e| Error::parse(file, line_no, format!("column {}: {}", e.column(), super::json_message(&e))))?;
+    if seg.points.len() > MAX_POINTS_PER_SEGMENT {
+        return Err(Error::parse(
+            file,
+            line_no,
+            format!("segment {}: {} points is over the limit of {MAX_POINTS_PER_SEGMENT}", seg.id, seg.points.len()),
+        ));
+    }
+    seg.validate().map_err(|e| Error::parse(file, line_no, e.to_string()))?;
+    Ok(Some(seg))
 }
 
 /// Writes segments as JSON Lines.

@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use howmodels::cluster::ClassifyRule;
+use howmodels::cluster::{ClassifyRule, Clustering, Prepared};
 use howmodels::hopkins::Frame;
 use howmodels::{ClusterParams, Error, Metric, Preprocess};
 
@@ -78,21 +78,56 @@ impl Args {
 }
 
 pub fn run(a: Args) -> howmodels::Result<()> {
-    let (segments, tum) = common::read_input(&a.input, a.action.as_deref())?;
-    let pb = common::progress(segments.len() as u64, "clustering");
-    let c = howmodels::cluster::cluster_traj_with_progress(&segments, &a.params(), &a.preprocess(), &|n| pb.inc(n))?;
+    let (c, n) = if a.input.is_dir() {
+        let (segments, _) = common::read_input(&a.input, a.action.as_deref())?;
+        let c = cluster_with_bar(segments.len() as u64, |p| howmodels::cluster::cluster_traj_with_progress(&segments, &a.params(), &a.preprocess(), p))?;
+        write_outputs(&a, &c)?;
+        if let Some(p) = &a.assignments {
+            howmodels::io::tum::write_assignments(p, &segments, &c.assignments)?;
+        }
+        (c, segments.len())
+    } else {
+        // A segments file is read, parsed and preprocessed chunk by chunk (in parallel within a
+        // chunk): only the step set is held, never the whole file or all raw segments.
+        let mut prepared = Prepared::new(&a.preprocess())?;
+        howmodels::io::segments::for_each_chunk(&a.input, howmodels::io::segments::CHUNK_LINES, |mut chunk| {
+            if let Some(action) = &a.action {
+                chunk.retain(|s| &s.action == action);
+            }
+            prepared.push(&chunk)
+        })?;
+        if prepared.is_empty() {
+            let action = a.action.as_deref().unwrap_or_default();
+            return Err(Error::parse(a.input.display().to_string(), 0, format!("no segment has action `{action}`")));
+        }
+        let c = cluster_with_bar(prepared.len() as u64, |p| prepared.cluster(&a.params(), p))?;
+        write_outputs(&a, &c)?;
+        if let Some(p) = &a.assignments {
+            common::write_assignments(p, &c.assignments)?;
+        }
+        (c, prepared.len())
+    };
+    summary(&a, &c, n)
+}
+
+/// Runs `f` under a progress bar of `n` trajectories and prints the warnings.
+fn cluster_with_bar(n: u64, f: impl FnOnce(howmodels::cluster::Progress<'_>) -> howmodels::Result<Clustering>) -> howmodels::Result<Clustering> {
+    let pb = common::progress(n, "clustering");
+    let c = f(&|k| pb.inc(k))?;
     pb.finish_and_clear();
     for w in &c.warnings {
         eprintln!("howmodels: warning: {w}");
     }
-    std::fs::write(&a.out, c.model.to_json()).map_err(|e| Error::io(&a.out, e))?;
-    match &a.assignments {
-        Some(p) if tum => howmodels::io::tum::write_assignments(p, &segments, &c.assignments)?,
-        Some(p) => common::write_assignments(p, &c.assignments)?,
-        None => {}
-    }
+    Ok(c)
+}
+
+fn write_outputs(a: &Args, c: &Clustering) -> howmodels::Result<()> {
+    std::fs::write(&a.out, c.model.to_json()).map_err(|e| Error::io(&a.out, e))
+}
+
+fn summary(a: &Args, c: &Clustering, n: usize) -> howmodels::Result<()> {
     let outliers = c.assignments.iter().filter(|x| x.outlier).count();
-    let mut out = format!("{} segments, {} clusters, {} outliers; model written to {}\n", segments.len(), c.model.n_clusters, outliers, a.out.display());
+    let mut out = format!("{n} segments, {} clusters, {} outliers; model written to {}\n", c.model.n_clusters, outliers, a.out.display());
     for leaf in c.model.root.leaves() {
         out.push_str(&format!("cluster {}: {} trajectories, cohesion {:.3}\n", leaf.cluster_id.unwrap_or(0), leaf.size, leaf.cohesion));
     }
