@@ -16,7 +16,8 @@
     a stuck test run), no lost triple, exact counts at the end;
   - long lists (100,000 points) are read, deeply nested terms are refused with an error;
   - 100,000 foreign calls do not grow the resident memory by more than a leak of one small
-    term or blob per call would.
+    term or blob per call would, and 200,000 assert/retract pairs do not grow it by what the
+    removed triples would hold (the in-memory store is compacted).
 */
 
 :- begin_tests(panics, [setup(kb_open([])), cleanup(kb_close)]).
@@ -223,15 +224,29 @@ test(no_growth_over_100000_calls, [condition(exists_file('/proc/self/status'))])
     assertion(Growth < 4096),
     kb_size(1).
 
-%   Known limitation of the store, not of this library: oxigraph 0.5's in-memory store keeps
-%   every removed triple (with its version history: "TODO: garbage collection" in
-%   oxigraph/src/storage/memory.rs), so assert/retract churn grows memory, by about 90 bytes per
-%   assert/retract pair of one triple and 350 per pair of distinct triples.
-test(assert_retract_churn_is_freed, [blocked('oxigraph 0.5 memory store never frees removed triples')]) :-
+%   oxigraph 0.5's in-memory store keeps every removed triple (with its version history: "TODO:
+%   garbage collection" in oxigraph/src/storage/memory.rs), about 350 bytes per assert/retract
+%   pair of distinct triples and 90 per pair of the same triple: 200,000 pairs of this test grew
+%   the resident memory by about 44 MB. The knowledge base now rebuilds the in-memory store
+%   after every max(10,000, live triples) removals (howmodels::kb::store), so the growth is
+%   bounded by what 10,000 removals leave behind (at most about 3.5 MB) plus allocator slack.
+churn(From, To) :-
+    forall(between(From, To, I),
+           (   I mod 2 =:= 0
+           ->  J is I mod 50,                % the same 50 triples again and again
+               owl_assert(leak_probe, label, J), owl_retract(leak_probe, label, J)
+           ;   owl_assert(leak_probe, label, I), owl_retract(leak_probe, label, I)   % distinct
+           )).
+
+test(assert_retract_churn_is_freed, [condition(exists_file('/proc/self/status'))]) :-
     owl_assert(leak_probe, type, 'Cup'),
-    Churn = forall(between(1, 100000, I), (J is I mod 50, owl_assert(leak_probe, label, J), owl_retract(leak_probe, label, J))),
-    call(Churn), settle, rss_kb(Before),
-    call(Churn), settle, rss_kb(After),
-    assertion(After - Before < 4096).
+    churn(1, 20000),                         % warm-up
+    settle, rss_kb(Before),
+    churn(20001, 220000),                    % 200,000 pairs
+    settle, rss_kb(After),
+    Growth is After - Before,
+    assertion(Growth < 8192),
+    kb_size(1),
+    \+ owl_has(leak_probe, label, _).
 
 :- end_tests(resources).

@@ -27,4 +27,4 @@ pub mod options;
 pub use model::{ClusterInfo, KbConfig, RuleInfo, Selection, Status};
 pub use spec::{ModelSpec, TrainingSet};
 pub use names::{Arg, Short};
-pub use store::{Kb, Location, Rows, PERSISTENT};
+pub use store::{Compaction, Kb, Location, Rows, COMPACT_FLOOR, PERSISTENT};

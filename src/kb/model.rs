@@ -30,7 +30,7 @@ use oxigraph::model::{GraphName, GraphNameRef, Literal, NamedNode, NamedOrBlankN
 
 use super::compat::{self, cluster_iri, Learned};
 use super::spec::ModelSpec;
-use super::store::{kb_err, Kb};
+use super::store::{kb_err, Changes, Kb};
 use super::vocab::{self, actionmodel as am, howmodels, rdf, xsd};
 use crate::cluster::{cluster_traj, ClusterModel, ClusterParams, Node};
 use crate::error::{Error, Result};
@@ -271,26 +271,29 @@ impl Kb {
     fn replace_learned(&self, m: &NamedNode, triples: &[Triple]) -> Result<()> {
         let g = learned_graph(m);
         let gname = GraphName::NamedNode(g.clone());
-        let mut tx = self.store.start_transaction().map_err(|e| kb_err("transaction", e))?;
-        let old: Vec<Quad> = tx
-            .quads_for_pattern(None, None, None, Some(g.as_ref().into()))
-            .collect::<std::result::Result<_, _>>()
-            .map_err(|e| kb_err("query", e))?;
-        for q in &old {
-            tx.remove(q.as_ref());
-            tx.remove(Triple::from(q.clone()).as_ref().in_graph(GraphNameRef::DefaultGraph));
-        }
-        for t in triples {
-            let d = t.as_ref().in_graph(GraphNameRef::DefaultGraph);
-            if tx.contains(d).map_err(|e| kb_err("query", e))? {
-                continue; // asserted by someone else: not ours to retract later
+        self.write(|store| {
+            let mut tx = store.start_transaction().map_err(|e| kb_err("transaction", e))?;
+            let old: Vec<Quad> = tx
+                .quads_for_pattern(None, None, None, Some(g.as_ref().into()))
+                .collect::<std::result::Result<_, _>>()
+                .map_err(|e| kb_err("query", e))?;
+            for q in &old {
+                tx.remove(q.as_ref());
+                tx.remove(Triple::from(q.clone()).as_ref().in_graph(GraphNameRef::DefaultGraph));
             }
-            tx.insert(d);
-            tx.insert(Quad::new(t.subject.clone(), t.predicate.clone(), t.object.clone(), gname.clone()).as_ref());
-        }
-        tx.commit().map_err(|e| kb_err("commit", e))?;
-        self.bump();
-        Ok(())
+            let mut added = 0;
+            for t in triples {
+                let d = t.as_ref().in_graph(GraphNameRef::DefaultGraph);
+                if tx.contains(d).map_err(|e| kb_err("query", e))? {
+                    continue; // asserted by someone else: not ours to retract later
+                }
+                tx.insert(d);
+                tx.insert(Quad::new(t.subject.clone(), t.predicate.clone(), t.object.clone(), gname.clone()).as_ref());
+                added += 2;
+            }
+            tx.commit().map_err(|e| kb_err("commit", e))?;
+            Ok(((), Changes { added, removed: 2 * old.len() as u64 }))
+        })
     }
 
     /// The registry entry, loading a model learned in an earlier session from its stored JSON.

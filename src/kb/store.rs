@@ -1,13 +1,37 @@
 //! The store: an oxigraph [`Store`] (in memory, or on disk with the `rocksdb` feature) plus the
 //! registry of learned models. Every method takes `&self`: oxigraph's store is safe to share
 //! between threads, and the registry sits behind its own locks (see [`super::model`]).
+//!
+//! # Atomicity and durability
+//! Every write is one oxigraph call or one oxigraph transaction: [`Kb::insert_all`] (a segments
+//! file), [`Kb::load`] (an RDF file) and the learned model (`replace_learned` in
+//! [`super::model`]) are each a single transaction. On RocksDB a transaction is one write batch,
+//! i.e. one record of the write-ahead log, which recovery replays whole or not at all; the WAL
+//! is written (not fsynced) before the call returns, so a killed process (SIGKILL) loses nothing
+//! that was acknowledged, and never half of a file or of a model. (A power cut may lose the last
+//! writes, not tear them.) Oxigraph's bulk loader, which is *not* atomic by default on RocksDB
+//! (it ingests several SST files), is not used.
+//!
+//! # Compaction of the in-memory store
+//! Oxigraph 0.5's in-memory store never frees a removed triple: the node stays in its indexes
+//! with its version history (a retract and re-assert of the same triple grows that history),
+//! and the strings stay in its dictionary ("TODO: garbage collection" in
+//! `oxigraph/src/storage/memory.rs`; it has no API to collect them). So the knowledge base counts
+//! removals, and once they exceed `max(`[`COMPACT_FLOOR`]`, live triples)` it rebuilds the
+//! in-memory store from its current quads (same triples, same named graphs, same iteration
+//! order) and swaps it in. The rebuild holds the write gate exclusively: writers hold it shared
+//! for the whole of their write (including read-then-write sequences and transactions), so no
+//! write lands in the old store after it was copied. Readers never wait for a rebuild: they
+//! read the old store, complete and current since no write can happen meanwhile, until the
+//! swap. The cost is amortised: a rebuild of `n` live triples happens after at least `n`
+//! removals. A persistent store needs none of this (RocksDB deletes, and compacts itself).
 
 use std::collections::BTreeMap;
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicU64, Ordering};
-use std::sync::Mutex;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::{Mutex, RwLock, RwLockReadGuard};
 
 use oxigraph::io::{RdfFormat, RdfParser};
 use oxigraph::model::{GraphNameRef, NamedNode, NamedOrBlankNode, Quad, Term, Triple};
@@ -30,9 +54,17 @@ pub enum Location {
 /// Largest RDF file [`Kb::load`] accepts (bytes).
 pub const MAX_RDF_BYTES: u64 = 4 << 30;
 
+/// Removals an in-memory store tolerates before a compaction even when it holds fewer live
+/// triples (see the module doc).
+pub const COMPACT_FLOOR: u64 = 10_000;
+
 /// The knowledge base.
 pub struct Kb {
-    pub(crate) store: Store,
+    /// The current store. Held only to clone it (an `Arc` inside) or to swap it.
+    store: RwLock<Store>,
+    /// Writers hold it shared for the whole of a write, compaction exclusively.
+    write_gate: RwLock<()>,
+    churn: Churn,
     location: Location,
     /// Bumped by every change made through this API (inserts, removals, loads, learning).
     generation: AtomicU64,
@@ -58,10 +90,42 @@ pub struct Rows {
 /// True when this build can open persistent knowledge bases (cargo feature `rocksdb`).
 pub const PERSISTENT: bool = cfg!(feature = "rocksdb");
 
+/// Removal bookkeeping of the in-memory store (see the module doc).
+#[derive(Default)]
+struct Churn {
+    /// Triples removed since the last compaction.
+    removed: AtomicU64,
+    /// Estimate of the live quads: exact after a compaction, then plus inserts (a re-insert
+    /// may count twice: an overestimate only delays a compaction) minus removals.
+    live: AtomicU64,
+    /// A compaction is running (the others do not queue up behind it).
+    running: AtomicBool,
+    /// Compactions done.
+    done: AtomicU64,
+}
+
+/// What a write changed, for the compaction bookkeeping.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Changes {
+    pub added: u64,
+    pub removed: u64,
+}
+
+/// What a compaction did.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Compaction {
+    /// Quads copied into the new store (every graph).
+    pub quads: usize,
+    /// Removals it collected (counted since the previous compaction).
+    pub removed: u64,
+}
+
 impl Kb {
     fn with_store(store: Store, location: Location) -> Kb {
         Kb {
-            store,
+            store: RwLock::new(store),
+            write_gate: RwLock::new(()),
+            churn: Churn::default(),
             location,
             generation: AtomicU64::new(0),
             models: Mutex::new(BTreeMap::new()),
@@ -112,43 +176,127 @@ impl Kb {
     pub fn flush(&self) -> Result<()> {
         #[cfg(feature = "rocksdb")]
         if matches!(self.location, Location::Directory(_)) {
-            self.store.flush().map_err(|e| kb_err("flush", e))?;
+            self.store().flush().map_err(|e| kb_err("flush", e))?;
         }
         Ok(())
+    }
+
+    /// The current store, to read (a cheap clone: oxigraph's store is an `Arc`). A reader keeps
+    /// the store it got even when a compaction swaps in a new one: a complete snapshot.
+    pub(crate) fn store(&self) -> Store {
+        self.store.read().unwrap_or_else(|e| e.into_inner()).clone()
+    }
+
+    fn gate(&self) -> RwLockReadGuard<'_, ()> {
+        self.write_gate.read().unwrap_or_else(|e| e.into_inner())
+    }
+
+    /// Runs one write `f` on the current store, holding the write gate shared (so that no
+    /// compaction copies the store meanwhile), then counts what it changed and compacts when
+    /// due. `f` must not call another writing method of `self` (the gate is not reentrant).
+    pub(crate) fn write<T>(&self, f: impl FnOnce(&Store) -> Result<(T, Changes)>) -> Result<T> {
+        let (out, ch) = {
+            let _g = self.gate();
+            f(&self.store())?
+        };
+        self.bump();
+        self.note(ch)?;
+        Ok(out)
+    }
+
+    fn note(&self, ch: Changes) -> Result<()> {
+        let c = &self.churn;
+        if ch.added > 0 {
+            c.live.fetch_add(ch.added, Ordering::SeqCst);
+        }
+        if ch.removed == 0 {
+            return Ok(());
+        }
+        let _ = c.live.fetch_update(Ordering::SeqCst, Ordering::SeqCst, |l| Some(l.saturating_sub(ch.removed)));
+        let removed = c.removed.fetch_add(ch.removed, Ordering::SeqCst) + ch.removed;
+        if self.location == Location::Memory
+            && removed >= COMPACT_FLOOR.max(c.live.load(Ordering::SeqCst))
+            && c.running.compare_exchange(false, true, Ordering::SeqCst, Ordering::SeqCst).is_ok()
+        {
+            let r = self.compact();
+            c.running.store(false, Ordering::SeqCst);
+            r?;
+        }
+        Ok(())
+    }
+
+    /// Rebuilds an in-memory store from its current quads, freeing what removed triples still
+    /// hold (see the module doc); `None` for a persistent store (nothing to do). The content and
+    /// the iteration order stay the same; writers wait for it, readers do not.
+    pub fn compact(&self) -> Result<Option<Compaction>> {
+        if self.location != Location::Memory {
+            return Ok(None);
+        }
+        let _g = self.write_gate.write().unwrap_or_else(|e| e.into_inner());
+        let old = self.store();
+        let graphs: Vec<NamedOrBlankNode> =
+            old.named_graphs().collect::<std::result::Result<_, _>>().map_err(|e| kb_err("compaction", e))?;
+        // Newest first: inserted in reverse so that the new store iterates in the same order.
+        let mut quads: Vec<Quad> = old.iter().collect::<std::result::Result<_, _>>().map_err(|e| kb_err("compaction", e))?;
+        quads.reverse();
+        let new = Store::new().map_err(|e| kb_err("compaction", e))?;
+        let mut tx = new.start_transaction().map_err(|e| kb_err("compaction", e))?;
+        for g in &graphs {
+            tx.insert_named_graph(g.as_ref());
+        }
+        for q in &quads {
+            tx.insert(q.as_ref());
+        }
+        tx.commit().map_err(|e| kb_err("compaction", e))?;
+        *self.store.write().unwrap_or_else(|e| e.into_inner()) = new;
+        let c = &self.churn;
+        let removed = c.removed.swap(0, Ordering::SeqCst);
+        c.live.store(quads.len() as u64, Ordering::SeqCst);
+        c.done.fetch_add(1, Ordering::SeqCst);
+        drop(old);
+        Ok(Some(Compaction { quads: quads.len(), removed }))
+    }
+
+    /// Compactions of the in-memory store so far.
+    pub fn compactions(&self) -> u64 {
+        self.churn.done.load(Ordering::SeqCst)
     }
 
     /// Adds a triple to the default graph without running the model trigger.
     pub fn insert_raw(&self, t: &Triple) -> Result<bool> {
         let q = t.as_ref().in_graph(GraphNameRef::DefaultGraph);
-        let new = !self.store.contains(q).map_err(|e| kb_err("insert", e))?;
-        self.store.insert(q).map_err(|e| kb_err("insert", e))?;
-        self.bump();
-        Ok(new)
+        self.write(|st| {
+            let new = !st.contains(q).map_err(|e| kb_err("insert", e))?;
+            st.insert(q).map_err(|e| kb_err("insert", e))?;
+            Ok((new, Changes { added: new as u64, removed: 0 }))
+        })
     }
 
     /// Adds many triples in one transaction (all or nothing), without the trigger.
     pub fn insert_all(&self, triples: &[Triple]) -> Result<()> {
-        let mut tx = self.store.start_transaction().map_err(|e| kb_err("transaction", e))?;
-        for t in triples {
-            tx.insert(t.as_ref().in_graph(GraphNameRef::DefaultGraph));
-        }
-        tx.commit().map_err(|e| kb_err("commit", e))?;
-        self.bump();
-        Ok(())
+        self.write(|st| {
+            let mut tx = st.start_transaction().map_err(|e| kb_err("transaction", e))?;
+            for t in triples {
+                tx.insert(t.as_ref().in_graph(GraphNameRef::DefaultGraph));
+            }
+            tx.commit().map_err(|e| kb_err("commit", e))?;
+            Ok(((), Changes { added: triples.len() as u64, removed: 0 }))
+        })
     }
 
     /// Removes a triple from the default graph; true if it was there.
     pub fn remove(&self, t: &Triple) -> Result<bool> {
         let q = t.as_ref().in_graph(GraphNameRef::DefaultGraph);
-        let had = self.store.contains(q).map_err(|e| kb_err("remove", e))?;
-        self.store.remove(q).map_err(|e| kb_err("remove", e))?;
-        self.bump();
-        Ok(had)
+        self.write(|st| {
+            let had = st.contains(q).map_err(|e| kb_err("remove", e))?;
+            st.remove(q).map_err(|e| kb_err("remove", e))?;
+            Ok((had, Changes { added: 0, removed: had as u64 }))
+        })
     }
 
     /// The default graph's triples matching a pattern (`None` = any), in store order.
     pub fn triples(&self, s: Option<&NamedOrBlankNode>, p: Option<&NamedNode>, o: Option<&Term>) -> Result<Vec<Triple>> {
-        self.store
+        self.store()
             .quads_for_pattern(s.map(|x| x.as_ref()), p.map(|x| x.as_ref()), o.map(|x| x.as_ref()), Some(GraphNameRef::DefaultGraph))
             .map(|q| q.map(Triple::from).map_err(|e| kb_err("query", e)))
             .collect()
@@ -191,16 +339,17 @@ impl Kb {
             .with_default_graph(oxigraph::model::GraphName::DefaultGraph)
             .without_named_graphs()
             .rename_blank_nodes();
-        let mut tx = self.store.start_transaction().map_err(|e| kb_err("transaction", e))?;
-        let mut n = 0;
-        for q in parser.for_slice(text.as_bytes()) {
-            let q: Quad = q.map_err(|e| kb_err(&file, e))?;
-            tx.insert(q.as_ref());
-            n += 1;
-        }
-        tx.commit().map_err(|e| kb_err("commit", e))?;
-        self.bump();
-        Ok(n)
+        self.write(|st| {
+            let mut tx = st.start_transaction().map_err(|e| kb_err("transaction", e))?;
+            let mut n = 0;
+            for q in parser.for_slice(text.as_bytes()) {
+                let q: Quad = q.map_err(|e| kb_err(&file, e))?;
+                tx.insert(q.as_ref());
+                n += 1;
+            }
+            tx.commit().map_err(|e| kb_err("commit", e))?;
+            Ok((n, Changes { added: n as u64, removed: 0 }))
+        })
     }
 
     /// Writes the default graph to `path` (format by extension as for [`Kb::load`]), with the
@@ -228,10 +377,11 @@ impl Kb {
         for (p, ns) in PREFIXES {
             evaluator = evaluator.with_prefix(*p, *ns).map_err(|e| kb_err("prefix", e))?;
         }
+        let store = self.store();
         let prepared = evaluator
             .parse_query(query)
             .map_err(|e| kb_err("SPARQL syntax", e))?
-            .on_store(&self.store);
+            .on_store(&store);
         match prepared.execute().map_err(|e| kb_err("SPARQL", e))? {
             QueryResults::Solutions(sols) => {
                 let variables: Vec<String> = sols.variables().iter().map(|v| v.as_str().to_string()).collect();
