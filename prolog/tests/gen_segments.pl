@@ -1,5 +1,6 @@
 :- module(gen_segments,
           [ write_reaching_segments/2,  % +File, +PerFamily
+            write_reaching_segments/3,  % +File, +PerFamily, +Batch
             family_points/2,            % +Family, -Points
             family_context/2,           % ?Family, -Context
             paper_listing/0
@@ -28,17 +29,26 @@ family_context(F, [objectActedOn=O, bodyPartsUsed=H]) :-
 
 %!  write_reaching_segments(+File, +PerFamily) is det.
 write_reaching_segments(File, Per) :-
-    set_random(seed(7)),
+    write_reaching_segments(File, Per, 0).
+
+%!  write_reaching_segments(+File, +PerFamily, +Batch) is det.
+%
+%   Batch 0 is write_reaching_segments/2's data set (ids 100*Family + I, PerFamily < 100);
+%   batch B > 0 has other trajectories (seed 7 + B) and ids 1000*B + 100*Family + I, so that
+%   loading several batches adds training instances.
+write_reaching_segments(File, Per, Batch) :-
+    Seed is 7 + Batch,
+    set_random(seed(Seed)),
     setup_call_cleanup(
         open(File, write, Out),
         forall(( between(0, 2, F), between(1, Per, I) ),
-               write_segment(Out, F, I)),
+               write_segment(Out, Batch, F, I)),
         close(Out)).
 
-write_segment(Out, F, I) :-
+write_segment(Out, Batch, F, I) :-
     family(F, Obj, Hand),
     family_points(F, Pts),
-    Id is 100*F + I,
+    Id is 1000*Batch + 100*F + I,
     format(Out, '{"id":"~w","action":"Reaching","points":[', [Id]),
     write_points(Out, Pts),
     format(Out, '],"observables":{"objectActedOn":"~w","bodyPartsUsed":"~w"}}~n', [Obj, Hand]).

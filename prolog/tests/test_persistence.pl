@@ -2,10 +2,26 @@
 :- use_module(library(plunit)).
 :- use_module(library(process)).
 :- use_module(library(readutil)).
+:- use_module(library(random)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(aggregate)).
 :- use_module('../how_models').
 :- use_module(gen_segments).
+:- use_module(crash_child, []).
 
 /** <module> A persistent knowledge base survives a killed process
+
+  - survives_kill: a process killed (SIGKILL) after its asserts returned keeps them and its
+    learned model;
+  - kills_inside_loads_and_learns: processes killed at 12 points, each aimed *inside* a big
+    file load (kb_load/1 of 20,000 triples, N-Triples or Turtle) or inside a relearn (a query
+    on a model made stale by new training data), while another thread asserts triples one by
+    one and acknowledges each; after every kill a fresh process reopens the store and checks
+    that every acknowledged assert is there, that each file is there whole or not at all, that
+    the model is exactly as a clean learn of the old or of the new training set makes it (its
+    learned graph, training size and fingerprint), and that the store works on (a query
+    relearns, an assert sticks). The child processes are in crash_child.pl.
 
 Skipped (with a note printed by run_all.pl) when the library was built without the cargo
 feature `rocksdb`.
@@ -44,6 +60,216 @@ test(survives_kill) :-
            [Dir]),
     child(G2, L2, P2),
     process_wait(P2, _),
+    delete_directory_and_contents(Dir),
+    delete_file(Seg),
     L2 == "ok".
 
+test(kills_inside_loads_and_learns) :-
+    kill_test(Summary),
+    format("~n  ~w~n", [Summary]).
+
 :- end_tests(persistence).
+
+		 /*******************************
+		 *     KILLS INSIDE WORK        *
+		 *******************************/
+
+kill_points(12).                % odd points kill inside a learn, even ones inside a load
+big_subjects(10000).            % 2 triples each: a big file is 20,000 triples
+base_per_family(50).            % the first training batch: 150 reaching segments
+batch_per_family(5).            % each learn point adds 15
+
+point_kind(P, learn) :- P mod 2 =:= 1, !.
+point_kind(_, load).
+
+big_file(Data, P, File) :-
+    (   P mod 4 =:= 2 -> Ext = ttl ; Ext = nt ),
+    format(atom(File), '~w/big_~w.~w', [Data, P, Ext]).
+
+batch_file(Data, P, File) :-
+    format(atom(File), '~w/batch_~w.jsonl', [Data, P]).
+
+%   File P: subjects inst:big_P_I, each with inst:fileOf inst:file_P and an rdfs:label.
+write_big(Data, P) :-
+    big_file(Data, P, File),
+    big_subjects(N),
+    setup_call_cleanup(open(File, write, Out), write_big(Out, File, P, N), close(Out)).
+
+write_big(Out, File, P, N) :-
+    (   file_name_extension(_, ttl, File)
+    ->  format(Out, "@prefix inst: <http://howmodels.org/kb/instance#> .~n@prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .~n", []),
+        forall(between(1, N, I),
+               format(Out, 'inst:big_~w_~w inst:fileOf inst:file_~w ;~n    rdfs:label "big ~w ~w" .~n', [P, I, P, P, I]))
+    ;   forall(between(1, N, I),
+               format(Out, '<http://howmodels.org/kb/instance#big_~w_~w> <http://howmodels.org/kb/instance#fileOf> <http://howmodels.org/kb/instance#file_~w> .~n<http://howmodels.org/kb/instance#big_~w_~w> <http://www.w3.org/2000/01/rdf-schema#label> "big ~w ~w" .~n', [P, I, P, P, I, P, I]))
+    ).
+
+%   A child swipl running crash_child:Goal; its pid and output stream.
+crash_child(Goal, Pid, Out) :-
+    current_prolog_flag(executable, Exe),
+    module_dir(Dir),
+    format(atom(Full), "use_module('~w/tests/crash_child'), crash_child:(~q), halt", [Dir, Goal]),
+    process_create(Exe, ['-q', '-g', Full, '-t', 'halt(1)'], [stdout(pipe(Out)), process(Pid)]).
+
+%   The reported terms up to one unifying with Stop (included; [] at end of file).
+read_until(Out, Stop, Terms) :-
+    read_line_to_string(Out, L),
+    (   L == end_of_file
+    ->  Terms = []
+    ;   catch(term_string(T, L), _, fail)      % a line cut short by the kill is no report
+    ->  Terms = [T|Ts],
+        (   T = Stop -> Ts = [] ; read_until(Out, Stop, Ts) )
+    ;   read_until(Out, Stop, Terms)
+    ).
+
+%   Runs a child to its end; its reports.
+run_child(Goal, Terms) :-
+    crash_child(Goal, Pid, Out),
+    read_until(Out, '$none', Terms),
+    close(Out),
+    process_wait(Pid, Status),
+    ensure(Status == exit(0), Goal, child_status(Status, Terms)).
+
+%   The reference: for k = 0..K learn points, the model learned in memory from the first
+%   batch and the first k extra batches, as ref(Instances, Fingerprint, Graph, Size) (see
+%   crash_child:model_state/1).
+references(Data, Base, Refs) :-
+    kb_open([]),
+    kb_load_segments(Base),
+    paper_listing,
+    kill_points(N),
+    findall(P, (between(1, N, P), point_kind(P, learn)), Ps),
+    ref_state(R0),
+    ref_batches(Ps, Data, Rs),
+    Refs = [R0|Rs],
+    kb_close.
+
+ref_batches([], _, []).
+ref_batches([P|Ps], Data, [R|Rs]) :-
+    batch_file(Data, P, F),
+    kb_load_segments(F),
+    action_model_learn(reachTrajModel),
+    ref_state(R),
+    ref_batches(Ps, Data, Rs).
+
+ref_state(ref(Inst, FP, G, Size)) :-
+    aggregate_all(count, owl_has(_, type, 'Reaching'), Inst),
+    crash_child:model_state(state(learned, FP, G, G, Size)).
+
+%   The bookkeeping between kill points: k(Acked, Loaded) with Acked a list of P-MaxJ (the
+%   acknowledged marks of point P are 1..MaxJ) and Loaded the points whose file must be there
+%   whole (acknowledged, or found whole after the kill). Outcomes: o(P, Kind, Inside, Result), Inside true when the kill came before
+%   the operation's done line, Result `none`/`all` for a load, `old`/`new` for a learn.
+kill_test(Summary) :-
+    tmp_file_stream(text, Base, S), close(S), delete_file(Base),
+    atom_concat(Base, '_kb', Dir),
+    atom_concat(Base, '_data', Data),
+    make_directory(Data),
+    setup_call_cleanup(true,
+                       kill_test(Dir, Data, Summary),
+                       ( delete_directory_and_contents(Data),
+                         catch(delete_directory_and_contents(Dir), _, true) )).
+
+kill_test(Dir, Data, Summary) :-
+    kill_points(N),
+    base_per_family(PB), batch_per_family(PF),
+    format(atom(Seg0), '~w/batch_0.jsonl', [Data]),
+    write_reaching_segments(Seg0, PB, 0),
+    write_big(Data, 0),
+    forall(between(1, N, P),
+           (   point_kind(P, learn)
+           ->  batch_file(Data, P, F), write_reaching_segments(F, PF, P)
+           ;   write_big(Data, P)
+           )),
+    references(Data, Seg0, Refs),
+    big_file(Data, 0, Big0),
+    run_child(setup_kb(Dir, Seg0, Big0), Setup),
+    memberchk(took(learn, DLearn), Setup),
+    memberchk(took(load, DLoad), Setup),
+    memberchk(done(load, 0), Setup),
+    set_random(seed(2024)),
+    numlist(1, N, Points),
+    foldl(kill_point(Dir, Data, Refs, DLearn-DLoad), Points, Outcomes, k([], [0]), _),
+    summary(Outcomes, DLearn, DLoad, Summary).
+
+kill_point(Dir, Data, Refs, DLearn-DLoad, P, o(P, Kind, Inside, Result), k(Acked0, Loaded0), k(Acked, Loaded)) :-
+    point_kind(P, Kind),
+    (   Kind == load -> big_file(Data, P, File), D = DLoad ; batch_file(Data, P, File), D = DLearn ),
+    random(R),
+    Delay is (0.1 + 0.8*R) * D,
+    crash_child(work(Dir, P, Kind, File), Pid, Out),
+    read_until(Out, start(Kind, P), Before),
+    ensure(memberchk(start(Kind, P), Before), P, no_start_line(Before)),
+    sleep(Delay),
+    process_kill(Pid, kill),
+    read_until(Out, '$none', After),
+    close(Out),
+    process_wait(Pid, Status),
+    ensure(Status == killed(9), P, child_status(Status)),
+    append(Before, After, Reports),
+    aggregate_all(max(J), member(ack(P, J), Reports), MaxJ0),
+    ( MaxJ0 == -inf -> MaxJ = 0 ; MaxJ = MaxJ0 ),
+    Acked = [P-MaxJ|Acked0],
+    (   memberchk(done(Kind, P), Reports) -> Inside = false ; Inside = true ),
+    (   Kind == load, Inside == false -> Loaded1 = [P|Loaded0] ; Loaded1 = Loaded0 ),
+    kill_points(N),
+    run_child(check_kb(Dir, N), Check),
+    check(P, Kind, Inside, Check, Refs, Acked, Loaded1, Result),
+    (   Result == all -> Loaded = [P|Loaded0] ; Loaded = Loaded0 ).   % whole from now on
+
+%   ensure(+Goal, +Point, +What): Goal (once, keeping its bindings), or a message naming the
+%   kill point and a failure.
+ensure(Goal, P, What) :-
+    (   catch(Goal, E, (print_message(error, E), fail))
+    ->  true
+    ;   format(user_error, "kill point ~w: ~w~n", [P, What]),
+        fail
+    ).
+
+check(P, Kind, Inside, Check, Refs, Acked, Loaded, Result) :-
+    % every acknowledged assert is there, and at most the one in flight besides
+    forall(member(Q-MaxJ, Acked),
+           ( ensure(memberchk(acks(Q, Js), Check), P, no_acks_reported(Q)),
+             numlist(1, MaxJ, Must),
+             ensure(subtract(Must, Js, []), P, acknowledged_asserts_lost(Q, MaxJ, Js)),
+             Extra is MaxJ + 1,
+             ensure(subtract(Js, [Extra|Must], []), P, unexpected_asserts(Q, MaxJ, Js)) )),
+    % every file whole or not at all; acknowledged ones whole
+    big_subjects(NS), Whole is 2*NS,
+    forall(member(file(Q, C), Check),
+           (   memberchk(Q, Loaded) -> ensure(C =:= Whole, P, acknowledged_file_incomplete(Q, C))
+           ;   Q == P -> ensure(memberchk(C, [0, Whole]), P, file_half_loaded(Q, C))
+           ;   ensure(C =:= 0, P, file_never_loaded_is_there(Q, C))
+           )),
+    % the training set: the first batch and every acknowledged extra batch
+    ensure(memberchk(reaching(Inst), Check), P, no_reaching_count),
+    ensure(memberchk(ref(Inst, FPNow, GNow, SNow), Refs), P, training_set_size(Inst)),
+    % the model as found: what a clean learn of the current or an earlier training set makes
+    ensure(memberchk(model(state(Status, FP, G, M, Size)), Check), P, no_model_state),
+    ensure((memberchk(ref(_, FP, G, Size), Refs), M == G), P, model_half_written(Status, FP, G, M, Size)),
+    (   FP == FPNow
+    ->  ensure(Status == learned, P, fresh_model_status(Status))
+    ;   ensure(Status == stale, P, old_model_status(Status))
+    ),
+    % after a query (relearning when stale): the clean learn of the current training set
+    ensure(memberchk(after(After), Check), P, no_state_after_query),
+    ensure(After == state(learned, FPNow, GNow, GNow, SNow), P, relearned(After, FPNow, GNow, SNow)),
+    ensure(memberchk(usable, Check), P, not_usable),
+    (   Kind == load
+    ->  memberchk(file(P, CP), Check),
+        ( CP =:= 0 -> Result = none ; Result = all ),
+        ensure(Status == learned, P, model_after_load(Status))
+    ;   ( FP == FPNow -> Result = new ; Result = old ),
+        ( Inside == false -> ensure(Result == new, P, acknowledged_learn_lost) ; true )
+    ).
+
+summary(Os, DLearn, DLoad, Summary) :-
+    length(Os, N),
+    aggregate_all(count, member(o(_, load, true, _), Os), InLoad),
+    aggregate_all(count, member(o(_, learn, true, _), Os), InLearn),
+    aggregate_all(bag(R), member(o(_, load, true, R), Os), LoadRs),
+    aggregate_all(bag(R), member(o(_, learn, true, R), Os), LearnRs),
+    msort(LoadRs, LR), msort(LearnRs, LeR),
+    format(atom(Summary),
+           "kill points survived: ~d (~d inside a load of ~3f s: ~w; ~d inside a learn of ~3f s: ~w)",
+           [N, InLoad, DLoad, LR, InLearn, DLearn, LeR]).
