@@ -195,7 +195,7 @@ fn rss_kb() -> u64 {
 }
 
 /// Measurement, not a check: `cargo test --release --test kb_churn -- --ignored --nocapture
-/// --test-threads 1`.
+/// --exact compaction_cost`.
 #[test]
 #[ignore]
 fn compaction_cost() {
@@ -210,37 +210,59 @@ fn compaction_cost() {
         let c = kb.compact().unwrap().unwrap();
         println!("compaction of {} live quads ({} removed): {:.1} ms", c.quads, c.removed, t0.elapsed().as_secs_f64() * 1e3);
     }
-    // RSS growth over 200,000 assert/retract pairs of distinct triples and of 50 triples, raw
-    // oxigraph store against the knowledge base.
-    for distinct in [true, false] {
-        let t = |i: u64| label("probe", if distinct { i } else { i % 50 });
-        let kb = Kb::memory().unwrap();
-        let r2 = rss_kb();
-        let t0 = Instant::now();
-        for i in 0..200_000 {
+}
+
+/// 200,000 assert/retract pairs of distinct triples (`distinct`) or of 50 triples: the
+/// growth of the resident memory and the time.
+fn churn_rss(raw: bool, distinct: bool) {
+    let t = |i: u64| label("probe", if distinct { i } else { i % 50 });
+    let kb = Kb::memory().unwrap();
+    let store = oxigraph::store::Store::new().unwrap();
+    let r0 = rss_kb();
+    let t0 = Instant::now();
+    for i in 0..200_000 {
+        if raw {
+            let q = t(i);
+            let q = q.as_ref().in_graph(oxigraph::model::GraphNameRef::DefaultGraph);
+            store.insert(q).unwrap();
+            store.remove(q).unwrap();
+        } else {
             kb.assert_triple(&t(i)).unwrap();
             kb.retract_triple(&t(i)).unwrap();
         }
-        let (r3, dt_kb) = (rss_kb(), t0.elapsed());
-        let raw = oxigraph::store::Store::new().unwrap();
-        let r0 = rss_kb();
-        let t0 = Instant::now();
-        for i in 0..200_000 {
-            let q = t(i);
-            let q = q.as_ref().in_graph(oxigraph::model::GraphNameRef::DefaultGraph);
-            raw.insert(q).unwrap();
-            raw.remove(q).unwrap();
-        }
-        let (r1, dt_raw) = (rss_kb(), t0.elapsed());
-        drop(raw);
-        println!(
-            "200k pairs ({}): raw oxigraph +{} KB in {:.2} s; knowledge base +{} KB in {:.2} s ({} compactions)",
-            if distinct { "distinct triples" } else { "50 triples" },
-            r1 as i64 - r0 as i64,
-            dt_raw.as_secs_f64(),
-            r3 as i64 - r2 as i64,
-            dt_kb.as_secs_f64(),
-            kb.compactions()
-        );
     }
+    println!(
+        "200k pairs of {} on {}: +{} KB resident in {:.2} s ({} compactions)",
+        if distinct { "distinct triples" } else { "50 triples" },
+        if raw { "a plain oxigraph memory store" } else { "the knowledge base" },
+        rss_kb() as i64 - r0 as i64,
+        t0.elapsed().as_secs_f64(),
+        kb.compactions()
+    );
+}
+
+/// Measurements, one process each (malloc reuses what an earlier one freed):
+/// `cargo test --release --test kb_churn churn_rss_ -- --ignored --nocapture --exact <name>`.
+#[test]
+#[ignore]
+fn churn_rss_raw_distinct() {
+    churn_rss(true, true)
+}
+
+#[test]
+#[ignore]
+fn churn_rss_raw_same() {
+    churn_rss(true, false)
+}
+
+#[test]
+#[ignore]
+fn churn_rss_kb_distinct() {
+    churn_rss(false, true)
+}
+
+#[test]
+#[ignore]
+fn churn_rss_kb_same() {
+    churn_rss(false, false)
 }
