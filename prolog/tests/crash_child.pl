@@ -1,5 +1,5 @@
 :- module(crash_child,
-          [ setup_kb/3,                 % +Dir, +Segments, +BigFile
+          [ setup_kb/4,                 % +Dir, +Segments, +BigFile, +BigSegments
             work/4,                     % +Dir, +Point, +Kind, +File
             check_kb/2                  % +Dir, +Points
           ]).
@@ -14,12 +14,13 @@ Each runs in its own swipl on a persistent knowledge base and reports on stdout,
 line (`~q.`), flushed at once, so that the parent knows what was acknowledged before it killed
 the process:
 
-  - setup_kb/3: a fresh knowledge base with the first training batch, the paper's listing
-    (learned) and one big file (of point 0); reports took(learn, Seconds) and took(load, Seconds), the
-    durations the parent aims its kills at;
+  - setup_kb/4: a fresh knowledge base with the first training batch, the paper's listing
+    (learned) and the big files of point 0 (RDF, segments); reports took(Kind, Seconds) for
+    Kind `learn`, `load` and `segments`, the durations the parent aims its kills at;
   - work/4: kill point Point. A thread asserts `ack_<Point>_<J> ackBy Point` for J = 1, 2, ...
     and prints ack(Point, J) after each owl_assert/3 returned, while the main thread either
-    loads a big RDF file (Kind `load`: start(load, Point) ... done(load, Point)) or adds a
+    loads a big RDF file (Kind `load`: start(load, Point) ... done(load, Point)) or a big
+    segments file (Kind `segments`, likewise) or adds a
     training batch and relearns the stale model by a query (Kind `learn`: data(Point),
     start(learn, Point) ... done(learn, Point)); then waits to be killed;
   - check_kb/2: reopens the knowledge base and reports what is in it (see check_kb/2).
@@ -37,13 +38,15 @@ took(What, Goal) :-
     D is T1 - T0,
     say(took(What, D)).
 
-setup_kb(Dir, Segments, BigFile) :-
+setup_kb(Dir, Segments, BigFile, BigSegments) :-
     kb_open([directory(Dir)]),
     kb_load_segments(Segments),
     took(learn, paper_listing),
     action_model_status(reachTrajModel, learned),
-    took(load, kb_load(BigFile)),         % the big file of point 0
+    took(load, kb_load(BigFile)),         % the big files of point 0
     say(done(load, 0)),
+    took(segments, kb_load_segments(BigSegments)),
+    say(done(segments, 0)),
     kb_close.
 
 work(Dir, P, Kind, File) :-
@@ -57,6 +60,10 @@ do(load, P, File) :-
     say(start(load, P)),
     kb_load(File),
     say(done(load, P)).
+do(segments, P, File) :-
+    say(start(segments, P)),
+    kb_load_segments(File),
+    say(done(segments, P)).
 do(learn, P, File) :-
     kb_load_segments(File),               % new training data: the model is stale
     say(data(P)),
@@ -77,7 +84,8 @@ acker(P, J) :-
 %
 %   Reports, for a knowledge base reopened after a kill:
 %     - acks(P, Js): the acknowledgement marks of each point P in 1..Points;
-%     - file(P, N): the triples of big file P (0..Points) that are there;
+%     - file(load, P, N): the triples of big RDF file P (0..Points) that are there;
+%     - file(segments, P, N): the segments of big segments file P that are there;
 %     - reaching(N): the training instances;
 %     - model(State): the model as found (before any query), see model_state/1;
 %   then uses it: a selection (relearning a stale model) and an assert, and reports
@@ -88,7 +96,9 @@ check_kb(Dir, Points) :-
            ( findall(J, ack_number(P, J), Js0),
              msort(Js0, Js),
              say(acks(P, Js)) )),
-    forall(between(0, Points, P), ( file_count(P, N), say(file(P, N)) )),
+    forall(between(0, Points, P),
+           ( file_count(P, N), say(file(load, P, N)),
+             segments_count(P, S), say(file(segments, P, S)) )),
     aggregate_all(count, owl_has(_, type, 'Reaching'), R),
     say(reaching(R)),
     model_state(S0), say(model(S0)),
@@ -108,6 +118,10 @@ ack_number(P, J) :-
     atomic_list_concat([ack, PA, JA], '_', Short),
     atom_number(PA, P),
     atom_number(JA, J).
+
+segments_count(P, N) :-
+    format(atom(Q), "SELECT (COUNT(*) AS ?n) WHERE { ?s a knowrob:Grasping ; hm:segmentId ?id . FILTER(STRSTARTS(?id, \"g_~w_\")) }", [P]),
+    kb_sparql(Q, row(N^^_)).
 
 file_count(P, N) :-
     format(atom(Q), "SELECT (COUNT(*) AS ?n) WHERE { ?s inst:fileOf inst:file_~w . ?s ?p ?o }", [P]),

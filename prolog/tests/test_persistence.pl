@@ -15,8 +15,8 @@
   - survives_kill: a process killed (SIGKILL) after its asserts returned keeps them and its
     learned model;
   - kills_inside_loads_and_learns: processes killed at 12 points, each aimed *inside* a big
-    file load (kb_load/1 of 20,000 triples, N-Triples or Turtle) or inside a relearn (a query
-    on a model made stale by new training data), while another thread asserts triples one by
+    file load (kb_load/1 of 20,000 triples, N-Triples or Turtle, or kb_load_segments/1 of
+    2,000 segments) or inside a relearn (a query on a model made stale by new training data), while another thread asserts triples one by
     one and acknowledges each; after every kill a fresh process reopens the store and checks
     that every acknowledged assert is there, that each file is there whole or not at all, that
     the model is exactly as a clean learn of the old or of the new training set makes it (its
@@ -75,16 +75,38 @@ test(kills_inside_loads_and_learns) :-
 		 *******************************/
 
 kill_points(12).                % odd points kill inside a learn, even ones inside a load
-big_subjects(10000).            % 2 triples each: a big file is 20,000 triples
+big_subjects(10000).            % 2 triples each: a big RDF file is 20,000 triples
+big_segments(2000).             % a big segments file (not reaching: no training data)
 base_per_family(50).            % the first training batch: 150 reaching segments
 batch_per_family(5).            % each learn point adds 15
 
+%   learn: a relearn; load: kb_load/1 of a big RDF file (Turtle or N-Triples); segments:
+%   kb_load_segments/1 of a big segments file.
 point_kind(P, learn) :- P mod 2 =:= 1, !.
-point_kind(_, load).
+point_kind(P, load) :- P mod 4 =:= 2, !.
+point_kind(_, segments).
 
 big_file(Data, P, File) :-
-    (   P mod 4 =:= 2 -> Ext = ttl ; Ext = nt ),
+    (   P mod 8 =:= 2 -> Ext = ttl ; Ext = nt ),
     format(atom(File), '~w/big_~w.~w', [Data, P, Ext]).
+
+seg_file(Data, P, File) :-
+    format(atom(File), '~w/grasps_~w.jsonl', [Data, P]).
+
+%   Segments file P: big_segments/1 graspings g_P_I of 20 points (ids with a letter first, so
+%   that they are the action individuals inst:g_P_I).
+write_grasps(Data, P) :-
+    seg_file(Data, P, File),
+    big_segments(N),
+    setup_call_cleanup(open(File, write, Out),
+                       forall(between(1, N, I),
+                              ( format(Out, '{"id":"g_~w_~w","action":"Grasping","points":[', [P, I]),
+                                forall(between(0, 19, K),
+                                       ( X is K/19, Y is I/N,
+                                         ( K > 0 -> write(Out, ',') ; true ),
+                                         format(Out, '[~4f,~4f,0.1]', [X, Y]) )),
+                                format(Out, '],"observables":{"objectActedOn":"Cup"}}~n', []) )),
+                       close(Out)).
 
 batch_file(Data, P, File) :-
     format(atom(File), '~w/batch_~w.jsonl', [Data, P]).
@@ -176,25 +198,32 @@ kill_test(Dir, Data, Summary) :-
     format(atom(Seg0), '~w/batch_0.jsonl', [Data]),
     write_reaching_segments(Seg0, PB, 0),
     write_big(Data, 0),
+    write_grasps(Data, 0),
     forall(between(1, N, P),
-           (   point_kind(P, learn)
-           ->  batch_file(Data, P, F), write_reaching_segments(F, PF, P)
-           ;   write_big(Data, P)
+           (   point_kind(P, learn) -> batch_file(Data, P, F), write_reaching_segments(F, PF, P)
+           ;   point_kind(P, load) -> write_big(Data, P)
+           ;   write_grasps(Data, P)
            )),
     references(Data, Seg0, Refs),
     big_file(Data, 0, Big0),
-    run_child(setup_kb(Dir, Seg0, Big0), Setup),
-    memberchk(took(learn, DLearn), Setup),
-    memberchk(took(load, DLoad), Setup),
-    memberchk(done(load, 0), Setup),
+    seg_file(Data, 0, Grasps0),
+    run_child(setup_kb(Dir, Seg0, Big0, Grasps0), Setup),
+    findall(K-D, member(took(K, D), Setup), Took),
+    findall(K, member(K-_, Took), Ks),
+    ensure(subtract([learn, load, segments], Ks, []), 0, durations(Took)),
+    ensure(( memberchk(done(load, 0), Setup), memberchk(done(segments, 0), Setup) ), 0, setup(Setup)),
     set_random(seed(2024)),
     numlist(1, N, Points),
-    foldl(kill_point(Dir, Data, Refs, DLearn-DLoad), Points, Outcomes, k([], [0]), _),
-    summary(Outcomes, DLearn, DLoad, Summary).
+    foldl(kill_point(Dir, Data, Refs, Took), Points, Outcomes, k([], [load-0, segments-0]), _),
+    summary(Outcomes, Took, Summary).
 
-kill_point(Dir, Data, Refs, DLearn-DLoad, P, o(P, Kind, Inside, Result), k(Acked0, Loaded0), k(Acked, Loaded)) :-
+kill_point(Dir, Data, Refs, Took, P, o(P, Kind, Inside, Result), k(Acked0, Loaded0), k(Acked, Loaded)) :-
     point_kind(P, Kind),
-    (   Kind == load -> big_file(Data, P, File), D = DLoad ; batch_file(Data, P, File), D = DLearn ),
+    (   Kind == load -> big_file(Data, P, File)
+    ;   Kind == segments -> seg_file(Data, P, File)
+    ;   batch_file(Data, P, File)
+    ),
+    memberchk(Kind-D, Took),
     random(R),
     Delay is (0.1 + 0.8*R) * D,
     crash_child(work(Dir, P, Kind, File), Pid, Out),
@@ -211,11 +240,11 @@ kill_point(Dir, Data, Refs, DLearn-DLoad, P, o(P, Kind, Inside, Result), k(Acked
     ( MaxJ0 == -inf -> MaxJ = 0 ; MaxJ = MaxJ0 ),
     Acked = [P-MaxJ|Acked0],
     (   memberchk(done(Kind, P), Reports) -> Inside = false ; Inside = true ),
-    (   Kind == load, Inside == false -> Loaded1 = [P|Loaded0] ; Loaded1 = Loaded0 ),
+    (   Kind \== learn, Inside == false -> Loaded1 = [Kind-P|Loaded0] ; Loaded1 = Loaded0 ),
     kill_points(N),
     run_child(check_kb(Dir, N), Check),
     check(P, Kind, Inside, Check, Refs, Acked, Loaded1, Result),
-    (   Result == all -> Loaded = [P|Loaded0] ; Loaded = Loaded0 ).   % whole from now on
+    (   Result == all -> Loaded = [Kind-P|Loaded0] ; Loaded = Loaded0 ).   % whole from now on
 
 %   ensure(+Goal, +Point, +What): Goal (once, keeping its bindings), or a message naming the
 %   kill point and a failure.
@@ -235,12 +264,12 @@ check(P, Kind, Inside, Check, Refs, Acked, Loaded, Result) :-
              Extra is MaxJ + 1,
              ensure(subtract(Js, [Extra|Must], []), P, unexpected_asserts(Q, MaxJ, Js)) )),
     % every file whole or not at all; acknowledged ones whole
-    big_subjects(NS), Whole is 2*NS,
-    forall(member(file(Q, C), Check),
-           (   memberchk(Q, Loaded) -> ensure(C =:= Whole, P, acknowledged_file_incomplete(Q, C))
-           ;   Q == P -> ensure(memberchk(C, [0, Whole]), P, file_half_loaded(Q, C))
-           ;   ensure(C =:= 0, P, file_never_loaded_is_there(Q, C))
-           )),
+    forall(member(file(K, Q, C), Check),
+           (   whole(K, Whole),
+               (   memberchk(K-Q, Loaded) -> ensure(C =:= Whole, P, acknowledged_file_incomplete(K, Q, C))
+               ;   K-Q == Kind-P -> ensure(memberchk(C, [0, Whole]), P, file_half_loaded(K, Q, C))
+               ;   ensure(C =:= 0, P, file_never_loaded_is_there(K, Q, C))
+               ) )),
     % the training set: the first batch and every acknowledged extra batch
     ensure(memberchk(reaching(Inst), Check), P, no_reaching_count),
     ensure(memberchk(ref(Inst, FPNow, GNow, SNow), Refs), P, training_set_size(Inst)),
@@ -255,21 +284,26 @@ check(P, Kind, Inside, Check, Refs, Acked, Loaded, Result) :-
     ensure(memberchk(after(After), Check), P, no_state_after_query),
     ensure(After == state(learned, FPNow, GNow, GNow, SNow), P, relearned(After, FPNow, GNow, SNow)),
     ensure(memberchk(usable, Check), P, not_usable),
-    (   Kind == load
-    ->  memberchk(file(P, CP), Check),
+    (   Kind \== learn
+    ->  memberchk(file(Kind, P, CP), Check),
         ( CP =:= 0 -> Result = none ; Result = all ),
         ensure(Status == learned, P, model_after_load(Status))
     ;   ( FP == FPNow -> Result = new ; Result = old ),
         ( Inside == false -> ensure(Result == new, P, acknowledged_learn_lost) ; true )
     ).
 
-summary(Os, DLearn, DLoad, Summary) :-
+%   The RDF files have 2 triples per subject; the segments files are counted in segments.
+whole(load, W) :- big_subjects(N), W is 2*N.
+whole(segments, W) :- big_segments(W).
+
+summary(Os, Took, Summary) :-
     length(Os, N),
-    aggregate_all(count, member(o(_, load, true, _), Os), InLoad),
-    aggregate_all(count, member(o(_, learn, true, _), Os), InLearn),
-    aggregate_all(bag(R), member(o(_, load, true, R), Os), LoadRs),
-    aggregate_all(bag(R), member(o(_, learn, true, R), Os), LearnRs),
-    msort(LoadRs, LR), msort(LearnRs, LeR),
-    format(atom(Summary),
-           "kill points survived: ~d (~d inside a load of ~3f s: ~w; ~d inside a learn of ~3f s: ~w)",
-           [N, InLoad, DLoad, LR, InLearn, DLearn, LeR]).
+    findall(Part,
+            ( member(K-What, [load-'an RDF load', segments-'a segments load', learn-'a relearn']),
+              memberchk(K-D, Took),
+              aggregate_all(bag(R), member(o(_, K, true, R), Os), Rs0),
+              msort(Rs0, Rs), length(Rs, I),
+              format(atom(Part), "~d inside ~w of ~3f s: ~w", [I, What, D, Rs]) ),
+            Parts),
+    atomic_list_concat(Parts, '; ', Ps),
+    format(atom(Summary), "kill points survived: ~d (~w)", [N, Ps]).
