@@ -126,28 +126,45 @@ fn churn_compacts_by_itself() {
     assert!(!kb.triples(None, None, None).unwrap().is_empty());
 }
 
+fn learned_graph_size(kb: &Kb) -> String {
+    let r = kb.sparql_select("SELECT (COUNT(*) AS ?n) WHERE { GRAPH ?g { ?s ?p ?o } }").unwrap();
+    r.rows[0][0].as_ref().unwrap().to_string()
+}
+
 #[test]
-fn writers_and_readers_during_compactions() {
+fn writers_readers_and_learning_during_compactions() {
     let kb = Arc::new(Kb::memory().unwrap());
-    let base: Vec<Triple> = (0..200).map(|i| triple(&format!("base_{i}"), "type", "Cup")).collect();
+    assert_segments(&kb, &segments()).unwrap();
+    listing(&kb);
+    let graph = learned_graph_size(&kb);
+    let base: Vec<Triple> = (0..200).map(|i| triple(&format!("base_{i}"), "baseOf", "pool")).collect();
     kb.insert_all(&base).unwrap();
     let stop = Arc::new(AtomicBool::new(false));
-    // Readers: the 200 base triples are always all there, whatever is being rebuilt.
+    // Readers: the 200 base triples and the whole learned graph are always there, whatever is
+    // being rebuilt or relearned.
     let readers: Vec<_> = (0..2)
         .map(|_| {
-            let (kb, stop) = (kb.clone(), stop.clone());
+            let (kb, stop, graph) = (kb.clone(), stop.clone(), graph.clone());
             std::thread::spawn(move || {
-                let cup = resolve_object(&a("Cup")).unwrap();
+                let pool = resolve_object(&a("pool")).unwrap();
                 let mut reads = 0u64;
                 while !stop.load(Ordering::SeqCst) {
-                    let n = kb.triples(None, None, Some(&cup)).unwrap().len();
-                    assert_eq!(n, 200, "a reader saw a partial store");
+                    assert_eq!(kb.triples(None, None, Some(&pool)).unwrap().len(), 200, "a reader saw a partial store");
+                    assert_eq!(learned_graph_size(&kb), graph, "a reader saw a partial model");
                     reads += 1;
                 }
                 reads
             })
         })
         .collect();
+    let learner = {
+        let kb = kb.clone();
+        std::thread::spawn(move || {
+            for _ in 0..5 {
+                kb.learn(&model()).unwrap(); // same training set: the same learned graph
+            }
+        })
+    };
     let per = 6_000u64;
     let writers: Vec<_> = (0..4)
         .map(|w| {
@@ -167,6 +184,7 @@ fn writers_and_readers_during_compactions() {
     for w in writers {
         w.join().unwrap();
     }
+    learner.join().unwrap();
     stop.store(true, Ordering::SeqCst);
     for r in readers {
         assert!(r.join().unwrap() > 0);
@@ -177,7 +195,8 @@ fn writers_and_readers_during_compactions() {
         let s = resolve_subject(&a(&format!("writer_{w}"))).unwrap();
         assert_eq!(kb.triples(Some(&s), None, None).unwrap().len() as u64, kept, "writer {w} lost a triple");
     }
-    assert_eq!(kb.len().unwrap() as u64, 200 + 4 * kept);
+    assert_eq!(learned_graph_size(&kb), graph);
+    assert!(matches!(kb.status(&model()).unwrap(), Status::Learned { .. }));
 }
 
 #[cfg(feature = "rocksdb")]

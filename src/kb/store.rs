@@ -104,6 +104,15 @@ struct Churn {
     done: AtomicU64,
 }
 
+/// Clears [`Churn::running`] when dropped.
+struct Running<'a>(&'a AtomicBool);
+
+impl Drop for Running<'_> {
+    fn drop(&mut self) {
+        self.0.store(false, Ordering::SeqCst);
+    }
+}
+
 /// What a write changed, for the compaction bookkeeping.
 #[derive(Clone, Copy, Debug, Default)]
 pub(crate) struct Changes {
@@ -200,17 +209,20 @@ impl Kb {
             f(&self.store())?
         };
         self.bump();
-        self.note(ch)?;
+        self.note(ch);
         Ok(out)
     }
 
-    fn note(&self, ch: Changes) -> Result<()> {
+    /// Counts a write's changes and compacts when due. A failed compaction (the in-memory store
+    /// does not fail in practice) keeps the old store, complete, and does not fail the write
+    /// that was done: it is logged, and the next removal tries again.
+    fn note(&self, ch: Changes) {
         let c = &self.churn;
         if ch.added > 0 {
             c.live.fetch_add(ch.added, Ordering::SeqCst);
         }
         if ch.removed == 0 {
-            return Ok(());
+            return;
         }
         let _ = c.live.fetch_update(Ordering::SeqCst, Ordering::SeqCst, |l| Some(l.saturating_sub(ch.removed)));
         let removed = c.removed.fetch_add(ch.removed, Ordering::SeqCst) + ch.removed;
@@ -218,11 +230,11 @@ impl Kb {
             && removed >= COMPACT_FLOOR.max(c.live.load(Ordering::SeqCst))
             && c.running.compare_exchange(false, true, Ordering::SeqCst, Ordering::SeqCst).is_ok()
         {
-            let r = self.compact();
-            c.running.store(false, Ordering::SeqCst);
-            r?;
+            let _running = Running(&c.running); // cleared even if the rebuild panics
+            if let Err(e) = self.compact() {
+                log::warn!("compacting the in-memory store failed (it is kept as it is): {e}");
+            }
         }
-        Ok(())
     }
 
     /// Rebuilds an in-memory store from its current quads, freeing what removed triples still
