@@ -92,3 +92,30 @@ fn help_lists_every_subcommand() {
         assert!(out.contains(s), "{out}");
     }
 }
+
+#[test]
+fn a_step_vector_file_clusters_as_its_segments_do() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = |x: &Path| x.to_str().unwrap().to_string();
+    let (segs, npy, bad) = (dir.path().join("s.jsonl"), dir.path().join("s.npy"), dir.path().join("bad.npy"));
+    write_segments(&segs, 40, 5);
+    let (code, out, err) = howmodels(&["steps", &p(&segs), "--out", &p(&npy)]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("160 segments, 99 step vectors each"), "{out}");
+    let cluster = |input: &Path, tag: &str| {
+        let (model, asg) = (dir.path().join(format!("{tag}.json")), dir.path().join(format!("{tag}.csv")));
+        let (code, out, err) = howmodels(&["cluster", &p(input), "--out", &p(&model), "--assignments", &p(&asg)]);
+        assert_eq!(code, 0, "{err}");
+        let clusters: Vec<String> = std::fs::read_to_string(&asg).unwrap().lines().skip(1).map(|l| l.split_once(',').unwrap().1.to_string()).collect();
+        (out.lines().next().unwrap().split("; model").next().unwrap().to_string(), clusters)
+    };
+    let (a, b) = (cluster(&segs, "from-segments"), cluster(&npy, "from-steps"));
+    assert_eq!(a, b);
+    assert!(a.0.contains("4 clusters"), "{}", a.0);
+    // A truncated file names itself and the row where it ends.
+    let bytes = std::fs::read(&npy).unwrap();
+    std::fs::write(&bad, &bytes[..bytes.len() - 10]).unwrap();
+    let (code, _, err) = howmodels(&["cluster", &p(&bad), "--out", &p(&dir.path().join("x.json"))]);
+    assert_eq!(code, 2);
+    assert!(err.contains("bad.npy") && err.contains("row 159: the file ends early"), "{err}");
+}

@@ -341,6 +341,17 @@ def cluster_rows(hm: Path, ds: DataSet, args, py: str) -> list[dict]:
         rows.append(dict(n=ds.n, tool="**howmodels cluster** (CLUSTERTRAJ, defaults)", k=k, wall=r.wall_s, fit=None, mib=r.peak_mib, ari=ari(ds.family, [cl[i] for i in ds.ids]), note=f"{outliers} outliers, reads JSON + preprocesses"))
     else:
         rows.append(dict(n=ds.n, tool="**howmodels cluster**", k="–", wall=r.wall_s, fit=None, mib=r.peak_mib, ari=None, note=r.status))
+    # The same CLUSTERTRAJ on the very array the peers get (their .npy of the step vectors):
+    # clustering against clustering, without the JSON reading and the preprocessing.
+    model_n, asg_n = work / f"model-npy-n{ds.n}.json", work / f"asg-npy-n{ds.n}.csv"
+    r = measure([str(hm), "cluster", str(ds.steps_npy), "--out", str(model_n), "--assignments", str(asg_n), "--seed", str(args.seed)], work, f"howmodels-npy-n{ds.n}", args.timeout, args.mem_limit_mib)
+    if r.ok:
+        m = re.search(r"(\d+) segments, (\d+) clusters, (\d+) outliers", r.stdout)
+        with open(asg_n) as f:
+            cl_rows = {int(row["id"]): row["cluster"] for row in csv.DictReader(f)}
+        rows.append(dict(n=ds.n, tool="**howmodels cluster** on the peers' .npy (CLUSTERTRAJ, defaults)", k=int(m.group(2)), wall=r.wall_s, fit=None, mib=r.peak_mib, ari=ari(ds.family, [cl_rows[i] for i in range(len(ds.ids))]), note=f"{m.group(3)} outliers, reads the step vectors"))
+    else:
+        rows.append(dict(n=ds.n, tool="**howmodels cluster** on the peers' .npy", k="–", wall=r.wall_s, fit=None, mib=r.peak_mib, ari=None, note=r.status))
     k_peer = k if k is not None else 4
     for name, (desc, max_n) in PEERS.items():
         if args.only and name not in args.only:

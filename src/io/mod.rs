@@ -5,6 +5,7 @@
 
 pub mod points;
 pub mod segments;
+pub mod steps;
 pub mod tum;
 
 use std::path::Path;

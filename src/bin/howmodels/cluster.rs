@@ -9,12 +9,14 @@ use howmodels::{ClusterParams, Error, Metric, Preprocess};
 use crate::common;
 
 /// CLUSTERTRAJ: builds the clustering tree of the segments in INPUT (a segments JSON Lines
-/// file, or a directory in the TUM Kitchen layout: episode subdirectories, or one episode, with
-/// poses.csv, labels.csv and objects.csv), writes it as JSON and, optionally, every segment's
-/// cluster as CSV.
+/// file; a directory in the TUM Kitchen layout: episode subdirectories, or one episode, with
+/// poses.csv, labels.csv and objects.csv; or a step-vector `.npy` array as `howmodels steps`
+/// writes it, rows named 0, 1, ...), writes it as JSON and, optionally, every segment's cluster
+/// as CSV.
 #[derive(clap::Args)]
 pub struct Args {
-    /// Segments file (JSON Lines) or TUM Kitchen directory.
+    /// Segments file (JSON Lines), TUM Kitchen directory, or step-vector file (`.npy`: already
+    /// preprocessed with the defaults; the preprocessing options do not apply to it).
     input: PathBuf,
     /// Where to write the model (JSON).
     #[arg(long)]
@@ -86,6 +88,14 @@ pub fn run(a: Args) -> howmodels::Result<()> {
             howmodels::io::tum::write_assignments(p, &segments, &c.assignments)?;
         }
         (c, segments.len())
+    } else if a.input.extension().is_some_and(|e| e == "npy") {
+        let c = cluster_steps_file(&a)?;
+        write_outputs(&a, &c)?;
+        if let Some(p) = &a.assignments {
+            common::write_assignments(p, &c.assignments)?;
+        }
+        let n = c.assignments.len();
+        (c, n)
     } else {
         // A segments file is read, parsed and preprocessed chunk by chunk (in parallel within a
         // chunk): only the step set is held, never the whole file or all raw segments.
@@ -108,6 +118,23 @@ pub fn run(a: Args) -> howmodels::Result<()> {
         (c, prepared.len())
     };
     summary(&a, &c, n)
+}
+
+/// CLUSTERTRAJ on a step-vector `.npy` file (rows already preprocessed as `howmodels steps`
+/// does with the defaults, so each trajectory ends at the origin; rows are named by index).
+fn cluster_steps_file(a: &Args) -> howmodels::Result<Clustering> {
+    let mut set: Option<howmodels::StepSet> = None;
+    howmodels::io::steps::for_each_row(&a.input, |_, row| {
+        set.get_or_insert_with(|| howmodels::StepSet::with_components(row.len())).push(row);
+        Ok(())
+    })?;
+    let set = set.expect("for_each_row reads at least one row");
+    let ids: Vec<String> = (0..set.len()).map(|i| i.to_string()).collect();
+    let last = vec![[0.0; 3]; set.len()];
+    let mut c = cluster_with_bar(set.len() as u64, |p| howmodels::cluster::cluster_steps_with_progress(&set, &ids, &last, &a.params(), p))?;
+    c.model.preprocess = Preprocess::default();
+    c.model.action = a.action.clone();
+    Ok(c)
 }
 
 /// Runs `f` under a progress bar of `n` trajectories and prints the warnings.

@@ -17,15 +17,31 @@ use rayon::prelude::*;
 pub struct Args {
     /// Segments file (JSON Lines).
     input: PathBuf,
-    /// Where to write the step vectors (CSV).
+    /// Where to write the step vectors: CSV, or with the extension `.npy` a NumPy float32 array
+    /// `(segments, 3 x 99)` in file order (what `howmodels cluster` reads back).
     #[arg(long)]
     out: PathBuf,
 }
 
 pub fn run(a: Args) -> howmodels::Result<()> {
-    let segments = howmodels::io::segments::read_segments(&a.input)?;
-    let rows = step_rows(&segments, &Preprocess::default())?;
-    write_rows(&a.out, &segments, &rows)?;
+    // Read and preprocessed chunk by chunk: only the step vectors are held.
+    let (mut ids, mut rows) = (Vec::new(), Vec::new());
+    howmodels::io::segments::for_each_chunk(&a.input, howmodels::io::segments::CHUNK_LINES, |chunk| {
+        let r = step_rows(&chunk, &Preprocess::default())?;
+        if let (Some(first), Some((s, got))) = (rows.first().map(Vec::len), chunk.iter().zip(&r).next()) {
+            if got.len() != first {
+                return Err(Error::Segment { id: s.id.clone(), message: format!("{} step vectors after preprocessing, the first segment has {first}", got.len()) });
+            }
+        }
+        ids.extend(chunk.into_iter().map(|s| s.id));
+        rows.extend(r);
+        Ok(())
+    })?;
+    if a.out.extension().is_some_and(|e| e == "npy") {
+        howmodels::io::steps::write_npy(&a.out, &rows)?;
+    } else {
+        write_rows(&a.out, &ids, &rows)?;
+    }
     let components = rows.first().map_or(0, Vec::len);
     crate::common::emit(&format!("{} segments, {components} step vectors each, written to {}\n", rows.len(), a.out.display()))
 }
@@ -48,7 +64,7 @@ pub fn step_rows(segments: &[Segment], preprocess: &Preprocess) -> howmodels::Re
 }
 
 /// Writes the CSV: a header, then `id` and the flattened step vectors of each segment.
-fn write_rows(path: &Path, segments: &[Segment], rows: &[Vec<[f64; 3]>]) -> howmodels::Result<()> {
+fn write_rows(path: &Path, ids: &[String], rows: &[Vec<[f64; 3]>]) -> howmodels::Result<()> {
     let io = |e: std::io::Error| Error::io(path, e);
     let f = std::fs::File::create(path).map_err(io)?;
     let mut w = std::io::BufWriter::new(f);
@@ -58,9 +74,9 @@ fn write_rows(path: &Path, segments: &[Segment], rows: &[Vec<[f64; 3]>]) -> howm
         header.push_str(&format!(",d{k}_x,d{k}_y,d{k}_z"));
     }
     writeln!(w, "{header}").map_err(io)?;
-    for (s, r) in segments.iter().zip(rows) {
+    for (id, r) in ids.iter().zip(rows) {
         // Ids come from JSON and may hold anything: quote them as CSV requires.
-        let mut line = csv_field(&s.id);
+        let mut line = csv_field(id);
         for d in r {
             for v in d {
                 line.push(',');
