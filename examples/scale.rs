@@ -1,7 +1,8 @@
-//! CLUSTERTRAJ at scale: `cargo run --release --example scale -- N [--exact-limit L]`.
+//! CLUSTERTRAJ at scale: `cargo run --release --example scale -- N`.
 //!
-//! Generates N labelled trajectories (four families, 100 points after preprocessing), clusters
-//! them and prints wall times, the peak resident memory (VmHWM) and the adjusted Rand index.
+//! Generates N labelled trajectories (four families, 100 points after preprocessing) in chunks,
+//! preprocessing each chunk into the step set, clusters them and prints wall times, the peak
+//! resident memory (VmHWM) next to the size of the trajectories and the adjusted Rand index.
 
 use std::time::Instant;
 
@@ -17,29 +18,49 @@ fn peak_rss_mib() -> f64 {
         / 1024.0
 }
 
+/// Trajectories generated (and preprocessed) at a time: the raw segments of the whole set are
+/// never held, so the peak memory is that of CLUSTERTRAJ on its step set.
+const CHUNK: usize = 10_000;
+
 fn main() {
     howmodels::logging::log_to_stderr();
     let args: Vec<String> = std::env::args().collect();
     let n: usize = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(10_000);
     let t0 = Instant::now();
-    let (segs, labels) = families(&ALL, n.div_ceil(4), n / 200, 1);
-    let gen = t0.elapsed();
-    let raw_bytes: usize = segs.iter().map(|s| s.points.len() * 3 * 8 * 3).sum();
-    let rss_data = peak_rss_mib();
+    let mut prepared = howmodels::cluster::Prepared::new(&Preprocess::default()).expect("default preprocessing");
+    let mut labels = Vec::with_capacity(n);
+    let mut raw_bytes = 0usize;
+    for (c, start) in (0..n).step_by(CHUNK).enumerate() {
+        let m = CHUNK.min(n - start);
+        // Four families, 0.5% glitched, a fresh seed per chunk; ids are made unique per chunk.
+        let (mut segs, l) = families(&ALL, m.div_ceil(4), m / 200, 1 + c as u64);
+        segs.truncate(m);
+        segs.iter_mut().for_each(|s| s.id = format!("c{c}-{}", s.id));
+        raw_bytes += segs.iter().map(|s| s.points.len() * 3 * 8 * 3).sum::<usize>();
+        labels.extend_from_slice(&l[..m]);
+        prepared.push(&segs[..1]).expect("preprocesses");
+        if c == 0 {
+            prepared.reserve(n - 1);
+        }
+        prepared.push(&segs[1..]).expect("preprocesses");
+    }
+    let prep = t0.elapsed();
+    let rss_prep = peak_rss_mib();
     let t1 = Instant::now();
-    let c = howmodels::cluster::cluster_traj(&segs, &ClusterParams::default(), &Preprocess::default()).expect("clusters");
+    let c = prepared.cluster(&ClusterParams::default(), &|_| {}).expect("clusters");
     let took = t1.elapsed();
     let got: Vec<usize> = c.assignments.iter().map(|a| a.cluster).collect();
+    let traj_mib = (n * 100 * 3 * 8) as f64 / 1048576.0;
     println!(
-        "n = {}: generate {:.2} s, cluster {:.2} s, {} clusters, ARI {:.3}, peak RSS {:.0} MiB (after generating {:.0} MiB; raw segments {:.0} MiB; 100-point f64 trajectories {:.0} MiB)",
-        segs.len(),
-        gen.as_secs_f64(),
+        "n = {n}: generate + preprocess {:.2} s, cluster {:.2} s, {} clusters, {} outliers, ARI {:.3}; peak RSS {:.0} MiB (after preprocessing {:.0} MiB); raw segments {:.0} MiB, 100-point f64 trajectories {traj_mib:.0} MiB, peak / trajectories {:.2}",
+        prep.as_secs_f64(),
         took.as_secs_f64(),
         c.model.n_clusters,
+        c.assignments.iter().filter(|a| a.outlier).count(),
         adjusted_rand_index(&got, &labels),
         peak_rss_mib(),
-        rss_data,
+        rss_prep,
         raw_bytes as f64 / 1048576.0,
-        (segs.len() * 100 * 3 * 8) as f64 / 1048576.0
+        peak_rss_mib() / traj_mib
     );
 }

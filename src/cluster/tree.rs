@@ -40,8 +40,10 @@ pub fn cluster_traj(segments: &[Segment], params: &ClusterParams, preprocess: &P
 pub fn cluster_traj_with_progress(segments: &[Segment], params: &ClusterParams, preprocess: &Preprocess, progress: Progress<'_>) -> Result<Clustering> {
     params.validate()?;
     let mut prepared = Prepared::new(preprocess)?;
-    for chunk in segments.chunks(PREPROCESS_CHUNK) {
-        prepared.push(chunk)?;
+    if let Some((first, rest)) = segments.split_first() {
+        prepared.push(std::slice::from_ref(first))?;
+        prepared.reserve(rest.len());
+        prepared.push(rest)?;
     }
     prepared.cluster(params, progress)
 }
@@ -67,6 +69,23 @@ impl Prepared {
     /// Preprocesses `segments` (in parallel) and adds them. Every trajectory must have as many
     /// points after preprocessing as the first one.
     pub fn push(&mut self, segments: &[Segment]) -> Result<()> {
+        for chunk in segments.chunks(PREPROCESS_CHUNK) {
+            self.push_chunk(chunk)?;
+        }
+        Ok(())
+    }
+
+    /// Makes room for `additional` more trajectories once their step count is known (after the
+    /// first push), so that the step set is not reallocated (and briefly held twice) as it grows.
+    pub fn reserve(&mut self, additional: usize) {
+        if let Some(set) = &mut self.set {
+            set.reserve(additional);
+        }
+        self.ids.reserve(additional);
+        self.last.reserve(additional);
+    }
+
+    fn push_chunk(&mut self, segments: &[Segment]) -> Result<()> {
         let trajs: Vec<Vec<Point>> = segments.par_iter().map(|s| self.preprocess.apply(s)).collect::<Result<_>>()?;
         for (seg, t) in segments.iter().zip(&trajs) {
             let set = self.set.get_or_insert_with(|| StepSet::with_components(t.len().saturating_sub(1)));

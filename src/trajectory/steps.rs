@@ -27,6 +27,11 @@ impl StepSet {
         StepSet { components, ..Default::default() }
     }
 
+    /// Makes room for `additional` more trajectories (no reallocation while they are pushed).
+    pub fn reserve(&mut self, additional: usize) {
+        self.data.reserve_exact(additional * self.components * 4);
+    }
+
     /// Builds the set from preprocessed trajectories of equal length (`components + 1` points).
     pub fn from_trajectories<'a>(trajs: impl IntoIterator<Item = &'a [Point]>, components: usize) -> Self {
         let mut set = StepSet::with_components(components);
