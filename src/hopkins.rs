@@ -195,17 +195,22 @@ impl<const K: usize> Knn for Tree<K> {
         let mut qa = [0.0; K];
         qa.copy_from_slice(q);
         let want = k + usize::from(skip.is_some());
-        let found = self.tree.nearest_n::<SquaredEuclidean>(&qa, NonZero::new(want).expect("k >= 1"));
+        // Unsorted (a binary heap inside kiddo: O(log k) per candidate, where the sorted
+        // collection shifts a vector); sorted here afterwards, so the sum is taken in the same
+        // ascending order as before and the index is bit for bit the same.
+        let found = self.tree.nearest_n_within::<SquaredEuclidean>(&qa, f64::INFINITY, NonZero::new(want).expect("k >= 1"), false);
+        let mut d: Vec<(f64, u64)> = found.into_iter().map(|nn| (nn.distance.max(0.0), nn.item)).collect();
+        d.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
         let mut sum = 0.0;
         let mut got = 0;
-        for nn in found {
-            if Some(nn.item as usize) == skip {
+        for (dist, item) in d {
+            if Some(item as usize) == skip {
                 continue;
             }
             if got == k {
                 break;
             }
-            sum += nn.distance.max(0.0).sqrt();
+            sum += dist.sqrt();
             got += 1;
         }
         sum / got.max(1) as f64
