@@ -228,9 +228,8 @@ struct Table {
 }
 
 impl Table {
-    fn read(path: &Path) -> Result<Table> {
-        let file = path.display().to_string();
-        let text = super::read_text(path, MAX_FILE_BYTES)?;
+    /// Parses the text of the CSV file `file` (its name, for errors).
+    fn parse(text: &str, file: String) -> Result<Table> {
         let mut rdr =
             csv::ReaderBuilder::new().has_headers(false).flexible(true).trim(csv::Trim::All).from_reader(text.as_bytes());
         let mut header: Option<Vec<String>> = None;
@@ -356,16 +355,39 @@ impl Table {
     }
 }
 
-/// Reads one episode directory (`poses.csv`, `labels.csv`, `objects.csv`).
+/// The text of one episode's three files, as [`parse_episode`] takes it (no disk access).
+#[derive(Clone, Copy, Debug)]
+pub struct EpisodeText<'a> {
+    /// `poses.csv`.
+    pub poses: &'a str,
+    /// `labels.csv`.
+    pub labels: &'a str,
+    /// `objects.csv`.
+    pub objects: &'a str,
+}
+
+/// Reads one episode directory (`poses.csv`, `labels.csv`, `objects.csv`): reads the three
+/// files ([`super::read_text`], at most [`MAX_FILE_BYTES`] each) and parses them with
+/// [`parse_episode`].
 pub fn read_episode(dir: &Path) -> Result<Episode> {
     let name = dir
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .or_else(|| dir.canonicalize().ok().and_then(|d| d.file_name().map(|n| n.to_string_lossy().into_owned())))
         .unwrap_or_else(|| dir.display().to_string());
-    let poses = Table::read(&dir.join("poses.csv"))?;
-    let labels = Table::read(&dir.join("labels.csv"))?;
-    let objects = Table::read(&dir.join("objects.csv"))?;
+    let read = |f: &str| super::read_text(&dir.join(f), MAX_FILE_BYTES);
+    let (poses, labels, objects) = (read("poses.csv")?, read("labels.csv")?, read("objects.csv")?);
+    parse_episode(&name, dir, EpisodeText { poses: &poses, labels: &labels, objects: &objects })
+}
+
+/// Parses one episode from the text of its three files. `name` becomes [`Episode::name`];
+/// `dir` is only used to name the files in errors (`<dir>/poses.csv:<line>: ...`).
+pub fn parse_episode(name: &str, dir: &Path, text: EpisodeText<'_>) -> Result<Episode> {
+    let file = |f: &str| dir.join(f).display().to_string();
+    let poses = Table::parse(text.poses, file("poses.csv"))?;
+    let labels = Table::parse(text.labels, file("labels.csv"))?;
+    let objects = Table::parse(text.objects, file("objects.csv"))?;
+    let name = name.to_string();
 
     // poses.csv
     let instances = poses.instances()?;
