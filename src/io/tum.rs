@@ -219,10 +219,37 @@ fn natural_key(s: &str) -> Vec<(u64, String)> {
     out
 }
 
+/// Line numbers of the records of a CSV text. The csv crate's own `Position::line` counts the
+/// blank lines it skips before a record, and CRLF line ends, wrongly; this counts `\n`s up to
+/// the record's first byte. Offsets are asked in increasing order, so the whole text is scanned
+/// once.
+struct LineCursor<'a> {
+    text: &'a [u8],
+    /// Byte offset counted up to, and the line it is on.
+    at: usize,
+    line: usize,
+}
+
+impl LineCursor<'_> {
+    /// The line of the record whose position is `byte` (the blank lines the reader skipped
+    /// before it, if the position includes them, are passed over).
+    fn line_of(&mut self, byte: usize) -> usize {
+        let mut b = byte.clamp(self.at, self.text.len());
+        while b < self.text.len() && matches!(self.text[b], b'\n' | b'\r') {
+            b += 1;
+        }
+        self.line += self.text[self.at..b].iter().filter(|&&c| c == b'\n').count();
+        self.at = b;
+        self.line
+    }
+}
+
 /// A CSV file read as rows of trimmed strings with its header; `file` is its path for errors.
 struct Table {
     file: String,
     header: Vec<String>,
+    /// Line of the header (blank lines may come before it).
+    header_line: usize,
     /// (line number, fields)
     rows: Vec<(usize, Vec<String>)>,
 }
@@ -230,27 +257,29 @@ struct Table {
 impl Table {
     /// Parses the text of the CSV file `file` (its name, for errors).
     fn parse(text: &str, file: String) -> Result<Table> {
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let mut rdr =
             csv::ReaderBuilder::new().has_headers(false).flexible(true).trim(csv::Trim::All).from_reader(text.as_bytes());
-        let mut header: Option<Vec<String>> = None;
+        let mut header: Option<(usize, Vec<String>)> = None;
         let mut rows = Vec::new();
         let mut rec = csv::StringRecord::new();
+        let mut lines = LineCursor { text: text.as_bytes(), at: 0, line: 1 };
         loop {
             let more = rdr.read_record(&mut rec).map_err(|e| {
-                let line = e.position().map_or(0, |p| p.line() as usize);
+                let line = e.position().map_or(lines.line, |p| lines.line_of(p.byte() as usize));
                 Error::parse(&file, line, e.to_string())
             })?;
             if !more {
                 break;
             }
-            let line = rec.position().map_or(0, |p| p.line() as usize);
+            let line = rec.position().map_or(lines.line, |p| lines.line_of(p.byte() as usize));
             if rec.len() == 1 && rec[0].is_empty() {
                 continue;
             }
             let fields: Vec<String> = rec.iter().map(str::to_string).collect();
             match &header {
-                None => header = Some(fields),
-                Some(h) => {
+                None => header = Some((line, fields)),
+                Some((_, h)) => {
                     if fields.len() != h.len() {
                         return Err(Error::parse(&file, line, format!("{} fields, the header has {}", fields.len(), h.len())));
                     }
@@ -258,16 +287,19 @@ impl Table {
                 }
             }
         }
-        let Some(header) = header else {
+        let Some((header_line, header)) = header else {
             return Err(Error::parse(&file, 1, "empty file, expected a header"));
         };
-        if let Some((i, dup)) = header.iter().enumerate().find(|(i, h)| header[..*i].contains(h)) {
-            return Err(Error::parse(&file, 1, format!("header: column `{dup}` appears twice (column {})", i + 1)));
+        // A set, not a scan of the columns before each one: a header of many columns must not
+        // take quadratic time.
+        let mut seen = std::collections::HashSet::with_capacity(header.len());
+        if let Some((i, dup)) = header.iter().enumerate().find(|(_, h)| !seen.insert(h.as_str())) {
+            return Err(Error::parse(&file, header_line, format!("header: column `{dup}` appears twice (column {})", i + 1)));
         }
         if rows.is_empty() {
-            return Err(Error::parse(&file, 2, "no data rows after the header"));
+            return Err(Error::parse(&file, header_line + 1, "no data rows after the header"));
         }
-        Ok(Table { file, header, rows })
+        Ok(Table { file, header, header_line, rows })
     }
 
     /// Index of a needed column, or an error naming it.
@@ -275,7 +307,7 @@ impl Table {
         self.header
             .iter()
             .position(|h| h == name)
-            .ok_or_else(|| Error::parse(&self.file, 1, format!("header: no column `{name}`{what}")))
+            .ok_or_else(|| Error::parse(&self.file, self.header_line, format!("header: no column `{name}`{what}")))
     }
 
     fn number(&self, line: usize, row: &[String], col: usize) -> Result<f64> {
@@ -400,7 +432,11 @@ pub fn parse_episode(name: &str, dir: &Path, text: EpisodeText<'_>) -> Result<Ep
             (x, y, z) if NEEDED_JOINTS.contains(&j) || x.is_some() || y.is_some() || z.is_some() => {
                 let missing = [("X", x), ("Y", y), ("Z", z)].iter().find(|(_, c)| c.is_none()).map_or("X", |m| m.0);
                 let what = if NEEDED_JOINTS.contains(&j) { "needed" } else { "incomplete" };
-                return Err(Error::parse(&poses.file, 1, format!("header: no column `{j}{missing}` ({what} joint {j})")));
+                return Err(Error::parse(
+                    &poses.file,
+                    poses.header_line,
+                    format!("header: no column `{j}{missing}` ({what} joint {j})"),
+                ));
             }
             _ => {}
         }
@@ -495,17 +531,18 @@ fn runs(labels: &[&'static str]) -> Vec<(usize, usize)> {
     out
 }
 
-/// The most frequent object of the frames; ties go to the object seen first.
+/// The most frequent object of the frames; ties go to the object seen first. Linear in the
+/// number of frames however many distinct objects there are.
 fn main_object(objs: &[Option<String>]) -> Option<String> {
-    let mut counts: Vec<(&str, usize)> = Vec::new();
-    for o in objs.iter().flatten() {
-        match counts.iter_mut().find(|(n, _)| n == o) {
-            Some(c) => c.1 += 1,
-            None => counts.push((o, 1)),
+    // object -> (count, first frame)
+    let mut counts: std::collections::HashMap<&str, (usize, usize)> = std::collections::HashMap::new();
+    for (i, o) in objs.iter().enumerate() {
+        if let Some(o) = o {
+            counts.entry(o.as_str()).or_insert((0, i)).0 += 1;
         }
     }
-    let best = counts.iter().map(|c| c.1).max()?;
-    counts.iter().find(|c| c.1 == best).map(|c| c.0.to_string())
+    let (name, _) = counts.into_iter().max_by(|a, b| a.1 .0.cmp(&b.1 .0).then(b.1 .1.cmp(&a.1 .1)))?;
+    Some(name.to_string())
 }
 
 /// Cuts an episode into segments, one per maximal label run of each hand (left hand first).
@@ -605,5 +642,49 @@ mod tests {
         let o = |s: &str| Some(s.to_string());
         assert_eq!(main_object(&[None, o("Cup"), o("Plate"), o("Plate"), o("Cup")]), Some("Cup".into()));
         assert_eq!(main_object(&[None, None]), None);
+    }
+
+    #[test]
+    fn many_distinct_objects_take_linear_time() {
+        // 200,000 frames each with its own object: a quadratic count took minutes.
+        let objs: Vec<Option<String>> = (0..200_000).map(|i| Some(format!("O{i}"))).collect();
+        let t = std::time::Instant::now();
+        assert_eq!(main_object(&objs), Some("O0".into()));
+        assert!(t.elapsed().as_secs() < 5, "{:?}", t.elapsed());
+    }
+
+    #[test]
+    fn a_wide_header_takes_linear_time_and_duplicates_are_found() {
+        // 200,000 distinct columns: the duplicate check compared each with all before it.
+        let n = 200_000;
+        let header: Vec<String> = (0..n).map(|i| format!("c{i}")).collect();
+        let text = format!("{}\n{}\n", header.join(","), vec!["1"; n].join(","));
+        let t = std::time::Instant::now();
+        let table = Table::parse(&text, "w.csv".into()).unwrap();
+        assert!(t.elapsed().as_secs() < 5, "{:?}", t.elapsed());
+        assert_eq!(table.header.len(), n);
+        let e = Table::parse("a,b,a\n1,2,3\n", "d.csv".into()).err().unwrap().to_string();
+        assert_eq!(e, "d.csv:1: header: column `a` appears twice (column 3)");
+    }
+
+    #[test]
+    fn header_errors_name_the_header_line_after_blank_lines_and_a_bom() {
+        let e = Table::parse("\u{feff}\n\ninstance,instance\n1,2\n", "b.csv".into()).err().unwrap().to_string();
+        assert_eq!(e, "b.csv:3: header: column `instance` appears twice (column 2)");
+        let e = Table::parse("\n\ninstance,time\n", "b.csv".into()).err().unwrap().to_string();
+        assert_eq!(e, "b.csv:4: no data rows after the header");
+        let t = Table::parse("\u{feff}instance,x\n1,2\n", "b.csv".into()).unwrap();
+        assert_eq!(t.header, ["instance", "x"]);
+        assert_eq!(t.col("time", "").err().unwrap().to_string(), "b.csv:1: header: no column `time`");
+    }
+
+    #[test]
+    fn row_errors_name_the_row_line_after_blank_lines_crlf_and_quoted_newlines() {
+        let e = |text: &str| Table::parse(text, "r.csv".into()).err().unwrap().to_string();
+        assert_eq!(e("h,x\n1,2\n\n\n3\n"), "r.csv:5: 1 fields, the header has 2");
+        assert_eq!(e("h,x\r\n1,2\r\n\r\n3\r\n"), "r.csv:4: 1 fields, the header has 2");
+        assert_eq!(e("h,x\n1,2\n\"a\nb\",2\n3\n"), "r.csv:5: 1 fields, the header has 2");
+        let t = Table::parse("h,x\n\n1,2\r\n  \n3,4", "r.csv".into()).unwrap();
+        assert_eq!(t.rows.iter().map(|r| r.0).collect::<Vec<_>>(), [3, 5]);
     }
 }
