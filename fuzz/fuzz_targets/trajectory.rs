@@ -1,11 +1,9 @@
-//! The trajectory literal (`kb::owl::parse_trajectory`, and the store's reader in `kb::compat`)
-//! on arbitrary text: errors, never panics.
+//! The trajectory literal readers on arbitrary text (see `fuzz/entries.rs`, `entries::trajectory`).
 #![no_main]
-use libfuzzer_sys::fuzz_target;
 
-fuzz_target!(|data: &[u8]| {
-    if let Ok(text) = std::str::from_utf8(data) {
-        let _ = howmodels::kb::owl::parse_trajectory(text);
-        let _ = howmodels::kb::compat::parse_trajectory(text);
-    }
+#[path = "../entries.rs"]
+mod entries;
+
+libfuzzer_sys::fuzz_target!(|data: &[u8]| {
+    let _ = entries::trajectory(data);
 });
