@@ -39,9 +39,12 @@ pub const TARGETS: [(&str, fn(&[u8]) -> Outcome); 6] = [
     ("tum", tum),
 ];
 
-/// Number of lines of `text` (a final line without `\n` counts).
+/// Number of lines of `text` as a CSV reader sees them: a line ends at `\n`, `\r\n` or a
+/// lone `\r` (a final line without an end counts). An upper bound for every reader's count.
 fn lines(text: &str) -> usize {
-    text.lines().count().max(1)
+    let b = text.as_bytes();
+    let ends = b.iter().enumerate().filter(|&(i, &c)| c == b'\n' || (c == b'\r' && b.get(i + 1) != Some(&b'\n'))).count();
+    ends + 1
 }
 
 /// Asserts that `e` is a parse error of `file` at a line of `text` (or just after its last

@@ -15,8 +15,10 @@
 # tests/bad_inputs/{segments,points,model} and, for tum, every episode directory of
 # tests/bad_inputs/tum and fuzz/seeds/tum made into one input each (poses.csv NUL labels.csv
 # NUL objects.csv, see fuzz/entries.rs). They are assembled under
-# fuzz/target/seeds/<target>. Minimization merges corpus + seeds into the smallest set with
-# the same coverage (libFuzzer -merge=1, what `cargo fuzz cmin` does), replacing the corpus.
+# fuzz/target/seeds/<target> (seeds over 16 KB are left out). Minimization merges corpus +
+# seeds into a small set with the same edge coverage (libFuzzer -set_cover_merge=1
+# -use_counters=0: like `cargo fuzz cmin`, but hit counts are not kept apart, which keeps the
+# committed corpus a few hundred KB), replacing the corpus.
 #
 # Prints one line per target: its executions and whether it found a crash, a timeout (-timeout
 # 10 s per input) or an out-of-memory (-rss_limit_mb / -malloc_limit_mb 2048); the input that
@@ -31,7 +33,7 @@ while [ $# -gt 0 ]; do
     case $1 in
         --debug) mode=debug; shift ;;
         --no-cmin) cmin=0; shift ;;
-        -h|--help) sed -n '2,26p' "$0"; exit 0 ;;
+        -h|--help) sed -n '2,28p' "$0"; exit 0 ;;
         --*) echo "run.sh: unknown option $1" >&2; exit 2 ;;
         *) break ;;
     esac
@@ -77,6 +79,9 @@ for t in $targets; do
         *) echo "run.sh: unknown target $t" >&2; exit 2 ;;
     esac
     [ $t = tum ] || cp seeds/$t/* "$seeds/" 2>/dev/null
+    # Big seeds (the 60-70 KB models of tests/bad_inputs/model) only slow the fuzzer down and
+    # bloat the corpus; tests/bad_inputs.rs tests them.
+    find "$seeds" -type f -size +16k -delete
     before=$(ls "artifacts/$t" | wc -l)
     log="fuzz-$t$suffix.log"
     # shellcheck disable=SC2086
@@ -88,13 +93,13 @@ for t in $targets; do
         result="FAILED: ${found:-no artifact, see $log}"
         status=1
     fi
-    execs=$(grep -o 'Done [0-9]* runs' "$log" | grep -o '[0-9]*' | tail -1)
-    [ -n "$execs" ] || execs=$(grep -o '^#[0-9]*' "$log" | tail -1 | tr -d '#')
+    execs=$(grep -ao 'Done [0-9]* runs' "$log" | grep -o '[0-9]*' | tail -1)
+    [ -n "$execs" ] || execs=$(grep -ao '^#[0-9]*' "$log" | tail -1 | tr -d '#')
     if [ $cmin = 1 ]; then
         new="target/cmin/$t"
         rm -rf "$new" && mkdir -p "$new"
         # shellcheck disable=SC2086
-        if cargo fuzz run $flags "$t" "$new" "corpus/$t" "$seeds" -- -merge=1 -timeout=10 \
+        if cargo fuzz run $flags "$t" "$new" "corpus/$t" "$seeds" -- -set_cover_merge=1 -use_counters=0 -timeout=10 \
             -rss_limit_mb=2048 -malloc_limit_mb=2048 >"fuzz-$t$suffix-cmin.log" 2>&1; then
             rm -rf "corpus/$t" && mv "$new" "corpus/$t"
         else

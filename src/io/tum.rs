@@ -460,6 +460,18 @@ pub fn parse_episode(name: &str, dir: &Path, text: EpisodeText<'_>) -> Result<Ep
     let frame_rate = frame_rate(&times).ok_or_else(|| {
         Error::parse(&poses.file, poses.rows[0].0, "column time: at least 2 frames are needed to derive the frame rate")
     })?;
+    // Finite times can still be too far apart (the interval overflows: rate 0) or too close
+    // (a subnormal interval: rate infinite).
+    if !(frame_rate.is_finite() && frame_rate > 0.0) {
+        return Err(Error::parse(
+            &poses.file,
+            poses.rows[0].0,
+            format!(
+                "column time: the median frame interval gives a frame rate of {frame_rate} Hz (times too {})",
+                if frame_rate > 0.0 { "close together" } else { "far apart" }
+            ),
+        ));
+    }
 
     // labels.csv
     let linst = labels.instances()?;
@@ -676,6 +688,23 @@ mod tests {
         let t = Table::parse("\u{feff}instance,x\n1,2\n", "b.csv".into()).unwrap();
         assert_eq!(t.header, ["instance", "x"]);
         assert_eq!(t.col("time", "").err().unwrap().to_string(), "b.csv:1: header: no column `time`");
+    }
+
+    #[test]
+    fn times_too_close_together_give_no_frame_rate() {
+        let head = "instance,time,HALX,HALY,HALZ,HARX,HARY,HARZ,SBLX,SBLY,SBLZ,SBRX,SBRY,SBRZ\n";
+        let row = |i: i64, t: &str| format!("{i},{t},0,0,0,0,0,0,0,0,0,0,0,0\n");
+        let poses = format!("{head}{}{}", row(1, "0"), row(2, "5e-324"));
+        let labels = "instance,lefthand,righthand,trunk\n1,,,\n2,,,\n";
+        let objects = "instance,lefthand,righthand\n1,,\n2,,\n";
+        let e = parse_episode("e", Path::new("e"), EpisodeText { poses: &poses, labels, objects }).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "e/poses.csv:2: column time: the median frame interval gives a frame rate of inf Hz (times too close together)"
+        );
+        let poses = format!("{head}{}{}", row(1, "0"), row(2, "0.04"));
+        let ep = parse_episode("e", Path::new("e"), EpisodeText { poses: &poses, labels, objects }).unwrap();
+        assert!((ep.frame_rate - 25.0).abs() < 1e-9);
     }
 
     #[test]
