@@ -11,7 +11,8 @@
 #   --no-cmin   keep what the fuzzer added to fuzz/corpus/<target> as it is (no minimization).
 #   TARGET...   some of: segments points trajectory names model_json tum (default: all).
 #
-# Seeds (read, never written): small valid inputs in fuzz/seeds/<target>, the bad-input corpus
+# Seeds (read, never written): small valid inputs in fuzz/seeds/<target>, the inputs of fixed
+# crashes in fuzz/regressions/<target> (replayed by tests/fuzz_corpus.rs), the bad-input corpus
 # tests/bad_inputs/{segments,points,model} and, for tum, every episode directory of
 # tests/bad_inputs/tum and fuzz/seeds/tum made into one input each (poses.csv NUL labels.csv
 # NUL objects.csv, see fuzz/entries.rs). They are assembled under
@@ -33,7 +34,7 @@ while [ $# -gt 0 ]; do
     case $1 in
         --debug) mode=debug; shift ;;
         --no-cmin) cmin=0; shift ;;
-        -h|--help) sed -n '2,28p' "$0"; exit 0 ;;
+        -h|--help) sed -n '2,29p' "$0"; exit 0 ;;
         --*) echo "run.sh: unknown option $1" >&2; exit 2 ;;
         *) break ;;
     esac
@@ -79,6 +80,7 @@ for t in $targets; do
         *) echo "run.sh: unknown target $t" >&2; exit 2 ;;
     esac
     [ $t = tum ] || cp seeds/$t/* "$seeds/" 2>/dev/null
+    cp regressions/$t/* "$seeds/" 2>/dev/null
     # Big seeds (the 60-70 KB models of tests/bad_inputs/model) only slow the fuzzer down and
     # bloat the corpus; tests/bad_inputs.rs tests them.
     find "$seeds" -type f -size +16k -delete

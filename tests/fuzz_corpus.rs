@@ -1,6 +1,7 @@
-//! Replays the fuzzers' corpus (`fuzz/corpus/<target>/`, minimized and committed) and any crash
-//! artifacts of a local fuzz run (`fuzz/artifacts/<target>/`, not committed) through the fuzz
-//! targets' own entry points (`fuzz/entries.rs`): no input may panic, and every input either
+//! Replays the fuzzers' corpus (`fuzz/corpus/<target>/`, minimized and committed), the inputs of
+//! fixed fuzzer crashes (`fuzz/regressions/<target>/`, committed) and any crash artifacts of a
+//! local fuzz run (`fuzz/artifacts/<target>/`, not committed) through the fuzz targets' own
+//! entry points (`fuzz/entries.rs`): no input may panic, and every input either
 //! parses or is rejected with an error naming its place (file and line, or the field / term;
 //! the entry points assert it). `fuzz/run.sh` refreshes the corpus.
 
@@ -55,12 +56,17 @@ fn corpus_replays_without_panics_and_with_located_errors() {
         assert!(parsed + rejected > 0, "fuzz/corpus/{target} is empty or missing (run fuzz/run.sh)");
     }
     // The corpus holds accepted inputs too (else the targets' invariants on accepted input
-    // would go untested), except for the targets whose accepted input is rare.
+    // would go untested here): fuzz/seeds has a valid input for every target.
     for (target, parsed, ..) in &counts {
-        if ["segments", "points", "trajectory", "names", "tum"].contains(target) {
-            assert!(*parsed > 0, "fuzz/corpus/{target} has no accepted input");
-        }
+        assert!(*parsed > 0, "fuzz/corpus/{target} has no accepted input");
     }
+}
+
+#[test]
+fn fixed_crashes_replay_without_panics() {
+    let counts = replay("regressions");
+    let total: usize = counts.iter().map(|c| c.1 + c.2 + c.3).sum();
+    assert!(total > 0, "fuzz/regressions is empty");
 }
 
 #[test]
