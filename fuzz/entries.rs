@@ -29,8 +29,11 @@ pub enum Outcome {
     Rejected(String),
 }
 
+/// An entry point: the raw fuzz input in, what became of it out.
+pub type Entry = fn(&[u8]) -> Outcome;
+
 /// The target names, as in `fuzz/Cargo.toml`, with their entry points.
-pub const TARGETS: [(&str, fn(&[u8]) -> Outcome); 6] = [
+pub const TARGETS: [(&str, Entry); 6] = [
     ("segments", segments),
     ("points", points),
     ("trajectory", trajectory),
