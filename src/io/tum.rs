@@ -24,6 +24,9 @@
 //!
 //! Every error names the file (its path contains the episode directory), the line and the
 //! column or value at fault.
+//!
+//! [`read_episode`] reads one directory and hands the three texts to [`parse_episode`], which
+//! does all the parsing without touching the disk (the `tum` fuzz target calls it directly).
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
