@@ -42,3 +42,34 @@ pub fn json_message(e: &serde_json::Error) -> String {
         None => s,
     }
 }
+
+/// Line numbers of the records of a CSV text. The csv crate's own `Position::line` counts the
+/// blank lines it skips before a record, and CRLF line ends, wrongly; this counts `\n`s up to
+/// the record's first byte. Offsets are asked in increasing order, so the whole text is scanned
+/// once.
+pub(crate) struct LineCursor<'a> {
+    text: &'a [u8],
+    /// Byte offset counted up to, and the line it is on.
+    at: usize,
+    line: usize,
+}
+
+impl<'a> LineCursor<'a> {
+    /// A cursor at the start of `text` (line 1).
+    pub(crate) fn new(text: &'a [u8]) -> Self {
+        LineCursor { text, at: 0, line: 1 }
+    }
+
+
+    /// The line of the record whose position is `byte` (the blank lines the reader skipped
+    /// before it, if the position includes them, are passed over).
+    pub(crate) fn line_of(&mut self, byte: usize) -> usize {
+        let mut b = byte.clamp(self.at, self.text.len());
+        while b < self.text.len() && matches!(self.text[b], b'\n' | b'\r') {
+            b += 1;
+        }
+        self.line += self.text[self.at..b].iter().filter(|&&c| c == b'\n').count();
+        self.at = b;
+        self.line
+    }
+}

@@ -24,9 +24,15 @@ pub fn parse_points(text: &str, file: &str) -> Result<(Vec<f64>, usize)> {
     let mut values = Vec::new();
     let mut dim = 0usize;
     let mut rows = 0usize;
+    // Lines counted from the records' byte offsets (blank lines and quoted line breaks before a
+    // record count; the csv crate's own line numbers do not).
+    let mut lines = super::LineCursor::new(text.as_bytes());
     for (i, rec) in rdr.records().enumerate() {
-        let line = i + 1;
-        let rec = rec.map_err(|e| Error::parse(file, line, e.to_string()))?;
+        let rec = rec.map_err(|e| {
+            let line = e.position().map_or(i + 1, |p| lines.line_of(p.byte() as usize));
+            Error::parse(file, line, e.to_string())
+        })?;
+        let line = rec.position().map_or(i + 1, |p| lines.line_of(p.byte() as usize));
         if rec.iter().all(|f| f.is_empty()) {
             continue;
         }
@@ -67,6 +73,14 @@ mod tests {
     fn header_and_rows() {
         let (v, d) = parse_points("x,y\n1,2\n3,4\n", "p.csv").unwrap();
         assert_eq!((v, d), (vec![1.0, 2.0, 3.0, 4.0], 2));
+    }
+
+    #[test]
+    fn errors_name_the_true_line_after_blank_lines() {
+        let e = parse_points("x,y\n\n\n1,a\n", "p.csv").unwrap_err().to_string();
+        assert!(e.starts_with("p.csv:4:"), "{e}");
+        let e = parse_points("1,2\n\"3\n\",4\n5,b\n", "p.csv").unwrap_err().to_string();
+        assert!(e.starts_with("p.csv:4:"), "{e}");
     }
 
     #[test]

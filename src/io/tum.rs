@@ -222,31 +222,6 @@ fn natural_key(s: &str) -> Vec<(u64, String)> {
     out
 }
 
-/// Line numbers of the records of a CSV text. The csv crate's own `Position::line` counts the
-/// blank lines it skips before a record, and CRLF line ends, wrongly; this counts `\n`s up to
-/// the record's first byte. Offsets are asked in increasing order, so the whole text is scanned
-/// once.
-struct LineCursor<'a> {
-    text: &'a [u8],
-    /// Byte offset counted up to, and the line it is on.
-    at: usize,
-    line: usize,
-}
-
-impl LineCursor<'_> {
-    /// The line of the record whose position is `byte` (the blank lines the reader skipped
-    /// before it, if the position includes them, are passed over).
-    fn line_of(&mut self, byte: usize) -> usize {
-        let mut b = byte.clamp(self.at, self.text.len());
-        while b < self.text.len() && matches!(self.text[b], b'\n' | b'\r') {
-            b += 1;
-        }
-        self.line += self.text[self.at..b].iter().filter(|&&c| c == b'\n').count();
-        self.at = b;
-        self.line
-    }
-}
-
 /// A CSV file read as rows of trimmed strings with its header; `file` is its path for errors.
 struct Table {
     file: String,
@@ -266,7 +241,7 @@ impl Table {
         let mut header: Option<(usize, Vec<String>)> = None;
         let mut rows = Vec::new();
         let mut rec = csv::StringRecord::new();
-        let mut lines = LineCursor { text: text.as_bytes(), at: 0, line: 1 };
+        let mut lines = super::LineCursor::new(text.as_bytes());
         loop {
             let more = rdr.read_record(&mut rec).map_err(|e| {
                 let line = e.position().map_or(lines.line, |p| lines.line_of(p.byte() as usize));
