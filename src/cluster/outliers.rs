@@ -51,7 +51,8 @@ pub struct Scan {
 /// the threshold are then re-estimated from all `refs` references and decided on that. The
 /// others are decided with an error probability of about 0.1 % each, as sure as the full
 /// sample would decide the borderline ones; the work drops from `n refs` distances to about
-/// `n refs / 4` plus the borderline rows.
+/// `n refs / 4` plus the borderline rows. Where the spread of the row means is smaller than
+/// the estimates' noise (so the threshold itself is uncertain), every row gets all `refs`.
 pub fn scan(set: &StepSet, members: &[usize], metric: Metric, exact_limit: usize, refs: usize, sigma: f64, min_n: usize, seed: u64) -> Scan {
     let n = members.len();
     if n <= exact_limit || n < 2 {
@@ -63,20 +64,40 @@ pub fn scan(set: &StepSet, members: &[usize], metric: Metric, exact_limit: usize
     let rows: Vec<usize> = (0..n).collect();
     let (mut sums, cols) = row_sums(set, members, metric, &rows, &all[..first]);
     let cohesion = sampled_cohesion(&cols, n);
+    let (mut mean, mut sd, noise) = spread(&sums);
+    let mut refined = 0;
+    if sd * sd < noise && first < all.len() {
+        // The row means hardly differ compared with the noise of their estimates (e.g. two
+        // equally tight families: everyone is as far from the node on average): the spread is
+        // not known well enough to place the threshold. Every row gets the full sample.
+        extend_rows(set, members, metric, &rows, &mut sums, &all[first..]);
+        (mean, sd, _) = spread(&sums);
+        refined = n;
+    }
     let x: Vec<f64> = sums.iter().map(RowSums::mean).collect();
-    let mean = x.iter().sum::<f64>() / n as f64;
-    let raw_var = x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n as f64;
-    let noise = sums.iter().map(RowSums::variance_of_mean).sum::<f64>() / n as f64;
-    let sd = (raw_var - noise).max(0.0).sqrt();
     if n < min_n.max(3) || sd <= 1e-12 {
-        return Scan { outliers: Vec::new(), x, cohesion, refined: 0 };
+        return Scan { outliers: Vec::new(), x, cohesion, refined };
     }
     let threshold = mean + sigma * sd;
-    let borderline: Vec<usize> = (0..n).filter(|&k| (x[k] - threshold).abs() < 3.0 * sums[k].variance_of_mean().sqrt()).collect();
-    extend_rows(set, members, metric, &borderline, &mut sums, &all[first..]);
+    if refined == 0 {
+        let borderline: Vec<usize> = (0..n).filter(|&k| (x[k] - threshold).abs() < 3.0 * sums[k].variance_of_mean().sqrt()).collect();
+        extend_rows(set, members, metric, &borderline, &mut sums, &all[first..]);
+        refined = borderline.len();
+    }
     let x: Vec<f64> = sums.iter().map(RowSums::mean).collect();
     let out = (0..n).filter(|&k| x[k] > threshold).collect();
-    Scan { outliers: out, x, cohesion, refined: borderline.len() }
+    Scan { outliers: out, x, cohesion, refined }
+}
+
+/// The mean and the standard deviation of the estimated row means, the variance with the
+/// estimates' own mean squared standard error (returned third) subtracted.
+fn spread(sums: &[RowSums]) -> (f64, f64, f64) {
+    let n = sums.len() as f64;
+    let x: Vec<f64> = sums.iter().map(RowSums::mean).collect();
+    let mean = x.iter().sum::<f64>() / n;
+    let raw_var = x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n;
+    let noise = sums.iter().map(RowSums::variance_of_mean).sum::<f64>() / n;
+    (mean, (raw_var - noise).max(0.0).sqrt(), noise)
 }
 
 #[cfg(test)]
