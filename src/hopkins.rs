@@ -148,7 +148,7 @@ pub fn hopkins_components(set: &StepSet, members: &[usize], params: &HopkinsPara
             let data: Vec<f64> =
                 chosen.iter().flat_map(|&i| set.step(i, k)).map(f64::from).collect();
             let mut rng = ChaCha8Rng::seed_from_u64(mix(seed, k as u64));
-            with_knn(&data, 3, |knn| index_with(knn, &data, 3, params, &mut rng))
+            with_knn_f32(&data, |knn| index_with(knn, &data, 3, params, &mut rng))
         })
         .collect()
 }
@@ -186,20 +186,27 @@ impl Knn for Brute<'_> {
     }
 }
 
-struct Tree<const K: usize> {
-    tree: ImmutableKdTree<f64, K>,
+/// A k-d tree over the points in `A` (`f64`, or `f32` for step vectors, which are stored in
+/// `f32` anyway: half the memory traffic per candidate); distances are summed in `f64`.
+struct Tree<A: kiddo::float::kdtree::Axis, const K: usize> {
+    tree: ImmutableKdTree<A, K>,
 }
 
-impl<const K: usize> Knn for Tree<K> {
+impl<A, const K: usize> Knn for Tree<A, K>
+where
+    A: kiddo::float::kdtree::Axis + kiddo::float_leaf_slice::leaf_slice::LeafSliceFloat<u64> + kiddo::float_leaf_slice::leaf_slice::LeafSliceFloatChunk<u64, K> + Into<f64> + FromF64,
+{
     fn mean_knn(&self, q: &[f64], k: usize, skip: Option<usize>) -> f64 {
-        let mut qa = [0.0; K];
-        qa.copy_from_slice(q);
+        let mut qa = [A::zero(); K];
+        for (a, &v) in qa.iter_mut().zip(q) {
+            *a = A::from_f64(v);
+        }
         let want = k + usize::from(skip.is_some());
         // Unsorted (a binary heap inside kiddo: O(log k) per candidate, where the sorted
-        // collection shifts a vector); sorted here afterwards, so the sum is taken in the same
-        // ascending order as before and the index is bit for bit the same.
-        let found = self.tree.nearest_n_within::<SquaredEuclidean>(&qa, f64::INFINITY, NonZero::new(want).expect("k >= 1"), false);
-        let mut d: Vec<(f64, u64)> = found.into_iter().map(|nn| (nn.distance.max(0.0), nn.item)).collect();
+        // collection shifts a vector); sorted here afterwards, so the sum is taken in ascending
+        // order, whatever order kiddo returns them in.
+        let found = self.tree.nearest_n_within::<SquaredEuclidean>(&qa, A::infinity(), NonZero::new(want).expect("k >= 1"), false);
+        let mut d: Vec<(f64, u64)> = found.into_iter().map(|nn| (nn.distance.into().max(0.0), nn.item)).collect();
         d.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
         let mut sum = 0.0;
         let mut got = 0;
@@ -217,6 +224,32 @@ impl<const K: usize> Knn for Tree<K> {
     }
 }
 
+/// A query coordinate in the tree's precision.
+trait FromF64 {
+    fn from_f64(v: f64) -> Self;
+}
+
+impl FromF64 for f64 {
+    fn from_f64(v: f64) -> Self {
+        v
+    }
+}
+
+impl FromF64 for f32 {
+    fn from_f64(v: f64) -> Self {
+        v as f32
+    }
+}
+
+/// [`with_knn`] for 3-D step vectors, with an `f32` tree.
+fn with_knn_f32<R>(data: &[f64], f: impl FnOnce(&dyn Knn) -> R) -> R {
+    if data.len() / 3 <= 64 {
+        return f(&Brute { data, dim: 3 });
+    }
+    let pts: Vec<[f32; 3]> = data.chunks_exact(3).map(|c| [c[0] as f32, c[1] as f32, c[2] as f32]).collect();
+    f(&Tree::<f32, 3> { tree: ImmutableKdTree::new_from_slice(&pts) })
+}
+
 /// Runs `f` with the best neighbour index for the data: a k-d tree (kiddo) for dimensions 1-8
 /// and more than 64 points, brute force otherwise.
 fn with_knn<R>(data: &[f64], dim: usize, f: impl FnOnce(&dyn Knn) -> R) -> R {
@@ -224,7 +257,7 @@ fn with_knn<R>(data: &[f64], dim: usize, f: impl FnOnce(&dyn Knn) -> R) -> R {
     macro_rules! tree {
         ($k:literal) => {{
             let pts: Vec<[f64; $k]> = data.chunks_exact($k).map(|c| c.try_into().expect("chunk of dim")).collect();
-            f(&Tree::<$k> { tree: ImmutableKdTree::new_from_slice(&pts) })
+            f(&Tree::<f64, $k> { tree: ImmutableKdTree::new_from_slice(&pts) })
         }};
     }
     if n <= 64 {
