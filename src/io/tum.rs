@@ -31,6 +31,8 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
+use rayon::prelude::*;
+
 use crate::error::{Error, Result};
 use crate::trajectory::{Point, Segment, SegmentSource, MIN_POINTS};
 use crate::Assignment;
@@ -160,9 +162,18 @@ pub fn read_dataset(root: &Path) -> Result<TumData> {
     let dirs = episode_dirs(root)?;
     let mut report = LoadReport::default();
     let mut segments = Vec::new();
-    for dir in dirs {
-        let ep = read_episode(&dir)?;
-        let (segs, skipped) = segments_of(&ep);
+    // Episodes are parsed in parallel and taken in order (the first bad one in order is the
+    // error, as when read one by one).
+    let parsed: Vec<Result<(Episode, (Vec<Segment>, Vec<SegmentSource>))>> = dirs
+        .par_iter()
+        .map(|dir| {
+            let ep = read_episode(dir)?;
+            let segs = segments_of(&ep);
+            Ok((ep, segs))
+        })
+        .collect();
+    for p in parsed {
+        let (ep, (segs, skipped)) = p?;
         report.episodes.push(ep.name.clone());
         report.frame_rates.push(ep.frame_rate);
         report.skipped_short.extend(skipped);
