@@ -20,11 +20,11 @@ use crate::trajectory::{step_vectors, OwnedSteps, Point, Segment, StepSet};
 /// children differ most on average, but five components of one trajectory are few: a tracking
 /// glitch or a trajectory from the tail of its cluster (what eq. 12 removes) is easily sent the
 /// wrong way. Measured on the four noisy families (`examples/classify_rules.rs`, n = 10,000,
-/// seed 0): of the 706 outliers CLUSTERTRAJ removed, Fig. 6 put 628 in their family's cluster
-/// and the nearest leaf centroid on all 99 components 706 (ARI 0.979 -> 1.000); of 4,000 unseen
-/// trajectories (10 % glitched) Fig. 6 classified 94.4 % right, a descent comparing the children
-/// on all components 97.5 %, the nearest leaf 100 %. So the nearest leaf is the default, and
-/// `Tree` keeps the paper's rule.
+/// seed 0): of the 894 outliers CLUSTERTRAJ removed, Fig. 6 put 817 in their family's cluster
+/// and the nearest leaf centroid on all 99 components 894 (ARI 0.980 -> 1.000); of 4,000 unseen
+/// trajectories (10 % glitched) Fig. 6 classified 94.6 % right (a descent comparing the
+/// children on all components, measured once, 97.5 %), the nearest leaf 100 %. So the nearest
+/// leaf is the default, and `Tree` keeps the paper's rule.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum ClassifyRule {
