@@ -285,10 +285,12 @@ fn index_with(knn: &dyn Knn, data: &[f64], dim: usize, params: &HopkinsParams, r
     let p = dim as i32;
     let mut total = 0.0;
     let mut r = vec![0.0; dim];
+    // A data point's term does not depend on the draw: computed once, however often S draws it.
+    let mut own: Vec<Option<f64>> = vec![None; n];
     for _ in 0..params.repeats {
         let (mut sr, mut ss) = (0.0, 0.0);
         for i in sample(rng, n, m) {
-            ss += knn.mean_knn(&data[i * dim..(i + 1) * dim], k, Some(i)).powi(p);
+            ss += *own[i].get_or_insert_with(|| knn.mean_knn(&data[i * dim..(i + 1) * dim], k, Some(i)).powi(p));
         }
         for _ in 0..m {
             sampler.draw(rng, &mut r);
