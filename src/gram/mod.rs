@@ -105,7 +105,7 @@ pub struct Instance {
     /// Observable -> value (a class local name such as `Cup`, or a literal's text). An absent
     /// observable is the value [`UNKNOWN`].
     pub values: BTreeMap<String, String>,
-    /// Leaf cluster id from CLUSTERTRAJ (outliers classified down the tree).
+    /// Leaf cluster id from CLUSTERTRAJ (outliers placed by CLASSIFYTRAJ with the finished tree).
     pub cluster: usize,
     /// True when the clustering flagged the trajectory as an outlier.
     pub outlier: bool,
