@@ -58,12 +58,32 @@ pub(crate) struct Route<'a> {
     pub margins: Vec<f64>,
 }
 
-/// CLASSIFYTRAJ of trajectory `i` of `set` in the subtree `root`, by `rule`; `known` as in
-/// [`ClusterModel::classify_detailed`].
-pub(crate) fn route<'a>(root: &'a Node, set: &StepSet, i: usize, metric: Metric, rule: ClassifyRule, known: Option<usize>) -> Route<'a> {
-    match rule {
-        ClassifyRule::Tree => descend(root, set, i, metric, known),
-        ClassifyRule::NearestLeaf => nearest_leaf(root, set, i, metric, known),
+/// CLASSIFYTRAJ by `rule` in the subtree `root`, for any number of trajectories: the leaves'
+/// centroids are prepared once.
+pub(crate) struct Router<'a> {
+    root: &'a Node,
+    metric: Metric,
+    rule: ClassifyRule,
+    /// With [`ClassifyRule::NearestLeaf`]: the leaves in pre-order, their paths and centroids.
+    leaves: Vec<(&'a Node, Vec<bool>, OwnedSteps)>,
+}
+
+impl<'a> Router<'a> {
+    pub fn new(root: &'a Node, metric: Metric, rule: ClassifyRule) -> Self {
+        let mut leaves = Vec::new();
+        if rule == ClassifyRule::NearestLeaf {
+            collect_leaves(root, &mut Vec::new(), &mut leaves);
+        }
+        let leaves = leaves.into_iter().map(|(n, path)| (n, path, OwnedSteps::from_steps(&n.centroid_steps))).collect();
+        Router { root, metric, rule, leaves }
+    }
+
+    /// Trajectory `i` of `set`; `known` as in [`ClusterModel::classify_detailed`].
+    pub fn route(&self, set: &StepSet, i: usize, known: Option<usize>) -> Route<'a> {
+        match self.rule {
+            ClassifyRule::Tree => descend(self.root, set, i, self.metric, known),
+            ClassifyRule::NearestLeaf => nearest_leaf(&self.leaves, set, i, self.metric, known),
+        }
     }
 }
 
@@ -91,7 +111,7 @@ fn descend<'a>(root: &'a Node, set: &StepSet, i: usize, metric: Metric, known: O
             r < l
         };
         if right {
-            index += leaf_count(&ch[0]);
+            index += ch[0].leaf_count();
         }
         path.push(right);
         node = &ch[usize::from(right)];
@@ -102,19 +122,17 @@ fn descend<'a>(root: &'a Node, set: &StepSet, i: usize, metric: Metric, known: O
 /// The leaf of the subtree whose centroid is nearest on the known components (all with
 /// `known = None`; ties go to the earlier leaf). With no known component the largest leaf is
 /// taken (the prior). The one margin is the runner-up's distance minus the nearest's.
-fn nearest_leaf<'a>(root: &'a Node, set: &StepSet, i: usize, metric: Metric, known: Option<usize>) -> Route<'a> {
+fn nearest_leaf<'a>(leaves: &[(&'a Node, Vec<bool>, OwnedSteps)], set: &StepSet, i: usize, metric: Metric, known: Option<usize>) -> Route<'a> {
     let c = known.unwrap_or(usize::MAX).min(set.components());
-    let mut leaves = Vec::new();
-    collect_leaves(root, &mut Vec::new(), &mut leaves);
     let t = set.view(i).prefix(c);
     let mut best: Option<(usize, f32)> = None;
     let mut second = f32::INFINITY;
-    for (k, (leaf, _)) in leaves.iter().enumerate() {
+    for (k, (leaf, _, centroid)) in leaves.iter().enumerate() {
         let d = if c == 0 {
             // The prior: the larger the leaf, the "nearer".
             -(leaf.size as f32)
         } else {
-            metric.distance(t, OwnedSteps::from_steps(&leaf.centroid_steps[..c]).view())
+            metric.distance(t, centroid.view().prefix(c))
         };
         match best {
             Some((_, bd)) if d >= bd => second = second.min(d),
@@ -127,9 +145,9 @@ fn nearest_leaf<'a>(root: &'a Node, set: &StepSet, i: usize, metric: Metric, kno
         }
     }
     let (k, d) = best.expect("a tree has at least one leaf");
-    let (leaf, path) = leaves.swap_remove(k);
+    let (leaf, path, _) = &leaves[k];
     let margin = if c == 0 || !second.is_finite() { 0.0 } else { f64::from(second - d) };
-    Route { leaf, index: k, path, margins: vec![margin] }
+    Route { leaf, index: k, path: path.clone(), margins: vec![margin] }
 }
 
 /// The leaves of `node` in pre-order with their paths.
@@ -143,13 +161,6 @@ fn collect_leaves<'a>(node: &'a Node, path: &mut Vec<bool>, out: &mut Vec<(&'a N
                 path.pop();
             }
         }
-    }
-}
-
-fn leaf_count(n: &Node) -> usize {
-    match &n.children {
-        None => 1,
-        Some(ch) => leaf_count(&ch[0]) + leaf_count(&ch[1]),
     }
 }
 
@@ -207,7 +218,7 @@ impl ClusterModel {
     /// model's [`ClassifyRule`].
     pub fn classify_in(&self, set: &StepSet, i: usize, known: Option<usize>) -> Classification {
         assert_eq!(set.components(), self.components, "step set and model disagree on components");
-        let r = route(&self.root, set, i, self.params.metric, self.params.classify, known);
+        let r = Router::new(&self.root, self.params.metric, self.params.classify).route(set, i, known);
         Classification { cluster: r.leaf.cluster_id.expect("leaves carry cluster ids"), path: r.path, margins: r.margins }
     }
 

@@ -116,6 +116,14 @@ impl Node {
         self.children.is_none()
     }
 
+    /// The number of leaves of the subtree.
+    pub fn leaf_count(&self) -> usize {
+        match &self.children {
+            None => 1,
+            Some(ch) => ch[0].leaf_count() + ch[1].leaf_count(),
+        }
+    }
+
     /// All nodes, depth first, pre-order.
     pub fn walk(&self) -> Vec<&Node> {
         let mut out = vec![self];

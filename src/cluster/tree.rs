@@ -158,11 +158,8 @@ pub fn cluster_steps_with_progress(set: &StepSet, ids: &[String], last: &[Point]
     // trajectory would be (CLASSIFYTRAJ by `params.classify`): its assignment is what the saved
     // model's `classify` gives for it. (Placing it only within the subtree of the node that
     // removed it cannot undo the 2-means split above that node that sent it the wrong way.)
-    let placed: Vec<(usize, usize)> = raw
-        .par_iter()
-        .filter(|r| r.2)
-        .map(|&(i, _, _)| (i, super::classify::route(&root, set, i, params.metric, params.classify, None).index))
-        .collect();
+    let router = super::classify::Router::new(&root, params.metric, params.classify);
+    let placed: Vec<(usize, usize)> = raw.par_iter().filter(|r| r.2).map(|&(i, _, _)| (i, router.route(set, i, None).index)).collect();
     for (i, leaf, outlier) in raw.drain(..) {
         assignments[i] = Some(Assignment { id: ids[i].clone(), cluster: leaf + 1, outlier });
     }
@@ -303,7 +300,7 @@ impl Builder<'_> {
             || self.node(&split.left, mix(seed, 4)),
             || self.node(&split.right, mix(seed, 5)),
         );
-        let left_leaves = count_leaves(&l);
+        let left_leaves = l.leaf_count();
         let mut raw: Raw = lraw;
         raw.extend(rraw.into_iter().map(|(i, leaf, o)| (i, leaf + left_leaves, o)));
         node.children = Some(Box::new([l, r]));
@@ -358,12 +355,5 @@ impl Builder<'_> {
             }
         }
         (steps, points)
-    }
-}
-
-fn count_leaves(n: &Node) -> usize {
-    match &n.children {
-        None => 1,
-        Some(ch) => count_leaves(&ch[0]) + count_leaves(&ch[1]),
     }
 }
