@@ -9,6 +9,7 @@ mod cohesion;
 mod model;
 mod outliers;
 mod params;
+mod prepared;
 mod tree;
 mod two_means;
 
@@ -17,5 +18,6 @@ pub use cohesion::{cohesion, member_mean_distances, Cohesion};
 pub use model::{Assignment, ClusterModel, Node, MODEL_VERSION};
 pub use outliers::outliers;
 pub use params::ClusterParams;
-pub use tree::{cluster_steps, Prepared, cluster_steps_with_progress, cluster_traj, cluster_traj_with_progress, Clustering, Progress};
+pub use prepared::Prepared;
+pub use tree::{cluster_steps, cluster_steps_with_progress, cluster_traj, cluster_traj_with_progress, Clustering, Progress};
 pub use two_means::{two_means, TwoMeans};
