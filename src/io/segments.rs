@@ -36,27 +36,42 @@ pub fn read_segments(path: &Path) -> Result<Vec<Segment>> {
 /// lines are read, parsed and validated in parallel, and handed to `f` in file order. Errors
 /// are those of [`read_segments`] (the first bad line in file order, named `file:line`);
 /// returns the number of segments.
-pub fn for_each_chunk(path: &Path, chunk_lines: usize, mut f: impl FnMut(Vec<Segment>) -> Result<()>) -> Result<usize> {
+pub fn for_each_chunk(path: &Path, chunk_lines: usize, f: impl FnMut(Vec<Segment>) -> Result<()>) -> Result<usize> {
     let file = path.display().to_string();
     let meta = std::fs::metadata(path).map_err(|e| Error::io(path, e))?;
     if meta.len() > MAX_FILE_BYTES {
         return Err(Error::parse(file, 0, format!("{} bytes is over the limit of {MAX_FILE_BYTES} bytes", meta.len())));
     }
-    let mut r = std::io::BufReader::with_capacity(1 << 20, std::fs::File::open(path).map_err(|e| Error::io(path, e))?);
+    let r = std::io::BufReader::with_capacity(1 << 20, std::fs::File::open(path).map_err(|e| Error::io(path, e))?);
+    read_chunks(r, &file, chunk_lines, f)
+}
+
+/// [`read_segments`] on text; `file` names it in errors.
+pub fn parse_segments(text: &str, file: &str) -> Result<Vec<Segment>> {
+    let mut out = Vec::new();
+    read_chunks(text.as_bytes(), file, CHUNK_LINES, |chunk| {
+        out.extend(chunk);
+        Ok(())
+    })?;
+    Ok(out)
+}
+
+/// The reader behind [`for_each_chunk`] and [`parse_segments`]: lines in chunks, parsed in
+/// parallel, checked in order (UTF-8, a leading byte-order mark dropped, unique ids).
+fn read_chunks(mut r: impl BufRead, file: &str, chunk_lines: usize, mut f: impl FnMut(Vec<Segment>) -> Result<()>) -> Result<usize> {
     let mut seen = HashSet::new();
     let (mut line_no, mut offset, mut total) = (0usize, 0usize, 0usize);
     loop {
         let mut lines: Vec<(usize, String)> = Vec::with_capacity(chunk_lines);
         while lines.len() < chunk_lines.max(1) {
             let mut buf = Vec::new();
-            let got = r.read_until(b'\n', &mut buf).map_err(|e| Error::io(path, e))?;
+            let got = r.read_until(b'\n', &mut buf).map_err(|e| Error::io(Path::new(file), e))?;
             if got == 0 {
                 break;
             }
             line_no += 1;
-            let text = String::from_utf8(buf).map_err(|e| {
-                Error::parse(file.clone(), line_no, format!("invalid UTF-8 at byte {}", offset + e.utf8_error().valid_up_to()))
-            })?;
+            let text = String::from_utf8(buf)
+                .map_err(|e| Error::parse(file, line_no, format!("invalid UTF-8 at byte {}", offset + e.utf8_error().valid_up_to())))?;
             offset += got;
             let text = if line_no == 1 { text.strip_prefix('\u{feff}').map(str::to_string).unwrap_or(text) } else { text };
             lines.push((line_no, text));
@@ -64,7 +79,7 @@ pub fn for_each_chunk(path: &Path, chunk_lines: usize, mut f: impl FnMut(Vec<Seg
         if lines.is_empty() {
             break;
         }
-        let parsed: Vec<Result<Option<Segment>>> = lines.par_iter().map(|(no, l)| parse_line(l, &file, *no)).collect();
+        let parsed: Vec<Result<Option<Segment>>> = lines.par_iter().map(|(no, l)| parse_line(l, file, *no)).collect();
         let mut chunk = Vec::with_capacity(parsed.len());
         for ((no, _), seg) in lines.iter().zip(parsed) {
             if let Some(seg) = seg? {
@@ -83,25 +98,6 @@ pub fn for_each_chunk(path: &Path, chunk_lines: usize, mut f: impl FnMut(Vec<Seg
         return Err(Error::parse(file, 1, "no segments in the file"));
     }
     Ok(total)
-}
-
-/// [`read_segments`] on text; `file` names it in errors.
-pub fn parse_segments(text: &str, file: &str) -> Result<Vec<Segment>> {
-    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let mut out: Vec<Segment> = Vec::new();
-    let mut seen = HashSet::new();
-    for (i, line) in text.lines().enumerate() {
-        if let Some(seg) = parse_line(line, file, i + 1)? {
-            if !seen.insert(seg.id.clone()) {
-                return Err(Error::parse(file, i + 1, format!("id: `{}` appears twice", seg.id)));
-            }
-            out.push(seg);
-        }
-    }
-    if out.is_empty() {
-        return Err(Error::parse(file, 1, "no segments in the file"));
-    }
-    Ok(out)
 }
 
 /// One line of a segments file: `None` for a blank line, else a validated segment.
