@@ -97,10 +97,10 @@ pub const MAX_FILE_BYTES: u64 = 64 << 30;
 /// Most step vectors per row accepted.
 pub const MAX_COMPONENTS: usize = 100_000;
 
-/// Reads a step-vector `.npy` file, calling `f(row, steps)` for each row in order; returns the
+/// Reads a step-vector `.npy` file, calling `f(steps)` for each row in order; returns the
 /// number of rows and of step vectors per row. Errors name the file and, for bad values, the
 /// row and column.
-pub fn for_each_row(path: &Path, mut f: impl FnMut(usize, &[Point]) -> Result<()>) -> Result<(usize, usize)> {
+pub fn for_each_row(path: &Path, mut f: impl FnMut(&[Point]) -> Result<()>) -> Result<(usize, usize)> {
     let file = path.display().to_string();
     let bad = |msg: String| Error::parse(file.clone(), 0, msg);
     let meta = std::fs::metadata(path).map_err(|e| Error::io(path, e))?;
@@ -136,7 +136,7 @@ pub fn for_each_row(path: &Path, mut f: impl FnMut(usize, &[Point]) -> Result<()
             }
             row[j / 3][j % 3] = v;
         }
-        f(i, &row)?;
+        f(&row)?;
     }
     Ok((rows, width / 3))
 }
@@ -164,7 +164,7 @@ mod tests {
 
     fn rows_of(path: &Path) -> Result<Vec<Vec<Point>>> {
         let mut out = Vec::new();
-        for_each_row(path, |_, r| {
+        for_each_row(path, |r| {
             out.push(r.to_vec());
             Ok(())
         })?;

@@ -80,22 +80,13 @@ impl Args {
 }
 
 pub fn run(a: Args) -> howmodels::Result<()> {
-    let (c, n) = if a.input.is_dir() {
+    // The TUM segments are kept for their assignment rows (episode, hand, ...).
+    let (c, tum) = if a.input.is_dir() {
         let (segments, _) = common::read_input(&a.input, a.action.as_deref())?;
         let c = cluster_with_bar(segments.len() as u64, |p| howmodels::cluster::cluster_traj_with_progress(&segments, &a.params(), &a.preprocess(), p))?;
-        write_outputs(&a, &c)?;
-        if let Some(p) = &a.assignments {
-            howmodels::io::tum::write_assignments(p, &segments, &c.assignments)?;
-        }
-        (c, segments.len())
+        (c, Some(segments))
     } else if a.input.extension().is_some_and(|e| e == "npy") {
-        let c = cluster_steps_file(&a)?;
-        write_outputs(&a, &c)?;
-        if let Some(p) = &a.assignments {
-            common::write_assignments(p, &c.assignments)?;
-        }
-        let n = c.assignments.len();
-        (c, n)
+        (cluster_steps_file(&a)?, None)
     } else {
         // A segments file is read, parsed and preprocessed chunk by chunk (in parallel within a
         // chunk): only the step set is held, never the whole file or all raw segments.
@@ -110,21 +101,22 @@ pub fn run(a: Args) -> howmodels::Result<()> {
             let action = a.action.as_deref().unwrap_or_default();
             return Err(Error::parse(a.input.display().to_string(), 0, format!("no segment has action `{action}`")));
         }
-        let c = cluster_with_bar(prepared.len() as u64, |p| prepared.cluster(&a.params(), p))?;
-        write_outputs(&a, &c)?;
-        if let Some(p) = &a.assignments {
-            common::write_assignments(p, &c.assignments)?;
-        }
-        (c, prepared.len())
+        (cluster_with_bar(prepared.len() as u64, |p| prepared.cluster(&a.params(), p))?, None)
     };
-    summary(&a, &c, n)
+    std::fs::write(&a.out, c.model.to_json()).map_err(|e| Error::io(&a.out, e))?;
+    match (&a.assignments, &tum) {
+        (Some(p), Some(segments)) => howmodels::io::tum::write_assignments(p, segments, &c.assignments)?,
+        (Some(p), None) => common::write_assignments(p, &c.assignments)?,
+        (None, _) => {}
+    }
+    summary(&a, &c)
 }
 
 /// CLUSTERTRAJ on a step-vector `.npy` file (rows already preprocessed as `howmodels steps`
 /// does with the defaults, so each trajectory ends at the origin; rows are named by index).
 fn cluster_steps_file(a: &Args) -> howmodels::Result<Clustering> {
     let mut set: Option<howmodels::StepSet> = None;
-    howmodels::io::steps::for_each_row(&a.input, |_, row| {
+    howmodels::io::steps::for_each_row(&a.input, |row| {
         set.get_or_insert_with(|| howmodels::StepSet::with_components(row.len())).push(row);
         Ok(())
     })?;
@@ -148,11 +140,8 @@ fn cluster_with_bar(n: u64, f: impl FnOnce(howmodels::cluster::Progress<'_>) -> 
     Ok(c)
 }
 
-fn write_outputs(a: &Args, c: &Clustering) -> howmodels::Result<()> {
-    std::fs::write(&a.out, c.model.to_json()).map_err(|e| Error::io(&a.out, e))
-}
-
-fn summary(a: &Args, c: &Clustering, n: usize) -> howmodels::Result<()> {
+fn summary(a: &Args, c: &Clustering) -> howmodels::Result<()> {
+    let n = c.assignments.len();
     let outliers = c.assignments.iter().filter(|x| x.outlier).count();
     let mut out = format!("{n} segments, {} clusters, {} outliers; model written to {}\n", c.model.n_clusters, outliers, a.out.display());
     for leaf in c.model.root.leaves() {

@@ -27,12 +27,7 @@ pub fn run(a: Args) -> howmodels::Result<()> {
     // Read and preprocessed chunk by chunk: only the step vectors are held.
     let (mut ids, mut rows) = (Vec::new(), Vec::new());
     howmodels::io::segments::for_each_chunk(&a.input, howmodels::io::segments::CHUNK_LINES, |chunk| {
-        let r = step_rows(&chunk, &Preprocess::default())?;
-        if let (Some(first), Some((s, got))) = (rows.first().map(Vec::len), chunk.iter().zip(&r).next()) {
-            if got.len() != first {
-                return Err(Error::Segment { id: s.id.clone(), message: format!("{} step vectors after preprocessing, the first segment has {first}", got.len()) });
-            }
-        }
+        let r = step_rows(&chunk, &Preprocess::default(), rows.first().map(Vec::len))?;
         ids.extend(chunk.into_iter().map(|s| s.id));
         rows.extend(r);
         Ok(())
@@ -47,16 +42,17 @@ pub fn run(a: Args) -> howmodels::Result<()> {
 }
 
 /// The step vectors of every preprocessed segment; all segments must end up with the same
-/// number of points (they do whenever `preprocess` resamples).
-pub fn step_rows(segments: &[Segment], preprocess: &Preprocess) -> howmodels::Result<Vec<Vec<[f64; 3]>>> {
+/// number of points (they do whenever `preprocess` resamples): `first`, the count of the file's
+/// first segment when it came in an earlier chunk, else this chunk's first.
+pub fn step_rows(segments: &[Segment], preprocess: &Preprocess, first: Option<usize>) -> howmodels::Result<Vec<Vec<[f64; 3]>>> {
     preprocess.validate()?;
     let rows: Vec<Vec<[f64; 3]>> =
         segments.par_iter().map(|s| preprocess.apply(s).map(|p| step_vectors(&p))).collect::<howmodels::Result<_>>()?;
-    if let Some(first) = rows.first() {
-        if let Some((s, r)) = segments.iter().zip(&rows).find(|(_, r)| r.len() != first.len()) {
+    if let Some(first) = first.or_else(|| rows.first().map(Vec::len)) {
+        if let Some((s, r)) = segments.iter().zip(&rows).find(|(_, r)| r.len() != first) {
             return Err(Error::Segment {
                 id: s.id.clone(),
-                message: format!("{} step vectors after preprocessing, the first segment has {}", r.len(), first.len()),
+                message: format!("{} step vectors after preprocessing, the first segment has {first}", r.len()),
             });
         }
     }
@@ -133,7 +129,7 @@ mod tests {
     fn a_segment_too_short_is_named() {
         let mut segs = families(&ALL, 1, 0, 1).0;
         segs[2].points.truncate(4);
-        let e = step_rows(&segs, &Preprocess::default()).unwrap_err().to_string();
+        let e = step_rows(&segs, &Preprocess::default(), None).unwrap_err().to_string();
         assert!(e.contains(&segs[2].id), "{e}");
     }
 
