@@ -124,7 +124,7 @@ pub fn hopkins_index(data: &[f64], dim: usize, params: &HopkinsParams, seed: u64
     } else {
         data
     };
-    Ok(with_knn(data, dim, |knn| index_with(knn, data, dim, params, &mut rng)))
+    Ok(with_knn(data, dim, false, |knn| index_with(knn, data, dim, params, &mut rng)))
 }
 
 /// Eq. 10: the Hopkins index of each component of the trajectories `members` of `set`, computed
@@ -148,7 +148,7 @@ pub fn hopkins_components(set: &StepSet, members: &[usize], params: &HopkinsPara
             let data: Vec<f64> =
                 chosen.iter().flat_map(|&i| set.step(i, k)).map(f64::from).collect();
             let mut rng = ChaCha8Rng::seed_from_u64(mix(seed, k as u64));
-            with_knn_f32(&data, |knn| index_with(knn, &data, 3, params, &mut rng))
+            with_knn(&data, 3, true, |knn| index_with(knn, &data, 3, params, &mut rng))
         })
         .collect()
 }
@@ -241,18 +241,10 @@ impl FromF64 for f32 {
     }
 }
 
-/// [`with_knn`] for 3-D step vectors, with an `f32` tree.
-fn with_knn_f32<R>(data: &[f64], f: impl FnOnce(&dyn Knn) -> R) -> R {
-    if data.len() / 3 <= 64 {
-        return f(&Brute { data, dim: 3 });
-    }
-    let pts: Vec<[f32; 3]> = data.chunks_exact(3).map(|c| [c[0] as f32, c[1] as f32, c[2] as f32]).collect();
-    f(&Tree::<f32, 3> { tree: ImmutableKdTree::new_from_slice(&pts) })
-}
-
 /// Runs `f` with the best neighbour index for the data: a k-d tree (kiddo) for dimensions 1-8
 /// and more than 64 points, brute force otherwise.
-fn with_knn<R>(data: &[f64], dim: usize, f: impl FnOnce(&dyn Knn) -> R) -> R {
+/// With `single`, 3-D points go into an `f32` tree (step vectors, stored in `f32` anyway).
+fn with_knn<R>(data: &[f64], dim: usize, single: bool, f: impl FnOnce(&dyn Knn) -> R) -> R {
     let n = data.len() / dim;
     macro_rules! tree {
         ($k:literal) => {{
@@ -262,6 +254,10 @@ fn with_knn<R>(data: &[f64], dim: usize, f: impl FnOnce(&dyn Knn) -> R) -> R {
     }
     if n <= 64 {
         return f(&Brute { data, dim });
+    }
+    if single && dim == 3 {
+        let pts: Vec<[f32; 3]> = data.chunks_exact(3).map(|c| [c[0] as f32, c[1] as f32, c[2] as f32]).collect();
+        return f(&Tree::<f32, 3> { tree: ImmutableKdTree::new_from_slice(&pts) });
     }
     match dim {
         1 => tree!(1),

@@ -74,13 +74,12 @@ pub fn scan(set: &StepSet, members: &[usize], metric: Metric, exact_limit: usize
         (mean, sd, _) = spread(&sums);
         refined = n;
     }
-    let x: Vec<f64> = sums.iter().map(RowSums::mean).collect();
     if n < min_n.max(3) || sd <= 1e-12 {
-        return Scan { outliers: Vec::new(), x, cohesion, refined };
+        return Scan { outliers: Vec::new(), x: sums.iter().map(RowSums::mean).collect(), cohesion, refined };
     }
     let threshold = mean + sigma * sd;
     if refined == 0 {
-        let borderline: Vec<usize> = (0..n).filter(|&k| (x[k] - threshold).abs() < 3.0 * sums[k].variance_of_mean().sqrt()).collect();
+        let borderline: Vec<usize> = (0..n).filter(|&k| (sums[k].mean() - threshold).abs() < 3.0 * sums[k].variance_of_mean().sqrt()).collect();
         extend_rows(set, members, metric, &borderline, &mut sums, &all[first..]);
         refined = borderline.len();
     }
