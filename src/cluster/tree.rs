@@ -62,7 +62,7 @@ pub fn cluster_steps_with_progress(set: &StepSet, ids: &[String], last: &[Point]
     }
     let builder = Builder { set, ids, last, params, progress };
     let members: Vec<usize> = (0..set.len()).collect();
-    let (mut root, mut raw) = builder.node(&members, params.seed);
+    let (mut root, raw) = builder.node(&members, params.seed);
     let mut next_id = 0;
     number_leaves(&mut root, &mut next_id);
     // Leaves were given provisional ids (pre-order leaf index) during the parallel build;
@@ -74,12 +74,10 @@ pub fn cluster_steps_with_progress(set: &StepSet, ids: &[String], last: &[Point]
     // model's `classify` gives for it. (Placing it only within the subtree of the node that
     // removed it cannot undo the 2-means split above that node that sent it the wrong way.)
     let router = super::classify::Router::new(&root, params.metric, params.classify);
-    let placed: Vec<(usize, usize)> = raw.par_iter().filter(|r| r.2).map(|&(i, _, _)| (i, router.route(set, i, None).index)).collect();
-    for (i, leaf, outlier) in raw.drain(..) {
+    let placed: Vec<(usize, usize, bool)> =
+        raw.par_iter().map(|&(i, leaf, outlier)| (i, if outlier { router.route(set, i, None).index } else { leaf }, outlier)).collect();
+    for (i, leaf, outlier) in placed {
         assignments[i] = Some(Assignment { id: ids[i].clone(), cluster: leaf + 1, outlier });
-    }
-    for (i, leaf) in placed {
-        assignments[i] = Some(Assignment { id: ids[i].clone(), cluster: leaf + 1, outlier: true });
     }
     if next_id == 1 && set.len() >= 2 && root.cohesion >= params.threshold {
         warnings.push(format!(
@@ -186,9 +184,8 @@ impl Builder<'_> {
             cluster_id: None,
             children: None,
         };
-        let leaf = |node: Node, removed: &[usize]| {
-            let removed: std::collections::HashSet<usize> = removed.iter().copied().collect();
-            let raw = input.iter().map(|&i| (i, 0, removed.contains(&i))).collect();
+        let leaf = |node: Node| {
+            let raw = input.iter().zip(&is_out).map(|(&i, &out)| (i, 0, out)).collect();
             (self.progress)(input.len() as u64);
             (node, raw)
         };
@@ -198,7 +195,7 @@ impl Builder<'_> {
             || node.hopkins.iter().all(|&h| h < p.hopkins_min)
         {
             node.outliers = self.names(&removed);
-            return leaf(node, &removed);
+            return leaf(node);
         }
         // 6) the d components with the highest Hopkins index (ties: lower component first).
         let mut order: Vec<usize> = (0..node.hopkins.len()).collect();
@@ -208,7 +205,7 @@ impl Builder<'_> {
         // 7-8) 2-means on those components with d_tau.
         let Some(split) = two_means(self.set, &members, &dims, metric, p.precluster_fraction, p.kmeans_iterations, mix(seed, 3)) else {
             node.outliers = self.names(&removed);
-            return leaf(node, &removed);
+            return leaf(node);
         };
         node.dims = dims;
         let ((l, lraw), (r, rraw)) = rayon::join(
