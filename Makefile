@@ -26,6 +26,8 @@ SOEXT ?= so
 ifdef PACKSODIR
 FEATURES ?= prolog
 SETUP_FLAGS := --check
+# The pack needs the foreign library only (the root package), not the CLI.
+PACKAGES := -p howmodels
 else
 # Everything, as CI builds and tests it.
 FEATURES ?= prolog,rocksdb
@@ -43,8 +45,11 @@ all: build
 setup:
 	@bash scripts/setup.sh $(SETUP_FLAGS)
 
+# The workspace's default members: every crate (the root package is the foreign library).
+PACKAGES ?=
+
 build: setup
-	$(CARGO) build --release --features $(FEATURES)
+	$(CARGO) build --release $(PACKAGES) --features $(FEATURES)
 ifndef PACKSODIR
 	@$(MAKE) --no-print-directory link
 endif
@@ -81,7 +86,7 @@ demo: build-demo
 	bash scripts/demo.sh $(RELEASE) $(OUT)
 
 bench: setup
-	$(CARGO) bench --bench kernels
+	$(CARGO) bench -p howmodels-core --bench kernels
 
 KB_BENCH_SIZES ?= 50000 500000 5000000
 bench-kb: build-demo

@@ -12,10 +12,12 @@
 
 use std::path::Path;
 
-use howmodels::io::tum::{self, EpisodeText};
-use howmodels::kb::names::{local_name, resolve_name, resolve_object, short};
-use howmodels::kb::Arg;
-use howmodels::{ClusterModel, Error, Segment};
+use howmodels_io::tum::{self, EpisodeText};
+use howmodels_kb::names::{local_name, resolve_name, resolve_object, short};
+use howmodels_kb::Arg;
+use howmodels_core::Segment;
+use howmodels_io::model::{cluster_model_from_json, cluster_model_to_json};
+use howmodels_io::Error;
 use oxigraph::model::NamedOrBlankNode;
 
 /// What became of one input.
@@ -70,7 +72,7 @@ fn parse_error_of(e: Error, file: &str, text: &str) -> String {
 /// `io::segments::parse_segments`: accepted segments are valid.
 pub fn segments(data: &[u8]) -> Outcome {
     let Ok(text) = std::str::from_utf8(data) else { return Outcome::Skipped };
-    match howmodels::io::segments::parse_segments(text, "fuzz.jsonl") {
+    match howmodels_io::segments::parse_segments(text, "fuzz.jsonl") {
         Ok(segs) => {
             assert!(!segs.is_empty(), "an accepted file has segments");
             for s in &segs {
@@ -85,7 +87,7 @@ pub fn segments(data: &[u8]) -> Outcome {
 /// `io::points::parse_points`: accepted input is a whole number of finite points.
 pub fn points(data: &[u8]) -> Outcome {
     let Ok(text) = std::str::from_utf8(data) else { return Outcome::Skipped };
-    match howmodels::io::points::parse_points(text, "fuzz.csv") {
+    match howmodels_io::points::parse_points(text, "fuzz.csv") {
         Ok((values, dim)) => {
             assert!(dim > 0 && values.len() % dim == 0);
             assert!(values.iter().all(|v| v.is_finite()));
@@ -99,8 +101,8 @@ pub fn points(data: &[u8]) -> Outcome {
 /// `kb::compat::parse_trajectory`: both agree; errors name the point.
 pub fn trajectory(data: &[u8]) -> Outcome {
     let Ok(text) = std::str::from_utf8(data) else { return Outcome::Skipped };
-    let a = howmodels::kb::owl::parse_trajectory(text);
-    let b = howmodels::kb::compat::parse_trajectory(text);
+    let a = howmodels_kb::owl::parse_trajectory(text);
+    let b = howmodels_kb::compat::parse_trajectory(text);
     match (a, b) {
         (Ok(p), Ok(q)) => {
             assert_eq!(p, q);
@@ -135,7 +137,7 @@ pub fn names(data: &[u8]) -> Outcome {
     let _ = short(text);
     match resolved {
         Ok(_) => Outcome::Parsed,
-        Err(Error::Kb(m)) => {
+        Err(howmodels_kb::Error::Name { message: m }) => {
             // The error names the term at fault: the name, its local part, or the IRI it makes.
             let local = text.split_once(':').map(|(_, l)| format!("{l:?}"));
             let named = m.contains(&format!("{text:?}"))
@@ -154,27 +156,28 @@ pub fn names(data: &[u8]) -> Outcome {
 /// against `n_clusters`).
 const MODEL_FIELDS: [&str; 5] = ["model version", "centroid steps", "dims", "cluster id", "leaf ids"];
 
-/// `ClusterModel::from_json`: a model that loads classifies a fixed segment and survives a
+/// `io::model::cluster_model_from_json`: a model that loads classifies a fixed segment and survives a
 /// JSON round trip; errors are `model:<line>` JSON errors or name the model field at fault.
 pub fn model_json(data: &[u8]) -> Outcome {
     let Ok(text) = std::str::from_utf8(data) else { return Outcome::Skipped };
-    match ClusterModel::from_json(text) {
+    match cluster_model_from_json(text, "model") {
         Ok(m) => {
             let pts = (0..20).map(|i| [i as f64 * 0.05, (i as f64 * 0.3).sin() * 0.2, 0.0]).collect();
             let _ = m.classify(&Segment::new("fuzz", pts));
-            let back = ClusterModel::from_json(&m.to_json()).expect("a loaded model reloads");
-            assert_eq!(back.to_json(), m.to_json());
+            let json = cluster_model_to_json(&m);
+            let back = cluster_model_from_json(&json, "model").expect("a loaded model reloads");
+            assert_eq!(cluster_model_to_json(&back), json);
             Outcome::Parsed
         }
         Err(e @ Error::Parse { .. }) => Outcome::Rejected(parse_error_of(e, "model", text)),
-        Err(Error::Model(m)) => {
+        Err(Error::Model { source: howmodels_core::Error::InvalidModel { message: m }, .. }) => {
             // A structural error names the field of the model at fault.
             let field = MODEL_FIELDS.iter().any(|f| m.contains(f));
             assert!(field, "the model error names none of the fields {MODEL_FIELDS:?}: {m}");
             Outcome::Rejected(m)
         }
-        Err(e @ Error::Param { .. }) => {
-            let Error::Param { name, .. } = &e else { unreachable!() };
+        Err(Error::Model { source: e @ howmodels_core::Error::Param { .. }, .. }) => {
+            let howmodels_core::Error::Param { name, .. } = &e else { unreachable!() };
             let msg = e.to_string();
             assert!(!name.is_empty() && msg.contains(name), "the parameter error does not name its parameter: {msg}");
             Outcome::Rejected(msg)
@@ -252,8 +255,8 @@ pub fn tum(data: &[u8]) -> Outcome {
 /// A read motion-capture recording keeps its promises, and turning it into segments (right
 /// hand, default marker map, gap filling and segmentation) gives valid segments or an error
 /// naming the file.
-fn mocap_recording(rec: &howmodels::io::mocap::Recording, file: &str) -> Outcome {
-    use howmodels::io::mocap::{labels::Labels, segments_of, MocapOptions};
+fn mocap_recording(rec: &howmodels_io::mocap::Recording, file: &str) -> Outcome {
+    use howmodels_io::mocap::{labels::Labels, segments_of, MocapOptions};
     assert_eq!(rec.file, file);
     assert!(rec.frame_rate.is_finite() && rec.frame_rate > 0.0, "frame rate {}", rec.frame_rate);
     assert_eq!(rec.lines.len(), rec.frames.len());
@@ -263,7 +266,7 @@ fn mocap_recording(rec: &howmodels::io::mocap::Recording, file: &str) -> Outcome
         assert_eq!(t.len(), rec.frames.len(), "marker {m}");
         assert!(t.iter().flatten().all(|p| p.iter().all(|v| v.is_finite())), "marker {m}: non-finite position");
     }
-    let labels = Labels { hand: Some(howmodels::trajectory::Hand::Right), ..Labels::default() };
+    let labels = Labels { hand: Some(howmodels_core::trajectory::Hand::Right), ..Labels::default() };
     match segments_of(rec, "fuzz", labels, &MocapOptions::default()) {
         Ok(segs) => {
             for s in &segs {
@@ -276,7 +279,7 @@ fn mocap_recording(rec: &howmodels::io::mocap::Recording, file: &str) -> Outcome
             assert!(msg.starts_with(file), "error does not name the file: {msg}");
             Outcome::Rejected(msg)
         }
-        Err(e @ Error::Param { .. }) => Outcome::Rejected(e.to_string()),
+        Err(e @ Error::Core(howmodels_core::Error::Param { .. })) => Outcome::Rejected(e.to_string()),
         Err(other) => panic!("not a file error: {other:?}"),
     }
 }
@@ -284,7 +287,7 @@ fn mocap_recording(rec: &howmodels::io::mocap::Recording, file: &str) -> Outcome
 /// `io::mocap::vicon::parse` (Vicon Nexus trajectories CSV), then the segments of the recording.
 pub fn vicon(data: &[u8]) -> Outcome {
     let Ok(text) = std::str::from_utf8(data) else { return Outcome::Skipped };
-    match howmodels::io::mocap::vicon::parse(text, "fuzz.csv") {
+    match howmodels_io::mocap::vicon::parse(text, "fuzz.csv") {
         Ok(rec) => mocap_recording(&rec, "fuzz.csv"),
         Err(e) => Outcome::Rejected(parse_error_of(e, "fuzz.csv", text)),
     }
@@ -293,7 +296,7 @@ pub fn vicon(data: &[u8]) -> Outcome {
 /// `io::mocap::c3d::parse` (C3D through c3dio), then the segments of the recording. Binary:
 /// errors name the file (no line).
 pub fn c3d(data: &[u8]) -> Outcome {
-    match howmodels::io::mocap::c3d::parse(data, "fuzz.c3d") {
+    match howmodels_io::mocap::c3d::parse(data, "fuzz.c3d") {
         Ok(rec) => mocap_recording(&rec, "fuzz.c3d"),
         Err(e @ Error::Parse { .. }) => {
             let msg = e.to_string();
@@ -307,7 +310,7 @@ pub fn c3d(data: &[u8]) -> Outcome {
 /// `io::mocap::bvh::parse` (BVH through bvh_anim, forward kinematics), then the segments.
 pub fn bvh(data: &[u8]) -> Outcome {
     let Ok(text) = std::str::from_utf8(data) else { return Outcome::Skipped };
-    match howmodels::io::mocap::bvh::parse(text, "fuzz.bvh", 10.0) {
+    match howmodels_io::mocap::bvh::parse(text, "fuzz.bvh", 10.0) {
         Ok(rec) => mocap_recording(&rec, "fuzz.bvh"),
         Err(e @ Error::Parse { .. }) => {
             let msg = e.to_string();

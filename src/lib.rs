@@ -1,30 +1,19 @@
 //! # howmodels
 //!
-//! How-models of human reaching movements (Nyga, Tenorth, Beetz): trajectory clustering with
-//! the extended Hopkins index (CLUSTERTRAJ / CLASSIFYTRAJ), semantic action models learned from
-//! the clusters (GrAM), and a knowledge-base backend that serves them to SWI-Prolog as OWL.
+//! The SWI-Prolog foreign library of howmodels (feature `prolog`): the predicates of
+//! `prolog/how_models.pl` (`owl_assert/3` of action-model specs, `owl_has/3`, `kb_sparql/2`, the
+//! loaders, `select_trajectory/4`, ...), a thin layer over the knowledge base of `howmodels-kb`,
+//! which in turn sits on the paper's algorithms in `howmodels-core`. The workspace:
 //!
-//! The core (`trajectory`, `metric`, `hopkins`, `cluster`, `gram`) knows nothing of files,
-//! RDF or Prolog; `io`, `synth`, `plot` and `kb` sit on top of it, `prolog` on top of `kb`.
+//! | crate | what |
+//! |---|---|
+//! | `howmodels-core` | trajectories, the angle distance, the Hopkins index, CLUSTERTRAJ / CLASSIFYTRAJ, GrAM |
+//! | `howmodels-io` | file formats: segments, step vectors, TUM Kitchen, motion capture, models |
+//! | `howmodels-synth` | the simulated kitchen |
+//! | `howmodels-plot` | the paper's figures |
+//! | `howmodels-kb` | the RDF knowledge base (oxigraph) |
+//! | `howmodels-cli` | the `howmodels` command |
+//! | `howmodels` (this) | the SWI-Prolog foreign library |
 
-pub mod error;
-pub mod trajectory;
-pub mod metric;
-pub mod hopkins;
-pub mod cluster;
-pub mod eval;
-pub mod experiment;
-pub mod mocap_experiment;
-pub mod gram;
-pub mod io;
-pub mod synth;
-pub mod plot;
-pub mod kb;
-pub mod logging;
 #[cfg(feature = "prolog")]
 pub mod prolog;
-
-pub use error::{Error, Result};
-pub use trajectory::{Preprocess, Segment, SegmentSource, StepSet};
-pub use metric::Metric;
-pub use cluster::{Assignment, ClusterModel, ClusterParams, Node};

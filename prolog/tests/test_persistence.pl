@@ -243,6 +243,8 @@ kill_test(Dir, Data, Summary) :-
     set_random(seed(2024)),
     numlist(1, N, Points),
     foldl(kill_point(Dir, Data, Refs, Took), Points, Outcomes, k([], [load-0, segments-0]), _),
+    aggregate_all(count, member(o(_, _, true, _), Outcomes), Inside),
+    ensure(Inside * 4 >= N * 3, 0, too_few_kills_inside_the_work(Inside, N)),
     summary(Outcomes, Took, Summary).
 
 kill_point(Dir, Data, Refs, Took, P, o(P, Kind, Inside, Result), k(Acked0, Loaded0), k(Acked, Loaded)) :-
@@ -268,7 +270,15 @@ kill_point(Dir, Data, Refs, Took, P, o(P, Kind, Inside, Result), k(Acked0, Loade
     ( MaxJ0 == -inf -> MaxJ = 0 ; MaxJ = MaxJ0 ),
     Acked = [P-MaxJ|Acked0],
     (   memberchk(done(Kind, P), Reports) -> Inside = false ; Inside = true ),
-    ensure(Inside == true, P, kill_landed_after_the_work(Kind, delay(Delay), measured(D))),
+    % The delay is drawn in the first half of the work's measured duration, but a loaded
+    % machine can run the work faster than when it was measured: a kill after the done line
+    % is checked as well (the work must then be there whole), and kill_test/3 requires most
+    % kills to land inside.
+    (   Inside == false
+    ->  format(user_error, "kill point ~w: the kill landed after the work (~w, delay ~3f s of ~3f s measured)~n",
+               [P, Kind, Delay, D])
+    ;   true
+    ),
     (   Kind \== learn, Inside == false -> Loaded1 = [Kind-P|Loaded0] ; Loaded1 = Loaded0 ),
     kill_points(N),
     run_child(check_kb(Dir, N), Check),

@@ -15,7 +15,7 @@ use swipl::prelude::*;
 use super::preds::{text, R};
 use super::term::read;
 use super::{current, raise, Fail};
-use crate::kb::Kb;
+use howmodels_kb::Kb;
 
 /// The data of a `howmodels_kb` blob: its knowledge base until closed.
 #[arc_blob("howmodels_kb", defaults)]
@@ -32,7 +32,7 @@ pub(super) fn which(t: &Term) -> R<Arc<Kb>> {
             .read()
             .unwrap_or_else(|e| e.into_inner())
             .clone()
-            .ok_or_else(|| Fail::Lib(crate::Error::Kb("the knowledge base handle is closed".into()))),
+            .ok_or_else(|| Fail::Lib(howmodels_kb::Error::Closed)),
         Err(_) => Ok(current()?),
     }
 }

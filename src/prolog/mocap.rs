@@ -1,5 +1,5 @@
 //! `kb_load_mocap/1,2` (prolog/how_models.pl): motion-capture recordings into the knowledge
-//! base, thin over [`crate::io::mocap::load`] and [`crate::kb::actions::assert_segments`].
+//! base, thin over [`howmodels_io::mocap::load`] and [`howmodels_kb::actions::assert_segments`].
 //! Kept apart from `preds.rs` so that each can change without the other.
 
 use std::path::PathBuf;
@@ -8,8 +8,8 @@ use swipl::prelude::*;
 
 use super::term::{number, put, read, show, Bad, Pl};
 use super::{current, raise, Fail};
-use crate::io::mocap::{self, labels::NamePattern, markers::MarkerOverrides, LabelSource, MocapOptions};
-use crate::trajectory::segmentation::Segmentation;
+use howmodels_io::mocap::{self, labels::NamePattern, markers::MarkerOverrides, LabelSource, MocapOptions};
+use howmodels_core::trajectory::segmentation::Segmentation;
 
 fn bad(p: &Pl, message: String) -> Fail {
     Fail::Bad(Bad { expected: "mocap_option", message }, p.clone())
@@ -48,7 +48,7 @@ fn options(list: &Pl) -> Result<MocapOptions, Fail> {
             "marker_map" => o.markers = MarkerOverrides::read_file(&PathBuf::from(text(it, v)?))?.merged(o.markers.clone()),
             "label_pattern" => o.labels = LabelSource::Pattern(NamePattern::new(&text(it, v)?)?),
             "manifest" => o.labels = LabelSource::Manifest(PathBuf::from(text(it, v)?)),
-            "skip" => o.skip = regex::Regex::new(&text(it, v)?).map_err(|e| crate::Error::param("skip", e.to_string()))?,
+            "skip" => o.skip = regex::Regex::new(&text(it, v)?).map_err(|e| howmodels_kb::Error::Core(howmodels_core::Error::param("skip", e.to_string())))?,
             "action" => o.action = text(it, v)?,
             "unlabelled" => o.require_labels = !flag(it, v)?,
             "max_gap" => match v {
@@ -74,7 +74,7 @@ fn load(path: &Pl, opts: &Pl) -> Result<i64, Fail> {
     for w in data.report.warnings() {
         log::warn!("{p}: {w}");
     }
-    Ok(crate::kb::actions::assert_segments(&*current()?, &data.segments)? as i64)
+    Ok(howmodels_kb::actions::assert_segments(&*current()?, &data.segments)? as i64)
 }
 
 predicates! {

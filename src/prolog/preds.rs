@@ -9,10 +9,10 @@ use swipl::prelude::*;
 use super::term::{atom, compound, contains_var, is_dash_var, number, put, rdf11, rdf_db, read, show, to_arg, Bad, Pl};
 use super::handle::which;
 use super::{current, raise, replace, Fail};
-use crate::kb::names::local_name;
-use crate::kb::options::OptValue;
-use crate::kb::{Kb, Short, Status};
-use crate::trajectory::{Point, Segment};
+use howmodels_kb::names::local_name;
+use howmodels_kb::options::OptValue;
+use howmodels_kb::{Kb, Short, Status};
+use howmodels_core::trajectory::{Point, Segment};
 
 pub(super) type R<T> = std::result::Result<T, Fail>;
 
@@ -35,14 +35,14 @@ fn run<'a, C: QueryableContextType>(ctx: &'a Context<'a, C>, name: &str, arity: 
     }
 }
 
-fn arg(p: &Pl) -> R<crate::kb::Arg> {
+fn arg(p: &Pl) -> R<howmodels_kb::Arg> {
     to_arg(p).map_err(|b| Fail::Bad(b, p.clone()))
 }
 
 /// A subject or predicate argument: a name, not a literal (`type_error(rdf_resource, P)`).
-fn resource(p: &Pl) -> R<crate::kb::Arg> {
+fn resource(p: &Pl) -> R<howmodels_kb::Arg> {
     match arg(p)? {
-        a @ (crate::kb::Arg::Atom(_) | crate::kb::Arg::Prefixed(..)) => Ok(a),
+        a @ (howmodels_kb::Arg::Atom(_) | howmodels_kb::Arg::Prefixed(..)) => Ok(a),
         _ => Err(bad("rdf_resource", p, format!("{} is a literal, not a name, IRI or blank node", show(p)))),
     }
 }
@@ -114,7 +114,7 @@ fn trajectory(kb: &Kb, p: &Pl) -> R<Segment> {
             Ok(Segment::new("query", pts))
         }
         Pl::Compound(n, a) if n == "^^" && a.len() == 2 => match &a[0] {
-            Pl::Str(s) | Pl::Atom(s) => Ok(Segment::new("query", crate::kb::compat::parse_trajectory(s)?)),
+            Pl::Str(s) | Pl::Atom(s) => Ok(Segment::new("query", howmodels_kb::compat::parse_trajectory(s)?)),
             _ => Err(bad("trajectory", p, "a trajectory literal's lexical form must be a string")),
         },
         Pl::Compound(n, _) if n == super::term::PARTIAL_LIST => {
@@ -137,7 +137,7 @@ fn context_map(kb: &Kb, p: &Pl) -> R<BTreeMap<String, String>> {
         match it {
             Pl::Compound(n, a) if n == "=" && a.len() == 2 => {
                 let k = local_name(iri(&a[0])?.as_str()).to_string();
-                let v = crate::kb::actions::value_of(kb, &object(&a[1])?)?;
+                let v = howmodels_kb::actions::value_of(kb, &object(&a[1])?)?;
                 out.insert(k, v);
             }
             _ => return Err(bad("observable_value", it, format!("{} is not Observable=Value", show(it)))),
@@ -185,7 +185,7 @@ predicates! {
             let d = PathBuf::from(text(&d, "directory")?);
             // Reopening the same directory: the old store must let go of it first. Otherwise
             // the old knowledge base stays open when the new one cannot be opened.
-            let same = matches!(current()?.location(), crate::kb::Location::Directory(o) if *o == d);
+            let same = matches!(current()?.location(), howmodels_kb::Location::Directory(o) if *o == d);
             if same {
                 replace(None);
             }
@@ -204,7 +204,7 @@ predicates! {
     semidet fn hm_features(context, list) {
         run(context, "kb_feature", 1, || {
             let mut f = vec![atom("prolog")];
-            if crate::kb::PERSISTENT {
+            if howmodels_kb::PERSISTENT {
                 f.push(atom("rocksdb"));
             }
             Ok(Some(vec![(list, Pl::List(f))]))
@@ -215,8 +215,8 @@ predicates! {
         run(context, "kb_location", 1, || {
             let kb = current()?;
             let l = match kb.location() {
-                crate::kb::Location::Memory => atom("memory"),
-                crate::kb::Location::Directory(d) => compound("directory", vec![atom(d.display().to_string())]),
+                howmodels_kb::Location::Memory => atom("memory"),
+                howmodels_kb::Location::Directory(d) => compound("directory", vec![atom(d.display().to_string())]),
             };
             Ok(Some(vec![(loc, l)]))
         })
@@ -226,8 +226,8 @@ predicates! {
         let (n, v) = (read(context, name)?, read(context, value)?);
         run(context, "kb_set_option", 1, || {
             let n = text(&n, "option")?;
-            if !crate::kb::options::NAMES.contains(&n.as_str()) {
-                let msg = format!("unknown option {n} (known: {})", crate::kb::options::NAMES.join(", "));
+            if !howmodels_kb::options::NAMES.contains(&n.as_str()) {
+                let msg = format!("unknown option {n} (known: {})", howmodels_kb::options::NAMES.join(", "));
                 return Err(Fail::Domain("kb_option", compound(&n, vec![v.clone()]), msg));
             }
             let v = match &v {
@@ -359,8 +359,8 @@ predicates! {
         let f = read(context, file)?;
         run(context, "kb_load_segments", 1, || {
             let f = text(&f, "file")?;
-            let segs = crate::io::segments::read_segments(&PathBuf::from(f))?;
-            let k = crate::kb::actions::assert_segments(&*current()?, &segs)?;
+            let segs = howmodels_io::segments::read_segments(&PathBuf::from(f))?;
+            let k = howmodels_kb::actions::assert_segments(&*current()?, &segs)?;
             Ok(Some(vec![(n, Pl::Int(k as i64))]))
         })
     }
@@ -370,7 +370,7 @@ predicates! {
         run(context, "kb_load_tum", 1, || {
             let d = text(&d, "directory")?;
             let segs = load_tum(&PathBuf::from(d))?;
-            let k = crate::kb::actions::assert_segments(&*current()?, &segs)?;
+            let k = howmodels_kb::actions::assert_segments(&*current()?, &segs)?;
             Ok(Some(vec![(n, Pl::Int(k as i64))]))
         })
     }
@@ -481,9 +481,9 @@ predicates! {
 
 /// The TUM Kitchen layout -> segments. Wiring point for `howmodels::io::tum` (written in another
 /// branch): once it is merged, the body is the one line
-/// `Ok(crate::io::tum::read_dataset(dir)?.segments)`.
-fn load_tum(dir: &std::path::Path) -> crate::Result<Vec<Segment>> {
-    let data = crate::io::tum::read_dataset(dir)?;
+/// `Ok(howmodels_io::tum::read_dataset(dir)?.segments)`.
+fn load_tum(dir: &std::path::Path) -> howmodels_kb::Result<Vec<Segment>> {
+    let data = howmodels_io::tum::read_dataset(dir)?;
     for w in data.report.warnings() {
         log::warn!("{}: {w}", dir.display());
     }

@@ -1,5 +1,5 @@
 //! The nondeterministic foreign predicates: answers one at a time from a store cursor
-//! ([`crate::kb::cursor`]) kept across backtracking.
+//! ([`howmodels_kb::cursor`]) kept across backtracking.
 //!
 //! Each predicate makes its cursor on the first call and reads one answer ahead, so that it
 //! leaves no choice point after the last answer. An answer that does not unify with the call
@@ -15,13 +15,13 @@ use super::preds::{iri, object, subject, text, R};
 use super::term::{atom, compound, contains_var, is_dash_var, put, rdf11, read, unify_rdf11, Pl};
 use super::handle::which;
 use super::{raise, Fail};
-use crate::kb::{Kb, Solutions, Triples};
+use howmodels_kb::{Kb, Solutions, Triples};
 
 /// `owl_has/3`'s state: the cursor, the answer read ahead, and which arguments take the answer
 /// (the others were bound names used in the pattern).
 pub struct Has {
     triples: Triples,
-    next: Option<crate::Result<Triple>>,
+    next: Option<howmodels_kb::Result<Triple>>,
     unify: [bool; 3],
     /// The unifications may fail (more than one argument, or a partly bound one, takes the
     /// answer): each answer is tried in a frame.
@@ -31,7 +31,7 @@ pub struct Has {
 /// `kb_sparql/2`'s state.
 pub struct Sparql {
     rows: Solutions,
-    next: Option<crate::Result<Vec<Option<Rdf>>>>,
+    next: Option<howmodels_kb::Result<Vec<Option<Rdf>>>>,
     /// The row argument is a fresh variable: unifying it cannot fail.
     fresh: bool,
 }
@@ -110,7 +110,7 @@ fn unify_row<C: QueryableContextType>(ctx: &Context<'_, C>, row: &Term, values: 
 }
 
 /// Takes the answer read ahead and reads the next one; `None` when there is none.
-fn take<T, I: Iterator<Item = crate::Result<T>>>(next: &mut Option<crate::Result<T>>, iter: &mut I) -> Option<crate::Result<T>> {
+fn take<T, I: Iterator<Item = howmodels_kb::Result<T>>>(next: &mut Option<howmodels_kb::Result<T>>, iter: &mut I) -> Option<howmodels_kb::Result<T>> {
     let cur = next.take()?;
     *next = iter.next();
     Some(cur)

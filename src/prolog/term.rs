@@ -4,8 +4,8 @@
 use oxigraph::model::Term as Rdf;
 use swipl::prelude::*;
 
-use crate::kb::vocab::xsd;
-use crate::kb::Arg;
+use howmodels_kb::vocab::xsd;
+use howmodels_kb::Arg;
 
 /// A Prolog term as data.
 #[derive(Clone, Debug, PartialEq)]

@@ -2,9 +2,9 @@
 //! cluster models whose leaves are all the OWL needs.
 #![allow(dead_code)]
 
-use howmodels::cluster::{ClusterModel, ClusterParams, Node, MODEL_VERSION};
-use howmodels::gram::Instance;
-use howmodels::Preprocess;
+use howmodels_core::cluster::{ClusterModel, ClusterParams, Node, MODEL_VERSION};
+use howmodels_core::gram::Instance;
+use howmodels_core::Preprocess;
 
 pub const OBJ: &str = "objectActedOn";
 pub const HAND: &str = "bodyPartsUsed";
@@ -78,6 +78,17 @@ pub fn clusters(n: usize) -> ClusterModel {
 
 /// True when the tests run in CI (`CI` set and not `0`/`false`), where a missing prerequisite
 /// is a failure, not a skip.
+/// The repository's root (the workspace), from the root package's tests and from a crate's
+/// (`crates/NAME`, which include this file by path).
+pub fn repo_root() -> std::path::PathBuf {
+    let m = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    if m.join("crates").is_dir() {
+        m.to_path_buf()
+    } else {
+        m.join("../..")
+    }
+}
+
 pub fn in_ci() -> bool {
     std::env::var("CI").is_ok_and(|v| !v.is_empty() && v != "0" && v != "false")
 }
@@ -111,7 +122,7 @@ pub fn skip(what: &str) {
 /// readable.
 pub fn knowrob() -> Option<std::path::PathBuf> {
     let p = std::env::var_os("HOWMODELS_KNOWROB").map(std::path::PathBuf::from).unwrap_or_else(|| {
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/ontologies/knowrob.owl")
+        repo_root().join("../shared/ontologies/knowrob.owl")
     });
     if std::fs::File::open(&p).is_ok() {
         Some(p)
@@ -124,7 +135,7 @@ pub fn knowrob() -> Option<std::path::PathBuf> {
 /// The shared UE_ADL Vicon recordings, `../shared/data/ue_adl/` beside the repository; `None`
 /// (after [`missing_prerequisite`]) when they are not there.
 pub fn ue_adl() -> Option<std::path::PathBuf> {
-    let p = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/ue_adl");
+    let p = repo_root().join("../shared/data/ue_adl");
     if p.join("ADL001").is_dir() {
         Some(p)
     } else {

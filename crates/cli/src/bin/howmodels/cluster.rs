@@ -1,0 +1,188 @@
+//! `howmodels cluster INPUT --out MODEL.json`: INPUT is a segments file or a TUM Kitchen directory.
+
+use std::path::PathBuf;
+
+use howmodels_core::cluster::{ClassifyRule, Clustering, Prepared, SeparationParams, StopRule};
+use howmodels_core::hopkins::{Frame, HopkinsParams};
+use howmodels_core::{ClusterParams, Metric, Preprocess};
+use howmodels_cli::Error;
+
+use crate::common;
+
+/// CLUSTERTRAJ: builds the clustering tree of the segments in INPUT (a segments JSON Lines
+/// file; a directory in the TUM Kitchen layout: episode subdirectories, or one episode, with
+/// poses.csv, labels.csv and objects.csv; or a step-vector `.npy` array as `howmodels steps`
+/// writes it, rows named 0, 1, ...), writes it as JSON and, optionally, every segment's cluster
+/// as CSV.
+#[derive(clap::Args)]
+pub struct Args {
+    /// Segments file (JSON Lines), TUM Kitchen directory, step-vector file (`.npy`: already
+    /// preprocessed with the defaults; the preprocessing options do not apply to it), or motion
+    /// capture: a Vicon `.csv`, `.c3d` or `.bvh` file or a directory of them (see below).
+    input: PathBuf,
+    /// Where to write the model (JSON).
+    #[arg(long)]
+    out: PathBuf,
+    /// Where to write every segment's cluster: `id,cluster,outlier` for a segments file,
+    /// `episode,hand,action,start,end,objectActedOn,cluster,outlier` for a TUM directory.
+    #[arg(long)]
+    assignments: Option<PathBuf>,
+    /// Cluster only the segments of this action class (default: all segments of a segments
+    /// file; `Reaching` for a TUM directory, where labels match ignoring case).
+    #[arg(long)]
+    action: Option<String>,
+    /// Stop rule (README "Real motion capture"): relative (the default: Fig. 5 with the cohesion
+    /// threshold a share of the root's cohesion, so in the units of the data), paper (Fig. 5:
+    /// cohesion below --threshold, or every Hopkins index below 0.5), or separation (paper, and
+    /// a split only where the halves differ beyond a structureless Gaussian reference).
+    #[arg(long, default_value = "relative")]
+    stop: StopRule,
+    /// With --stop relative: a node whose cohesion is below this share of the root's cohesion
+    /// is a leaf.
+    #[arg(long, default_value_t = ClusterParams::default().relative_threshold())]
+    relative_threshold: f64,
+    /// Separation test: the relative margin over the reference's mean separation.
+    #[arg(long, default_value_t = ClusterParams::default().separation().min_gain)]
+    min_gain: f64,
+    /// Separation test: reference standard deviations the separation must exceed.
+    #[arg(long, default_value_t = ClusterParams::default().separation().sigmas)]
+    sigmas: f64,
+    /// Cohesion threshold thr of Fig. 5 (with --stop paper).
+    #[arg(long, default_value_t = ClusterParams::default().threshold())]
+    threshold: f64,
+    /// Number d of highest-Hopkins components used for 2-means.
+    #[arg(long, default_value_t = ClusterParams::default().dims())]
+    dims: usize,
+    /// Trajectory distance: angle (eq. 5) or angle-length (eq. 6).
+    #[arg(long, default_value = "angle")]
+    metric: Metric,
+    /// Neighbours k of the extended Hopkins index.
+    #[arg(long, default_value_t = 10)]
+    k: usize,
+    /// Reference points for the Hopkins index: hull or bbox.
+    #[arg(long, default_value = "hull")]
+    frame: Frame,
+    /// How CLASSIFYTRAJ picks a leaf (unseen trajectories and removed outliers):
+    /// nearest-leaf (nearest leaf centroid on all components) or tree (Fig. 6: down the tree on
+    /// each node's split components).
+    #[arg(long, default_value = "nearest-leaf")]
+    classify: ClassifyRule,
+    /// Keep outliers in the data (skip eq. 12).
+    #[arg(long)]
+    keep_outliers: bool,
+    /// Points per trajectory after spline resampling.
+    #[arg(long, default_value_t = 100)]
+    resample: usize,
+    /// Share of frames trimmed at the start.
+    #[arg(long, default_value_t = 0.16)]
+    trim_start: f64,
+    /// Share of frames trimmed at the end.
+    #[arg(long, default_value_t = 0.09)]
+    trim_end: f64,
+    /// Seed of every random step.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    #[command(flatten)]
+    mocap: crate::mocap::MocapArgs,
+}
+
+impl Args {
+    /// The checked parameters (a value out of range is an error naming the parameter).
+    pub fn params(&self) -> howmodels_core::Result<ClusterParams> {
+        let d = ClusterParams::default();
+        let separation = SeparationParams { min_gain: self.min_gain, sigmas: self.sigmas, ..d.separation().clone() };
+        let hopkins = HopkinsParams { k: self.k, frame: self.frame, ..d.hopkins().clone() };
+        ClusterParams::builder()
+            .stop(self.stop)
+            .relative_threshold(self.relative_threshold)
+            .threshold(self.threshold)
+            .dims(self.dims)
+            .metric(self.metric)
+            .classify(self.classify)
+            .seed(self.seed)
+            .separation(separation)
+            .hopkins(hopkins)
+            .remove_outliers(!self.keep_outliers)
+            .build()
+    }
+    pub fn preprocess(&self) -> Preprocess {
+        Preprocess { trim_start: self.trim_start, trim_end: self.trim_end, resample: Some(self.resample), ..Preprocess::default() }
+    }
+}
+
+pub fn run(a: Args) -> howmodels_cli::Result<()> {
+    let params = a.params()?;
+    // The TUM segments are kept for their assignment rows (episode, hand, ...).
+    let (c, tum) = if a.mocap.applies(&a.input) {
+        let (segments, _) = common::read_input(&a.input, a.action.as_deref(), &a.mocap)?;
+        (cluster_with_bar(segments.len() as u64, |p| howmodels_core::cluster::cluster_traj_with_progress(&segments, &params, &a.preprocess(), p))?, None)
+    } else if a.input.is_dir() {
+        let (segments, _) = common::read_input(&a.input, a.action.as_deref(), &a.mocap)?;
+        let c = cluster_with_bar(segments.len() as u64, |p| howmodels_core::cluster::cluster_traj_with_progress(&segments, &params, &a.preprocess(), p))?;
+        (c, Some(segments))
+    } else if a.input.extension().is_some_and(|e| e == "npy") {
+        (cluster_steps_file(&a)?, None)
+    } else {
+        // A segments file is read, parsed and preprocessed chunk by chunk (in parallel within a
+        // chunk): only the step set is held, never the whole file or all raw segments.
+        let mut prepared = Prepared::new(&a.preprocess())?;
+        howmodels_io::segments::for_each_chunk(&a.input, howmodels_io::segments::CHUNK_LINES, |mut chunk| {
+            if let Some(action) = &a.action {
+                chunk.retain(|s| &s.action == action);
+            }
+            Ok(prepared.push(&chunk)?)
+        })?;
+        if prepared.is_empty() {
+            let action = a.action.as_deref().unwrap_or_default();
+            return Err(Error::parse(a.input.display().to_string(), 0, format!("no segment has action `{action}`")));
+        }
+        (cluster_with_bar(prepared.len() as u64, |p| prepared.cluster(&params, p))?, None)
+    };
+    std::fs::write(&a.out, howmodels_io::model::cluster_model_to_json(&c.model)).map_err(|e| Error::io(&a.out, e))?;
+    match (&a.assignments, &tum) {
+        (Some(p), Some(segments)) => howmodels_io::tum::write_assignments(p, segments, &c.assignments)?,
+        (Some(p), None) => common::write_assignments(p, &c.assignments)?,
+        (None, _) => {}
+    }
+    summary(&a, &c)
+}
+
+/// CLUSTERTRAJ on a step-vector `.npy` file (rows already preprocessed as `howmodels steps`
+/// does with the defaults, so each trajectory ends at the origin; rows are named by index).
+fn cluster_steps_file(a: &Args) -> howmodels_cli::Result<Clustering> {
+    let params = a.params()?;
+    let mut set: Option<howmodels_core::StepSet> = None;
+    howmodels_io::steps::for_each_row(&a.input, |row| {
+        set.get_or_insert_with(|| howmodels_core::StepSet::with_components(row.len())).push(row);
+        Ok(())
+    })?;
+    let set = set.expect("for_each_row reads at least one row");
+    let ids: Vec<String> = (0..set.len()).map(|i| i.to_string()).collect();
+    let last = vec![[0.0; 3]; set.len()];
+    let mut c = cluster_with_bar(set.len() as u64, |p| howmodels_core::cluster::cluster_steps_with_progress(&set, &ids, &last, &params, p))?;
+    c.model.preprocess = Preprocess::default();
+    c.model.action = a.action.clone();
+    Ok(c)
+}
+
+/// Runs `f` under a progress bar of `n` trajectories and prints the warnings.
+fn cluster_with_bar(n: u64, f: impl FnOnce(howmodels_core::cluster::Progress<'_>) -> howmodels_core::Result<Clustering>) -> howmodels_cli::Result<Clustering> {
+    let pb = common::progress(n, "clustering");
+    let c = f(&|k| pb.inc(k))?;
+    pb.finish_and_clear();
+    for w in &c.warnings {
+        eprintln!("howmodels: warning: {w}");
+    }
+    Ok(c)
+}
+
+fn summary(a: &Args, c: &Clustering) -> howmodels_cli::Result<()> {
+    let n = c.assignments.len();
+    let outliers = c.assignments.iter().filter(|x| x.outlier).count();
+    let mut out = format!("{n} segments, {} clusters, {} outliers; model written to {}\n", c.model.n_clusters, outliers, a.out.display());
+    for leaf in c.model.root.leaves() {
+        out.push_str(&format!("cluster {}: {} trajectories, cohesion {:.3}\n", leaf.cluster_id.unwrap_or(0), leaf.size, leaf.cohesion));
+    }
+    common::emit(&out)?;
+    Ok(())
+}

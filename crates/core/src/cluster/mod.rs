@@ -1,0 +1,25 @@
+//! Paper IV: the clustering procedure.
+//!
+//! [`cluster_traj`] is CLUSTERTRAJ (Fig. 5): outlier removal (eq. 12), Hopkins indices (eq. 10),
+//! cohesion (eq. 11), centroid, the stopping test, and 2-means on the `d` components with the
+//! highest Hopkins index. [`ClusterModel::classify`] is CLASSIFYTRAJ (Fig. 6).
+
+mod classify;
+mod cohesion;
+mod model;
+mod outliers;
+mod params;
+mod prepared;
+mod stop;
+mod tree;
+mod two_means;
+
+pub use classify::{ClassifyRule, Classification};
+pub use cohesion::{cohesion, member_mean_distances, Cohesion};
+pub use model::{Assignment, ClusterModel, Node, MODEL_VERSION};
+pub use outliers::outliers;
+pub use params::{ClusterParams, ClusterParamsBuilder};
+pub use prepared::Prepared;
+pub use stop::{separation, SeparationParams, SplitTest, StopRule};
+pub use tree::{cluster_steps, cluster_steps_with_progress, cluster_traj, cluster_traj_with_progress, Clustering, Progress};
+pub use two_means::{two_means, TwoMeans};

@@ -1,0 +1,80 @@
+//! File formats: segments JSON Lines, point CSVs, the TUM Kitchen layout ([`tum`]),
+//! motion-capture recordings ([`mocap`]: Vicon CSV, C3D, BVH).
+//!
+//! Every reader goes through [`read_text`]: a size limit checked before reading, and invalid
+//! UTF-8 reported as `file:line: invalid UTF-8 at byte N` (a parse error, not an I/O error).
+
+pub mod assignments;
+pub mod error;
+pub mod mocap;
+pub mod model;
+pub mod points;
+pub mod segments;
+pub mod steps;
+pub mod tum;
+
+use std::path::Path;
+
+pub use error::{Error, Result};
+
+/// Reads `path` as UTF-8 text of at most `max_bytes` bytes (a leading byte-order mark is
+/// dropped). Errors name the file, and for bad UTF-8 the line and byte offset.
+pub fn read_text(path: &Path, max_bytes: u64) -> Result<String> {
+    let file = path.display().to_string();
+    let meta = std::fs::metadata(path).map_err(|e| Error::io(path, e))?;
+    if meta.len() > max_bytes {
+        return Err(Error::parse(file, 0, format!("{} bytes is over the limit of {max_bytes} bytes", meta.len())));
+    }
+    let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
+    let mut text = String::from_utf8(bytes).map_err(|e| {
+        let pos = e.utf8_error().valid_up_to();
+        let line = e.as_bytes()[..pos].iter().filter(|&&b| b == b'\n').count() + 1;
+        Error::parse(file.clone(), line, format!("invalid UTF-8 at byte {pos}"))
+    })?;
+    if text.starts_with('\u{feff}') {
+        text.drain(..'\u{feff}'.len_utf8());
+    }
+    Ok(text)
+}
+
+/// A serde_json error's message without its ` at line L column C` suffix (the callers name
+/// the file line themselves; serde's line is the line inside the parsed text).
+pub fn json_message(e: &serde_json::Error) -> String {
+    let s = e.to_string();
+    let suffix = format!(" at line {} column {}", e.line(), e.column());
+    match s.strip_suffix(&suffix) {
+        Some(m) => m.to_string(),
+        None => s,
+    }
+}
+
+/// Line numbers of the records of a CSV text. The csv crate's own `Position::line` counts the
+/// blank lines it skips before a record, and CRLF line ends, wrongly; this counts `\n`s up to
+/// the record's first byte. Offsets are asked in increasing order, so the whole text is scanned
+/// once.
+pub(crate) struct LineCursor<'a> {
+    text: &'a [u8],
+    /// Byte offset counted up to, and the line it is on.
+    at: usize,
+    line: usize,
+}
+
+impl<'a> LineCursor<'a> {
+    /// A cursor at the start of `text` (line 1).
+    pub(crate) fn new(text: &'a [u8]) -> Self {
+        LineCursor { text, at: 0, line: 1 }
+    }
+
+
+    /// The line of the record whose position is `byte` (the blank lines the reader skipped
+    /// before it, if the position includes them, are passed over).
+    pub(crate) fn line_of(&mut self, byte: usize) -> usize {
+        let mut b = byte.clamp(self.at, self.text.len());
+        while b < self.text.len() && matches!(self.text[b], b'\n' | b'\r') {
+            b += 1;
+        }
+        self.line += self.text[self.at..b].iter().filter(|&&c| c == b'\n').count();
+        self.at = b;
+        self.line
+    }
+}

@@ -1,0 +1,134 @@
+//! Cursors: answers of the store one at a time ([`Triples`] for a triple pattern, [`Solutions`]
+//! for a SPARQL query), so that a caller that stops at the first answer pays for one answer.
+//!
+//! A cursor reads a snapshot of the store taken when it was made (oxigraph's readers are
+//! versioned: the in-memory store keeps every node a snapshot can see, RocksDB has snapshots), so
+//! it holds no lock between two answers: writers, and the compaction that swaps in a new
+//! in-memory store (see [`super::store`]), go on while a cursor is open, and the cursor goes on
+//! answering from the store it started with.
+//!
+//! Every cursor is counted while it lives ([`Reads::open`]) and counts the answers it decodes
+//! ([`Reads::decoded`]): the Prolog tests check with these that a cut releases the cursor and that
+//! a first answer decodes one answer, not the store.
+
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::Arc;
+
+use oxigraph::model::{Literal, Term, Triple, Variable};
+use oxigraph::sparql::QuerySolutionIter;
+use oxigraph::store::QuadIter;
+
+use super::store::store_err;
+use crate::error::Result;
+
+/// The read counters of one knowledge base.
+#[derive(Debug, Default)]
+pub struct Reads {
+    open: AtomicU64,
+    decoded: AtomicU64,
+}
+
+impl Reads {
+    /// Cursors not yet dropped.
+    pub fn open(&self) -> u64 {
+        self.open.load(Ordering::SeqCst)
+    }
+
+    /// Answers decoded by all cursors so far.
+    pub fn decoded(&self) -> u64 {
+        self.decoded.load(Ordering::Relaxed)
+    }
+}
+
+/// Counts one open cursor of a knowledge base until dropped.
+#[derive(Debug)]
+pub struct Cursor(Arc<Reads>);
+
+impl Cursor {
+    pub(crate) fn open(reads: &Arc<Reads>) -> Cursor {
+        reads.open.fetch_add(1, Ordering::SeqCst);
+        Cursor(reads.clone())
+    }
+
+    fn decoded(&self) {
+        self.0.decoded.fetch_add(1, Ordering::Relaxed);
+    }
+}
+
+impl Drop for Cursor {
+    fn drop(&mut self) {
+        self.0.open.fetch_sub(1, Ordering::SeqCst);
+    }
+}
+
+/// The default graph's triples matching a pattern, in store order ([`super::Kb::pattern`]).
+pub struct Triples {
+    quads: QuadIter<'static>,
+    cursor: Cursor,
+}
+
+impl Triples {
+    pub(crate) fn new(quads: QuadIter<'static>, cursor: Cursor) -> Triples {
+        Triples { quads, cursor }
+    }
+}
+
+impl Iterator for Triples {
+    type Item = Result<Triple>;
+
+    fn next(&mut self) -> Option<Result<Triple>> {
+        let q = self.quads.next()?;
+        self.cursor.decoded();
+        Some(q.map(Triple::from).map_err(|e| store_err("query", e)))
+    }
+}
+
+enum Inner {
+    Rows(QuerySolutionIter<'static>),
+    Boolean(Option<bool>),
+}
+
+/// The solutions of a SPARQL query, as rows of values in projection order (`None` for an
+/// unbound variable); an ASK query gives one row with its boolean, variable `ask`.
+pub struct Solutions {
+    variables: Vec<String>,
+    inner: Inner,
+    cursor: Cursor,
+}
+
+// SAFETY: oxigraph's solution iterator is a boxed `dyn Iterator` without a `Send` bound (its
+// evaluator shares `Rc`s between the parts of one query's iterator tree). Every such `Rc` lives
+// inside this one value and none escapes it: moving the whole value to another thread moves all
+// the clones together, and `&Solutions` gives no access to them (`Sync` is not claimed). The
+// Prolog layer needs `Send` to keep a cursor across backtracking; it is used by one thread at a
+// time.
+unsafe impl Send for Solutions {}
+
+impl Solutions {
+    pub(crate) fn new(sols: QuerySolutionIter<'static>, cursor: Cursor) -> Solutions {
+        let variables = sols.variables().iter().map(|v: &Variable| v.as_str().to_string()).collect();
+        Solutions { variables, inner: Inner::Rows(sols), cursor }
+    }
+
+    pub(crate) fn boolean(b: bool, cursor: Cursor) -> Solutions {
+        Solutions { variables: vec!["ask".into()], inner: Inner::Boolean(Some(b)), cursor }
+    }
+
+    /// The variable names in projection order, without `?`.
+    pub fn variables(&self) -> &[String] {
+        &self.variables
+    }
+}
+
+impl Iterator for Solutions {
+    type Item = Result<Vec<Option<Term>>>;
+
+    fn next(&mut self) -> Option<Self::Item> {
+        let row = match &mut self.inner {
+            Inner::Rows(sols) => sols.next()?.map(|s| s.values().to_vec()).map_err(|e| store_err("SPARQL", e)),
+            Inner::Boolean(b) => Ok(vec![Some(Literal::from(b.take()?).into())]),
+        };
+        self.cursor.decoded();
+        Some(row)
+    }
+}

@@ -1,0 +1,524 @@
+//! Action models in the store: the intensional spec read from triples, the training set it
+//! names, learning (CLUSTERTRAJ + the rule learner) written back as OWL in one transaction, the
+//! registry of learned models, and the trigger that learns when a spec is complete.
+//!
+//! # When a model (re)learns
+//! - **Eagerly, on a spec change.** Every [`Kb::assert_triple`] / [`Kb::retract_triple`] whose
+//!   subject is an `am:ActionModel` (or that types one), or the `forAction` description of one,
+//!   relearns that model at once if its spec is complete: `rdf:type am:ActionModel`, a `forAction`
+//!   that is a class or an `owl:Restriction` with `owl:onProperty` and `owl:hasValue`, at least one
+//!   `observable` and a `predictable`. With the paper's listing that is its eighth line.
+//!   A failure (e.g. no training data yet) does not fail the assert: the model's status becomes
+//!   `Failed(message)`, and `Stale` once the store changes (the next query tries again).
+//! - **Lazily, on new data.** Any other change (new training instances, `kb_load`, ...) only bumps
+//!   the store's generation; the next query of the model (select, classify, predict, rules,
+//!   clusters) compares the training set's fingerprint with the one it was learned from, and
+//!   relearns first when they differ. [`Kb::status`] reports `Stale` without relearning.
+//!
+//! The spec and the training set: [`super::spec`].
+//!
+//! # Locks
+//! `learn_lock` serialises learning; the registry lock is held only to read or swap an entry,
+//! never while learning or while waiting for `learn_lock`. The store is oxigraph's (concurrent
+//! readers and writers; transactions are atomic), so asserting threads never wait for learning.
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::Arc;
+
+use oxigraph::model::{GraphName, GraphNameRef, Literal, NamedNode, NamedOrBlankNode, Quad, Term, Triple};
+
+use super::compat::{self, cluster_iri, Learned};
+use super::spec::ModelSpec;
+use super::store::{store_err, Changes, Kb};
+use super::vocab::{self, actionmodel as am, howmodels, rdf, xsd};
+use howmodels_core::cluster::{cluster_traj, ClusterModel, ClusterParams, Node};
+use crate::error::{Error, Result};
+use howmodels_core::gram::{Instance, LearnParams, Spec};
+use howmodels_core::trajectory::{Point, Preprocess, Segment};
+
+/// Learning parameters of a knowledge base.
+#[derive(Clone, Debug, Default)]
+pub struct KbConfig {
+    /// CLUSTERTRAJ parameters.
+    pub cluster: ClusterParams,
+    /// Preprocessing of the training trajectories.
+    pub preprocess: Preprocess,
+    /// Rule learner parameters.
+    pub learn: LearnParams,
+    /// Name resolution: the KnowRob namespace of short names, loaders and learned OWL (option
+    /// `knowrob_namespace`, see [`super::names::Names`]).
+    pub names: super::names::Names,
+}
+
+/// A learned model in the registry.
+#[derive(Debug)]
+pub struct LearnedModel {
+    /// The model individual.
+    pub iri: NamedNode,
+    /// Its intensional spec at learning time.
+    pub spec: Spec,
+    /// The clustering tree.
+    pub clusters: ClusterModel,
+    /// The rules.
+    pub learned: Learned,
+    /// Fingerprint of the training set it was learned from.
+    pub fingerprint: String,
+    /// Number of training instances.
+    pub n_instances: usize,
+    checked_generation: AtomicU64,
+}
+
+/// A registry slot.
+#[derive(Debug, Clone)]
+pub enum ModelEntry {
+    /// Learned.
+    Learned(Arc<LearnedModel>),
+    /// The last learning attempt failed (message, store generation at the time).
+    Failed(String, u64),
+}
+
+/// A model's status.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Status {
+    /// The IRI is not typed `am:ActionModel`.
+    NotAModel,
+    /// The spec lacks the listed parts.
+    Incomplete(Vec<String>),
+    /// Complete but never learned (e.g. loaded from a file).
+    NotLearned,
+    /// Learned and up to date.
+    Learned { instances: usize, clusters: usize, rules: usize },
+    /// Learned, but the training set changed since.
+    Stale,
+    /// The last attempt failed.
+    Failed(String),
+}
+
+/// A rule in the knowledge base's terms.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RuleInfo {
+    /// `(observable local name, value local name)` conditions.
+    pub conditions: Vec<(String, String)>,
+    /// Cluster id and class IRI.
+    pub cluster: usize,
+    /// The cluster's class.
+    pub cluster_class: NamedNode,
+    /// Covered training instances.
+    pub support: usize,
+    /// Share of them in the cluster.
+    pub confidence: f64,
+}
+
+/// A learned cluster.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ClusterInfo {
+    /// Cluster id (CLUSTERTRAJ's leaf id).
+    pub id: usize,
+    /// The cluster's class IRI.
+    pub class: NamedNode,
+    /// Members at training time.
+    pub size: usize,
+    /// Cohesion (eq. 11).
+    pub cohesion: f64,
+    /// Training instances assigned to it (outliers included).
+    pub instances: usize,
+    /// Centroid trajectory (preprocessed frame).
+    pub centroid: Vec<Point>,
+}
+
+/// The answer to a selection.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Selection {
+    /// Cluster id.
+    pub cluster: usize,
+    /// Its class.
+    pub class: NamedNode,
+    /// Its centroid trajectory (the predictable `trajectory-Mean`).
+    pub trajectory: Vec<Point>,
+    /// Confidence of the rule used.
+    pub confidence: f64,
+}
+
+fn nn(s: &str) -> NamedNode {
+    NamedNode::new_unchecked(s)
+}
+
+/// `prefix` + `name` percent-encoded (all but ASCII letters and digits): a graph name.
+pub(crate) fn graph_name(prefix: &str, name: &str) -> NamedNode {
+    let mut enc = String::new();
+    for b in name.bytes() {
+        if b.is_ascii_alphanumeric() {
+            enc.push(b as char);
+        } else {
+            enc.push_str(&format!("%{b:02X}"));
+        }
+    }
+    nn(&format!("{prefix}{enc}"))
+}
+
+/// The named graph holding the triples learning asserted for `model`.
+pub fn learned_graph(model: &NamedNode) -> NamedNode {
+    graph_name(vocab::LEARNED_GRAPH_PREFIX, model.as_str())
+}
+
+impl Kb {
+    /// Learning parameters (a copy).
+    pub fn config(&self) -> KbConfig {
+        self.config.lock().unwrap_or_else(|e| e.into_inner()).clone()
+    }
+
+    /// The knowledge base's name resolution (its KnowRob namespace).
+    pub fn names(&self) -> super::names::Names {
+        self.config.lock().unwrap_or_else(|e| e.into_inner()).names
+    }
+
+    /// Replaces the learning parameters (later learning uses them).
+    pub fn set_config(&self, c: KbConfig) -> Result<()> {
+        c.cluster.validate()?;
+        c.preprocess.validate()?;
+        *self.config.lock().unwrap_or_else(|e| e.into_inner()) = c;
+        Ok(())
+    }
+
+    /// Adds a triple and runs the trigger (see the module doc). Returns whether it was new.
+    pub fn assert_triple(&self, t: &Triple) -> Result<bool> {
+        let new = self.insert_raw(t)?;
+        self.after_change(t)?;
+        Ok(new)
+    }
+
+    /// Removes a triple and runs the trigger. Returns whether it was there.
+    pub fn retract_triple(&self, t: &Triple) -> Result<bool> {
+        let had = self.remove(t)?;
+        self.after_change(t)?;
+        Ok(had)
+    }
+
+    /// Adds many triples in one transaction (all or nothing), then runs the trigger once for
+    /// every model they touch (`owl_assert_all/1`).
+    pub fn assert_all(&self, ts: &[Triple]) -> Result<()> {
+        self.insert_all(ts)?;
+        let mut touched = BTreeSet::new();
+        let mut predictions = Vec::new();
+        for t in ts {
+            self.touched(t, &mut touched)?;
+            for p in self.touched_predictions(t)? {
+                if !predictions.contains(&p) {
+                    predictions.push(p);
+                }
+            }
+        }
+        self.learn_touched(touched, predictions)
+    }
+
+    fn after_change(&self, t: &Triple) -> Result<()> {
+        let mut touched: BTreeSet<NamedNode> = BTreeSet::new();
+        self.touched(t, &mut touched)?;
+        let predictions = self.touched_predictions(t)?;
+        self.learn_touched(touched, predictions)
+    }
+
+    /// The models whose spec a change of `t` may change: its subject if that is a model, and
+    /// the models whose `forAction` it is.
+    fn touched(&self, t: &Triple, touched: &mut BTreeSet<NamedNode>) -> Result<()> {
+        let s = &t.subject;
+        if let NamedOrBlankNode::NamedNode(n) = s {
+            if (t.predicate.as_str() == rdf::TYPE && t.object == Term::from(nn(am::ACTION_MODEL))) || self.is_model(s)? {
+                touched.insert(n.clone());
+            }
+        }
+        let as_obj: Term = match s {
+            NamedOrBlankNode::NamedNode(n) => n.clone().into(),
+            NamedOrBlankNode::BlankNode(b) => b.clone().into(),
+        };
+        for m in self.pattern(None, Some(&nn(am::FOR_ACTION)), Some(&as_obj)) {
+            if let NamedOrBlankNode::NamedNode(n) = m?.subject {
+                touched.insert(n);
+            }
+        }
+        Ok(())
+    }
+
+    /// Relearns the touched models, then answers the touched predictions anew.
+    fn learn_touched(&self, touched: BTreeSet<NamedNode>, predictions: Vec<NamedOrBlankNode>) -> Result<()> {
+        for m in touched {
+            if self.model_spec(&m)?.is_ok() {
+                if let Err(e) = self.learn(&m) {
+                    log::warn!("learning {} failed: {e}", m.as_str());
+                }
+            }
+        }
+        for p in predictions {
+            if let Err(e) = self.update_prediction(&p) {
+                log::warn!("answering the prediction {p} failed: {e}");
+            }
+        }
+        Ok(())
+    }
+
+    /// Learns (or relearns) a model now and writes the result in one transaction.
+    pub fn learn(&self, m: &NamedNode) -> Result<Status> {
+        let _guard = self.learn_lock.lock().unwrap_or_else(|e| e.into_inner());
+        let r = self.learn_locked(m);
+        if let Err(e) = &r {
+            // Its predictions lose their answers (and say why) rather than keep an old model's;
+            // written first, so that the failure is recorded at the generation after it.
+            if let Err(e2) = self.fail_predictions(m, &e.to_string()) {
+                log::warn!("clearing the predictions of {} failed: {e2}", m.as_str());
+            }
+            let g = self.generation();
+            self.models.lock().unwrap_or_else(|e| e.into_inner()).insert(m.as_str().to_string(), ModelEntry::Failed(e.to_string(), g));
+        }
+        r
+    }
+
+    fn learn_locked(&self, m: &NamedNode) -> Result<Status> {
+        let ms = match self.model_spec(m)? {
+            Ok(ms) => ms,
+            Err(missing) => return Err(Error::model(m.as_str(), format!("incomplete spec, missing {}", missing.join(", ")))),
+        };
+        let generation = self.generation();
+        let (segs, fingerprint) = self.training_data(&ms)?;
+        if segs.is_empty() {
+            return Err(Error::model(&ms.spec.name, "no training instances with a trajectory"));
+        }
+        let cfg = self.config();
+        let clustering = cluster_traj(&segs, &cfg.cluster, &cfg.preprocess)?;
+        for w in &clustering.warnings {
+            log::warn!("{}: {w}", ms.spec.name);
+        }
+        let instances: Vec<Instance> = segs
+            .iter()
+            .zip(&clustering.assignments)
+            .map(|(s, a)| Instance { id: s.id.clone(), values: s.observables.clone(), cluster: a.cluster, outlier: a.outlier })
+            .collect();
+        let learned = compat::learn(&instances, &ms.spec, &cfg.learn)?;
+        let mut triples = compat::model_triples(m, &ms.spec, &learned, &clustering.model, cfg.names.knowrob());
+        let ms_node: NamedOrBlankNode = m.clone().into();
+        let lit = |s: String| -> Term { Literal::new_simple_literal(s).into() };
+        triples.push(Triple::new(ms_node.clone(), nn(howmodels::CLUSTER_MODEL_JSON), lit(howmodels_io::model::cluster_model_to_json(&clustering.model))));
+        triples.push(Triple::new(ms_node.clone(), nn(howmodels::ACTION_MODEL_JSON), lit(howmodels_io::model::action_model_to_json(&learned))));
+        triples.push(Triple::new(ms_node.clone(), nn(howmodels::TRAINING_FINGERPRINT), lit(fingerprint.clone())));
+        triples.push(Triple::new(
+            ms_node,
+            nn(howmodels::TRAINING_SIZE),
+            Term::from(Literal::new_typed_literal(segs.len().to_string(), nn(xsd::INTEGER))),
+        ));
+        // The model's predictions are answered anew in the same transaction.
+        let mut parts = vec![(learned_graph(m), triples)];
+        let mut stale = Vec::new();
+        for p in self.predictions_of(m)? {
+            let answers = self
+                .prediction_answers(&p, &ms, &learned, &clustering.model)
+                .unwrap_or_else(|e| super::prediction::error_answer(&p, &e.to_string()));
+            stale.extend(self.old_answers(&p)?);
+            parts.push((super::prediction::prediction_graph(&p), answers));
+        }
+        self.replace_graphs(&parts, &stale)?;
+        let status = Status::Learned { instances: segs.len(), clusters: clustering.model.n_clusters, rules: learned.rules.len() };
+        let entry = LearnedModel {
+            iri: m.clone(),
+            spec: ms.spec,
+            clusters: clustering.model,
+            learned,
+            fingerprint,
+            n_instances: segs.len(),
+            checked_generation: AtomicU64::new(generation),
+        };
+        self.models.lock().unwrap_or_else(|e| e.into_inner()).insert(m.as_str().to_string(), ModelEntry::Learned(Arc::new(entry)));
+        Ok(status)
+    }
+
+    /// One transaction: for each `(graph, triples)`, retract what was last written through that
+    /// graph and assert `triples` (each also recorded in the graph); and retract `also_remove`
+    /// from the default graph.
+    pub(crate) fn replace_graphs(&self, parts: &[(NamedNode, Vec<Triple>)], also_remove: &[Triple]) -> Result<()> {
+        self.write(|store| {
+            let mut tx = store.start_transaction().map_err(|e| store_err("transaction", e))?;
+            let mut removed = 0;
+            for t in also_remove {
+                let d = t.as_ref().in_graph(GraphNameRef::DefaultGraph);
+                if tx.contains(d).map_err(|e| store_err("query", e))? {
+                    tx.remove(d);
+                    removed += 1;
+                }
+            }
+            let mut added = 0;
+            for (g, triples) in parts {
+                let gname = GraphName::NamedNode(g.clone());
+                let old: Vec<Quad> = tx
+                    .quads_for_pattern(None, None, None, Some(g.as_ref().into()))
+                    .collect::<std::result::Result<_, _>>()
+                    .map_err(|e| store_err("query", e))?;
+                for q in &old {
+                    tx.remove(q.as_ref());
+                    tx.remove(Triple::from(q.clone()).as_ref().in_graph(GraphNameRef::DefaultGraph));
+                }
+                removed += 2 * old.len() as u64;
+                for t in triples {
+                    let d = t.as_ref().in_graph(GraphNameRef::DefaultGraph);
+                    if tx.contains(d).map_err(|e| store_err("query", e))? {
+                        continue; // asserted by someone else: not ours to retract later
+                    }
+                    tx.insert(d);
+                    tx.insert(Quad::new(t.subject.clone(), t.predicate.clone(), t.object.clone(), gname.clone()).as_ref());
+                    added += 2;
+                }
+            }
+            tx.commit().map_err(|e| store_err("commit", e))?;
+            Ok(((), Changes { added, removed }))
+        })
+    }
+
+    /// The registry entry, loading a model learned in an earlier session from its stored JSON.
+    fn entry(&self, m: &NamedNode) -> Result<Option<ModelEntry>> {
+        if let Some(e) = self.models.lock().unwrap_or_else(|e| e.into_inner()).get(m.as_str()) {
+            return Ok(Some(e.clone()));
+        }
+        let s: NamedOrBlankNode = m.clone().into();
+        let text = |p: &str| -> Result<Option<String>> {
+            Ok(self.objects(&s, p)?.into_iter().find_map(|o| if let Term::Literal(l) = o { Some(l.value().to_string()) } else { None }))
+        };
+        let (Some(cj), Some(aj), Some(fp)) = (text(howmodels::CLUSTER_MODEL_JSON)?, text(howmodels::ACTION_MODEL_JSON)?, text(howmodels::TRAINING_FINGERPRINT)?) else {
+            return Ok(None);
+        };
+        let clusters = howmodels_io::model::cluster_model_from_json(&cj, "stored cluster model (howmodels:clusterModelJson)")?;
+        let learned = compat::learned_from_json(&aj)?;
+        let entry = Arc::new(LearnedModel {
+            iri: m.clone(),
+            spec: learned.spec.clone(),
+            n_instances: learned.n_instances,
+            clusters,
+            learned,
+            fingerprint: fp,
+            checked_generation: AtomicU64::new(u64::MAX),
+        });
+        let e = ModelEntry::Learned(entry);
+        self.models.lock().unwrap_or_else(|e| e.into_inner()).insert(m.as_str().to_string(), e.clone());
+        Ok(Some(e))
+    }
+
+    fn is_fresh(&self, lm: &LearnedModel, ms: &ModelSpec) -> Result<bool> {
+        let g = self.generation();
+        if lm.checked_generation.load(Ordering::SeqCst) == g {
+            return Ok(true);
+        }
+        let (_, fp) = self.training_data(ms)?;
+        if fp == lm.fingerprint {
+            lm.checked_generation.store(g, Ordering::SeqCst);
+            return Ok(true);
+        }
+        Ok(false)
+    }
+
+    /// The model's status (never learns).
+    pub fn status(&self, m: &NamedNode) -> Result<Status> {
+        if !self.is_model(&m.clone().into())? {
+            return Ok(Status::NotAModel);
+        }
+        let ms = match self.model_spec(m)? {
+            Ok(ms) => ms,
+            Err(missing) => return Ok(Status::Incomplete(missing)),
+        };
+        Ok(match self.entry(m)? {
+            None => Status::NotLearned,
+            // The store changed since the failure: the next query tries again.
+            Some(ModelEntry::Failed(_, g)) if g != self.generation() => Status::Stale,
+            Some(ModelEntry::Failed(msg, _)) => Status::Failed(msg),
+            Some(ModelEntry::Learned(lm)) => {
+                if self.is_fresh(&lm, &ms)? {
+                    Status::Learned { instances: lm.n_instances, clusters: lm.clusters.n_clusters, rules: lm.learned.rules.len() }
+                } else {
+                    Status::Stale
+                }
+            }
+        })
+    }
+
+    /// The learned model, relearning first when it is stale or not learned yet.
+    pub fn ensure_learned(&self, m: &NamedNode) -> Result<Arc<LearnedModel>> {
+        let ms = match self.model_spec(m)? {
+            Ok(ms) => ms,
+            Err(missing) => return Err(Error::model(m.as_str(), format!("incomplete action model, missing {}", missing.join(", ")))),
+        };
+        if let Some(ModelEntry::Learned(lm)) = self.entry(m)? {
+            if self.is_fresh(&lm, &ms)? {
+                return Ok(lm);
+            }
+        }
+        self.learn(m)?;
+        match self.entry(m)? {
+            Some(ModelEntry::Learned(lm)) => Ok(lm),
+            Some(ModelEntry::Failed(msg, _)) => Err(Error::Failed(msg)),
+            None => Err(Error::model(m.as_str(), "not learned")),
+        }
+    }
+
+    /// The learned rules.
+    pub fn rules(&self, m: &NamedNode) -> Result<Vec<RuleInfo>> {
+        let lm = self.ensure_learned(m)?;
+        Ok(lm
+            .learned
+            .rules
+            .iter()
+            .map(|r| RuleInfo {
+                conditions: r.conditions.clone(),
+                cluster: r.cluster,
+                cluster_class: cluster_iri(m, r.cluster),
+                support: r.support,
+                confidence: r.confidence,
+            })
+            .collect())
+    }
+
+    /// The learned clusters (leaves of the tree), by id.
+    pub fn clusters(&self, m: &NamedNode) -> Result<Vec<ClusterInfo>> {
+        let lm = self.ensure_learned(m)?;
+        let sizes = lm.learned.cluster_sizes();
+        let mut out: Vec<ClusterInfo> = lm
+            .clusters
+            .root
+            .leaves()
+            .into_iter()
+            .filter_map(|n: &Node| {
+                n.cluster_id.map(|id| ClusterInfo {
+                    id,
+                    class: cluster_iri(m, id),
+                    size: n.size,
+                    cohesion: n.cohesion,
+                    instances: sizes.get(&id).copied().unwrap_or(0),
+                    centroid: n.centroid_points.clone(),
+                })
+            })
+            .collect();
+        out.sort_by_key(|c| c.id);
+        Ok(out)
+    }
+
+    /// Robot use: context (observable local name -> value local name) -> cluster and its mean
+    /// trajectory.
+    pub fn select(&self, m: &NamedNode, context: &BTreeMap<String, String>) -> Result<Selection> {
+        let lm = self.ensure_learned(m)?;
+        let sel = lm.learned.select(context)?;
+        let Some(cluster) = sel.cluster else {
+            return Err(Error::model(&lm.spec.name, format!("no rule covers the context {context:?}")));
+        };
+        let leaf = lm.clusters.leaf(cluster).ok_or_else(|| Error::model(&lm.spec.name, format!("cluster {cluster} is not in the tree")))?;
+        Ok(Selection { cluster, class: cluster_iri(m, cluster), trajectory: leaf.centroid_points.clone(), confidence: sel.confidence })
+    }
+
+    /// Human use: trajectory -> cluster (CLASSIFYTRAJ on the model's tree).
+    pub fn classify(&self, m: &NamedNode, seg: &Segment) -> Result<(usize, NamedNode)> {
+        let lm = self.ensure_learned(m)?;
+        let c = lm.clusters.classify(seg)?;
+        Ok((c, cluster_iri(m, c)))
+    }
+
+    /// Human use: trajectory -> observable -> value -> probability.
+    pub fn predict_context(&self, m: &NamedNode, seg: &Segment) -> Result<BTreeMap<String, BTreeMap<String, f64>>> {
+        let lm = self.ensure_learned(m)?;
+        let c = lm.clusters.classify(seg)?;
+        Ok(lm.learned.predict(c))
+    }
+}

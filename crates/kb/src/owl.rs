@@ -1,0 +1,420 @@
+//! A learned action model as OWL (paper V: "equivalent to a sub-class definition in
+//! Description Logic").
+//!
+//! For a model `M` (e.g. `reachTrajModel`) learned for action class `A` (e.g. `knowrob:Reaching`)
+//! [`model_triples`] gives, in OWL 2 DL:
+//!
+//! - an `owl:Ontology` header `http://howmodels.org/ontology/M.owl`;
+//! - per cluster `k` of the cluster model, the class `hm:M_Clusterk` with `rdfs:subClassOf A`,
+//!   and, when rules predict `k`, `owl:equivalentClass` the union (`owl:unionOf`, or the single
+//!   expression for one rule) over those rules of `A ⊓ R1 ⊓ ... ⊓ Rn` (`owl:intersectionOf`),
+//!   where a condition `p = v` is the restriction
+//!   - `∃p.V` (`owl:someValuesFrom`) when `v` names a class (see [`is_class_name`]),
+//!   - `p ∋ "v"` (`owl:hasValue`) for a literal value,
+//!   - `≤0 p` (`owl:maxCardinality 0`) for the value [`UNKNOWN`] (no value known);
+//!
+//!   a rule without conditions is `A` itself. So a reasoner classifies a new action individual
+//!   of class `A` into the cluster class from its context alone (`Reaching_12 objectActedOn
+//!   cup_3`, `cup_3 a Cup`). Literal values are plain (`xsd:string`) literals of the value's
+//!   text. Under the open-world assumption `≤0 p` is inferred only for an individual stated to
+//!   have no `p` (a closed-world reader, like the learner's own `select`, takes absence as it);
+//! - per rule `j` of cluster `k` a named class `hm:M_Clusterk_Rulej`, `rdfs:subClassOf` the
+//!   cluster class, `owl:equivalentClass` the rule's own intersection, with its `hm:support`
+//!   and `hm:confidence` (OWL 2 DL does not allow annotating the anonymous expressions);
+//! - annotations (all declared `owl:AnnotationProperty`): `hm:clusterId`, `hm:ofModel`, and
+//!   the predictable (`hm:trajectory-Mean`): the cluster's mean trajectory as a literal of
+//!   datatype [`TRAJECTORY`] (see [`format_trajectory`]);
+//! - the model individual `hm:M`, typed `actionmodel:ActionModel`, with
+//!   `actionmodel:forAction A`, its `actionmodel:observable`s, `actionmodel:predictable`, and
+//!   `hm:hasCluster` for each cluster class;
+//! - declarations: `owl:Class` for every class used, `owl:ObjectProperty` /
+//!   `owl:DatatypeProperty` for the observables, `rdfs:Datatype` for [`TRAJECTORY`].
+//!
+//! Names: observables, values and the action class are local names in the KnowRob namespace
+//! ([`knowrob::NS`], the paper's; [`model_triples_in`] takes the other,
+//! `http://knowrob.org/kb/knowrob.owl#`) unless they are full IRIs (contain `://`), which are
+//! kept as they are. An
+//! observable is an object property when all its observed values are class names, otherwise a
+//! datatype property whose values are all literals. Blank nodes are numbered in order of
+//! creation, so the same model gives the same triples.
+//!
+//! # The trajectory literal
+//!
+//! Datatype `http://howmodels.org/ontology/howmodels.owl#trajectory`. Lexical form: points
+//! separated by commas, the three coordinates of a point by white space:
+//! `x y z, x y z, ...` (e.g. `"0.1 -2 3.5, 0 0 0"`), each number in the shortest form that reads
+//! back to the same `f64` (exponent notation for very large or small magnitudes). White space
+//! around numbers and commas is free; the empty string is the empty trajectory; non-finite
+//! numbers are not allowed. [`format_trajectory`] and [`parse_trajectory`] are the one
+//! formatter and parser of it.
+
+use std::collections::BTreeSet;
+use std::io::Write;
+
+use oxigraph::io::RdfFormat;
+use oxigraph::model::{BlankNode, Literal, NamedNode, Term, Triple};
+
+use super::vocab::{actionmodel, howmodels, knowrob, owl, rdf, rdfs, xsd};
+use howmodels_core::cluster::ClusterModel;
+use crate::error::{Error, Result};
+use howmodels_core::gram::{ActionModel, Rule, Spec, UNKNOWN};
+use howmodels_core::trajectory::Point;
+
+/// Datatype of the trajectory literal.
+pub const TRAJECTORY: &str = howmodels::TRAJECTORY;
+/// Annotation: a cluster class's cluster id (`xsd:integer`).
+pub const CLUSTER_ID: &str = "http://howmodels.org/ontology/howmodels.owl#clusterId";
+/// Annotation: the model individual a cluster or rule class belongs to.
+pub const OF_MODEL: &str = "http://howmodels.org/ontology/howmodels.owl#ofModel";
+/// Annotation: from the model individual to each of its cluster classes.
+pub const HAS_CLUSTER: &str = "http://howmodels.org/ontology/howmodels.owl#hasCluster";
+/// Annotation: training instances a rule covers (`xsd:integer`).
+pub const SUPPORT: &str = "http://howmodels.org/ontology/howmodels.owl#support";
+/// Annotation: share of them in the rule's cluster (`xsd:double`).
+pub const CONFIDENCE: &str = "http://howmodels.org/ontology/howmodels.owl#confidence";
+/// `rdfs:Datatype`.
+const RDFS_DATATYPE: &str = "http://www.w3.org/2000/01/rdf-schema#Datatype";
+/// `owl:maxCardinality`.
+const MAX_CARDINALITY: &str = "http://www.w3.org/2002/07/owl#maxCardinality";
+/// `xsd:nonNegativeInteger`.
+const NON_NEGATIVE_INTEGER: &str = "http://www.w3.org/2001/XMLSchema#nonNegativeInteger";
+
+/// The IRI of the ontology holding model `name`.
+pub fn ontology_iri(name: &str) -> String {
+    format!("http://howmodels.org/ontology/{}.owl", encode_local(name))
+}
+
+/// The model individual's IRI (`hm:name`).
+pub fn model_iri(name: &str) -> String {
+    format!("{}{}", howmodels::NS, encode_local(name))
+}
+
+/// The IRI of cluster `k`'s class (`hm:name_Clusterk`).
+pub fn cluster_class_iri(name: &str, k: usize) -> String {
+    format!("{}{}_Cluster{k}", howmodels::NS, encode_local(name))
+}
+
+/// The IRI of rule `j` (from 1) of cluster `k` (`hm:name_Clusterk_Rulej`).
+pub fn rule_class_iri(name: &str, k: usize, j: usize) -> String {
+    format!("{}{}_Cluster{k}_Rule{j}", howmodels::NS, encode_local(name))
+}
+
+/// A term name as an IRI: kept when it is one (contains `://`), else a local name in `ns`.
+pub fn term_iri(ns: &str, name: &str) -> String {
+    if name.contains("://") {
+        name.to_string()
+    } else {
+        format!("{ns}{}", encode_local(name))
+    }
+}
+
+/// True when a value names a class: a full IRI, or a local name starting with an upper-case
+/// ASCII letter and made of ASCII letters, digits, `_`, `-` and `.` (KnowRob's `Cup`,
+/// `LeftHand`, `Drawer-Kitchen`). Everything else (numbers, lower-case words, text with spaces)
+/// is a literal.
+pub fn is_class_name(value: &str) -> bool {
+    if value.contains("://") {
+        return NamedNode::new(value).is_ok();
+    }
+    let mut chars = value.chars();
+    matches!(chars.next(), Some(c) if c.is_ascii_uppercase())
+        && chars.all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '-' | '.'))
+}
+
+/// Percent-encodes what cannot stand in a local name (anything but ASCII letters, digits and
+/// `_-.`), so that every generated IRI is valid.
+fn encode_local(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for b in s.bytes() {
+        if b.is_ascii_alphanumeric() || matches!(b, b'_' | b'-' | b'.') {
+            out.push(b as char);
+        } else {
+            out.push_str(&format!("%{b:02X}"));
+        }
+    }
+    out
+}
+
+/// Formats a trajectory literal (see the module documentation).
+pub fn format_trajectory(points: &[Point]) -> String {
+    let num = |v: f64| {
+        let a = v.abs();
+        if a != 0.0 && !(1e-6..1e16).contains(&a) { format!("{v:e}") } else { format!("{v}") }
+    };
+    points.iter().map(|p| format!("{} {} {}", num(p[0]), num(p[1]), num(p[2]))).collect::<Vec<_>>().join(", ")
+}
+
+/// Parses a trajectory literal (see the module documentation); errors name the point and the
+/// text at fault.
+pub fn parse_trajectory(text: &str) -> Result<Vec<Point>> {
+    if text.trim().is_empty() {
+        return Ok(Vec::new());
+    }
+    text.split(',')
+        .enumerate()
+        .map(|(i, part)| {
+            let err = |m: String| Error::name(format!("trajectory literal: point {}: {m}", i + 1));
+            let nums: Vec<&str> = part.split_whitespace().collect();
+            if nums.len() != 3 {
+                return Err(err(format!("`{}` has {} numbers, expected 3", part.trim(), nums.len())));
+            }
+            let mut p = [0.0; 3];
+            for (c, s) in nums.iter().enumerate() {
+                let v: f64 = s.parse().map_err(|_| err(format!("`{s}` is not a number")))?;
+                if !v.is_finite() {
+                    return Err(err(format!("`{s}` is not finite")));
+                }
+                p[c] = v;
+            }
+            Ok(p)
+        })
+        .collect()
+}
+
+fn nn(iri: &str) -> NamedNode {
+    NamedNode::new_unchecked(iri)
+}
+
+/// How an observable's values are written.
+#[derive(Clone, Copy, PartialEq)]
+enum Kind {
+    Object,
+    Data,
+}
+
+struct Builder {
+    out: Vec<Triple>,
+    blanks: usize,
+    /// The KnowRob namespace of values.
+    knowrob: &'static str,
+}
+
+impl Builder {
+    fn add(&mut self, s: impl Into<oxigraph::model::NamedOrBlankNode>, p: &str, o: impl Into<Term>) {
+        self.out.push(Triple::new(s, nn(p), o));
+    }
+
+    fn blank(&mut self) -> BlankNode {
+        self.blanks += 1;
+        BlankNode::new_unchecked(format!("b{}", self.blanks))
+    }
+
+    /// An RDF list (rdf:first / rdf:rest / rdf:nil) of the items.
+    fn list(&mut self, items: Vec<Term>) -> Term {
+        let mut head: Term = nn(rdf::NIL).into();
+        let nodes: Vec<BlankNode> = items.iter().map(|_| self.blank()).collect();
+        for (node, item) in nodes.iter().zip(items).rev() {
+            self.add(node.clone(), rdf::FIRST, item);
+            self.add(node.clone(), rdf::REST, head);
+            head = node.clone().into();
+        }
+        head
+    }
+
+    fn restriction(&mut self, property: &NamedNode, value: &str, kind: Kind) -> Term {
+        let r = self.blank();
+        self.add(r.clone(), rdf::TYPE, nn(owl::RESTRICTION));
+        self.add(r.clone(), owl::ON_PROPERTY, property.clone());
+        if value == UNKNOWN {
+            self.add(r.clone(), MAX_CARDINALITY, Literal::new_typed_literal("0", nn(NON_NEGATIVE_INTEGER)));
+        } else if kind == Kind::Object {
+            self.add(r.clone(), owl::SOME_VALUES_FROM, nn(&term_iri(self.knowrob, value)));
+        } else {
+            self.add(r.clone(), owl::HAS_VALUE, Literal::new_simple_literal(value));
+        }
+        r.into()
+    }
+
+    /// `A ⊓ R1 ⊓ ... ⊓ Rn` of a rule, or `A` for a rule without conditions.
+    fn rule_expression(&mut self, action: &NamedNode, rule: &Rule, props: &[(String, NamedNode, Kind)]) -> Term {
+        if rule.conditions.is_empty() {
+            return action.clone().into();
+        }
+        let mut members: Vec<Term> = vec![action.clone().into()];
+        for (o, v) in &rule.conditions {
+            let (_, p, kind) = props.iter().find(|(name, _, _)| name == o).expect("rule conditions name observables");
+            members.push(self.restriction(p, v, *kind));
+        }
+        let c = self.blank();
+        self.add(c.clone(), rdf::TYPE, nn(owl::CLASS));
+        let list = self.list(members);
+        self.add(c.clone(), owl::INTERSECTION_OF, list);
+        c.into()
+    }
+}
+
+/// The OWL form of a learned model (see the module documentation). `spec` names the model,
+/// its action class and observables; `model` gives the rules; `clusters` the cluster classes
+/// and their mean trajectories.
+pub fn model_triples(spec: &Spec, model: &ActionModel, clusters: &ClusterModel) -> Vec<Triple> {
+    model_triples_in(spec, model, clusters, knowrob::NS)
+}
+
+/// [`model_triples`] with the KnowRob terms in the namespace `knowrob` (one of
+/// [`super::vocab::KNOWROB_NAMESPACES`]).
+pub fn model_triples_in(spec: &Spec, model: &ActionModel, clusters: &ClusterModel, knowrob: &'static str) -> Vec<Triple> {
+    let mut b = Builder { out: Vec::new(), blanks: 0, knowrob };
+    let action = nn(&term_iri(knowrob, &spec.action));
+    let model_node = nn(&model_iri(&spec.name));
+    let mut classes: BTreeSet<String> = BTreeSet::from([action.as_str().to_string(), actionmodel::ACTION_MODEL.to_string()]);
+    // The spec's observables, and any other that the model's rules use.
+    let mut observables: Vec<&String> = spec.observables.iter().collect();
+    for o in model.rules.iter().flat_map(|r| r.conditions.iter().map(|(o, _)| o)) {
+        if !observables.contains(&o) {
+            observables.push(o);
+        }
+    }
+    let props: Vec<(String, NamedNode, Kind)> = observables
+        .into_iter()
+        .map(|o| {
+            let values = model.domains.get(o).map(Vec::as_slice).unwrap_or(&[]);
+            let kind = if values.iter().all(|v| v == UNKNOWN || is_class_name(v)) { Kind::Object } else { Kind::Data };
+            if kind == Kind::Object {
+                classes.extend(values.iter().filter(|v| *v != UNKNOWN).map(|v| term_iri(knowrob, v)));
+            }
+            (o.clone(), nn(&term_iri(knowrob, o)), kind)
+        })
+        .collect();
+    let predictable = nn(&term_iri(howmodels::NS, &spec.predictable));
+
+    // The model individual.
+    b.add(model_node.clone(), rdf::TYPE, nn(actionmodel::ACTION_MODEL));
+    b.add(model_node.clone(), rdf::TYPE, nn(owl::NAMED_INDIVIDUAL));
+    b.add(model_node.clone(), rdfs::LABEL, Literal::new_simple_literal(&spec.name));
+    b.add(model_node.clone(), actionmodel::FOR_ACTION, action.clone());
+    for (_, p, _) in &props {
+        b.add(model_node.clone(), actionmodel::OBSERVABLE, p.clone());
+    }
+    b.add(model_node.clone(), actionmodel::PREDICTABLE, predictable.clone());
+    let ids: Vec<usize> = clusters.root.leaves().iter().filter_map(|l| l.cluster_id).collect();
+    for &k in &ids {
+        b.add(model_node.clone(), HAS_CLUSTER, nn(&cluster_class_iri(&spec.name, k)));
+    }
+
+    for leaf in clusters.root.leaves() {
+        let Some(k) = leaf.cluster_id else { continue };
+        let class = nn(&cluster_class_iri(&spec.name, k));
+        classes.insert(class.as_str().to_string());
+        b.add(class.clone(), rdfs::SUB_CLASS_OF, action.clone());
+        b.add(class.clone(), rdfs::LABEL, Literal::new_simple_literal(format!("{} cluster {k}", spec.name)));
+        b.add(class.clone(), CLUSTER_ID, Literal::new_typed_literal(k.to_string(), nn(xsd::INTEGER)));
+        b.add(class.clone(), OF_MODEL, model_node.clone());
+        b.add(class.clone(), predictable.as_str(), Literal::new_typed_literal(format_trajectory(&leaf.centroid_points), nn(TRAJECTORY)));
+        let rules: Vec<&Rule> = model.rules.iter().filter(|r| r.cluster == k).collect();
+        let exprs: Vec<Term> = rules.iter().map(|r| b.rule_expression(&action, r, &props)).collect();
+        match exprs.len() {
+            0 => {}
+            1 => b.add(class.clone(), owl::EQUIVALENT_CLASS, exprs.into_iter().next().expect("one")),
+            _ => {
+                let u = b.blank();
+                b.add(u.clone(), rdf::TYPE, nn(owl::CLASS));
+                let list = b.list(exprs);
+                b.add(u.clone(), owl::UNION_OF, list);
+                b.add(class.clone(), owl::EQUIVALENT_CLASS, u);
+            }
+        }
+        for (j, r) in rules.iter().enumerate() {
+            let rc = nn(&rule_class_iri(&spec.name, k, j + 1));
+            classes.insert(rc.as_str().to_string());
+            b.add(rc.clone(), rdfs::SUB_CLASS_OF, class.clone());
+            let text = if r.conditions.is_empty() {
+                "(always)".to_string()
+            } else {
+                r.conditions.iter().map(|(o, v)| format!("{o} = {v}")).collect::<Vec<_>>().join(" AND ")
+            };
+            b.add(rc.clone(), rdfs::LABEL, Literal::new_simple_literal(format!("{text} -> cluster {k}")));
+            b.add(rc.clone(), OF_MODEL, model_node.clone());
+            b.add(rc.clone(), SUPPORT, Literal::new_typed_literal(r.support.to_string(), nn(xsd::INTEGER)));
+            b.add(rc.clone(), CONFIDENCE, Literal::new_typed_literal(format!("{}", r.confidence), nn(xsd::DOUBLE)));
+            if !r.conditions.is_empty() {
+                let e = b.rule_expression(&action, r, &props);
+                b.add(rc.clone(), owl::EQUIVALENT_CLASS, e);
+            }
+        }
+    }
+
+    // Header and declarations first.
+    let body = std::mem::take(&mut b.out);
+    let ont = nn(&ontology_iri(&spec.name));
+    b.add(ont.clone(), rdf::TYPE, nn(owl::ONTOLOGY));
+    b.add(ont, rdfs::COMMENT, Literal::new_simple_literal(format!(
+        "Extensional action model {} for {} (GrAM, learned by howmodels)",
+        spec.name, spec.action
+    )));
+    for c in &classes {
+        b.add(nn(c), rdf::TYPE, nn(owl::CLASS));
+    }
+    for (_, p, kind) in &props {
+        b.add(p.clone(), rdf::TYPE, nn(if *kind == Kind::Object { owl::OBJECT_PROPERTY } else { owl::DATATYPE_PROPERTY }));
+    }
+    for p in [actionmodel::FOR_ACTION, actionmodel::OBSERVABLE, actionmodel::PREDICTABLE] {
+        b.add(nn(p), rdf::TYPE, nn(owl::OBJECT_PROPERTY));
+    }
+    for p in [CLUSTER_ID, OF_MODEL, HAS_CLUSTER, SUPPORT, CONFIDENCE, predictable.as_str()] {
+        b.add(nn(p), rdf::TYPE, nn(owl::ANNOTATION_PROPERTY));
+    }
+    b.add(nn(TRAJECTORY), rdf::TYPE, nn(RDFS_DATATYPE));
+    b.add(nn(TRAJECTORY), rdfs::COMMENT, Literal::new_simple_literal(
+        "A trajectory: points separated by commas, the x y z coordinates of a point by white space",
+    ));
+    b.out.extend(body);
+    b.out
+}
+
+/// Writes triples in `format` with the project's prefixes; `what` names the target in errors.
+pub fn write_triples(triples: &[Triple], format: RdfFormat, w: impl Write, what: &str) -> Result<()> {
+    let io = |e: std::io::Error| Error::store(what, e);
+    let mut w = super::names::serializer(format)?.for_writer(w);
+    for t in triples {
+        w.serialize_triple(t).map_err(io)?;
+    }
+    w.finish().map_err(io)?;
+    Ok(())
+}
+
+/// The triples as Turtle.
+pub fn to_turtle(triples: &[Triple]) -> Result<String> {
+    let mut buf = Vec::new();
+    write_triples(triples, RdfFormat::Turtle, &mut buf, "Turtle")?;
+    String::from_utf8(buf).map_err(|e| Error::store("Turtle", e))
+}
+
+/// The triples as RDF/XML.
+pub fn to_rdf_xml(triples: &[Triple]) -> Result<String> {
+    let mut buf = Vec::new();
+    write_triples(triples, RdfFormat::RdfXml, &mut buf, "RDF/XML")?;
+    String::from_utf8(buf).map_err(|e| Error::store("RDF/XML", e))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn trajectory_literals_round_trip() {
+        let pts = vec![[0.1, -2.0, 3.5], [0.0, -0.0, 1e-9], [123456.789, 1e300, -7.25e-7]];
+        let s = format_trajectory(&pts);
+        assert!(s.starts_with("0.1 -2 3.5, 0 -0 1e-9, "), "{s}");
+        assert_eq!(parse_trajectory(&s).unwrap(), pts);
+        assert_eq!(parse_trajectory("  1 2 3 ,4 5 6").unwrap(), vec![[1.0, 2.0, 3.0], [4.0, 5.0, 6.0]]);
+        assert!(parse_trajectory("").unwrap().is_empty());
+        assert_eq!(format_trajectory(&[]), "");
+    }
+
+    #[test]
+    fn bad_trajectory_literals_name_the_point() {
+        let e = parse_trajectory("1 2 3, 4 5").unwrap_err().to_string();
+        assert!(e.contains("point 2") && e.contains("expected 3"), "{e}");
+        let e = parse_trajectory("1 2 x").unwrap_err().to_string();
+        assert!(e.contains("`x` is not a number"), "{e}");
+        assert!(parse_trajectory("1 2 inf").is_err());
+    }
+
+    #[test]
+    fn class_names_and_literals() {
+        assert!(is_class_name("Cup") && is_class_name("LeftHand") && is_class_name("Drawer-Kitchen"));
+        assert!(is_class_name("http://ias.cs.tum.edu/kb/knowrob.owl#Cup"));
+        assert!(!is_class_name("0.5") && !is_class_name("red") && !is_class_name("Big cup") && !is_class_name(""));
+        assert_eq!(term_iri(knowrob::NS, "a b"), format!("{}a%20b", knowrob::NS));
+    }
+}
