@@ -1,7 +1,8 @@
 # howmodels: build, test and run the paper's experiment.
 #
 #   make demo    the main job: the paper's experiment end to end (in-memory knowledge base)
-#   make test    every test: Rust unit/integration tests and the plunit suites, one summary
+#   make test    every test: the lint gate (rustfmt, clippy -D warnings), Rust unit/integration
+#                tests and the plunit suites, one summary
 #   make build   release build of everything (CLI + SWI-Prolog foreign library, with RocksDB)
 #   make bench   criterion benchmarks (speed); see README
 #   make bench-kb the knowledge base against SWI-Prolog's rdf_db (bench/kb/bench.pl), 50k/500k/5M
@@ -38,7 +39,7 @@ OUT ?= out
 RELEASE := $(CARGO_TARGET_DIR)/release
 LIB := $(RELEASE)/libhowmodels.$(SOEXT)
 
-.PHONY: all setup build build-demo link test test-rust test-prolog check demo bench bench-kb install clean distclean
+.PHONY: all setup build build-demo link test lint test-rust test-prolog check demo bench bench-kb install clean distclean
 
 all: build
 
@@ -67,6 +68,11 @@ link:
 # summary of what ran and what was skipped, ending "N passed, M failed" (scripts/test.sh).
 test: build
 	@CARGO="$(CARGO)" bash scripts/test.sh $(FEATURES) $(LIB)
+
+# rustfmt's style and clippy with warnings as errors (part of `make test`).
+lint:
+	$(CARGO) fmt --all --check
+	$(CARGO) clippy --release --workspace --all-targets --features $(FEATURES) -- -D warnings
 
 test-rust:
 	$(CARGO) test --release --features $(FEATURES)

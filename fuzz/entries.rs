@@ -97,24 +97,23 @@ pub fn points(data: &[u8]) -> Outcome {
     }
 }
 
-/// The trajectory literal, `kb::owl::parse_trajectory` and the store's reader
-/// `kb::compat::parse_trajectory`: both agree; errors name the point.
+/// The trajectory literal, `kb::owl::parse_trajectory` (the store's reader too): accepted
+/// literals are finite points that format back to a literal read as the same points; errors
+/// name the point.
 pub fn trajectory(data: &[u8]) -> Outcome {
     let Ok(text) = std::str::from_utf8(data) else { return Outcome::Skipped };
-    let a = howmodels_kb::owl::parse_trajectory(text);
-    let b = howmodels_kb::compat::parse_trajectory(text);
-    match (a, b) {
-        (Ok(p), Ok(q)) => {
-            assert_eq!(p, q);
+    match howmodels_kb::owl::parse_trajectory(text) {
+        Ok(p) => {
             assert!(p.iter().flatten().all(|v| v.is_finite()));
+            let back = howmodels_kb::owl::parse_trajectory(&howmodels_kb::owl::format_trajectory(&p)).expect("a formatted literal reads back");
+            assert_eq!(back, p);
             Outcome::Parsed
         }
-        (Err(e), Err(_)) => {
+        Err(e) => {
             let msg = e.to_string();
             assert!(msg.contains("trajectory literal: point "), "error does not name the point: {msg}");
             Outcome::Rejected(msg)
         }
-        (a, b) => panic!("the two readers disagree: {a:?} / {b:?}"),
     }
 }
 

@@ -19,6 +19,20 @@ export HOWMODELS_SKIP_LOG="$work/skips"
 setup_failed=0
 bash scripts/setup-test.sh || { setup_failed=1; echo "test: scripts/setup-test.sh failed (see above)"; }
 
+# The lint gate: rustfmt's style (rustfmt.toml) and clippy with every warning an error, on
+# every crate and target of the workspace.
+lint_failed=0
+if ! $cargo fmt --all --check > "$work/fmt" 2>&1; then
+    lint_failed=$((lint_failed + 1))
+    echo "test: cargo fmt --all --check: these files are not formatted (run cargo fmt --all):"
+    grep '^Diff in' "$work/fmt" | sed 's/^Diff in \([^ ]*\).*/  \1/' | sort -u
+fi
+if ! $cargo clippy --release --workspace --all-targets --features "$features" -- -D warnings > "$work/clippy" 2>&1; then
+    lint_failed=$((lint_failed + 1))
+    echo "test: cargo clippy -- -D warnings failed:"
+    grep -E '^(error|warning)|^ *--> ' "$work/clippy" | head -40
+fi
+
 $cargo test --release --no-fail-fast --features "$features" 2>&1 | tee "$work/rust"
 rust_status=${PIPESTATUS[0]}
 prolog/run_tests.sh "$lib" 2>&1 | tee "$work/prolog"
@@ -40,6 +54,7 @@ echo "rust (cargo test --features $features): $rp passed, $rf failed, $ri ignore
 sed -n 's/^test \(.*\) \.\.\. ignored.*/  ignored: \1/p' "$work/rust" | sort -u
 grep -h '^test .* \.\.\. FAILED$' "$work/rust" | sed 's/^test \(.*\) \.\.\. FAILED$/  FAILED: \1/' | sort -u
 echo "prolog (prolog/run_tests.sh): $pp passed, $pf failed"
+if [ "$lint_failed" -eq 0 ]; then echo "lint (cargo fmt --check, cargo clippy -D warnings): passed"; else echo "  FAILED: lint ($lint_failed of cargo fmt --check, cargo clippy -D warnings)"; fi
 [ "$setup_failed" -eq 0 ] || echo "  FAILED: scripts/setup-test.sh"
 skips="$(sort -u "$HOWMODELS_SKIP_LOG")"
 if [ -n "$skips" ]; then
@@ -50,6 +65,6 @@ else
 fi
 [ "${CI:-}" = true ] && echo "CI=true: a missing prerequisite is a failure, not a skip"
 passed=$((rp + pp))
-failed=$((rf + pf + setup_failed))
+failed=$((rf + pf + setup_failed + lint_failed))
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

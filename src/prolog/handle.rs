@@ -47,7 +47,7 @@ predicates! {
             }
         })();
         match r {
-            Ok(kb) => handle.unify(&Arc::new(KbHandle { kb: RwLock::new(Some(Arc::new(kb))) })),
+            Ok(kb) => handle.unify(Arc::new(KbHandle { kb: RwLock::new(Some(Arc::new(kb))) })),
             Err(e) => raise(context, "kb_open", 2, e),
         }
     }

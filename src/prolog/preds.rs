@@ -114,7 +114,7 @@ fn trajectory(kb: &Kb, p: &Pl) -> R<Segment> {
             Ok(Segment::new("query", pts))
         }
         Pl::Compound(n, a) if n == "^^" && a.len() == 2 => match &a[0] {
-            Pl::Str(s) | Pl::Atom(s) => Ok(Segment::new("query", howmodels_kb::compat::parse_trajectory(s)?)),
+            Pl::Str(s) | Pl::Atom(s) => Ok(Segment::new("query", howmodels_kb::owl::parse_trajectory(s)?)),
             _ => Err(bad("trajectory", p, "a trajectory literal's lexical form must be a string")),
         },
         Pl::Compound(n, _) if n == super::term::PARTIAL_LIST => {

@@ -108,7 +108,7 @@ pub fn run(dir: &Path, opts: &MocapOptions, params: &ClusterParams, lopo: bool) 
 pub fn folds_text(title: &str, folds: &[Fold]) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "{title}: leaving one participant out (chosen on the others by their ARI; the held-out person classified by that model)");
-    let _ = writeln!(s, "{:<10}{:<22}{:<8}{:<8}{:<10}{:<12}{}", "held out", "chosen", "train", "test", "clusters", "train ARI", "held-out ARI");
+    let _ = writeln!(s, "{:<10}{:<22}{:<8}{:<8}{:<10}{:<12}held-out ARI", "held out", "chosen", "train", "test", "clusters", "train ARI");
     for f in folds {
         let _ = writeln!(s, "{:<10}{:<22}{:<8}{:<8}{:<10}{:<12.3}{:.3}", f.held_out, f.chosen, f.train, f.test, f.clusters, f.train_ari, f.held_out_ari);
     }

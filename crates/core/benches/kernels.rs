@@ -13,7 +13,7 @@
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use howmodels_core::cluster::{cluster_traj, two_means};
+use howmodels_core::cluster::{cluster_traj, two_means, TwoMeansParams};
 use howmodels_core::eval::families::{families, ALL};
 use howmodels_core::hopkins::{hopkins_index, HopkinsParams};
 use howmodels_core::trajectory::Steps;
@@ -94,7 +94,7 @@ fn split(c: &mut Criterion) {
     let members: Vec<usize> = (0..set.len()).collect();
     let mut g = c.benchmark_group("two_means");
     g.sample_size(10);
-    g.bench_function("10000", |b| b.iter(|| two_means(&set, &members, &[10, 20, 25, 30, 40], Metric::Angle, 0.1, 50, 1)));
+    g.bench_function("10000", |b| b.iter(|| two_means(&set, &members, &[10, 20, 25, 30, 40], &TwoMeansParams::new(Metric::Angle, 0.1, 50).unwrap(), 1)));
     g.finish();
 }
 

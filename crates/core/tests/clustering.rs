@@ -2,7 +2,7 @@
 
 
 use howmodels_core::eval::families::{families, Family, ALL};
-use howmodels_core::cluster::{cluster_traj, member_mean_distances, ClassifyRule};
+use howmodels_core::cluster::{cluster_traj, member_mean_distances, ClassifyRule, Sampling};
 use howmodels_core::metric::Metric;
 use howmodels_core::StepSet;
 use howmodels_core::eval::adjusted_rand_index;
@@ -123,7 +123,7 @@ fn same_model_at_1_2_and_4_threads_on_the_sampled_path() {
     for n in [1500, segs.len()] {
         let members: Vec<usize> = (0..n).collect();
         let bits = || {
-            let (rows, c) = member_mean_distances(&set, &members, Metric::Angle, p.exact_limit(), p.sample_refs(), 9);
+            let (rows, c) = member_mean_distances(&set, &members, Metric::Angle, Sampling::of(&p), 9).unwrap();
             let mut v: Vec<u64> = rows.iter().map(|x| x.to_bits()).collect();
             v.extend([c.value.to_bits(), c.error.to_bits()]);
             format!("{v:?}")

@@ -12,6 +12,7 @@ pub mod points;
 pub mod segments;
 pub mod steps;
 pub mod tum;
+pub mod tum_vocab;
 
 use std::path::Path;
 

@@ -37,35 +37,10 @@ use crate::error::{Error, Result};
 use howmodels_core::trajectory::{Point, Segment, SegmentSource, MIN_POINTS};
 use howmodels_core::Assignment;
 
-/// The 28 joints of the TUM Kitchen skeleton, in the order of the poses file.
-pub const JOINTS: [&str; 28] = [
-    "BEC", "ULW", "OLW", "UBW", "OBW", "UHW", "BRK", "OHW", "KO", "SEH", "OSL", "USL", "FUL", "FBL", "OSR", "USR",
-    "FUR", "FBR", "SBL", "OAL", "UAL", "HAL", "FIL", "SBR", "OAR", "UAR", "HAR", "FIR",
-];
+pub use crate::tum_vocab::{canonical_label, HandNames, HAND_LABELS, JOINTS, NEEDED_JOINTS};
 
 /// Largest poses / labels / objects file accepted (bytes).
 pub const MAX_FILE_BYTES: u64 = 4 << 30;
-
-/// The joints a segment needs: both hands and both shoulders.
-pub const NEEDED_JOINTS: [&str; 4] = ["HAL", "HAR", "SBL", "SBR"];
-
-/// The hand labels of the data set (canonical spelling).
-pub const HAND_LABELS: [&str; 9] = [
-    "Reaching",
-    "TakingSomething",
-    "LoweringAnObject",
-    "ReleasingGraspOfSomething",
-    "OpeningADoor",
-    "ClosingADoor",
-    "OpeningADrawer",
-    "ClosingADrawer",
-    "CarryingWhileLocomoting",
-];
-
-/// The canonical spelling of a hand label, matched ignoring ASCII case.
-pub fn canonical_label(label: &str) -> Option<&'static str> {
-    HAND_LABELS.iter().copied().find(|l| l.eq_ignore_ascii_case(label.trim()))
-}
 
 pub use howmodels_core::trajectory::Hand;
 
@@ -164,7 +139,8 @@ pub fn read_dataset(root: &Path) -> Result<TumData> {
     let mut segments = Vec::new();
     // Episodes are parsed in parallel and taken in order (the first bad one in order is the
     // error, as when read one by one).
-    let parsed: Vec<Result<(Episode, (Vec<Segment>, Vec<SegmentSource>))>> = dirs
+    type Parsed = Result<(Episode, (Vec<Segment>, Vec<SegmentSource>))>;
+    let parsed: Vec<Parsed> = dirs
         .par_iter()
         .map(|dir| {
             let ep = read_episode(dir)?;

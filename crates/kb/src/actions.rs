@@ -28,7 +28,7 @@
 
 use oxigraph::model::{Literal, NamedNode, NamedOrBlankNode, Term, Triple};
 
-use super::compat::trajectory_literal;
+use super::owl::trajectory_literal;
 use super::names::{in_ns, local_name, sanitize_local, valid_local, Names};
 use super::store::Kb;
 use super::vocab::{howmodels, instance, owl, rdf, rdfs, xsd};

@@ -13,14 +13,12 @@
 //! - [`prediction`]: AM-EvA's `Prediction` individuals, answered by the models;
 //! - [`options`]: the learning parameters by name;
 //! - [`rdfxml`]: DOCTYPE entity expansion for RDF/XML input;
-//! - [`compat`]: the seam between the store and the GrAM learner / OWL writer.
 
 pub mod error;
 pub mod vocab;
 pub mod owl;
 pub mod names;
 pub mod rdfxml;
-pub mod compat;
 pub mod store;
 pub mod cursor;
 pub mod actions;

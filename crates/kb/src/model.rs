@@ -28,7 +28,8 @@ use std::sync::Arc;
 
 use oxigraph::model::{GraphName, GraphNameRef, Literal, NamedNode, NamedOrBlankNode, Quad, Term, Triple};
 
-use super::compat::{self, cluster_iri, Learned};
+use super::owl::{cluster_class as cluster_iri, learned_triples};
+use howmodels_core::gram::ActionModel;
 use super::spec::ModelSpec;
 use super::store::{store_err, Changes, Kb};
 use super::vocab::{self, actionmodel as am, howmodels, rdf, xsd};
@@ -61,7 +62,7 @@ pub struct LearnedModel {
     /// The clustering tree.
     pub clusters: ClusterModel,
     /// The rules.
-    pub learned: Learned,
+    pub learned: ActionModel,
     /// Fingerprint of the training set it was learned from.
     pub fingerprint: String,
     /// Number of training instances.
@@ -293,8 +294,11 @@ impl Kb {
             .zip(&clustering.assignments)
             .map(|(s, a)| Instance { id: s.id.clone(), values: s.observables.clone(), cluster: a.cluster, outlier: a.outlier })
             .collect();
-        let learned = compat::learn(&instances, &ms.spec, &cfg.learn)?;
-        let mut triples = compat::model_triples(m, &ms.spec, &learned, &clustering.model, cfg.names.knowrob());
+        if instances.is_empty() {
+            return Err(Error::model(&ms.spec.name, "no training instances"));
+        }
+        let learned = howmodels_core::gram::learn(&instances, &ms.spec, &cfg.learn)?;
+        let mut triples = learned_triples(m, &ms.spec, &learned, &clustering.model, cfg.names.knowrob());
         let ms_node: NamedOrBlankNode = m.clone().into();
         let lit = |s: String| -> Term { Literal::new_simple_literal(s).into() };
         triples.push(Triple::new(ms_node.clone(), nn(howmodels::CLUSTER_MODEL_JSON), lit(howmodels_io::model::cluster_model_to_json(&clustering.model))));
@@ -384,7 +388,7 @@ impl Kb {
             return Ok(None);
         };
         let clusters = howmodels_io::model::cluster_model_from_json(&cj, "stored cluster model (howmodels:clusterModelJson)")?;
-        let learned = compat::learned_from_json(&aj)?;
+        let learned = howmodels_io::model::action_model_from_json(&aj, "stored action model (howmodels:actionModelJson)")?;
         let entry = Arc::new(LearnedModel {
             iri: m.clone(),
             spec: learned.spec.clone(),

@@ -107,7 +107,7 @@ impl Names {
     /// [`vocab::KNOWROB_NAMESPACES`]; anything else is an error listing them).
     pub fn for_knowrob(ns: &str) -> Result<Names> {
         match vocab::KNOWROB_NAMESPACES.iter().find(|k| **k == ns) {
-            Some(k) => Ok(Names { knowrob: *k }),
+            Some(k) => Ok(Names { knowrob: k }),
             None => Err(Error::name(format!(
                 "knowrob_namespace: {ns:?} is not a KnowRob namespace (known: {})",
                 vocab::KNOWROB_NAMESPACES.join(", ")

@@ -182,11 +182,26 @@ enum Kind {
     Data,
 }
 
+/// Where the learned classes are written, and so how the model individual is named.
+#[derive(Clone, Copy, Debug)]
+enum Target<'a> {
+    /// A stand-alone ontology: the model individual `hm:<name>` with its spec (`forAction`,
+    /// `observable`, `predictable`); blank nodes `_:b1`, `_:b2`, ... (stable files).
+    File,
+    /// A knowledge base holding the user's own model individual: its spec is the user's
+    /// triples, so only the learned classes are written, about that individual; blank nodes are
+    /// fresh (two models, or two learnings, never share one), and each cluster class is also a
+    /// `howmodels:TrajectoryCluster`.
+    Store(&'a NamedNode),
+}
+
 struct Builder {
     out: Vec<Triple>,
     blanks: usize,
     /// The KnowRob namespace of values.
     knowrob: &'static str,
+    /// Fresh blank nodes (a store) rather than numbered ones (a file).
+    fresh_blanks: bool,
 }
 
 impl Builder {
@@ -195,6 +210,9 @@ impl Builder {
     }
 
     fn blank(&mut self) -> BlankNode {
+        if self.fresh_blanks {
+            return BlankNode::default();
+        }
         self.blanks += 1;
         BlankNode::new_unchecked(format!("b{}", self.blanks))
     }
@@ -253,9 +271,42 @@ pub fn model_triples(spec: &Spec, model: &ActionModel, clusters: &ClusterModel) 
 /// [`model_triples`] with the KnowRob terms in the namespace `knowrob` (one of
 /// [`super::vocab::KNOWROB_NAMESPACES`]).
 pub fn model_triples_in(spec: &Spec, model: &ActionModel, clusters: &ClusterModel, knowrob: &'static str) -> Vec<Triple> {
-    let mut b = Builder { out: Vec::new(), blanks: 0, knowrob };
+    build(spec, model, clusters, knowrob, Target::File)
+}
+
+/// The learned classes of a model as a knowledge base keeps them: about the store's own model
+/// individual `individual` (whose spec, `forAction` / `observable` / `predictable`, is the
+/// user's and not written again), with fresh blank nodes, and every cluster class also an
+/// `rdfs:subClassOf howmodels:TrajectoryCluster`. The cluster classes are named by the spec's
+/// name, which is the individual's local name ([`cluster_class`]).
+pub fn learned_triples(
+    individual: &NamedNode,
+    spec: &Spec,
+    model: &ActionModel,
+    clusters: &ClusterModel,
+    knowrob: &'static str,
+) -> Vec<Triple> {
+    build(spec, model, clusters, knowrob, Target::Store(individual))
+}
+
+/// The class of cluster `k` of the model individual `model`, named by its local name
+/// (`hm:reachTrajModel_Cluster3` for `inst:reachTrajModel`).
+pub fn cluster_class(model: &NamedNode, k: usize) -> NamedNode {
+    nn(&cluster_class_iri(super::names::local_name(model.as_str()), k))
+}
+
+/// A trajectory as a typed literal (datatype `howmodels:Trajectory`, [`format_trajectory`]).
+pub fn trajectory_literal(points: &[Point]) -> Literal {
+    Literal::new_typed_literal(format_trajectory(points), nn(TRAJECTORY))
+}
+
+fn build(spec: &Spec, model: &ActionModel, clusters: &ClusterModel, knowrob: &'static str, target: Target<'_>) -> Vec<Triple> {
+    let mut b = Builder { out: Vec::new(), blanks: 0, knowrob, fresh_blanks: matches!(target, Target::Store(_)) };
     let action = nn(&term_iri(knowrob, &spec.action));
-    let model_node = nn(&model_iri(&spec.name));
+    let model_node = match target {
+        Target::File => nn(&model_iri(&spec.name)),
+        Target::Store(n) => n.clone(),
+    };
     let mut classes: BTreeSet<String> = BTreeSet::from([action.as_str().to_string(), actionmodel::ACTION_MODEL.to_string()]);
     // The spec's observables, and any other that the model's rules use.
     let mut observables: Vec<&String> = spec.observables.iter().collect();
@@ -281,11 +332,13 @@ pub fn model_triples_in(spec: &Spec, model: &ActionModel, clusters: &ClusterMode
     b.add(model_node.clone(), rdf::TYPE, nn(actionmodel::ACTION_MODEL));
     b.add(model_node.clone(), rdf::TYPE, nn(owl::NAMED_INDIVIDUAL));
     b.add(model_node.clone(), rdfs::LABEL, Literal::new_simple_literal(&spec.name));
-    b.add(model_node.clone(), actionmodel::FOR_ACTION, action.clone());
-    for (_, p, _) in &props {
-        b.add(model_node.clone(), actionmodel::OBSERVABLE, p.clone());
+    if let Target::File = target {
+        b.add(model_node.clone(), actionmodel::FOR_ACTION, action.clone());
+        for (_, p, _) in &props {
+            b.add(model_node.clone(), actionmodel::OBSERVABLE, p.clone());
+        }
+        b.add(model_node.clone(), actionmodel::PREDICTABLE, predictable.clone());
     }
-    b.add(model_node.clone(), actionmodel::PREDICTABLE, predictable.clone());
     let ids: Vec<usize> = clusters.root.leaves().iter().filter_map(|l| l.cluster_id).collect();
     for &k in &ids {
         b.add(model_node.clone(), HAS_CLUSTER, nn(&cluster_class_iri(&spec.name, k)));
@@ -296,6 +349,9 @@ pub fn model_triples_in(spec: &Spec, model: &ActionModel, clusters: &ClusterMode
         let class = nn(&cluster_class_iri(&spec.name, k));
         classes.insert(class.as_str().to_string());
         b.add(class.clone(), rdfs::SUB_CLASS_OF, action.clone());
+        if let Target::Store(_) = target {
+            b.add(class.clone(), rdfs::SUB_CLASS_OF, nn(howmodels::TRAJECTORY_CLUSTER));
+        }
         b.add(class.clone(), rdfs::LABEL, Literal::new_simple_literal(format!("{} cluster {k}", spec.name)));
         b.add(class.clone(), CLUSTER_ID, Literal::new_typed_literal(k.to_string(), nn(xsd::INTEGER)));
         b.add(class.clone(), OF_MODEL, model_node.clone());

@@ -44,7 +44,8 @@ use std::collections::BTreeMap;
 
 use oxigraph::model::{BlankNode, Literal, NamedNode, NamedOrBlankNode, Term, Triple};
 
-use super::compat::{cluster_iri, Learned};
+use super::owl::cluster_class as cluster_iri;
+use howmodels_core::gram::ActionModel;
 use super::model::graph_name;
 use super::owl::{is_class_name, term_iri};
 use super::spec::ModelSpec;
@@ -194,7 +195,7 @@ impl Kb {
     }
 
     /// The answers of prediction `p` from a learned model of spec `ms` (see the module doc).
-    pub(crate) fn prediction_answers(&self, p: &NamedOrBlankNode, ms: &ModelSpec, learned: &Learned, clusters: &ClusterModel) -> Result<Vec<Triple>> {
+    pub(crate) fn prediction_answers(&self, p: &NamedOrBlankNode, ms: &ModelSpec, learned: &ActionModel, clusters: &ClusterModel) -> Result<Vec<Triple>> {
         let question = match self.question(p)? {
             Ok((_, q)) => q,
             Err(why) => return Err(Error::model(node_text(p), why)),

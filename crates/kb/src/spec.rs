@@ -22,7 +22,7 @@ use std::collections::{BTreeSet, VecDeque};
 use oxigraph::model::{NamedNode, NamedOrBlankNode, Term, Triple};
 
 use super::actions::value_of;
-use super::compat::{self, parse_trajectory};
+use super::owl::{format_trajectory, parse_trajectory};
 use super::names::local_name;
 use super::store::Kb;
 use super::vocab::{self, actionmodel as am, howmodels, owl, rdf, rdfs};
@@ -288,9 +288,9 @@ impl Kb {
                 fnv(&mut h, k.as_bytes());
                 fnv(&mut h, v.as_bytes());
             }
-            fnv(&mut h, compat::format_trajectory(&s.points).as_bytes());
+            fnv(&mut h, format_trajectory(&s.points).as_bytes());
             if let Some(l) = &s.left_shoulder {
-                fnv(&mut h, compat::format_trajectory(l).as_bytes());
+                fnv(&mut h, format_trajectory(l).as_bytes());
             }
         }
         Ok((segs, format!("{h:016x}")))

@@ -3,68 +3,7 @@
 use super::kitchen::Obj;
 use super::subject::Hand;
 
-/// The hand action labels of labels.csv (KnowRob class local names).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-#[allow(missing_docs)]
-pub enum HandLabel {
-    Reaching,
-    TakingSomething,
-    LoweringAnObject,
-    ReleasingGraspOfSomething,
-    OpeningADoor,
-    ClosingADoor,
-    OpeningADrawer,
-    ClosingADrawer,
-    CarryingWhileLocomoting,
-}
-
-impl HandLabel {
-    /// Every hand label.
-    pub const ALL: [HandLabel; 9] = [
-        HandLabel::Reaching,
-        HandLabel::TakingSomething,
-        HandLabel::LoweringAnObject,
-        HandLabel::ReleasingGraspOfSomething,
-        HandLabel::OpeningADoor,
-        HandLabel::ClosingADoor,
-        HandLabel::OpeningADrawer,
-        HandLabel::ClosingADrawer,
-        HandLabel::CarryingWhileLocomoting,
-    ];
-
-    /// The class local name.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            HandLabel::Reaching => "Reaching",
-            HandLabel::TakingSomething => "TakingSomething",
-            HandLabel::LoweringAnObject => "LoweringAnObject",
-            HandLabel::ReleasingGraspOfSomething => "ReleasingGraspOfSomething",
-            HandLabel::OpeningADoor => "OpeningADoor",
-            HandLabel::ClosingADoor => "ClosingADoor",
-            HandLabel::OpeningADrawer => "OpeningADrawer",
-            HandLabel::ClosingADrawer => "ClosingADrawer",
-            HandLabel::CarryingWhileLocomoting => "CarryingWhileLocomoting",
-        }
-    }
-}
-
-/// The trunk labels of labels.csv; every frame has one.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-#[allow(missing_docs)]
-pub enum TrunkLabel {
-    StandingStill,
-    HumanWalkingProcess,
-}
-
-impl TrunkLabel {
-    /// The class local name.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            TrunkLabel::StandingStill => "StandingStill",
-            TrunkLabel::HumanWalkingProcess => "HumanWalkingProcess",
-        }
-    }
-}
+pub use howmodels_io::tum_vocab::{HandLabel, TrunkLabel};
 
 /// One labelled hand segment: a maximal run of frames with one label in labels.csv.
 #[derive(Clone, Debug, PartialEq)]

@@ -42,6 +42,7 @@ pub mod subject;
 mod timeline;
 pub mod write;
 
+use howmodels_io::tum_vocab::HandNames;
 use std::collections::BTreeMap;
 
 use rand::{Rng, SeedableRng};

@@ -12,47 +12,7 @@ use super::motion::smooth01;
 use super::subject::{Hand, Subject};
 use howmodels_core::trajectory::Point;
 
-/// Number of joints.
-pub const NUM_JOINTS: usize = 28;
-
-/// The joints in the column order of poses.csv.
-pub const JOINTS: [&str; NUM_JOINTS] = [
-    "BEC", "ULW", "OLW", "UBW", "OBW", "UHW", "BRK", "OHW", "KO", "SEH", "OSL", "USL", "FUL", "FBL", "OSR", "USR",
-    "FUR", "FBR", "SBL", "OAL", "UAL", "HAL", "FIL", "SBR", "OAR", "UAR", "HAR", "FIR",
-];
-
-/// Joint indices into [`JOINTS`].
-#[allow(missing_docs)]
-pub mod j {
-    pub const BEC: usize = 0;
-    pub const ULW: usize = 1;
-    pub const OLW: usize = 2;
-    pub const UBW: usize = 3;
-    pub const OBW: usize = 4;
-    pub const UHW: usize = 5;
-    pub const BRK: usize = 6;
-    pub const OHW: usize = 7;
-    pub const KO: usize = 8;
-    pub const SEH: usize = 9;
-    pub const OSL: usize = 10;
-    pub const USL: usize = 11;
-    pub const FUL: usize = 12;
-    pub const FBL: usize = 13;
-    pub const OSR: usize = 14;
-    pub const USR: usize = 15;
-    pub const FUR: usize = 16;
-    pub const FBR: usize = 17;
-    pub const SBL: usize = 18;
-    pub const OAL: usize = 19;
-    pub const UAL: usize = 20;
-    pub const HAL: usize = 21;
-    pub const FIL: usize = 22;
-    pub const SBR: usize = 23;
-    pub const OAR: usize = 24;
-    pub const UAR: usize = 25;
-    pub const HAR: usize = 26;
-    pub const FIR: usize = 27;
-}
+pub use howmodels_io::tum_vocab::{j, JOINTS, NUM_JOINTS};
 
 /// Per hand: shoulder SB, shoulder joint OA, elbow UA, wrist HA, fingertip FI.
 pub fn arm_joints(h: Hand) -> [usize; 5] {

@@ -1,5 +1,6 @@
 //! Writing a simulated data set in the TUM Kitchen layout (plus ground truth).
 
+use howmodels_io::tum_vocab::HandNames;
 use std::fmt::Write as _;
 use std::path::Path;
 

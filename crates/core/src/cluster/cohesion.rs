@@ -5,8 +5,52 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 
+use super::ClusterParams;
+use crate::error::{Error, Result};
 use crate::metric::Metric;
 use crate::trajectory::StepSet;
+
+/// How the statistics of a large set are estimated, checked: exact up to `exact_limit`
+/// members, above it from `refs` sampled reference members (at least 2, so that the spread of
+/// the per-reference means, and with it the error, is defined).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Sampling {
+    exact_limit: usize,
+    refs: usize,
+}
+
+impl Sampling {
+    /// Checks `refs >= 2`.
+    pub fn new(exact_limit: usize, refs: usize) -> Result<Self> {
+        if refs < 2 {
+            return Err(Error::param("sample_refs", format!("{refs} reference trajectories: at least 2 are needed")));
+        }
+        Ok(Sampling { exact_limit, refs })
+    }
+
+    /// Members up to which the statistics are exact.
+    pub fn exact_limit(&self) -> usize {
+        self.exact_limit
+    }
+
+    /// Reference members drawn above the limit.
+    pub fn refs(&self) -> usize {
+        self.refs
+    }
+
+    /// The sampling of checked clustering parameters.
+    pub fn of(p: &ClusterParams) -> Self {
+        Sampling { exact_limit: p.exact_limit, refs: p.sample_refs }
+    }
+}
+
+/// An error unless every member is a trajectory of `set`.
+pub(crate) fn check_members(set: &StepSet, members: &[usize]) -> Result<()> {
+    match members.iter().find(|&&m| m >= set.len()) {
+        Some(m) => Err(Error::param("members", format!("trajectory {m} is not one of the set's {}", set.len()))),
+        None => Ok(()),
+    }
+}
 
 /// The cohesion of a set and how exact it is.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -25,14 +69,15 @@ pub struct Cohesion {
 /// (seeded) and `x_k` is the mean distance to them; each `x_k` is then within `0.5 / sqrt(refs)`
 /// standard deviations, and the cohesion is the mean of the per-reference means, whose standard
 /// error is measured from their spread.
-pub fn member_mean_distances(
-    set: &StepSet,
-    members: &[usize],
-    metric: Metric,
-    exact_limit: usize,
-    refs: usize,
-    seed: u64,
-) -> (Vec<f64>, Cohesion) {
+/// An error when a member is not in `set`.
+pub fn member_mean_distances(set: &StepSet, members: &[usize], metric: Metric, sampling: Sampling, seed: u64) -> Result<(Vec<f64>, Cohesion)> {
+    check_members(set, members)?;
+    Ok(mean_distances(set, members, metric, sampling, seed))
+}
+
+/// [`member_mean_distances`] on members known to be in `set`.
+pub(crate) fn mean_distances(set: &StepSet, members: &[usize], metric: Metric, sampling: Sampling, seed: u64) -> (Vec<f64>, Cohesion) {
+    let Sampling { exact_limit, refs } = sampling;
     let n = members.len();
     if n < 2 {
         return (vec![0.0; n], Cohesion { value: 0.0, error: 0.0 });
@@ -163,7 +208,8 @@ pub(crate) fn sampled_cohesion(col_sums: &[f64], n: usize) -> Cohesion {
     Cohesion { value: mean * scale, error: 3.0 * (var / cols.len() as f64).sqrt() * scale }
 }
 
-/// Eq. 11 for the members of a set (exact up to `exact_limit`, sampled above).
-pub fn cohesion(set: &StepSet, members: &[usize], metric: Metric, exact_limit: usize, refs: usize, seed: u64) -> Cohesion {
-    member_mean_distances(set, members, metric, exact_limit, refs, seed).1
+/// Eq. 11 for the members of a set (exact up to the sampling's limit, sampled above); never
+/// NaN. An error when a member is not in `set`.
+pub fn cohesion(set: &StepSet, members: &[usize], metric: Metric, sampling: Sampling, seed: u64) -> Result<Cohesion> {
+    Ok(member_mean_distances(set, members, metric, sampling, seed)?.1)
 }

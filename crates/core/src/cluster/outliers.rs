@@ -1,6 +1,6 @@
 //! Eq. 12: outlier detection.
 
-use super::cohesion::{extend_rows, member_mean_distances, reference_sample, row_sums, sampled_cohesion, Cohesion, RowSums};
+use super::cohesion::{extend_rows, mean_distances, reference_sample, row_sums, sampled_cohesion, Cohesion, RowSums, Sampling};
 use crate::metric::Metric;
 use crate::trajectory::StepSet;
 
@@ -24,6 +24,14 @@ pub fn outliers(x: &[f64], sigma: f64, min_n: usize) -> Vec<usize> {
         return Vec::new();
     }
     (0..n).filter(|&k| (x[k] - mean) / sd > sigma).collect()
+}
+
+/// Eq. 12's test: more than `sigma` standard deviations above the mean, in sets of at least
+/// `min_n`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct OutlierTest {
+    pub sigma: f64,
+    pub min_n: usize,
 }
 
 /// The result of [`scan`]: eq. 12's outliers and eq. 11's statistics of the whole input.
@@ -53,10 +61,12 @@ pub struct Scan {
 /// sample would decide the borderline ones; the work drops from `n refs` distances to about
 /// `n refs / 4` plus the borderline rows. Where the spread of the row means is smaller than
 /// the estimates' noise (so the threshold itself is uncertain), every row gets all `refs`.
-pub fn scan(set: &StepSet, members: &[usize], metric: Metric, exact_limit: usize, refs: usize, sigma: f64, min_n: usize, seed: u64) -> Scan {
+pub(crate) fn scan(set: &StepSet, members: &[usize], metric: Metric, sampling: Sampling, test: OutlierTest, seed: u64) -> Scan {
+    let OutlierTest { sigma, min_n } = test;
+    let (exact_limit, refs) = (sampling.exact_limit(), sampling.refs());
     let n = members.len();
     if n <= exact_limit || n < 2 {
-        let (x, cohesion) = member_mean_distances(set, members, metric, exact_limit, refs, seed);
+        let (x, cohesion) = mean_distances(set, members, metric, sampling, seed);
         return Scan { outliers: outliers(&x, sigma, min_n), x, cohesion, refined: 0 };
     }
     let all = reference_sample(n, refs, seed);
@@ -118,11 +128,12 @@ mod tests {
     fn sequential_sampling_decides_as_the_exact_rows_do() {
         let set = families_set();
         let members: Vec<usize> = (0..set.len()).collect();
-        let exact = scan(&set, &members, Metric::Angle, usize::MAX, 256, 2.0, 10, 1);
+        let test = OutlierTest { sigma: 2.0, min_n: 10 };
+        let exact = scan(&set, &members, Metric::Angle, Sampling::new(usize::MAX, 256).unwrap(), test, 1);
         assert_eq!(exact.refined, 0);
         assert!(exact.outliers.len() >= 30, "{} outliers", exact.outliers.len());
         for seed in 0..3 {
-            let s = scan(&set, &members, Metric::Angle, 100, 256, 2.0, 10, seed);
+            let s = scan(&set, &members, Metric::Angle, Sampling::new(100, 256).unwrap(), test, seed);
             // Only the rows near the threshold got the full sample.
             assert!(s.refined > 0 && s.refined < members.len() / 2, "{} refined", s.refined);
             let missed = exact.outliers.iter().filter(|k| !s.outliers.contains(k)).count();

@@ -55,7 +55,7 @@ use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
 use serde::{Deserialize, Serialize};
 
-use super::two_means::two_means;
+use super::two_means::{two_means_checked, TwoMeansParams};
 use crate::error::{Error, Result};
 use crate::hopkins::mix;
 use crate::metric::Metric;
@@ -218,7 +218,7 @@ pub(crate) fn test_split(set: &StepSet, left: &[usize], right: &[usize], split: 
         .map(|r| {
             let reference = gaussian_reference(set, &sample_members, mix(seed, 10 + r));
             let all: Vec<usize> = (0..reference.len()).collect();
-            match two_means(&reference, &all, split.dims, split.metric, split.precluster_fraction, split.iterations, mix(seed, 1000 + r)) {
+            match two_means_checked(&reference, &all, split.dims, &TwoMeansParams::new(split.metric, split.precluster_fraction, split.iterations).expect("checked clustering parameters"), mix(seed, 1000 + r)) {
                 Some(t) => separation(&reference, &t.left, &t.right, split.metric),
                 None => 0.0,
             }

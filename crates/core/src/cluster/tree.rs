@@ -2,11 +2,12 @@
 
 use rayon::prelude::*;
 
-use super::cohesion::member_mean_distances;
+use super::cohesion::{mean_distances, Sampling};
+use super::outliers::OutlierTest;
 use super::model::{Assignment, ClusterModel, Node, MODEL_VERSION};
-use super::two_means::two_means;
+use super::two_means::{two_means_checked, TwoMeansParams};
 use super::ClusterParams;
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::hopkins::{hopkins_components, mix};
 use crate::trajectory::{Point, Preprocess, Segment, StepSet};
 
@@ -54,8 +55,12 @@ pub fn cluster_steps(set: &StepSet, ids: &[String], last: &[Point], params: &Clu
 /// [`cluster_steps`] reporting progress.
 pub fn cluster_steps_with_progress(set: &StepSet, ids: &[String], last: &[Point], params: &ClusterParams, progress: Progress<'_>) -> Result<Clustering> {
     params.validate()?;
-    assert_eq!(ids.len(), set.len());
-    assert_eq!(last.len(), set.len());
+    if ids.len() != set.len() {
+        return Err(Error::Lengths { what: "trajectories and their ids", left: set.len(), right: ids.len() });
+    }
+    if last.len() != set.len() {
+        return Err(Error::Lengths { what: "trajectories and their last points", left: set.len(), right: last.len() });
+    }
     let mut warnings = Vec::new();
     if set.len() < 2 {
         warnings.push(format!("{} trajectory: nothing to cluster, one leaf", set.len()));
@@ -138,10 +143,10 @@ impl Builder<'_> {
         let t0 = std::time::Instant::now();
         // 1) removeOutliers(T), with the mean distances of eq. 11 (exact or sampled).
         let (x, coh0, out_pos, refined) = if p.remove_outliers {
-            let s = super::outliers::scan(self.set, input, metric, p.exact_limit, p.sample_refs, p.outlier_sigma, OUTLIER_MIN_N, mix(seed, 1));
+            let s = super::outliers::scan(self.set, input, metric, Sampling::of(p), OutlierTest { sigma: p.outlier_sigma, min_n: OUTLIER_MIN_N }, mix(seed, 1));
             (s.x, s.cohesion, s.outliers, s.refined)
         } else {
-            let (x, c) = member_mean_distances(self.set, input, metric, p.exact_limit, p.sample_refs, mix(seed, 1));
+            let (x, c) = mean_distances(self.set, input, metric, Sampling::of(p), mix(seed, 1));
             (x, c, Vec::new(), 0)
         };
         let mut is_out = vec![false; input.len()];
@@ -208,7 +213,7 @@ impl Builder<'_> {
         let mut dims: Vec<usize> = order.into_iter().take(p.dims).collect();
         dims.sort_unstable();
         // 7-8) 2-means on those components with d_tau.
-        let Some(split) = two_means(self.set, &members, &dims, metric, p.precluster_fraction, p.kmeans_iterations, mix(seed, 3)) else {
+        let Some(split) = two_means_checked(self.set, &members, &dims, &TwoMeansParams::of(p), mix(seed, 3)) else {
             node.outliers = self.names(&removed);
             return leaf(node);
         };

@@ -11,8 +11,42 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 
+use super::ClusterParams;
+use crate::error::{Error, Result};
 use crate::metric::Metric;
 use crate::trajectory::{OwnedSteps, StepSet};
+
+/// The parameters of [`two_means`], checked: the metric, the share of the members drawn for
+/// the pre-clustering (paper IV-B: 10%) and the iteration cap of each Lloyd run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TwoMeansParams {
+    metric: Metric,
+    precluster_fraction: f64,
+    iterations: usize,
+}
+
+impl TwoMeansParams {
+    /// Checks `precluster_fraction` in (0, 1] and `iterations` >= 1.
+    pub fn new(metric: Metric, precluster_fraction: f64, iterations: usize) -> Result<Self> {
+        if !(precluster_fraction > 0.0 && precluster_fraction <= 1.0) {
+            return Err(Error::param("precluster_fraction", format!("{precluster_fraction} must be in (0, 1]")));
+        }
+        if iterations == 0 {
+            return Err(Error::param("kmeans_iterations", "must be at least 1"));
+        }
+        Ok(TwoMeansParams { metric, precluster_fraction, iterations })
+    }
+
+    /// The 2-means parameters of checked clustering parameters.
+    pub fn of(p: &ClusterParams) -> Self {
+        TwoMeansParams { metric: p.metric, precluster_fraction: p.precluster_fraction, iterations: p.kmeans_iterations }
+    }
+
+    /// The trajectory distance.
+    pub fn metric(&self) -> Metric {
+        self.metric
+    }
+}
 
 /// Random starts of the pre-clustering.
 const PRE_STARTS: usize = 5;
@@ -64,17 +98,25 @@ pub struct TwoMeans {
 }
 
 /// Splits `members` of `set` in two with k-means (k = 2) on the components `dims` and the
-/// metric; deterministic in `seed`. Returns `None` when fewer than two members are given or
-/// when no split with two non-empty sides exists (e.g. all members identical on `dims`).
-pub fn two_means(
-    set: &StepSet,
-    members: &[usize],
-    dims: &[usize],
-    metric: Metric,
-    precluster_fraction: f64,
-    iterations: usize,
-    seed: u64,
-) -> Option<TwoMeans> {
+/// metric; deterministic in `seed`. `Ok(None)` when fewer than two members are given or when no
+/// split with two non-empty sides exists (e.g. all members identical on `dims`); an error when
+/// a member or a component is not in `set`, or `dims` is empty.
+pub fn two_means(set: &StepSet, members: &[usize], dims: &[usize], params: &TwoMeansParams, seed: u64) -> Result<Option<TwoMeans>> {
+    if dims.is_empty() {
+        return Err(Error::param("dims", "at least one component is needed"));
+    }
+    if let Some(d) = dims.iter().find(|&&d| d >= set.components()) {
+        return Err(Error::param("dims", format!("component {d} is not one of the set's {}", set.components())));
+    }
+    if let Some(m) = members.iter().find(|&&m| m >= set.len()) {
+        return Err(Error::param("members", format!("trajectory {m} is not one of the set's {}", set.len())));
+    }
+    Ok(two_means_checked(set, members, dims, params, seed))
+}
+
+/// [`two_means`] on inputs known to be in range (CLUSTERTRAJ's own calls).
+pub(crate) fn two_means_checked(set: &StepSet, members: &[usize], dims: &[usize], params: &TwoMeansParams, seed: u64) -> Option<TwoMeans> {
+    let TwoMeansParams { metric, precluster_fraction, iterations } = *params;
     let n = members.len();
     if n < 2 {
         return None;
@@ -170,7 +212,8 @@ mod tests {
         }
         let set = set_of(&dirs);
         let members: Vec<usize> = (0..40).collect();
-        let r = two_means(&set, &members, &[0, 2], Metric::Angle, 0.1, 50, 7).unwrap();
+        let p = TwoMeansParams::new(Metric::Angle, 0.1, 50).unwrap();
+        let r = two_means(&set, &members, &[0, 2], &p, 7).unwrap().unwrap();
         assert_eq!(r.left.len(), 20);
         let side = |i: usize| r.left.contains(&i);
         assert!((0..40).all(|i| side(i) == side(i % 2)));
@@ -181,6 +224,19 @@ mod tests {
     fn identical_members_cannot_be_split() {
         let set = set_of(&[[1.0, 0.0, 0.0]; 10]);
         let members: Vec<usize> = (0..10).collect();
-        assert!(two_means(&set, &members, &[0], Metric::Angle, 0.1, 50, 1).is_none());
+        let p = TwoMeansParams::new(Metric::Angle, 0.1, 50).unwrap();
+        assert!(two_means(&set, &members, &[0], &p, 1).unwrap().is_none());
+    }
+
+    #[test]
+    fn out_of_range_input_is_an_error_not_a_panic() {
+        let set = set_of(&[[1.0, 0.0, 0.0]; 10]);
+        let p = TwoMeansParams::new(Metric::Angle, 0.1, 50).unwrap();
+        let members: Vec<usize> = (0..10).collect();
+        assert!(two_means(&set, &members, &[99], &p, 1).is_err());
+        assert!(two_means(&set, &members, &[], &p, 1).is_err());
+        assert!(two_means(&set, &[0, 10], &[0], &p, 1).is_err());
+        assert!(TwoMeansParams::new(Metric::Angle, 0.0, 50).is_err());
+        assert!(TwoMeansParams::new(Metric::Angle, 0.1, 0).is_err());
     }
 }

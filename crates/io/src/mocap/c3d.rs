@@ -33,7 +33,7 @@ pub fn read(path: &Path) -> Result<Recording> {
 pub fn parse(bytes: &[u8], file: &str) -> Result<Recording> {
     // c3dio indexes slices without checking them on some malformed inputs: a panic there is a
     // malformed file, not a crash.
-    let parsed = std::panic::catch_unwind(|| C3d::from_bytes(bytes))
+    let parsed = std::panic::catch_unwind(|| C3d::from_bytes(bytes).map_err(Box::new))
         .map_err(|_| Error::parse(file, 0, "malformed C3D file (its blocks do not fit together)"))?;
     let c3d = parsed.map_err(|e| Error::parse(file, 0, format!("not a readable C3D file: {e:?}")))?;
     let pts = &c3d.points;

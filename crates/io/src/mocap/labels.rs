@@ -27,6 +27,7 @@
 //! the line's labels); `action` empty means the default action. `bodyPartsUsed` picks the hand
 //! as `arm` does. A file may appear on several lines.
 
+use crate::tum_vocab::HandNames;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 

@@ -217,9 +217,9 @@ pub fn resolve(names: &[String], overrides: &MarkerOverrides, file: &str) -> Res
     for set in &BUILTIN {
         let mut r = roles.clone();
         for (role, ms) in Role::ALL.into_iter().zip(set.markers) {
-            if !r.contains_key(&role) {
+            if let std::collections::btree_map::Entry::Vacant(slot) = r.entry(role) {
                 if let Some(found) = lookup(ms) {
-                    r.insert(role, found);
+                    slot.insert(found);
                 }
             }
         }

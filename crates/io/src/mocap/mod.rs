@@ -25,6 +25,7 @@ pub mod labels;
 pub mod markers;
 pub mod vicon;
 
+use crate::tum_vocab::HandNames;
 use std::path::{Path, PathBuf};
 
 use rayon::prelude::*;
