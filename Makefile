@@ -73,6 +73,7 @@ test: build
 lint:
 	$(CARGO) fmt --all --check
 	$(CARGO) clippy --release --workspace --all-targets --features $(FEATURES) -- -D warnings
+	RUSTDOCFLAGS="-D warnings" $(CARGO) doc --release --workspace --no-deps --features $(FEATURES)
 
 test-rust:
 	$(CARGO) test --release --features $(FEATURES)

@@ -19,8 +19,8 @@ export HOWMODELS_SKIP_LOG="$work/skips"
 setup_failed=0
 bash scripts/setup-test.sh || { setup_failed=1; echo "test: scripts/setup-test.sh failed (see above)"; }
 
-# The lint gate: rustfmt's style (rustfmt.toml) and clippy with every warning an error, on
-# every crate and target of the workspace.
+# The lint gate: rustfmt's style (rustfmt.toml), clippy and rustdoc with every warning an
+# error, on every crate and target of the workspace.
 lint_failed=0
 if ! $cargo fmt --all --check > "$work/fmt" 2>&1; then
     lint_failed=$((lint_failed + 1))
@@ -31,6 +31,11 @@ if ! $cargo clippy --release --workspace --all-targets --features "$features" --
     lint_failed=$((lint_failed + 1))
     echo "test: cargo clippy -- -D warnings failed:"
     grep -E '^(error|warning)|^ *--> ' "$work/clippy" | head -40
+fi
+if ! RUSTDOCFLAGS="-D warnings" $cargo doc --release --workspace --no-deps --features "$features" > "$work/doc" 2>&1; then
+    lint_failed=$((lint_failed + 1))
+    echo "test: cargo doc (warnings as errors) failed:"
+    grep -E '^(error|warning)|^ *--> ' "$work/doc" | head -40
 fi
 
 $cargo test --release --no-fail-fast --features "$features" 2>&1 | tee "$work/rust"
@@ -54,7 +59,7 @@ echo "rust (cargo test --features $features): $rp passed, $rf failed, $ri ignore
 sed -n 's/^test \(.*\) \.\.\. ignored.*/  ignored: \1/p' "$work/rust" | sort -u
 grep -h '^test .* \.\.\. FAILED$' "$work/rust" | sed 's/^test \(.*\) \.\.\. FAILED$/  FAILED: \1/' | sort -u
 echo "prolog (prolog/run_tests.sh): $pp passed, $pf failed"
-if [ "$lint_failed" -eq 0 ]; then echo "lint (cargo fmt --check, cargo clippy -D warnings): passed"; else echo "  FAILED: lint ($lint_failed of cargo fmt --check, cargo clippy -D warnings)"; fi
+if [ "$lint_failed" -eq 0 ]; then echo "lint (cargo fmt --check, clippy and doc -D warnings): passed"; else echo "  FAILED: lint ($lint_failed of cargo fmt --check, clippy, doc -D warnings)"; fi
 [ "$setup_failed" -eq 0 ] || echo "  FAILED: scripts/setup-test.sh"
 skips="$(sort -u "$HOWMODELS_SKIP_LOG")"
 if [ -n "$skips" ]; then

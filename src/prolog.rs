@@ -11,7 +11,7 @@
 //!   `param`, `model`, `kb`), the message saying what and where.
 //!
 //! The default knowledge base is one global behind a lock ([`current`]), opened in memory on
-//! first use; `kb_open/2` makes others, as handles ([`handle`]).
+//! first use; `kb_open/2` makes others, as handles (`handle.rs`).
 //! SWI-Prolog calls `install_howmodels` (or `install_libhowmodels` / `install`, by file name)
 //! when it loads the library.
 

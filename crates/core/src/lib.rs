@@ -9,6 +9,30 @@
 //!
 //! This crate knows nothing of files, RDF or Prolog: formats are in `howmodels-io`, the
 //! knowledge base in `howmodels-kb`.
+//!
+//! # Example
+//!
+//! Four families of labelled trajectories clustered with CLUSTERTRAJ through the checked
+//! parameters, and the clustering compared with the families:
+//!
+//! ```
+//! use howmodels_core::cluster::{cluster_traj, ClusterParams};
+//! use howmodels_core::eval::adjusted_rand_index;
+//! use howmodels_core::eval::families::{families, ALL};
+//! use howmodels_core::Preprocess;
+//!
+//! let (segments, truth) = families(&ALL, 30, 0, 1);
+//! let params = ClusterParams::builder().seed(7).build()?;
+//! let clustering = cluster_traj(&segments, &params, &Preprocess::default())?;
+//! let found: Vec<usize> = clustering.assignments.iter().map(|a| a.cluster).collect();
+//! assert_eq!(clustering.model.n_clusters, 4);
+//! assert!(adjusted_rand_index(&found, &truth) > 0.95);
+//!
+//! // Parameters out of range are refused when they are built, naming the parameter.
+//! let err = ClusterParams::builder().dims(0).build().unwrap_err();
+//! assert_eq!(err.to_string(), "invalid parameter dims: at least one component is needed");
+//! # Ok::<(), howmodels_core::Error>(())
+//! ```
 
 pub mod error;
 pub mod trajectory;

@@ -1,6 +1,19 @@
 //! File formats: segments JSON Lines, point CSVs, the TUM Kitchen layout ([`tum`]),
 //! motion-capture recordings ([`mocap`]: Vicon CSV, C3D, BVH).
 //!
+//! # Example
+//!
+//! ```
+//! let text = r#"{"id": "r1", "action": "Reaching", "points": [[0, 0, 0], [0.1, 0, 0.02], [0.2, 0.01, 0.05], [0.3, 0.02, 0.06]]}"#;
+//! let segments = howmodels_io::segments::parse_segments(text, "reaches.jsonl")?;
+//! assert_eq!(segments[0].id, "r1");
+//!
+//! // Errors name the file and the line.
+//! let err = howmodels_io::segments::parse_segments("{\"id\": 1}", "bad.jsonl").unwrap_err();
+//! assert!(err.to_string().starts_with("bad.jsonl:1:"), "{err}");
+//! # Ok::<(), howmodels_io::Error>(())
+//! ```
+//!
 //! Every reader goes through [`read_text`]: a size limit checked before reading, and invalid
 //! UTF-8 reported as `file:line: invalid UTF-8 at byte N` (a parse error, not an I/O error).
 

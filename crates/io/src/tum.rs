@@ -35,7 +35,6 @@ use rayon::prelude::*;
 
 use crate::error::{Error, Result};
 use howmodels_core::trajectory::{Point, Segment, SegmentSource, MIN_POINTS};
-use howmodels_core::Assignment;
 
 pub use crate::tum_vocab::{canonical_label, HandNames, HAND_LABELS, JOINTS, NEEDED_JOINTS};
 
@@ -563,25 +562,6 @@ pub fn segments_of(ep: &Episode) -> (Vec<Segment>, Vec<SegmentSource>) {
         }
     }
     (out, skipped)
-}
-
-/// Writes `episode,hand,action,start,end,objectActedOn,cluster,outlier` for segments loaded from
-/// a TUM directory; `assignments[i]` belongs to `segments[i]`.
-pub fn write_assignments(path: &Path, segments: &[Segment], assignments: &[Assignment]) -> Result<()> {
-    let io = |e: csv::Error| Error::io(path, std::io::Error::other(e));
-    let mut w = csv::Writer::from_path(path).map_err(io)?;
-    w.write_record(["episode", "hand", "action", "start", "end", "objectActedOn", "cluster", "outlier"]).map_err(io)?;
-    for (s, a) in segments.iter().zip(assignments) {
-        let (ep, hand, start, end) = match &s.source {
-            Some(src) => (src.episode.as_str(), src.hand.as_str(), src.start.to_string(), src.end.to_string()),
-            None => ("", "", String::new(), String::new()),
-        };
-        let obj = s.observables.get("objectActedOn").map_or("", String::as_str);
-        let cluster = a.cluster.to_string();
-        w.write_record([ep, hand, s.action.as_str(), &start, &end, obj, &cluster, if a.outlier { "true" } else { "false" }])
-            .map_err(io)?;
-    }
-    w.flush().map_err(|e| Error::io(path, e))
 }
 
 #[cfg(test)]

@@ -14,6 +14,25 @@
 //! - [`options`]: the learning parameters by name;
 //! - [`rdfxml`]: DOCTYPE entity expansion for RDF/XML input;
 
+//!
+//! # Example
+//!
+//! Segments asserted as action individuals, read back with SPARQL:
+//!
+//! ```
+//! use howmodels_core::Segment;
+//! use howmodels_kb::{actions, Kb};
+//!
+//! let kb = Kb::memory()?;
+//! let reach = Segment::new("r1", vec![[0.0, 0.0, 0.0], [0.1, 0.0, 0.05], [0.2, 0.0, 0.08], [0.3, 0.0, 0.1]]);
+//! actions::assert_segments(&kb, &[reach])?;
+//! let rows = kb.sparql_select("SELECT ?a WHERE { ?a a ?c }")?;
+//! assert!(!rows.rows.is_empty());
+//! // A name that is not an RDF term is an error naming it.
+//! assert!(howmodels_kb::names::resolve_name("nope:x").unwrap_err().to_string().contains("nope"));
+//! # Ok::<(), howmodels_kb::Error>(())
+//! ```
+
 pub mod error;
 pub mod vocab;
 pub mod owl;

@@ -15,6 +15,22 @@
 //! Components are numbered from 1 in every figure, as in the paper (the model stores them from
 //! 0: component `k` of a figure is `node.dims[..] == k - 1`). [`render_all`] writes every figure
 //! and an `index.html` that shows them with captions.
+//!
+//! # Example
+//!
+//! ```
+//! use howmodels_core::cluster::{cluster_traj, ClusterParams};
+//! use howmodels_core::eval::families::{families, ALL};
+//! use howmodels_core::Preprocess;
+//!
+//! let (segments, _) = families(&ALL, 20, 0, 1);
+//! let c = cluster_traj(&segments, &ClusterParams::default(), &Preprocess::default())?;
+//! let out = std::env::temp_dir().join(format!("howmodels-plot-doc-{}", std::process::id()));
+//! let rendered = howmodels_plot::render_all(&c.model, Some(&segments), None, &out)?;
+//! assert!(rendered.index.exists() && !rendered.figures.is_empty());
+//! std::fs::remove_dir_all(&out)?;
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
 pub mod error;
 pub mod fir;

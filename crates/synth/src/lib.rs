@@ -10,6 +10,20 @@
 //! noise, glitches and label boundaries that do not match the motion ([`noise`],
 //! [`episode::jitter_labels`]) make it a test, not a flattering demo.
 //!
+//! # Example
+//!
+//! ```
+//! use howmodels_synth::{generate, HandLabel, SynthParams};
+//!
+//! let data = generate(&SynthParams { episodes: 2, subjects: 2, ..SynthParams::default() })?;
+//! let reaching = data.segments(HandLabel::Reaching);
+//! assert!(!reaching.is_empty());
+//! // The same seed gives the same data set.
+//! let again = generate(&SynthParams { episodes: 2, subjects: 2, ..SynthParams::default() })?;
+//! assert_eq!(again.segments(HandLabel::Reaching), reaching);
+//! # Ok::<(), howmodels_synth::Error>(())
+//! ```
+//!
 //! Conventions where the layout is silent:
 //! - episodes are named `<subject>-<n>`, subject-major: with 20 episodes and 4 subjects,
 //!   `0-0 .. 0-4`, `1-0 .. 1-4`, ...; `instance` counts frames from 0, `time` is seconds from 0

@@ -13,7 +13,7 @@ const PREPROCESS_CHUNK: usize = 4096;
 
 /// Segments preprocessed into the step set CLUSTERTRAJ works on, added chunk by chunk: the raw
 /// segments (and their 100-point trajectories) need never be held all at once, e.g. when a
-/// segments file is read in chunks ([`crate::io::segments::for_each_chunk`]).
+/// segments file is read in chunks (`howmodels_io::segments::for_each_chunk`).
 pub struct Prepared {
     preprocess: Preprocess,
     set: Option<StepSet>,

@@ -11,7 +11,7 @@
 //! 3. their gaps are filled or refused ([`gaps`]);
 //! 4. the hand point and the shoulders are the per-frame centroids of their markers;
 //! 5. the movements are found from the hand speed
-//!    ([`segmentation`](howmodels_core::trajectory::segmentation)), or taken from the manifest's frame
+//!    ([`howmodels_core::trajectory::segmentation`]), or taken from the manifest's frame
 //!    range, or the whole recording is one movement ([`MocapOptions::segmentation`] `None`);
 //! 6. each movement is a [`Segment`]: id = the file's path relative to the loaded directory
 //!    without extension (`ADL001/ADL001FL1`; `...:onset-offset` frame numbers when a recording

@@ -31,14 +31,8 @@ pub fn run(a: Args) -> howmodels_cli::Result<()> {
         .map(|s| Ok(Assignment { id: s.id.clone(), cluster: model.classify(s)?, outlier: false }))
         .collect::<howmodels_cli::Result<_>>()?;
     match &a.assignments {
-        Some(p) => common::write_assignments(p, &rows)?,
-        None => {
-            let mut out = String::from("id,cluster,outlier\n");
-            for r in rows {
-                out.push_str(&format!("{},{},false\n", r.id, r.cluster));
-            }
-            common::emit(&out)?;
-        }
+        Some(p) => howmodels_io::assignments::write_assignments(p, &rows)?,
+        None => common::emit(&howmodels_io::assignments::to_csv(&rows))?,
     }
     Ok(())
 }

@@ -140,8 +140,8 @@ pub fn run(a: Args) -> howmodels_cli::Result<()> {
     };
     std::fs::write(&a.out, howmodels_io::model::cluster_model_to_json(&c.model)).map_err(|e| Error::io(&a.out, e))?;
     match (&a.assignments, &tum) {
-        (Some(p), Some(segments)) => howmodels_io::tum::write_assignments(p, segments, &c.assignments)?,
-        (Some(p), None) => common::write_assignments(p, &c.assignments)?,
+        (Some(p), Some(segments)) => howmodels_io::assignments::write_tum_assignments(p, segments, &c.assignments)?,
+        (Some(p), None) => howmodels_io::assignments::write_assignments(p, &c.assignments)?,
         (None, _) => {}
     }
     summary(&a, &c)

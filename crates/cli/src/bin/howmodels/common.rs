@@ -23,17 +23,6 @@ pub fn progress(len: u64, what: &str) -> indicatif::ProgressBar {
     pb
 }
 
-/// Writes `id,cluster,outlier` rows.
-pub fn write_assignments(path: &std::path::Path, rows: &[howmodels_core::Assignment]) -> howmodels_cli::Result<()> {
-    let io = |e: csv::Error| Error::io(path, std::io::Error::other(e));
-    let mut w = csv::Writer::from_path(path).map_err(io)?;
-    w.write_record(["id", "cluster", "outlier"]).map_err(io)?;
-    for a in rows {
-        w.write_record([a.id.as_str(), &a.cluster.to_string(), if a.outlier { "true" } else { "false" }]).map_err(io)?;
-    }
-    w.flush().map_err(|e| Error::io(path, e))
-}
-
 /// Writes a command's output to stdout; a closed pipe (`| head`) is not an error.
 pub fn emit(text: &str) -> howmodels_cli::Result<()> {
     use std::io::Write;

@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use howmodels_synth::{write_dataset, SynthParams};
 
-/// Simulate table-setting episodes in the TUM Kitchen Data Set layout: DIR/<subject>-<n>/
+/// Simulate table-setting episodes in the TUM Kitchen Data Set layout: `DIR/<subject>-<n>/`
 /// {poses,labels,objects}.csv per episode, plus DIR/ground_truth.csv (one row per labelled
 /// segment: episode,hand,action,start,end,objectActedOn,family), DIR/glitches.csv (tracking
 /// glitches) and DIR/subjects.csv. The same seed gives byte-identical files.
