@@ -420,19 +420,24 @@ statistic(compactions(N), KB) :-
 %!  kb_set_option(+Option) is det.
 %
 %   Sets a learning option of the open knowledge base, used by the next learning (it does not
-%   relearn). Options (defaults are the paper's): cluster_threshold(Float) (cohesion
-%   threshold, 0.15), cluster_dims(Int) (components per split), hopkins_min(Float) (0.5),
-%   remove_outliers(Bool), outlier_sigma(Float) (2), min_split_size(Int), cluster_seed(Int),
-%   trim_start(Float) (0.16), trim_end(Float) (0.09), resample(Int or none) (100),
-%   shoulder_frame(Bool), align_end(Bool), min_support(Int) and confidence_factor(Float) (the
-%   rule learner's), and knowrob_namespace(IRI): the KnowRob namespace that KnowRob short
+%   relearn). Options (kb_option/1 lists them with their current values; right after kb_open/1
+%   these are the defaults, which the Rust crates define once: ClusterParams, Preprocess and
+%   LearnParams of howmodels-core): paper_stop(Bool) (the paper's cohesion-threshold stop rule
+%   instead of the default one), separation_min_gain(Float), separation_sigmas(Float),
+%   cluster_threshold(Float) (the paper's cohesion threshold), cluster_dims(Int) (components
+%   per split), hopkins_min(Float), remove_outliers(Bool), outlier_sigma(Float),
+%   min_split_size(Int), cluster_seed(Int), trim_start(Float), trim_end(Float), resample(Int or
+%   none), shoulder_frame(Bool), align_end(Bool), min_support(Int) and confidence_factor(Float)
+%   (the rule learner's), and knowrob_namespace(IRI): the KnowRob namespace that KnowRob short
 %   names (`Reaching`, `Cup`, `objectActedOn`, ...) and the prefix `knowrob:` resolve to, that
 %   kb_load_segments/1 and kb_load_tum/1 write and that learned models use, either
 %   `'http://ias.cs.tum.edu/kb/knowrob.owl#'` (the paper's, the default) or
 %   `'http://knowrob.org/kb/knowrob.owl#'` (KnowRob from ROS hydro on). Training data, specs
 %   and contexts are read under both namespaces whatever it is. Options belong to the open
 %   knowledge base: kb_open/1 resets them. An unknown option raises
-%   domain_error(kb_option, Option), an unbound value an instantiation error.
+%   domain_error(kb_option, Option), an unbound value an instantiation error, a clustering
+%   value out of its range howmodels_error(param) naming it (refused when set, not at the next
+%   learning).
 
 kb_set_option(Option) :-
     must_be(compound, Option),

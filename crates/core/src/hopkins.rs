@@ -25,6 +25,7 @@ use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
+use crate::seed::mix;
 use crate::error::{Error, Result};
 use crate::trajectory::StepSet;
 
@@ -153,13 +154,6 @@ pub fn hopkins_components(set: &StepSet, members: &[usize], params: &HopkinsPara
         .collect()
 }
 
-/// A seed for sub-task `k` of the task seeded with `seed` (SplitMix64 finaliser).
-pub fn mix(seed: u64, k: u64) -> u64 {
-    let mut z = seed ^ k.wrapping_add(1).wrapping_mul(0x9E37_79B9_7F4A_7C15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
-}
 
 /// Mean distance from a query to its k nearest points of X, skipping the point `skip`.
 trait Knn {

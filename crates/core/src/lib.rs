@@ -40,6 +40,7 @@ pub mod metric;
 pub mod hopkins;
 pub mod cluster;
 pub mod gram;
+pub mod seed;
 pub mod eval;
 
 pub use cluster::{Assignment, ClusterModel, ClusterParams, Node};

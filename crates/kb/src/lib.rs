@@ -47,7 +47,7 @@ pub mod options;
 pub mod prediction;
 
 pub use error::{Error, Result};
-pub use model::{ClusterInfo, KbConfig, RuleInfo, Selection, Status};
+pub use model::{ClusterInfo, KbConfig, RuleInfo, TrajectoryChoice, Status};
 pub use spec::{ModelSpec, TrainingSet};
 pub use cursor::{Solutions, Triples};
 pub use names::{Arg, Names, Short};

@@ -130,7 +130,7 @@ pub struct ClusterInfo {
 
 /// The answer to a selection.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Selection {
+pub struct TrajectoryChoice {
     /// Cluster id.
     pub cluster: usize,
     /// Its class.
@@ -502,14 +502,14 @@ impl Kb {
 
     /// Robot use: context (observable local name -> value local name) -> cluster and its mean
     /// trajectory.
-    pub fn select(&self, m: &NamedNode, context: &BTreeMap<String, String>) -> Result<Selection> {
+    pub fn select(&self, m: &NamedNode, context: &BTreeMap<String, String>) -> Result<TrajectoryChoice> {
         let lm = self.ensure_learned(m)?;
         let sel = lm.learned.select(context)?;
         let Some(cluster) = sel.cluster else {
             return Err(Error::model(&lm.spec.name, format!("no rule covers the context {context:?}")));
         };
         let leaf = lm.clusters.leaf(cluster).ok_or_else(|| Error::model(&lm.spec.name, format!("cluster {cluster} is not in the tree")))?;
-        Ok(Selection { cluster, class: cluster_iri(m, cluster), trajectory: leaf.centroid_points.clone(), confidence: sel.confidence })
+        Ok(TrajectoryChoice { cluster, class: cluster_iri(m, cluster), trajectory: leaf.centroid_points.clone(), confidence: sel.confidence })
     }
 
     /// Human use: trajectory -> cluster (CLASSIFYTRAJ on the model's tree).

@@ -255,7 +255,7 @@ pub fn generate(p: &SynthParams) -> Result<Dataset> {
         .into_par_iter()
         .map(|k| {
             let (si, n) = p.episode_subject(k);
-            simulate_episode(format!("{si}-{n}"), si, &subjects[si], &kitchen, p, howmodels_core::hopkins::mix(p.seed, k as u64))
+            simulate_episode(format!("{si}-{n}"), si, &subjects[si], &kitchen, p, howmodels_core::seed::mix(p.seed, k as u64))
         })
         .collect();
     Ok(Dataset { subjects, episodes })

@@ -57,7 +57,7 @@ use serde::{Deserialize, Serialize};
 
 use super::two_means::{two_means_checked, TwoMeansParams};
 use crate::error::{Error, Result};
-use crate::hopkins::mix;
+use crate::seed::mix;
 use crate::metric::Metric;
 use crate::trajectory::{Point, StepSet};
 

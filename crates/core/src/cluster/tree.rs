@@ -8,7 +8,8 @@ use super::model::{Assignment, ClusterModel, Node, MODEL_VERSION};
 use super::two_means::{two_means_checked, TwoMeansParams};
 use super::ClusterParams;
 use crate::error::{Error, Result};
-use crate::hopkins::{hopkins_components, mix};
+use crate::hopkins::hopkins_components;
+use crate::seed::mix;
 use crate::trajectory::{Point, Preprocess, Segment, StepSet};
 
 /// Outlier tests need at least this many members.

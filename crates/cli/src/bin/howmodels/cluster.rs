@@ -57,7 +57,7 @@ pub struct Args {
     #[arg(long, default_value = "angle")]
     metric: Metric,
     /// Neighbours k of the extended Hopkins index.
-    #[arg(long, default_value_t = 10)]
+    #[arg(long, default_value_t = HopkinsParams::default().k)]
     k: usize,
     /// Reference points for the Hopkins index: hull or bbox.
     #[arg(long, default_value = "hull")]
@@ -71,16 +71,16 @@ pub struct Args {
     #[arg(long)]
     keep_outliers: bool,
     /// Points per trajectory after spline resampling.
-    #[arg(long, default_value_t = 100)]
+    #[arg(long, default_value_t = Preprocess::default().resample.expect("the default resamples"))]
     resample: usize,
     /// Share of frames trimmed at the start.
-    #[arg(long, default_value_t = 0.16)]
+    #[arg(long, default_value_t = Preprocess::default().trim_start)]
     trim_start: f64,
     /// Share of frames trimmed at the end.
-    #[arg(long, default_value_t = 0.09)]
+    #[arg(long, default_value_t = Preprocess::default().trim_end)]
     trim_end: f64,
     /// Seed of every random step.
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = ClusterParams::default().seed())]
     seed: u64,
     #[command(flatten)]
     mocap: crate::mocap::MocapArgs,

@@ -41,10 +41,10 @@ pub struct Args {
     #[arg(long, default_value_t = 0)]
     seed: u64,
     /// Fewest instances in two branches of a split (C4.5's minimum support).
-    #[arg(long, default_value_t = 2)]
+    #[arg(long, default_value_t = LearnParams::default().min_support)]
     min_support: usize,
     /// Confidence factor of the pruning, in (0, 0.5]; smaller prunes more.
-    #[arg(long, default_value_t = 0.25)]
+    #[arg(long, default_value_t = LearnParams::default().confidence_factor)]
     confidence_factor: f64,
     #[command(flatten)]
     mocap: crate::mocap::MocapArgs,

@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use howmodels_synth::{write_dataset, SynthParams};
+use howmodels_synth::{write_dataset, NoiseParams, SynthParams};
 
 /// Simulate table-setting episodes in the TUM Kitchen Data Set layout: `DIR/<subject>-<n>/`
 /// {poses,labels,objects}.csv per episode, plus DIR/ground_truth.csv (one row per labelled
@@ -21,19 +21,19 @@ pub struct Args {
 #[derive(clap::Args)]
 pub struct SimArgs {
     /// Number of episodes, assigned to the subjects in contiguous blocks.
-    #[arg(long, default_value_t = 20)]
+    #[arg(long, default_value_t = SynthParams::default().episodes)]
     pub episodes: usize,
     /// Number of subjects (1-4).
-    #[arg(long, default_value_t = 4)]
+    #[arg(long, default_value_t = SynthParams::default().subjects)]
     pub subjects: usize,
     /// Seed of every random choice.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
     /// Per-joint tracking noise (drifting part), standard deviation in mm.
-    #[arg(long, default_value_t = 3.0)]
+    #[arg(long, default_value_t = NoiseParams::default().drift_sd)]
     pub noise_mm: f64,
     /// Probability that a labelled segment contains a tracking glitch.
-    #[arg(long, default_value_t = 0.025)]
+    #[arg(long, default_value_t = NoiseParams::default().glitch_rate)]
     pub glitch_rate: f64,
     /// Label runs match the motions exactly (no boundary noise).
     #[arg(long)]
