@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what `make test` needs beyond the build (scripts/setup.sh): java and javac (the
 # OWL API check), python3 with venv, and the Python venv of tests/owl_external with rdflib and
-# owlready2 (HermiT, the OWL API jar). Idempotent; quiet when all is there. What it cannot
+# owlready2 (HermiT, the OWL API jar), and the SPARQL servers of the shared knowledge base
+# (scripts/sparql-servers.sh install: Oxigraph server in its venv, Virtuoso Open Source 7). Idempotent; quiet when all is there. What it cannot
 # install (the KnowRob ontology in ../shared) is reported by the tests themselves: a failure in
 # CI, a skip in the summary elsewhere.
 #   scripts/setup-test.sh          everything
@@ -24,6 +25,7 @@ if [ "${1:-}" != "--venv" ]; then
     $SUDO apt-get update -qq
     $SUDO apt-get install -y -qq "${need[@]}" >/dev/null
   fi
+  bash "$(dirname "$0")/sparql-servers.sh" install all
 fi
 
 if ! "$venv/bin/python" -c 'import rdflib, owlready2' >/dev/null 2>&1; then
