@@ -214,14 +214,30 @@ impl Client {
     }
 
     fn results(&self, query: &str) -> Result<Answer> {
+        self.results_on(query, None)
+    }
+
+    /// Runs a SELECT or ASK query whose default graph is `graph` (the protocol's
+    /// `default-graph-uri`: the query sees that graph's triples outside `GRAPH`, and no named
+    /// graphs); solutions stream.
+    pub fn results_in(&self, query: &str, graph: &oxrdf::NamedNode) -> Result<Answer> {
+        self.results_on(query, Some(graph))
+    }
+
+    fn results_on(&self, query: &str, graph: Option<&oxrdf::NamedNode>) -> Result<Answer> {
         let url = &self.endpoint.query;
+        let mut form = encode::form("query", query);
+        if let Some(g) = graph {
+            form += "&";
+            form += &encode::form("default-graph-uri", g.as_str());
+        }
         let (content_type, body) = self.send(
             Method::POST,
             url,
             None,
             Some(FORM),
             RESULTS,
-            encode::form("query", query).into_bytes(),
+            form.into_bytes(),
         )?;
         stream::results(url, &content_type, body)
     }

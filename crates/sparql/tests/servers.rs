@@ -255,3 +255,28 @@ fn virtuosos_digest_endpoint_takes_the_right_password_and_refuses_a_wrong_one() 
         "{e:?}"
     );
 }
+
+#[test]
+fn a_query_in_a_graph_sees_that_graph_as_its_default_graph() {
+    for server in both() {
+        let c = server.client();
+        c.update(&format!(
+            "CLEAR SILENT GRAPH <{G}> ; CLEAR SILENT GRAPH <{G}2> ;
+             INSERT DATA {{ GRAPH <{G}> {{ <http://ex/in> <http://ex/p> 1 }} GRAPH <{G}2> {{ <http://ex/out> <http://ex/p> 2 }} }}"
+        ))
+        .unwrap();
+        let Answer::Solutions(s) = c
+            .results_in("SELECT ?s WHERE { ?s <http://ex/p> ?o }", &iri(G))
+            .unwrap()
+        else {
+            panic!("{:?}: not solutions", server.kind)
+        };
+        let subjects: Vec<Term> = s.map(|r| r.unwrap().get("s").cloned().unwrap()).collect();
+        assert_eq!(
+            subjects,
+            [Term::from(iri("http://ex/in"))],
+            "{:?}",
+            server.kind
+        );
+    }
+}
