@@ -273,14 +273,34 @@ load_howmodels_foreign :-
 %       process dies;
 %     - knowrob_namespace(+IRI): the KnowRob namespace of short names, loaders and learned
 %       OWL, as kb_set_option/1 sets it (the default is the paper's). Another IRI raises
-%       domain_error(knowrob_namespace, IRI) before the current store is closed.
+%       domain_error(knowrob_namespace, IRI) before the current store is closed;
+%     - sparql(+URL): the knowledge base on a SPARQL 1.1 server, URL its query endpoint
+%       (Oxigraph server: `http://HOST:PORT/query`, Virtuoso: `http://HOST:PORT/sparql`),
+%       shared with every process that opens the same server and graph. With it:
+%       update(+URL), the update endpoint where it differs (Oxigraph server: `/update`);
+%       store(+URL), the Graph Store endpoint (`/store`, Virtuoso `/sparql-graph-crud`);
+%       graph(+IRI), the named graph holding the knowledge base on the server (default
+%       `http://howmodels.org/kb/graph`); user(+U) and password(+P), for a server that asks
+%       for HTTP basic or digest authentication (default: the environment variables
+%       `HOWMODELS_SPARQL_USER` and `HOWMODELS_SPARQL_PASSWORD`; never put them in a file of
+%       the repository); timeout(+Seconds), the longest wait for the server to start answering
+%       a request. A server that does not answer at kb_open raises howmodels_error(kb) naming
+%       the endpoint and the cause, and the current knowledge base stays open. Later errors
+%       (the server gone, a time-out, an error answer, bad credentials, an answer that is not
+%       SPARQL results) raise howmodels_error(kb) naming the endpoint; the handle works again
+%       once the server is back. Each write (a triple, owl_assert_all/1, kb_load/1, a learned
+%       model) is one update request: another process sees all of it or nothing. Blank nodes
+%       read from a server cannot be used in later patterns or retractions (an error says so).
 %
 %   Without kb_open/1, an in-memory knowledge base is opened on first use.
 
 kb_open(Options) :-
     must_be(list, Options),
     maplist(kb_open_option, Options),
-    (   option(directory(Dir), Options)
+    (   option(sparql(_), Options)
+    ->  sparql_options(Options, Pairs),
+        hm_open_sparql(Pairs)
+    ;   option(directory(Dir), Options)
     ->  must_be(atomic, Dir),
         absolute_file_name(Dir, Abs),
         hm_open_directory(Abs)
@@ -310,8 +330,36 @@ kb_open_option(O) :-
         ->  true
         ;   domain_error(knowrob_namespace, NS)
         )
+    ;   O = timeout(S)
+    ->  must_be(number, S),
+        (   S > 0
+        ->  true
+        ;   domain_error(positive_number, S)
+        )
+    ;   compound(O),
+        compound_name_arity(O, Name, 1),
+        sparql_option(Name)
+    ->  arg(1, O, V),
+        must_be(atomic, V)
     ;   domain_error(kb_open_option, O)
     ).
+
+sparql_option(sparql).
+sparql_option(update).
+sparql_option(store).
+sparql_option(graph).
+sparql_option(user).
+sparql_option(password).
+
+%   The server options as Key=Value pairs for the foreign library.
+sparql_options(Options, Pairs) :-
+    findall(K=V,
+            ( member(O, Options),
+              compound(O),
+              compound_name_arguments(O, K, [V]),
+              ( sparql_option(K) ; K == timeout )
+            ),
+            Pairs).
 
 %!  kb_close is det.
 %
@@ -333,7 +381,10 @@ kb_open(Options, KB) :-
     must_be(list, Options),
     maplist(kb_open_option, Options),
     must_be(var, KB),
-    (   option(directory(Dir), Options)
+    (   option(sparql(_), Options)
+    ->  sparql_options(Options, Pairs),
+        hm_open_sparql_handle(Pairs, KB)
+    ;   option(directory(Dir), Options)
     ->  absolute_file_name(Dir, Abs),
         hm_open_handle(Abs, KB)
     ;   hm_open_handle(memory, KB)
@@ -379,7 +430,7 @@ kb_feature(F) :-
 
 %!  kb_location(-Location) is det.
 %
-%   `memory` or directory(Dir).
+%   `memory`, directory(Dir), or sparql(Endpoint, Graph) for a knowledge base on a server.
 
 kb_location(L) :-
     hm_location(L).

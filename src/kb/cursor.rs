@@ -61,15 +61,27 @@ impl Drop for Cursor {
     }
 }
 
+/// Triples streamed from a SPARQL server (see [`super::remote`]).
+pub(crate) type RemoteTriples = Box<dyn Iterator<Item = Result<Triple>> + Send>;
+
+enum Source {
+    Quads(QuadIter<'static>),
+    Remote(RemoteTriples),
+}
+
 /// The default graph's triples matching a pattern, in store order ([`super::Kb::pattern`]).
 pub struct Triples {
-    quads: QuadIter<'static>,
+    source: Source,
     cursor: Cursor,
 }
 
 impl Triples {
     pub(crate) fn new(quads: QuadIter<'static>, cursor: Cursor) -> Triples {
-        Triples { quads, cursor }
+        Triples { source: Source::Quads(quads), cursor }
+    }
+
+    pub(crate) fn remote(triples: RemoteTriples, cursor: Cursor) -> Triples {
+        Triples { source: Source::Remote(triples), cursor }
     }
 }
 
@@ -77,14 +89,21 @@ impl Iterator for Triples {
     type Item = Result<Triple>;
 
     fn next(&mut self) -> Option<Result<Triple>> {
-        let q = self.quads.next()?;
+        let t = match &mut self.source {
+            Source::Quads(quads) => quads.next()?.map(Triple::from).map_err(|e| kb_err("query", e)),
+            Source::Remote(triples) => triples.next()?,
+        };
         self.cursor.decoded();
-        Some(q.map(Triple::from).map_err(|e| kb_err("query", e)))
+        Some(t)
     }
 }
 
+/// Rows streamed from a SPARQL server.
+pub(crate) type RemoteRows = Box<dyn Iterator<Item = Result<Vec<Option<Term>>>> + Send>;
+
 enum Inner {
     Rows(QuerySolutionIter<'static>),
+    Remote(RemoteRows),
     Boolean(Option<bool>),
 }
 
@@ -110,6 +129,10 @@ impl Solutions {
         Solutions { variables, inner: Inner::Rows(sols), cursor }
     }
 
+    pub(crate) fn remote(variables: Vec<String>, rows: RemoteRows, cursor: Cursor) -> Solutions {
+        Solutions { variables, inner: Inner::Remote(rows), cursor }
+    }
+
     pub(crate) fn boolean(b: bool, cursor: Cursor) -> Solutions {
         Solutions { variables: vec!["ask".into()], inner: Inner::Boolean(Some(b)), cursor }
     }
@@ -126,6 +149,7 @@ impl Iterator for Solutions {
     fn next(&mut self) -> Option<Self::Item> {
         let row = match &mut self.inner {
             Inner::Rows(sols) => sols.next()?.map(|s| s.values().to_vec()).map_err(|e| kb_err("SPARQL", e)),
+            Inner::Remote(rows) => rows.next()?,
             Inner::Boolean(b) => Ok(vec![Some(Literal::from(b.take()?).into())]),
         };
         self.cursor.decoded();

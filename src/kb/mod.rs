@@ -13,7 +13,8 @@
 //! - [`prediction`]: AM-EvA's `Prediction` individuals, answered by the models;
 //! - [`options`]: the learning parameters by name;
 //! - [`rdfxml`]: DOCTYPE entity expansion for RDF/XML input;
-//! - [`compat`]: the seam between the store and the GrAM learner / OWL writer.
+//! - [`compat`]: the seam between the store and the GrAM learner / OWL writer;
+//! - [`remote`]: the knowledge base on a SPARQL 1.1 server (`howmodels-sparql`).
 
 pub mod vocab;
 pub mod owl;
@@ -27,6 +28,7 @@ pub mod spec;
 pub mod model;
 pub mod options;
 pub mod prediction;
+pub mod remote;
 
 pub use model::{ClusterInfo, KbConfig, RuleInfo, Selection, Status};
 pub use spec::{ModelSpec, TrainingSet};

@@ -334,6 +334,11 @@ impl Kb {
     /// graph and assert `triples` (each also recorded in the graph); and retract `also_remove`
     /// from the default graph.
     pub(crate) fn replace_graphs(&self, parts: &[(NamedNode, Vec<Triple>)], also_remove: &[Triple]) -> Result<()> {
+        if let Some(r) = self.remote() {
+            r.replace_graphs(parts, also_remove)?;
+            self.bump();
+            return Ok(());
+        }
         self.write(|store| {
             let mut tx = store.start_transaction().map_err(|e| kb_err("transaction", e))?;
             let mut removed = 0;
@@ -401,7 +406,8 @@ impl Kb {
 
     fn is_fresh(&self, lm: &LearnedModel, ms: &ModelSpec) -> Result<bool> {
         let g = self.generation();
-        if lm.checked_generation.load(Ordering::SeqCst) == g {
+        // On a server other processes write too: this process's generation does not tell.
+        if self.remote().is_none() && lm.checked_generation.load(Ordering::SeqCst) == g {
             return Ok(true);
         }
         let (_, fp) = self.training_data(ms)?;

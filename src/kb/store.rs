@@ -39,6 +39,7 @@ use oxigraph::sparql::{QueryResults, SparqlEvaluator};
 use oxigraph::store::Store;
 
 use super::cursor::{Cursor, Reads, Solutions, Triples};
+use super::remote::{Remote, RemoteAnswer};
 
 use super::model::{KbConfig, ModelEntry};
 use crate::error::{Error, Result};
@@ -50,6 +51,9 @@ pub enum Location {
     Memory,
     /// A RocksDB directory (feature `rocksdb`).
     Directory(PathBuf),
+    /// A SPARQL 1.1 server: its query endpoint URL and the knowledge base's graph there (see
+    /// [`super::remote`]).
+    Sparql { endpoint: String, graph: String },
 }
 
 /// Largest RDF file [`Kb::load`] accepts (bytes).
@@ -75,6 +79,9 @@ pub struct Kb {
     pub(crate) config: Mutex<KbConfig>,
     /// Open cursors and answers decoded (see [`super::cursor`]).
     reads: Arc<Reads>,
+    /// The server, when the knowledge base lives on one: every read and write goes there, and
+    /// `store` stays empty.
+    remote: Option<Remote>,
 }
 
 pub(crate) fn kb_err(what: &str, e: impl std::fmt::Display) -> Error {
@@ -144,7 +151,23 @@ impl Kb {
             learn_lock: Mutex::new(()),
             config: Mutex::new(KbConfig::default()),
             reads: Arc::default(),
+            remote: None,
         }
+    }
+
+    /// The knowledge base in the graph `graph` of the SPARQL server at `endpoint` (see
+    /// [`super::remote`]); fails when the server does not answer.
+    pub fn sparql_server(endpoint: howmodels_sparql::Endpoint, graph: NamedNode) -> Result<Kb> {
+        let location = Location::Sparql { endpoint: endpoint.query.clone(), graph: graph.as_str().to_owned() };
+        let remote = Remote::connect(endpoint, graph)?;
+        let mut kb = Kb::with_store(Store::new().map_err(|e| kb_err("in-memory store", e))?, location);
+        kb.remote = Some(remote);
+        Ok(kb)
+    }
+
+    /// The server of a knowledge base that lives on one.
+    pub(crate) fn remote(&self) -> Option<&Remote> {
+        self.remote.as_ref()
     }
 
     /// A fresh in-memory knowledge base.
@@ -283,6 +306,11 @@ impl Kb {
 
     /// Adds a triple to the default graph without running the model trigger.
     pub fn insert_raw(&self, t: &Triple) -> Result<bool> {
+        if let Some(r) = &self.remote {
+            let new = r.insert(t)?;
+            self.bump();
+            return Ok(new);
+        }
         let q = t.as_ref().in_graph(GraphNameRef::DefaultGraph);
         self.write(|st| {
             let new = !st.contains(q).map_err(|e| kb_err("insert", e))?;
@@ -293,6 +321,11 @@ impl Kb {
 
     /// Adds many triples in one transaction (all or nothing), without the trigger.
     pub fn insert_all(&self, triples: &[Triple]) -> Result<()> {
+        if let Some(r) = &self.remote {
+            r.insert_all(triples)?;
+            self.bump();
+            return Ok(());
+        }
         self.write(|st| {
             let mut tx = st.start_transaction().map_err(|e| kb_err("transaction", e))?;
             for t in triples {
@@ -305,6 +338,11 @@ impl Kb {
 
     /// Removes a triple from the default graph; true if it was there.
     pub fn remove(&self, t: &Triple) -> Result<bool> {
+        if let Some(r) = &self.remote {
+            let had = r.remove(t)?;
+            self.bump();
+            return Ok(had);
+        }
         let q = t.as_ref().in_graph(GraphNameRef::DefaultGraph);
         self.write(|st| {
             let had = st.contains(q).map_err(|e| kb_err("remove", e))?;
@@ -322,6 +360,10 @@ impl Kb {
     /// costs the same whatever the store's size, it holds no lock (writers and compactions go
     /// on meanwhile, and it does not see them), and it decodes a triple only when asked for it.
     pub fn pattern(&self, s: Option<&NamedOrBlankNode>, p: Option<&NamedNode>, o: Option<&Term>) -> Triples {
+        if let Some(r) = &self.remote {
+            let triples = r.pattern(s, p, o).unwrap_or_else(|e| Box::new(std::iter::once(Err(e))));
+            return Triples::remote(triples, Cursor::open(&self.reads));
+        }
         let quads = self.store().quads_for_pattern(
             s.map(|x| x.as_ref()),
             p.map(|x| x.as_ref()),
@@ -333,6 +375,9 @@ impl Kb {
 
     /// True when the default graph holds `t`.
     pub fn contains(&self, t: &Triple) -> Result<bool> {
+        if let Some(r) = &self.remote {
+            return r.contains(t);
+        }
         let st = self.store.read().unwrap_or_else(|e| e.into_inner());
         st.contains(t.as_ref().in_graph(GraphNameRef::DefaultGraph)).map_err(|e| kb_err("query", e))
     }
@@ -359,6 +404,9 @@ impl Kb {
 
     /// Number of triples in the default graph.
     pub fn len(&self) -> Result<usize> {
+        if let Some(r) = &self.remote {
+            return r.len();
+        }
         // Not through a cursor: counting decodes no answer for anyone (see `Kb::decoded`).
         let mut n = 0;
         for q in self.store().quads_for_pattern(None, None, None, Some(GraphNameRef::DefaultGraph)) {
@@ -390,6 +438,16 @@ impl Kb {
             .with_default_graph(oxigraph::model::GraphName::DefaultGraph)
             .without_named_graphs()
             .rename_blank_nodes();
+        if let Some(r) = &self.remote {
+            // Parsed here, sent as one request.
+            let triples: Vec<Triple> = parser
+                .for_slice(text.as_bytes())
+                .map(|q| q.map(Triple::from).map_err(|e| kb_err(&file, e)))
+                .collect::<Result<_>>()?;
+            r.insert_all(&triples)?;
+            self.bump();
+            return Ok(triples.len());
+        }
         self.write(|st| {
             let mut tx = st.start_transaction().map_err(|e| kb_err("transaction", e))?;
             let mut n = 0;
@@ -433,6 +491,9 @@ impl Kb {
     /// The same solutions one at a time, as [`Kb::pattern`] gives triples: evaluated lazily on
     /// a snapshot of the store taken now.
     pub fn sparql(&self, query: &str) -> Result<Solutions> {
+        if let Some(r) = &self.remote {
+            return self.remote_sparql(r, query);
+        }
         let mut evaluator = SparqlEvaluator::new();
         for (p, ns) in self.names().prefixes() {
             evaluator = evaluator.with_prefix(p, ns).map_err(|e| kb_err("prefix", e))?;
@@ -447,6 +508,31 @@ impl Kb {
             QueryResults::Solutions(sols) => Ok(Solutions::new(sols, cursor)),
             QueryResults::Boolean(b) => Ok(Solutions::boolean(b, cursor)),
             QueryResults::Graph(_) => Err(Error::Kb("kb_sparql: CONSTRUCT / DESCRIBE queries are not supported, use SELECT".into())),
+        }
+    }
+}
+
+impl Kb {
+    /// [`Kb::sparql`] on a server: parsed here with the same prefixes (the same syntax errors
+    /// and the same refusal of CONSTRUCT / DESCRIBE as the embedded store), sent with the
+    /// prefixes declared in front of the text.
+    fn remote_sparql(&self, r: &Remote, query: &str) -> Result<Solutions> {
+        let mut parser = spargebra::SparqlParser::new();
+        let mut prologue = String::new();
+        for (p, ns) in self.names().prefixes() {
+            parser = parser.with_prefix(p, ns).map_err(|e| kb_err("prefix", e))?;
+            prologue += &format!("PREFIX {p}: <{ns}>\n");
+        }
+        match parser.parse_query(query).map_err(|e| kb_err("SPARQL syntax", e))? {
+            spargebra::Query::Construct { .. } | spargebra::Query::Describe { .. } => {
+                return Err(Error::Kb("kb_sparql: CONSTRUCT / DESCRIBE queries are not supported, use SELECT".into()))
+            }
+            _ => {}
+        }
+        let cursor = Cursor::open(&self.reads);
+        match r.select(&format!("{prologue}{query}"))? {
+            RemoteAnswer::Rows(variables, rows) => Ok(Solutions::remote(variables, rows, cursor)),
+            RemoteAnswer::Boolean(b) => Ok(Solutions::boolean(b, cursor)),
         }
     }
 }

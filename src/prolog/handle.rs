@@ -37,6 +37,11 @@ pub(super) fn which(t: &Term) -> R<Arc<Kb>> {
     }
 }
 
+/// A new open handle on `kb`.
+pub(super) fn new_handle(kb: Arc<Kb>) -> Arc<KbHandle> {
+    Arc::new(KbHandle { kb: RwLock::new(Some(kb)) })
+}
+
 predicates! {
     semidet fn hm_open_handle(context, dir, handle) {
         let d = read(context, dir)?;

@@ -19,6 +19,7 @@ pub mod term;
 mod handle;
 mod mocap;
 mod preds;
+mod sparql;
 mod stream;
 
 use std::sync::{Arc, RwLock};
@@ -121,4 +122,5 @@ fn register() {
     stream::register_all();
     handle::register_all();
     mocap::register();
+    sparql::register_all();
 }

@@ -217,6 +217,9 @@ predicates! {
             let l = match kb.location() {
                 crate::kb::Location::Memory => atom("memory"),
                 crate::kb::Location::Directory(d) => compound("directory", vec![atom(d.display().to_string())]),
+                crate::kb::Location::Sparql { endpoint, graph } => {
+                    compound("sparql", vec![atom(endpoint.clone()), atom(graph.clone())])
+                }
             };
             Ok(Some(vec![(loc, l)]))
         })

@@ -1,0 +1,307 @@
+//! The knowledge base on a SPARQL 1.1 server (issue 14): the store's reads and writes as
+//! requests of the SPARQL 1.1 Protocol, Update and Graph Store protocols
+//! ([`howmodels_sparql`]), so that many processes (a fleet of robots, a lab's tools) share
+//! one knowledge base on a server they already run (Oxigraph server, Virtuoso, ...).
+//!
+//! # The knowledge base's graph
+//! What the embedded store keeps in its default graph lives in one named graph on the server,
+//! [`Remote::graph`] (`kb_open([sparql(URL), graph(IRI)])`, default [`DEFAULT_GRAPH`]): servers
+//! differ in what their default graph is (Virtuoso's is the union of all graphs and takes no
+//! `INSERT DATA` without a graph), and a named graph lets several knowledge bases share one
+//! server. A triple pattern reads `GRAPH <g> { ... }`; a `kb_sparql/2` query is sent with
+//! `default-graph-uri=<g>`, so it reads that graph as its default graph, as on the embedded
+//! store. The learned models' own graphs (see `model::learned_graph`) are named graphs on the
+//! server too.
+//!
+//! # Batches and atomicity
+//! Each write of the knowledge base API is one update request: a triple, a list
+//! (`owl_assert_all/1`), a file (`kb_load/1`, parsed here, sent as one `INSERT DATA`), and a
+//! learned model ([`Remote::replace_graphs`]: the old model's triples deleted and the new ones
+//! inserted by one request of several operations). Both servers apply one request as one
+//! transaction, so another process sees the old model or the new one, never half, and a learn
+//! whose request does not arrive whole (the server killed meanwhile) changes nothing.
+//!
+//! # Two writers
+//! Asserting a triple is idempotent (`INSERT DATA` of a triple that is there changes nothing),
+//! so two processes asserting the same spec at once leave one copy of each triple. Two
+//! processes learning the same model at once each send one replacement request; the server
+//! applies them one after the other, so the model on the server is whole, the one of the
+//! request that came last (last writer wins).
+//!
+//! # Blank nodes
+//! A blank node read from the server cannot be named in a later request (in SPARQL a blank
+//! node in a pattern is a variable, in `DELETE DATA` it is not allowed): a pattern or a
+//! retraction with a blank node raises an error saying so, rather than answering about some
+//! other node. Blank nodes written in one request (an OWL restriction of a learned model, a
+//! file's) stay connected on the server.
+
+use oxigraph::model::{NamedNode, NamedOrBlankNode, Term, Triple};
+
+use howmodels_sparql::{Answer, Client, Endpoint};
+
+use super::cursor::{RemoteRows, RemoteTriples};
+use crate::error::{Error, Result};
+
+/// The named graph of a knowledge base on a server when `graph(IRI)` is not given.
+pub const DEFAULT_GRAPH: &str = "http://howmodels.org/kb/graph";
+
+/// A knowledge base's connection to a SPARQL server.
+pub struct Remote {
+    client: Client,
+    graph: NamedNode,
+}
+
+/// A SPARQL client error as the knowledge base's error (its message names the endpoint).
+pub(crate) fn sparql_err(e: howmodels_sparql::Error) -> Error {
+    Error::Kb(e.to_string())
+}
+
+/// `t` in N-Triples / SPARQL syntax, or an error for a blank node (see the module doc).
+fn ground(t: &Term, what: &str) -> Result<String> {
+    if let Term::BlankNode(b) = t {
+        return Err(Error::Kb(format!(
+            "{what}: the blank node {b} of a knowledge base on a SPARQL server cannot be named in a request (name it with an IRI)"
+        )));
+    }
+    Ok(t.to_string())
+}
+
+fn subject_term(s: &NamedOrBlankNode) -> Term {
+    match s {
+        NamedOrBlankNode::NamedNode(n) => n.clone().into(),
+        NamedOrBlankNode::BlankNode(b) => b.clone().into(),
+    }
+}
+
+/// The triples of `ts` as the lines of an `INSERT DATA` / `DELETE DATA` block.
+fn data(ts: &[Triple]) -> String {
+    let mut out = String::with_capacity(ts.len() * 96);
+    for t in ts {
+        out.push_str(&t.to_string());
+        out.push_str(" .\n");
+    }
+    out
+}
+
+fn has_blank(ts: &[Triple]) -> bool {
+    ts.iter().any(|t| matches!(t.subject, NamedOrBlankNode::BlankNode(_)) || matches!(t.object, Term::BlankNode(_)))
+}
+
+/// The operation inserting `blocks` (`GRAPH <g> { ... }` blocks): `INSERT DATA`, or with blank
+/// nodes `INSERT { ... } WHERE {}`, which Virtuoso takes (it refuses blank nodes in `INSERT
+/// DATA`); a template's blank node label is one fresh node in all its graphs.
+fn insert_op(blocks: &str, blank: bool) -> String {
+    if blank {
+        format!("INSERT {{\n{blocks}}} WHERE {{}}")
+    } else {
+        format!("INSERT DATA {{\n{blocks}}}")
+    }
+}
+
+impl Remote {
+    /// Connects to `endpoint` and checks that it answers (an `ASK` query): an unreachable
+    /// server or refused credentials fail here, at `kb_open`.
+    pub fn connect(endpoint: Endpoint, graph: NamedNode) -> Result<Remote> {
+        let client = Client::new(endpoint).map_err(sparql_err)?;
+        let r = Remote { client, graph };
+        r.client.ask(&format!("ASK {{ GRAPH {} {{ ?s ?p ?o }} }}", r.graph)).map_err(sparql_err)?;
+        Ok(r)
+    }
+
+    /// The query endpoint URL.
+    pub fn url(&self) -> &str {
+        &self.client.endpoint().query
+    }
+
+    /// The knowledge base's graph on the server.
+    pub fn graph(&self) -> &NamedNode {
+        &self.graph
+    }
+
+    fn update(&self, u: &str) -> Result<()> {
+        self.client.update(u).map_err(sparql_err)
+    }
+
+    fn ask(&self, q: &str) -> Result<bool> {
+        self.client.ask(q).map_err(sparql_err)
+    }
+
+    /// The graph's triples matching a pattern, streamed from the server.
+    pub fn pattern(
+        &self,
+        s: Option<&NamedOrBlankNode>,
+        p: Option<&NamedNode>,
+        o: Option<&Term>,
+    ) -> Result<RemoteTriples> {
+        let st = s.map(subject_term);
+        let pt = p.map(|p| Term::from(p.clone()));
+        let pos = |t: &Option<Term>, var: &str| -> Result<String> {
+            t.as_ref().map_or(Ok(var.to_owned()), |t| ground(t, "triple pattern"))
+        };
+        let q = format!(
+            "SELECT * WHERE {{ GRAPH {} {{ {} {} {} }} }}",
+            self.graph,
+            pos(&st, "?s")?,
+            pos(&pt, "?p")?,
+            pos(&o.cloned(), "?o")?
+        );
+        let sols = self.client.select(&q).map_err(sparql_err)?;
+        let (s, p, o) = (st, p.cloned(), o.cloned());
+        Ok(Box::new(sols.map(move |row| {
+            let row = row.map_err(sparql_err)?;
+            let subject = match s.clone().or_else(|| row.get("s").cloned()) {
+                Some(Term::NamedNode(n)) => NamedOrBlankNode::from(n),
+                Some(Term::BlankNode(b)) => NamedOrBlankNode::from(b),
+                other => return Err(Error::Kb(format!("SPARQL server: a subject that is not a node: {other:?}"))),
+            };
+            let predicate = match p.clone().map(Term::from).or_else(|| row.get("p").cloned()) {
+                Some(Term::NamedNode(n)) => n,
+                other => return Err(Error::Kb(format!("SPARQL server: a predicate that is not an IRI: {other:?}"))),
+            };
+            let object = o
+                .clone()
+                .or_else(|| row.get("o").cloned())
+                .ok_or_else(|| Error::Kb("SPARQL server: a solution without its object".into()))?;
+            Ok(Triple::new(subject, predicate, object))
+        })))
+    }
+
+    /// True when the graph holds `t`.
+    pub fn contains(&self, t: &Triple) -> Result<bool> {
+        let s = ground(&subject_term(&t.subject), "contains")?;
+        let o = ground(&t.object, "contains")?;
+        self.ask(&format!("ASK {{ GRAPH {} {{ {s} {} {o} }} }}", self.graph, t.predicate))
+    }
+
+    /// Adds `t`; true when it was not there (an `ASK`, then one `INSERT DATA`).
+    pub fn insert(&self, t: &Triple) -> Result<bool> {
+        let new = matches!(t.object, Term::BlankNode(_))
+            || matches!(t.subject, NamedOrBlankNode::BlankNode(_))
+            || !self.contains(t)?;
+        self.insert_all(std::slice::from_ref(t))?;
+        Ok(new)
+    }
+
+    /// Adds triples in ONE `INSERT DATA` request (all or nothing).
+    pub fn insert_all(&self, ts: &[Triple]) -> Result<()> {
+        if ts.is_empty() {
+            return Ok(());
+        }
+        self.update(&insert_op(&format!("GRAPH {} {{\n{}}}", self.graph, data(ts)), has_blank(ts)))
+    }
+
+    /// Removes `t`; true when it was there.
+    pub fn remove(&self, t: &Triple) -> Result<bool> {
+        let had = self.contains(t)?;
+        if had {
+            self.update(&format!("DELETE DATA {{ GRAPH {} {{\n{}}} }}", self.graph, data(std::slice::from_ref(t))))?;
+        }
+        Ok(had)
+    }
+
+    /// Number of triples in the graph.
+    pub fn len(&self) -> Result<usize> {
+        let q = format!("SELECT (COUNT(*) AS ?n) WHERE {{ GRAPH {} {{ ?s ?p ?o }} }}", self.graph);
+        let mut sols = self.client.select(&q).map_err(sparql_err)?;
+        let row = sols.next().ok_or_else(|| Error::Kb(format!("{}: COUNT gave no solution", self.url())))?;
+        match row.map_err(sparql_err)?.get("n") {
+            Some(Term::Literal(l)) => l
+                .value()
+                .parse()
+                .map_err(|e| Error::Kb(format!("{}: COUNT gave {:?}: {e}", self.url(), l.value()))),
+            other => Err(Error::Kb(format!("{}: COUNT gave {other:?}", self.url()))),
+        }
+    }
+
+    /// A SELECT or ASK query (prefix declarations already prepended) on the graph as its
+    /// default graph; its variables and rows stream.
+    pub fn select(&self, query: &str) -> Result<RemoteAnswer> {
+        match self.client.results_in(query, &self.graph).map_err(sparql_err)? {
+            Answer::Solutions(s) => {
+                let variables: Vec<String> = s.variables().iter().map(|v| v.as_str().to_owned()).collect();
+                let vars = variables.clone();
+                let rows = s.map(move |r| {
+                    let r = r.map_err(sparql_err)?;
+                    Ok(vars.iter().map(|v| r.get(v.as_str()).cloned()).collect())
+                });
+                Ok(RemoteAnswer::Rows(variables, Box::new(rows)))
+            }
+            Answer::Boolean(b) => Ok(RemoteAnswer::Boolean(b)),
+            Answer::Graph(_) => Err(Error::Kb("kb_sparql: CONSTRUCT / DESCRIBE queries are not supported, use SELECT".into())),
+        }
+    }
+
+    /// In ONE update request: for each `(graph, triples)`, the triples last written through
+    /// that graph deleted from the knowledge base's graph and from it, then `triples` inserted
+    /// into both, except those the knowledge base's graph holds otherwise (asserted by someone
+    /// else: not the model's to retract later); and `also_remove` deleted.
+    pub fn replace_graphs(&self, parts: &[(NamedNode, Vec<Triple>)], also_remove: &[Triple]) -> Result<()> {
+        let kb = &self.graph;
+        // What the graph holds besides the parts' old triples (read before the request: a
+        // triple asserted meanwhile is recorded as the model's, as if asserted after it).
+        let mut held = std::collections::HashSet::new();
+        // Asked by subject (IRIs), the objects compared here: a VALUES row of a long literal
+        // (a model's JSON) is refused by Virtuoso ("Value of ANY type column too long").
+        let mut subjects: Vec<&NamedNode> = parts
+            .iter()
+            .flat_map(|(_, ts)| ts)
+            .filter(|t| !matches!(t.object, Term::BlankNode(_)))
+            .filter_map(|t| match &t.subject {
+                NamedOrBlankNode::NamedNode(n) => Some(n),
+                NamedOrBlankNode::BlankNode(_) => None,
+            })
+            .collect();
+        subjects.sort();
+        subjects.dedup();
+        if !subjects.is_empty() {
+            let values: String = subjects.iter().map(|s| format!("{s}\n")).collect();
+            let not_ours: String = parts
+                .iter()
+                .map(|(g, _)| format!("FILTER NOT EXISTS {{ GRAPH {g} {{ ?s ?p ?o }} }}\n"))
+                .collect();
+            let q = format!("SELECT ?s ?p ?o WHERE {{ VALUES ?s {{\n{values}}}\nGRAPH {kb} {{ ?s ?p ?o }}\n{not_ours}}}");
+            for row in self.client.select(&q).map_err(sparql_err)? {
+                let row = row.map_err(sparql_err)?;
+                held.insert((row.get("s").cloned(), row.get("p").cloned(), row.get("o").cloned()));
+            }
+        }
+        let mut ops: Vec<String> = Vec::new();
+        let removable: Vec<Triple> = also_remove
+            .iter()
+            .filter(|t| !matches!(t.subject, NamedOrBlankNode::BlankNode(_)) && !matches!(t.object, Term::BlankNode(_)))
+            .cloned()
+            .collect();
+        if !removable.is_empty() {
+            ops.push(format!("DELETE DATA {{ GRAPH {kb} {{\n{}}} }}", data(&removable)));
+        }
+        let mut insert = String::new();
+        for (g, triples) in parts {
+            ops.push(format!("DELETE {{ GRAPH {kb} {{ ?s ?p ?o }} }} WHERE {{ GRAPH {g} {{ ?s ?p ?o }} }}"));
+            ops.push(format!("CLEAR SILENT GRAPH {g}"));
+            let mine: Vec<Triple> = triples
+                .iter()
+                .filter(|t| !held.contains(&(Some(subject_term(&t.subject)), Some(t.predicate.clone().into()), Some(t.object.clone()))))
+                .cloned()
+                .collect();
+            if !mine.is_empty() {
+                let d = data(&mine);
+                insert += &format!("GRAPH {kb} {{\n{d}}}\nGRAPH {g} {{\n{d}}}\n");
+            }
+        }
+        if !insert.is_empty() {
+            // One operation: a blank node label names the same node in both graphs.
+            let blank = parts.iter().any(|(_, ts)| has_blank(ts));
+            ops.push(insert_op(&insert, blank));
+        }
+        if ops.is_empty() {
+            return Ok(());
+        }
+        self.update(&ops.join(" ;\n"))
+    }
+}
+
+/// The answer of [`Remote::select`].
+pub enum RemoteAnswer {
+    Rows(Vec<String>, RemoteRows),
+    Boolean(bool),
+}
