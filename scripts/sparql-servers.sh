@@ -78,6 +78,22 @@ free_port() {
   python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1",0)); print(s.getsockname()[1])'
 }
 
+# detach CWD LOG CMD...: runs CMD in CWD in a session of its own, in the background, its output
+# to LOG and every other descriptor closed (a pipe of the caller left open in the server would
+# keep the caller waiting for its end); $! is the server's pid.
+detach() {
+  local cwd="$1" log="$2"
+  shift 2
+  (
+    cd "$cwd"
+    for fd in /proc/$BASHPID/fd/*; do
+      fd="${fd##*/}"
+      [ "$fd" -gt 2 ] 2>/dev/null && eval "exec $fd>&-"
+    done
+    exec setsid "$@" >"$log" 2>&1 </dev/null
+  ) &
+}
+
 # port_of DIR NAME: the port NAME of the server on DIR: the one it had before (DIR/NAME.port),
 # so that a restarted server is found at the same URLs, else a free one.
 port_of() {
@@ -110,8 +126,7 @@ start_oxigraph() {
   [ "$ro" = 1 ] && cmd=serve-read-only
   port="$(port_of "$dir" http)"
   mkdir -p "$dir/data"
-  setsid "$oxigraph_bin" "$cmd" --location "$dir/data" --bind "127.0.0.1:$port" \
-    >"$dir/server.log" 2>&1 </dev/null &
+  detach "$dir" "$dir/server.log" "$oxigraph_bin" "$cmd" --location "$dir/data" --bind "127.0.0.1:$port"
   pid=$!
   local base="http://127.0.0.1:$port"
   wait_ready "$base/query" "$pid" ||
@@ -137,8 +152,7 @@ start_virtuoso() {
   grep -q "127.0.0.1:$http" "$dir/virtuoso.ini" || die "could not write $dir/virtuoso.ini"
   local fresh=0
   [ -f "$db/virtuoso.db" ] || fresh=1
-  (cd "$db" && exec setsid "$virtuoso_bin" +foreground +configfile "$dir/virtuoso.ini" \
-    >"$dir/server.log" 2>&1 </dev/null) &
+  detach "$db" "$dir/server.log" "$virtuoso_bin" +foreground +configfile "$dir/virtuoso.ini"
   pid=$!
   local base="http://127.0.0.1:$http"
   wait_ready "$base/sparql" "$pid" ||

@@ -22,7 +22,8 @@
                 hm_tests(test_reliability),
                 hm_tests(test_knowrob_ns),
                 hm_tests(test_knowrob),
-                hm_tests(test_pack)
+                hm_tests(test_pack),
+                hm_tests(test_sparql)
               ], [if(not_loaded)]).
 
 main :-

@@ -4,11 +4,16 @@
 :- use_module('../how_models').
 :- use_module(gen_segments).
 :- use_module(prereq).
+:- use_module(sparql_servers).
 
-/** <module> The paper's listing (section V), verbatim, on a generated data set */
+/** <module> The paper's listing (section V), verbatim, on a generated data set
+
+On the backend `HOWMODELS_TEST_BACKEND` names (memory by default; `oxigraph` or `virtuoso`: a
+fresh graph on that server, see sparql_servers.pl).
+*/
 
 setup_paper :-
-    kb_open([]),
+    test_kb_open([]),
     tmp_file_stream(text, File, S), close(S),
     write_reaching_segments(File, 12),
     kb_load_segments(File),
@@ -105,7 +110,7 @@ test(new_data_makes_stale_then_relearns) :-
 :- end_tests(paper_listing).
 
 setup_data :-
-    kb_open([]),
+    test_kb_open([]),
     tmp_file_stream(text, File, S), close(S),
     write_reaching_segments(File, 12),
     kb_load_segments(File).

@@ -14,10 +14,11 @@
 //! server too.
 //!
 //! # Batches and atomicity
-//! Each write of the knowledge base API is one update request: a triple, a list
-//! (`owl_assert_all/1`), a file (`kb_load/1`, parsed here, sent as one `INSERT DATA`), and a
-//! learned model ([`Remote::replace_graphs`]: the old model's triples deleted and the new ones
-//! inserted by one request of several operations). Both servers apply one request as one
+//! Each write of the knowledge base API is one request: a triple, a list
+//! (`owl_assert_all/1`), a file (`kb_load/1`, parsed here, sent as one Graph Store POST, or one
+//! `INSERT DATA` without a Graph Store URL, see [`Remote::insert_all`]), and a learned model
+//! ([`Remote::replace_graphs`]: the old model's triples deleted and the new ones inserted by
+//! one request of several operations). Both servers apply one request as one
 //! transaction, so another process sees the old model or the new one, never half, and a learn
 //! whose request does not arrive whole (the server killed meanwhile) changes nothing.
 //!
@@ -182,10 +183,17 @@ impl Remote {
         Ok(new)
     }
 
-    /// Adds triples in ONE `INSERT DATA` request (all or nothing).
+    /// Adds triples in ONE request (all or nothing): a Graph Store POST to the graph when the
+    /// server has a Graph Store (`store(URL)`), else an `INSERT DATA`. Virtuoso compiles an
+    /// update to SQL and refuses one of a few thousand triples ("SP031: The length of generated
+    /// SQL text has exceeded 10000 lines"); its Graph Store takes a file of any size.
     pub fn insert_all(&self, ts: &[Triple]) -> Result<()> {
         if ts.is_empty() {
             return Ok(());
+        }
+        if ts.len() > 1 && self.client.endpoint().store.is_some() {
+            let g = howmodels_sparql::GraphTarget::Named(self.graph.clone());
+            return self.client.post_graph(&g, ts).map_err(sparql_err);
         }
         self.update(&insert_op(&format!("GRAPH {} {{\n{}}}", self.graph, data(ts)), has_blank(ts)))
     }
