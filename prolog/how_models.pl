@@ -284,10 +284,10 @@ load_howmodels_foreign :-
 %       for HTTP basic or digest authentication (default: the environment variables
 %       `HOWMODELS_SPARQL_USER` and `HOWMODELS_SPARQL_PASSWORD`; never put them in a file of
 %       the repository); timeout(+Seconds), the longest wait for the server to start answering
-%       a request. A server that does not answer at kb_open raises howmodels_error(kb) naming
+%       a request. A server that does not answer at kb_open raises howmodels_error(sparql) naming
 %       the endpoint and the cause, and the current knowledge base stays open. Later errors
 %       (the server gone, a time-out, an error answer, bad credentials, an answer that is not
-%       SPARQL results) raise howmodels_error(kb) naming the endpoint; the handle works again
+%       SPARQL results) raise howmodels_error(sparql) naming the endpoint; the handle works again
 %       once the server is back. Each write (a triple, owl_assert_all/1, kb_load/1, a learned
 %       model) is one update request: another process sees all of it or nothing. Blank nodes
 %       read from a server cannot be used in later patterns or retractions (an error says so).

@@ -34,7 +34,7 @@ listing_on(Options, Selected) :-
     findall(F-C, ( family_context(F, Ctx), select_trajectory(reachTrajModel, Ctx, C, _) ), Selected).
 
 error_names(E, URL) :-
-    E = error(howmodels_error(kb), context(_, Msg)),
+    E = error(howmodels_error(sparql), context(_, Msg)),
     sub_string(Msg, _, _, _, URL).
 
 :- begin_tests(sparql_listing, [cleanup(kb_close)]).

@@ -14,12 +14,11 @@ use super::handle::new_handle;
 use super::preds::{text, R};
 use super::term::{read, Pl};
 use super::{raise, replace, Fail};
-use crate::kb::remote::DEFAULT_GRAPH;
-use crate::kb::Kb;
-use crate::Error;
+use howmodels_kb::remote::DEFAULT_GRAPH;
+use howmodels_kb::{Error, Kb};
 
-fn bad(msg: String) -> Fail {
-    Fail::Lib(Error::Kb(msg))
+fn bad(message: String) -> Fail {
+    Fail::Lib(Error::Option { message })
 }
 
 /// The server's endpoint and the knowledge base's graph from the option pairs.
