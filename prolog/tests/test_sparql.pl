@@ -156,3 +156,117 @@ listening(S, Port) :-
     tcp_socket(S),
     tcp_bind(S, '127.0.0.1':Port),
     tcp_listen(S, 5).
+
+		 /*******************************
+		 *     A LEARN CUT MID-REQUEST  *
+		 *******************************/
+
+%   cutting_proxy(+TargetPort, +Marker, -Port, -Listener): a proxy on a free loopback port to
+%   the server on TargetPort that passes every byte both ways, except that once the bytes a
+%   client sent on a connection contain Marker, it passes those before Marker, then closes the
+%   connection both ways: the server gets a request cut in its body, as when the learning
+%   process dies while sending it (or the network breaks), and the client no answer.
+cutting_proxy(TargetPort, Marker, Port, Listener) :-
+    tcp_socket(Listener),
+    tcp_bind(Listener, '127.0.0.1':Port),
+    tcp_listen(Listener, 5),
+    tcp_open_socket(Listener, Accept, _),
+    thread_create(catch(accept_loop(Accept, TargetPort, Marker), _, true), _, [detached(true)]).
+
+accept_loop(Accept, TargetPort, Marker) :-
+    tcp_accept(Accept, Client, _),
+    tcp_open_socket(Client, CS),
+    tcp_connect('127.0.0.1':TargetPort, SS, []),
+    stream_pair(CS, CIn, COut),
+    stream_pair(SS, SIn, SOut),
+    maplist([S]>>set_stream(S, type(binary)), [CIn, COut, SIn, SOut]),
+    thread_create(catch(pass(SIn, COut), _, true), _, [detached(true)]),
+    thread_create(catch(pass_until(CIn, SOut, Marker, [], CS, SS), _, true), _, [detached(true)]),
+    accept_loop(Accept, TargetPort, Marker).
+
+pass(In, Out) :-
+    read_pending_codes(In, Bytes, []),
+    (   Bytes == []
+    ->  close(Out, [force(true)])
+    ;   put_bytes(Out, Bytes),
+        pass(In, Out)
+    ).
+
+put_bytes(Out, Bytes) :-
+    forall(member(B, Bytes), put_byte(Out, B)),
+    flush_output(Out).
+
+pass_until(In, Out, Marker, Seen, CS, SS) :-
+    read_pending_codes(In, Bytes, []),
+    (   Bytes == []
+    ->  close(Out, [force(true)])
+    ;   append(Seen, Bytes, All),
+        (   append(Before, MarkerAndAfter, All),
+            append(Marker, _, MarkerAndAfter)
+        ->  length(Seen, NSeen),
+            length(Prefix, NSeen), append(Prefix, New, Before),
+            put_bytes(Out, New),
+            close(SS, [force(true)]),
+            close(CS, [force(true)])
+        ;   put_bytes(Out, Bytes),
+            pass_until(In, Out, Marker, All, CS, SS)
+        )
+    ).
+
+port_of(URL, Port) :-
+    sub_atom(URL, B, _, _, '127.0.0.1:'), !,
+    B1 is B + 10,
+    sub_atom(URL, B1, _, 0, Rest),
+    atomic_list_concat([P|_], '/', Rest),
+    atom_number(P, Port).
+
+via(Port, URL0, URL) :-
+    port_of(URL0, P0),
+    format(atom(From), '127.0.0.1:~w', [P0]),
+    format(atom(To), '127.0.0.1:~w', [Port]),
+    atomic_list_concat(Parts, From, URL0),
+    atomic_list_concat(Parts, To, URL).
+
+learned_count(N) :-
+    aggregate_all(count, owl_has(_, subClassOf, 'TrajectoryCluster'), N).
+
+:- begin_tests(sparql_cut_learn, [cleanup(kb_close)]).
+
+%   The relearn of a stale model is sent through the proxy, which cuts its update request in
+%   the body (at its CLEAR operation, after the DELETE operation it would run first): the
+%   learn raises an error naming the endpoint, and the server holds the old model whole (its
+%   classes, the same triples), not the old model's DELETE applied; a relearn on the server
+%   itself then succeeds. (Learning runs on the default knowledge base, so that is reopened on
+%   the same graph through the proxy, then directly.)
+test(a_learn_cut_mid_request_leaves_the_old_model_whole, [forall(kind(K))]) :-
+    (   server_options(K, Options)
+    ->  listing_on(Options, _),
+        tmp_file_stream(text, File, S), close(S),
+        write_reaching_segments(File, 4, 1),
+        kb_load_segments(File),
+        delete_file(File),
+        action_model_status(reachTrajModel, stale),
+        learned_count(Before),
+        kb_size(SizeBefore),
+        memberchk(update(U), Options),
+        port_of(U, UPort),
+        atom_codes('CLEAR%20SILENT%20GRAPH', Marker),
+        cutting_proxy(UPort, Marker, Port, Listener),
+        via(Port, U, UCut),
+        selectchk(update(U), Options, Rest),
+        kb_open([update(UCut)|Rest]),
+        catch(action_model_learn(reachTrajModel), E, true),
+        tcp_close_socket(Listener),
+        assertion(error_names(E, UCut)),
+        kb_open(Options),
+        kb_size(SizeAfter),
+        assertion(SizeAfter == SizeBefore),
+        learned_count(After),
+        assertion(After == Before),
+        action_model_status(reachTrajModel, stale),
+        action_model_learn(reachTrajModel),
+        action_model_status(reachTrajModel, learned)
+    ;   true
+    ).
+
+:- end_tests(sparql_cut_learn).
