@@ -68,15 +68,58 @@ test(a_second_process_answers_from_the_stored_model, [forall(kind(K))]) :-
 
 :- end_tests(sparql_listing).
 
+:- begin_tests(sparql_two_writers, [cleanup(kb_close)]).
+
+%   Two processes run the paper's listing on the same graph at once (each asserts the spec and
+%   learns at its eighth line). Asserting is idempotent, so the spec is there once; each learn
+%   is one replacement request, applied one after the other, so the model is the one of the
+%   last request, whole: as many cluster classes as one learn gives, one stored model JSON.
+test(two_processes_asserting_the_same_spec_leave_one_whole_model, [forall(kind(K))]) :-
+    (   server_options(K, Options)
+    ->  listing_on([], _),
+        learned_count(OneLearn),
+        kb_open(Options),
+        tmp_file_stream(text, File, S), close(S),
+        write_reaching_segments(File, 12),
+        kb_load_segments(File),
+        delete_file(File),
+        child_start(listing_main, Options, O1, P1),
+        child_start(listing_main, Options, O2, P2),
+        child_end(O1, P1, T1),
+        child_end(O2, P2, T2),
+        assertion(T1 == [done]),
+        assertion(T2 == [done]),
+        aggregate_all(count, owl_has(reachTrajModel, observable, _), Observables),
+        assertion(Observables == 2),
+        aggregate_all(count, owl_has(reachTrajModel, type, 'ActionModel'), Types),
+        assertion(Types == 1),
+        learned_count(Classes),
+        assertion(Classes == OneLearn),
+        aggregate_all(count,
+                      kb_sparql("SELECT ?j WHERE { <http://howmodels.org/kb/instance#reachTrajModel> <http://howmodels.org/ontology/howmodels.owl#clusterModelJson> ?j }", _),
+                      Jsons),
+        assertion(Jsons == 1),
+        action_model_status(reachTrajModel, learned)
+    ;   true
+    ).
+
+:- end_tests(sparql_two_writers).
+
 child(Options, Terms) :-
+    child_start(main, Options, Out, Pid),
+    child_end(Out, Pid, Terms).
+
+child_start(Main, Options, Out, Pid) :-
     module_property(test_sparql, file(F)),
     file_directory_name(F, Tests),
     atom_concat(Tests, '/sparql_child.pl', Child),
     current_prolog_flag(executable, Exe),
     format(atom(OptText), "~q", [Options]),
-    format(atom(Goal), "sparql_child:main(~q)", [OptText]),
+    format(atom(Goal), "sparql_child:~w(~q)", [Main, OptText]),
     process_create(Exe, ['-q', '-g', Goal, '-t', 'halt(1)', Child],
-                   [stdout(pipe(Out)), process(Pid)]),
+                   [stdout(pipe(Out)), process(Pid)]).
+
+child_end(Out, Pid, Terms) :-
     read_string(Out, _, Text),
     close(Out),
     process_wait(Pid, Exit),
