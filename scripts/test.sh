@@ -23,6 +23,15 @@ $cargo test --release --no-fail-fast --features "$features" 2>&1 | tee "$work/ru
 rust_status=${PIPESTATUS[0]}
 prolog/run_tests.sh "$lib" 2>&1 | tee "$work/prolog"
 prolog_status=${PIPESTATUS[0]}
+# The suites that run on a SPARQL server too (prolog/tests/sparql_servers.pl), on each server.
+for backend in oxigraph virtuoso; do
+    HOWMODELS_TEST_BACKEND=$backend prolog/run_tests.sh "$lib" 2>&1 | tee "$work/prolog-$backend"
+    s=${PIPESTATUS[0]}
+    read -r bp bf < <(tail -n 1 "$work/prolog-$backend" | sed -n 's/^\([0-9]*\) passed, \([0-9]*\) failed$/\1 \2/p')
+    bp="${bp:-0}"; bf="${bf:-1}"
+    if [ "$s" -ne 0 ] && [ "$bf" -eq 0 ]; then bf=1; fi
+    echo "prolog on $backend: $bp passed, $bf failed" >> "$work/backends"
+done
 
 # cargo: the sum of its "test result:" lines; ignored tests by name.
 read -r rp rf ri < <(sed -n 's/^test result: [a-zA-Z]*\. \([0-9]*\) passed; \([0-9]*\) failed; \([0-9]*\) ignored.*/\1 \2 \3/p' "$work/rust" |
@@ -33,6 +42,8 @@ if [ "$rust_status" -ne 0 ] && [ "$rf" -eq 0 ]; then rf=1; fi
 read -r pp pf < <(tail -n 1 "$work/prolog" | sed -n 's/^\([0-9]*\) passed, \([0-9]*\) failed$/\1 \2/p')
 pp="${pp:-0}"; pf="${pf:-1}"
 if [ "$prolog_status" -ne 0 ] && [ "$pf" -eq 0 ]; then pf=1; fi
+read -r sp sf < <(sed -n 's/^prolog on [a-z]*: \([0-9]*\) passed, \([0-9]*\) failed$/\1 \2/p' "$work/backends" |
+    awk '{p += $1; f += $2} END {print p + 0, f + 0}')
 
 echo
 echo "== make test: summary =="
@@ -40,6 +51,7 @@ echo "rust (cargo test --features $features): $rp passed, $rf failed, $ri ignore
 sed -n 's/^test \(.*\) \.\.\. ignored.*/  ignored: \1/p' "$work/rust" | sort -u
 grep -h '^test .* \.\.\. FAILED$' "$work/rust" | sed 's/^test \(.*\) \.\.\. FAILED$/  FAILED: \1/' | sort -u
 echo "prolog (prolog/run_tests.sh): $pp passed, $pf failed"
+sed 's/^/  /' "$work/backends"
 [ "$setup_failed" -eq 0 ] || echo "  FAILED: scripts/setup-test.sh"
 skips="$(sort -u "$HOWMODELS_SKIP_LOG")"
 if [ -n "$skips" ]; then
@@ -49,7 +61,7 @@ else
     echo "skipped: none"
 fi
 [ "${CI:-}" = true ] && echo "CI=true: a missing prerequisite is a failure, not a skip"
-passed=$((rp + pp))
-failed=$((rf + pf + setup_failed))
+passed=$((rp + pp + sp))
+failed=$((rf + pf + sf + setup_failed))
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

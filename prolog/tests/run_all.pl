@@ -26,6 +26,16 @@
                 hm_tests(test_sparql)
               ], [if(not_loaded)]).
 
+%   Every suite; with HOWMODELS_TEST_BACKEND=oxigraph|virtuoso only those that open their
+%   knowledge base with sparql_servers:test_kb_open/1 (they run on a fresh graph of that
+%   server, started by the tests).
+run_suites :-
+    (   getenv('HOWMODELS_TEST_BACKEND', B), B \== memory, B \== ''
+    ->  format("plunit suites on the ~w server: test_paper~n", [B]),
+        run_tests([paper_listing, paper_listing_lines])
+    ;   run_tests
+    ).
+
 main :-
     \+ catch(how_models:kb_size(_), _, fail),
     !,
@@ -43,7 +53,7 @@ main :-
     ;   \+ missing_prerequisite(What),                % prints and logs SKIP
         NoStore = 0
     ),
-    (   catch(run_tests, E, (print_message(error, E))) -> true ; true ),   % fails when a test failed
+    (   catch(run_suites, E, (print_message(error, E))) -> true ; true ),   % fails when a test failed
     (   catch(plunit:test_summary(_, S), _, fail)   % results of the run above
     ->  Passed = S.passed,
         Failed is S.failed + S.failed_assertions + S.sto + NoStore

@@ -55,7 +55,14 @@ impl Server {
                 if std::env::var("CI").as_deref() == Ok("true") {
                     panic!("{msg}: CI needs it (bash scripts/sparql-servers.sh install)");
                 }
-                eprintln!("SKIPPED: {msg}");
+                eprintln!("SKIP: {msg}");
+                // Collected into `make test`'s summary (scripts/test.sh).
+                if let Ok(log) = std::env::var("HOWMODELS_SKIP_LOG") {
+                    use std::io::Write;
+                    if let Ok(mut f) = std::fs::OpenOptions::new().append(true).create(true).open(log) {
+                        let _ = writeln!(f, "SKIP: howmodels-sparql: {msg}");
+                    }
+                }
                 None
             }
         }
