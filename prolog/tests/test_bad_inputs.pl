@@ -89,7 +89,10 @@ bad_term(kb_open(foo),                         error(type_error(list, foo), _)).
 bad_term(kb_open(_),                           error(instantiation_error, _)).
 bad_term(kb_open([directory(f(x))]),           error(type_error(atomic, f(x)), _)).
 bad_term(kb_open([dirctory('/tmp/kb')]),       error(domain_error(kb_open_option, dirctory('/tmp/kb')), _)).
-bad_term(kb_open([sparql('http://ex.org/q')]), error(domain_error(kb_open_option, sparql('http://ex.org/q')), _)).
+bad_term(kb_open([sparql(f(x))]),               error(type_error(atomic, f(x)), _)).
+bad_term(kb_open([sparql('http://127.0.0.1:1/q'), timeout(-1)]), error(domain_error(positive_number, -1), _)).
+bad_term(kb_open([sparql('https://ex.org/q')]), error(howmodels_error(sparql), context(kb_open/1, _))).
+bad_term(kb_open([sparql('http://127.0.0.1:1/q')]), error(howmodels_error(sparql), context(kb_open/1, _))).
 bad_term(kb_open([memory, _]),                 error(instantiation_error, _)).
 bad_term(kb_feature(f(x)),                     fails).
 bad_term(kb_open([dirctory(x)], _),            error(domain_error(kb_open_option, dirctory(x)), _)).
