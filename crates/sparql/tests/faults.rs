@@ -118,3 +118,27 @@ fn an_error_status_keeps_an_excerpt_of_the_body() {
         }
     );
 }
+
+#[test]
+fn a_server_going_away_mid_answer_is_unreachable_at_the_next_solution() {
+    // Headers promise 4000 bytes; one solution arrives, then the connection closes.
+    let url = fake_server(Some(
+        "HTTP/1.1 200 OK\r\nContent-Type: application/sparql-results+json\r\nContent-Length: 4000\r\nConnection: close\r\n\r\n\
+         {\"head\":{\"vars\":[\"s\"]},\"results\":{\"bindings\":[{\"s\":{\"type\":\"uri\",\"value\":\"http://a\"}},",
+    ));
+    let mut sols = Client::new(Endpoint::new(&url))
+        .unwrap()
+        .select("SELECT * {}")
+        .unwrap();
+    assert!(
+        sols.next().unwrap().is_ok(),
+        "the first solution arrived whole"
+    );
+    let e = sols
+        .find_map(|r| r.err())
+        .expect("an error once the connection is gone");
+    assert!(
+        matches!(&e, Error::Unreachable { endpoint, cause } if *endpoint == url && cause.contains("broke")),
+        "{e:?}"
+    );
+}

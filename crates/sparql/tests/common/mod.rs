@@ -59,7 +59,11 @@ impl Server {
                 // Collected into `make test`'s summary (scripts/test.sh).
                 if let Ok(log) = std::env::var("HOWMODELS_SKIP_LOG") {
                     use std::io::Write;
-                    if let Ok(mut f) = std::fs::OpenOptions::new().append(true).create(true).open(log) {
+                    if let Ok(mut f) = std::fs::OpenOptions::new()
+                        .append(true)
+                        .create(true)
+                        .open(log)
+                    {
                         let _ = writeln!(f, "SKIP: howmodels-sparql: {msg}");
                     }
                 }
