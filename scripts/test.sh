@@ -19,6 +19,25 @@ export HOWMODELS_SKIP_LOG="$work/skips"
 setup_failed=0
 bash scripts/setup-test.sh || { setup_failed=1; echo "test: scripts/setup-test.sh failed (see above)"; }
 
+# The lint gate: rustfmt's style (rustfmt.toml), clippy and rustdoc with every warning an
+# error, on every crate and target of the workspace.
+lint_failed=0
+if ! $cargo fmt --all --check > "$work/fmt" 2>&1; then
+    lint_failed=$((lint_failed + 1))
+    echo "test: cargo fmt --all --check: these files are not formatted (run cargo fmt --all):"
+    grep '^Diff in' "$work/fmt" | sed 's/^Diff in \([^ ]*\).*/  \1/' | sort -u
+fi
+if ! $cargo clippy --release --workspace --all-targets --features "$features" -- -D warnings > "$work/clippy" 2>&1; then
+    lint_failed=$((lint_failed + 1))
+    echo "test: cargo clippy -- -D warnings failed:"
+    grep -E '^(error|warning)|^ *--> ' "$work/clippy" | head -40
+fi
+if ! RUSTDOCFLAGS="-D warnings" $cargo doc --release --workspace --no-deps --features "$features" > "$work/doc" 2>&1; then
+    lint_failed=$((lint_failed + 1))
+    echo "test: cargo doc (warnings as errors) failed:"
+    grep -E '^(error|warning)|^ *--> ' "$work/doc" | head -40
+fi
+
 $cargo test --release --no-fail-fast --features "$features" 2>&1 | tee "$work/rust"
 rust_status=${PIPESTATUS[0]}
 prolog/run_tests.sh "$lib" 2>&1 | tee "$work/prolog"
@@ -52,6 +71,7 @@ sed -n 's/^test \(.*\) \.\.\. ignored.*/  ignored: \1/p' "$work/rust" | sort -u
 grep -h '^test .* \.\.\. FAILED$' "$work/rust" | sed 's/^test \(.*\) \.\.\. FAILED$/  FAILED: \1/' | sort -u
 echo "prolog (prolog/run_tests.sh): $pp passed, $pf failed"
 sed 's/^/  /' "$work/backends"
+if [ "$lint_failed" -eq 0 ]; then echo "lint (cargo fmt --check, clippy and doc -D warnings): passed"; else echo "  FAILED: lint ($lint_failed of cargo fmt --check, clippy, doc -D warnings)"; fi
 [ "$setup_failed" -eq 0 ] || echo "  FAILED: scripts/setup-test.sh"
 skips="$(sort -u "$HOWMODELS_SKIP_LOG")"
 if [ -n "$skips" ]; then
@@ -62,6 +82,6 @@ else
 fi
 [ "${CI:-}" = true ] && echo "CI=true: a missing prerequisite is a failure, not a skip"
 passed=$((rp + pp + sp))
-failed=$((rf + pf + sf + setup_failed))
+failed=$((rf + pf + sf + setup_failed + lint_failed))
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -13,15 +13,32 @@
 //! - [`prediction`]: AM-EvA's `Prediction` individuals, answered by the models;
 //! - [`options`]: the learning parameters by name;
 //! - [`rdfxml`]: DOCTYPE entity expansion for RDF/XML input;
-//! - [`compat`]: the seam between the store and the GrAM learner / OWL writer;
 //! - [`remote`]: the knowledge base on a SPARQL 1.1 server (`howmodels-sparql`).
+
+//!
+//! # Example
+//!
+//! Segments asserted as action individuals, read back with SPARQL:
+//!
+//! ```
+//! use howmodels_core::Segment;
+//! use howmodels_kb::{actions, Kb};
+//!
+//! let kb = Kb::memory()?;
+//! let reach = Segment::new("r1", vec![[0.0, 0.0, 0.0], [0.1, 0.0, 0.05], [0.2, 0.0, 0.08], [0.3, 0.0, 0.1]]);
+//! actions::assert_segments(&kb, &[reach])?;
+//! let rows = kb.sparql_select("SELECT ?a WHERE { ?a a ?c }")?;
+//! assert!(!rows.rows.is_empty());
+//! // A name that is not an RDF term is an error naming it.
+//! assert!(howmodels_kb::names::resolve_name("nope:x").unwrap_err().to_string().contains("nope"));
+//! # Ok::<(), howmodels_kb::Error>(())
+//! ```
 
 pub mod error;
 pub mod vocab;
 pub mod owl;
 pub mod names;
 pub mod rdfxml;
-pub mod compat;
 pub mod store;
 pub mod cursor;
 pub mod actions;
@@ -32,7 +49,7 @@ pub mod prediction;
 pub mod remote;
 
 pub use error::{Error, Result};
-pub use model::{ClusterInfo, KbConfig, RuleInfo, Selection, Status};
+pub use model::{ClusterInfo, KbConfig, RuleInfo, TrajectoryChoice, Status};
 pub use spec::{ModelSpec, TrainingSet};
 pub use cursor::{Solutions, Triples};
 pub use names::{Arg, Names, Short};

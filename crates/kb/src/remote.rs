@@ -219,10 +219,9 @@ impl Remote {
         let mut sols = self.client.select(&q).map_err(sparql_err)?;
         let row = sols.next().ok_or_else(|| bad_answer(self.url(), "COUNT gave no solution".into()))?;
         match row.map_err(sparql_err)?.get("n") {
-            Some(Term::Literal(l)) => l
-                .value()
-                .parse()
-                .map_err(|e| bad_answer(self.url(), format!("COUNT gave {:?}: {e}", l.value()))),
+            Some(Term::Literal(l)) => {
+                l.value().parse().map_err(|e| bad_answer(self.url(), format!("COUNT gave {:?}: {e}", l.value())))
+            }
             other => Err(bad_answer(self.url(), format!("COUNT gave {other:?}"))),
         }
     }
@@ -271,11 +270,10 @@ impl Remote {
         subjects.dedup();
         if !subjects.is_empty() {
             let values: String = subjects.iter().map(|s| format!("{s}\n")).collect();
-            let not_ours: String = parts
-                .iter()
-                .map(|(g, _)| format!("FILTER NOT EXISTS {{ GRAPH {g} {{ ?s ?p ?o }} }}\n"))
-                .collect();
-            let q = format!("SELECT ?s ?p ?o WHERE {{ VALUES ?s {{\n{values}}}\nGRAPH {kb} {{ ?s ?p ?o }}\n{not_ours}}}");
+            let not_ours: String =
+                parts.iter().map(|(g, _)| format!("FILTER NOT EXISTS {{ GRAPH {g} {{ ?s ?p ?o }} }}\n")).collect();
+            let q =
+                format!("SELECT ?s ?p ?o WHERE {{ VALUES ?s {{\n{values}}}\nGRAPH {kb} {{ ?s ?p ?o }}\n{not_ours}}}");
             for row in self.client.select(&q).map_err(sparql_err)? {
                 let row = row.map_err(sparql_err)?;
                 held.insert((row.get("s").cloned(), row.get("p").cloned(), row.get("o").cloned()));
@@ -296,7 +294,13 @@ impl Remote {
             ops.push(format!("CLEAR SILENT GRAPH {g}"));
             let mine: Vec<Triple> = triples
                 .iter()
-                .filter(|t| !held.contains(&(Some(subject_term(&t.subject)), Some(t.predicate.clone().into()), Some(t.object.clone()))))
+                .filter(|t| {
+                    !held.contains(&(
+                        Some(subject_term(&t.subject)),
+                        Some(t.predicate.clone().into()),
+                        Some(t.object.clone()),
+                    ))
+                })
                 .cloned()
                 .collect();
             if !mine.is_empty() {

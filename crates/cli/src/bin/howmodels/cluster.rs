@@ -57,7 +57,7 @@ pub struct Args {
     #[arg(long, default_value = "angle")]
     metric: Metric,
     /// Neighbours k of the extended Hopkins index.
-    #[arg(long, default_value_t = 10)]
+    #[arg(long, default_value_t = HopkinsParams::default().k)]
     k: usize,
     /// Reference points for the Hopkins index: hull or bbox.
     #[arg(long, default_value = "hull")]
@@ -71,16 +71,16 @@ pub struct Args {
     #[arg(long)]
     keep_outliers: bool,
     /// Points per trajectory after spline resampling.
-    #[arg(long, default_value_t = 100)]
+    #[arg(long, default_value_t = Preprocess::default().resample.expect("the default resamples"))]
     resample: usize,
     /// Share of frames trimmed at the start.
-    #[arg(long, default_value_t = 0.16)]
+    #[arg(long, default_value_t = Preprocess::default().trim_start)]
     trim_start: f64,
     /// Share of frames trimmed at the end.
-    #[arg(long, default_value_t = 0.09)]
+    #[arg(long, default_value_t = Preprocess::default().trim_end)]
     trim_end: f64,
     /// Seed of every random step.
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = ClusterParams::default().seed())]
     seed: u64,
     #[command(flatten)]
     mocap: crate::mocap::MocapArgs,
@@ -140,8 +140,8 @@ pub fn run(a: Args) -> howmodels_cli::Result<()> {
     };
     std::fs::write(&a.out, howmodels_io::model::cluster_model_to_json(&c.model)).map_err(|e| Error::io(&a.out, e))?;
     match (&a.assignments, &tum) {
-        (Some(p), Some(segments)) => howmodels_io::tum::write_assignments(p, segments, &c.assignments)?,
-        (Some(p), None) => common::write_assignments(p, &c.assignments)?,
+        (Some(p), Some(segments)) => howmodels_io::assignments::write_tum_assignments(p, segments, &c.assignments)?,
+        (Some(p), None) => howmodels_io::assignments::write_assignments(p, &c.assignments)?,
         (None, _) => {}
     }
     summary(&a, &c)
