@@ -84,7 +84,7 @@ predicates! {
     semidet fn hm_open_sparql_handle(context, options, handle) {
         let o = read(context, options)?;
         match open(&o) {
-            Ok(kb) => handle.unify(&new_handle(Arc::new(kb))),
+            Ok(kb) => handle.unify(new_handle(Arc::new(kb))),
             Err(e) => raise(context, "kb_open", 2, e),
         }
     }

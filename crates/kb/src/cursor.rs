@@ -64,6 +64,9 @@ impl Drop for Cursor {
 /// Triples streamed from a SPARQL server (see [`super::remote`]).
 pub(crate) type RemoteTriples = Box<dyn Iterator<Item = Result<Triple>> + Send>;
 
+// The embedded store's iterator is the large variant and the common one: boxing it would add
+// an allocation to every cursor of the embedded store.
+#[allow(clippy::large_enum_variant)]
 enum Source {
     Quads(QuadIter<'static>),
     Remote(RemoteTriples),

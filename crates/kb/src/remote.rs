@@ -214,7 +214,7 @@ impl Remote {
     }
 
     /// Number of triples in the graph.
-    pub fn len(&self) -> Result<usize> {
+    pub fn size(&self) -> Result<usize> {
         let q = format!("SELECT (COUNT(*) AS ?n) WHERE {{ GRAPH {} {{ ?s ?p ?o }} }}", self.graph);
         let mut sols = self.client.select(&q).map_err(sparql_err)?;
         let row = sols.next().ok_or_else(|| bad_answer(self.url(), "COUNT gave no solution".into()))?;

@@ -405,7 +405,7 @@ impl Kb {
     /// Number of triples in the default graph.
     pub fn len(&self) -> Result<usize> {
         if let Some(r) = &self.remote {
-            return r.len();
+            return r.size();
         }
         // Not through a cursor: counting decodes no answer for anyone (see `Kb::decoded`).
         let mut n = 0;

@@ -20,22 +20,14 @@ use crate::endpoint::Credentials;
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub(crate) enum Challenge {
     Basic,
-    Digest {
-        realm: String,
-        nonce: String,
-        opaque: Option<String>,
-        qop_auth: bool,
-        nc: u32,
-    },
+    Digest { realm: String, nonce: String, opaque: Option<String>, qop_auth: bool, nc: u32 },
 }
 
 /// Parses a `WWW-Authenticate` value; `None` for a scheme this client cannot answer (or a
 /// digest challenge with an algorithm other than MD5).
 pub(crate) fn parse_challenge(header: &str) -> Option<Challenge> {
     let header = header.trim();
-    let (scheme, rest) = header
-        .split_once(char::is_whitespace)
-        .unwrap_or((header, ""));
+    let (scheme, rest) = header.split_once(char::is_whitespace).unwrap_or((header, ""));
     if scheme.eq_ignore_ascii_case("basic") {
         return Some(Challenge::Basic);
     }
@@ -102,49 +94,29 @@ fn parse_params(s: &str) -> HashMap<String, String> {
 }
 
 fn md5_hex(s: &str) -> String {
-    Md5::digest(s.as_bytes())
-        .iter()
-        .map(|b| format!("{b:02x}"))
-        .collect()
+    Md5::digest(s.as_bytes()).iter().map(|b| format!("{b:02x}")).collect()
 }
 
 static CNONCE: AtomicU64 = AtomicU64::new(0);
 
 /// A client nonce: the hash of the time, the process id and a counter.
 fn cnonce() -> String {
-    let nanos = SystemTime::now()
-        .duration_since(UNIX_EPOCH)
-        .map(|d| d.as_nanos())
-        .unwrap_or(0);
+    let nanos = SystemTime::now().duration_since(UNIX_EPOCH).map(|d| d.as_nanos()).unwrap_or(0);
     let n = CNONCE.fetch_add(1, Ordering::Relaxed);
     md5_hex(&format!("{nanos}:{}:{n}", std::process::id()))[..16].to_owned()
 }
 
 /// The `Authorization` value answering `challenge` for `method` on `uri` (the request's path
 /// and query); bumps the digest nonce count.
-pub(crate) fn authorization(
-    challenge: &mut Challenge,
-    credentials: &Credentials,
-    method: &str,
-    uri: &str,
-) -> String {
+pub(crate) fn authorization(challenge: &mut Challenge, credentials: &Credentials, method: &str, uri: &str) -> String {
     match challenge {
         Challenge::Basic => {
             let pair = format!("{}:{}", credentials.user, credentials.password);
             format!("Basic {}", STANDARD.encode(pair))
         }
-        Challenge::Digest {
-            realm,
-            nonce,
-            opaque,
-            qop_auth,
-            nc,
-        } => {
+        Challenge::Digest { realm, nonce, opaque, qop_auth, nc } => {
             *nc += 1;
-            let ha1 = md5_hex(&format!(
-                "{}:{realm}:{}",
-                credentials.user, credentials.password
-            ));
+            let ha1 = md5_hex(&format!("{}:{realm}:{}", credentials.user, credentials.password));
             let ha2 = md5_hex(&format!("{method}:{uri}"));
             let mut header = format!(
                 "Digest username=\"{}\", realm=\"{realm}\", nonce=\"{nonce}\", uri=\"{uri}\", algorithm=MD5",
@@ -154,8 +126,7 @@ pub(crate) fn authorization(
                 let cnonce = cnonce();
                 let nc = format!("{nc:08x}");
                 let response = md5_hex(&format!("{ha1}:{nonce}:{nc}:{cnonce}:auth:{ha2}"));
-                header +=
-                    &format!(", qop=auth, nc={nc}, cnonce=\"{cnonce}\", response=\"{response}\"");
+                header += &format!(", qop=auth, nc={nc}, cnonce=\"{cnonce}\", response=\"{response}\"");
             } else {
                 let response = md5_hex(&format!("{ha1}:{nonce}:{ha2}"));
                 header += &format!(", response=\"{response}\"");
@@ -179,10 +150,7 @@ mod tests {
     #[test]
     fn basic_authorization_is_rfc_7617s_example() {
         let c = Credentials::new("Aladdin", "open sesame");
-        assert_eq!(
-            authorization(&mut Challenge::Basic, &c, "GET", "/"),
-            "Basic QWxhZGRpbjpvcGVuIHNlc2FtZQ=="
-        );
+        assert_eq!(authorization(&mut Challenge::Basic, &c, "GET", "/"), "Basic QWxhZGRpbjpvcGVuIHNlc2FtZQ==");
     }
 
     #[test]
@@ -200,10 +168,7 @@ mod tests {
         );
         assert_eq!(parse_challenge("Basic realm=\"x\""), Some(Challenge::Basic));
         assert_eq!(parse_challenge("Bearer x"), None);
-        assert_eq!(
-            parse_challenge("Digest realm=\"r\", nonce=\"n\", algorithm=SHA-256"),
-            None
-        );
+        assert_eq!(parse_challenge("Digest realm=\"r\", nonce=\"n\", algorithm=SHA-256"), None);
     }
 
     /// RFC 2617 section 3.5's example (qop=auth): the response for its fixed cnonce.
@@ -211,9 +176,7 @@ mod tests {
     fn digest_response_matches_rfc_2617s_example() {
         let ha1 = md5_hex("Mufasa:testrealm@host.com:Circle Of Life");
         let ha2 = md5_hex("GET:/dir/index.html");
-        let r = md5_hex(&format!(
-            "{ha1}:dcd98b7102dd2f0e8b11d0f600bfb0c093:00000001:0a4f113b:auth:{ha2}"
-        ));
+        let r = md5_hex(&format!("{ha1}:dcd98b7102dd2f0e8b11d0f600bfb0c093:00000001:0a4f113b:auth:{ha2}"));
         assert_eq!(r, "6629fae49393a05397450978507c4ef1");
         let mut ch = parse_challenge(
             r#"Digest realm="testrealm@host.com", qop="auth,auth-int", nonce="dcd98b7102dd2f0e8b11d0f600bfb0c093", opaque="5ccc069c403ebaf9f0171e9517f40e41""#,
@@ -222,13 +185,7 @@ mod tests {
         let c = Credentials::new("Mufasa", "Circle Of Life");
         let first = authorization(&mut ch, &c, "GET", "/dir/index.html");
         let second = authorization(&mut ch, &c, "GET", "/dir/index.html");
-        assert!(
-            first.contains("nc=00000001") && second.contains("nc=00000002"),
-            "{first} / {second}"
-        );
-        assert!(
-            first.contains("opaque=\"5ccc069c403ebaf9f0171e9517f40e41\""),
-            "{first}"
-        );
+        assert!(first.contains("nc=00000001") && second.contains("nc=00000002"), "{first} / {second}");
+        assert!(first.contains("opaque=\"5ccc069c403ebaf9f0171e9517f40e41\""), "{first}");
     }
 }

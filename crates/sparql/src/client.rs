@@ -35,14 +35,7 @@ pub struct Client {
 impl Client {
     /// A client of `endpoint`; checks that its URLs are `http://` URLs (no request is made).
     pub fn new(endpoint: Endpoint) -> Result<Self> {
-        for url in [
-            Some(&endpoint.query),
-            endpoint.update.as_ref(),
-            endpoint.store.as_ref(),
-        ]
-        .into_iter()
-        .flatten()
-        {
+        for url in [Some(&endpoint.query), endpoint.update.as_ref(), endpoint.store.as_ref()].into_iter().flatten() {
             check_url(url)?;
         }
         let t = endpoint.timeout;
@@ -54,11 +47,7 @@ impl Client {
             .timeout_recv_response(t)
             .build()
             .new_agent();
-        Ok(Client {
-            endpoint,
-            agent,
-            challenge: Mutex::new(None),
-        })
+        Ok(Client { endpoint, agent, challenge: Mutex::new(None) })
     }
 
     /// The endpoint this client talks to.
@@ -72,21 +61,13 @@ impl Client {
     /// server's own extension) asks for either, the answer's media type telling which.
     pub fn query(&self, query: &str) -> Result<Answer> {
         match spargebra::SparqlParser::new().parse_query(query) {
-            Ok(spargebra::Query::Select { .. } | spargebra::Query::Ask { .. }) => {
-                return self.results(query)
-            }
+            Ok(spargebra::Query::Select { .. } | spargebra::Query::Ask { .. }) => return self.results(query),
             Ok(_) => return self.construct(query).map(Answer::Graph),
             Err(_) => {}
         }
         let url = &self.endpoint.query;
-        let (content_type, body) = self.send(
-            Method::POST,
-            url,
-            None,
-            Some(FORM),
-            ANY,
-            encode::form("query", query).into_bytes(),
-        )?;
+        let (content_type, body) =
+            self.send(Method::POST, url, None, Some(FORM), ANY, encode::form("query", query).into_bytes())?;
         let media = stream::media_type(&content_type);
         if sparesults::QueryResultsFormat::from_media_type(&media).is_some() {
             stream::results(url, &content_type, body)
@@ -114,14 +95,8 @@ impl Client {
     /// Runs a CONSTRUCT or DESCRIBE query; its triples stream.
     pub fn construct(&self, query: &str) -> Result<Triples> {
         let url = &self.endpoint.query;
-        let (content_type, body) = self.send(
-            Method::POST,
-            url,
-            None,
-            Some(FORM),
-            RDF,
-            encode::form("query", query).into_bytes(),
-        )?;
+        let (content_type, body) =
+            self.send(Method::POST, url, None, Some(FORM), RDF, encode::form("query", query).into_bytes())?;
         stream::triples(url, &content_type, body)
     }
 
@@ -130,14 +105,8 @@ impl Client {
     /// one transaction: another client sees all of them or none.
     pub fn update(&self, update: &str) -> Result<()> {
         let url = self.endpoint.update_url();
-        let (_, mut body) = self.send(
-            Method::POST,
-            url,
-            None,
-            Some(FORM),
-            RESULTS,
-            encode::form("update", update).into_bytes(),
-        )?;
+        let (_, mut body) =
+            self.send(Method::POST, url, None, Some(FORM), RESULTS, encode::form("update", update).into_bytes())?;
         drain(&mut body);
         Ok(())
     }
@@ -146,14 +115,7 @@ impl Client {
     /// [`Error::Status`] 404.
     pub fn get_graph(&self, graph: &GraphTarget) -> Result<Triples> {
         let url = self.store()?;
-        let (content_type, body) = self.send(
-            Method::GET,
-            url,
-            Some(&graph.query_string()),
-            None,
-            RDF,
-            Vec::new(),
-        )?;
+        let (content_type, body) = self.send(Method::GET, url, Some(&graph.query_string()), None, RDF, Vec::new())?;
         stream::triples(url, &content_type, body)
     }
 
@@ -170,14 +132,7 @@ impl Client {
     /// Deletes a graph (Graph Store DELETE); false when it did not exist (404).
     pub fn delete_graph(&self, graph: &GraphTarget) -> Result<bool> {
         let url = self.store()?;
-        match self.send(
-            Method::DELETE,
-            url,
-            Some(&graph.query_string()),
-            None,
-            "*/*",
-            Vec::new(),
-        ) {
+        match self.send(Method::DELETE, url, Some(&graph.query_string()), None, "*/*", Vec::new()) {
             Ok((_, mut body)) => {
                 drain(&mut body);
                 Ok(true)
@@ -194,21 +149,10 @@ impl Client {
         let url = self.store()?;
         let mut serializer = RdfSerializer::from_format(RdfFormat::NTriples).for_writer(Vec::new());
         for t in triples {
-            serializer
-                .serialize_triple(t)
-                .map_err(|e| self.config(url, format!("cannot serialise a triple: {e}")))?;
+            serializer.serialize_triple(t).map_err(|e| self.config(url, format!("cannot serialise a triple: {e}")))?;
         }
-        let data = serializer
-            .finish()
-            .map_err(|e| self.config(url, format!("cannot serialise: {e}")))?;
-        let (_, mut body) = self.send(
-            method,
-            url,
-            Some(&graph.query_string()),
-            Some("text/turtle"),
-            "*/*",
-            data,
-        )?;
+        let data = serializer.finish().map_err(|e| self.config(url, format!("cannot serialise: {e}")))?;
+        let (_, mut body) = self.send(method, url, Some(&graph.query_string()), Some("text/turtle"), "*/*", data)?;
         drain(&mut body);
         Ok(())
     }
@@ -231,31 +175,18 @@ impl Client {
             form += "&";
             form += &encode::form("default-graph-uri", g.as_str());
         }
-        let (content_type, body) = self.send(
-            Method::POST,
-            url,
-            None,
-            Some(FORM),
-            RESULTS,
-            form.into_bytes(),
-        )?;
+        let (content_type, body) = self.send(Method::POST, url, None, Some(FORM), RESULTS, form.into_bytes())?;
         stream::results(url, &content_type, body)
     }
 
     fn store(&self) -> Result<&str> {
         self.endpoint.store.as_deref().ok_or_else(|| {
-            self.config(
-                &self.endpoint.query,
-                "no Graph Store URL is configured (store(URL))".to_owned(),
-            )
+            self.config(&self.endpoint.query, "no Graph Store URL is configured (store(URL))".to_owned())
         })
     }
 
     fn config(&self, url: &str, cause: String) -> Error {
-        Error::Config {
-            endpoint: url.to_owned(),
-            cause,
-        }
+        Error::Config { endpoint: url.to_owned(), cause }
     }
 
     fn unexpected(&self, wanted: &str, got: &str) -> Error {
@@ -285,38 +216,25 @@ impl Client {
         let target = request_target(&full);
         let mut retried = false;
         loop {
-            let mut builder = Request::builder()
-                .method(method.clone())
-                .uri(&full)
-                .header("Accept", accept);
+            let mut builder = Request::builder().method(method.clone()).uri(&full).header("Accept", accept);
             if let Some(ct) = content_type {
                 builder = builder.header("Content-Type", ct);
             }
             if let Some(creds) = &self.endpoint.credentials {
                 let mut challenge = self.challenge.lock().unwrap_or_else(|p| p.into_inner());
                 if let Some(ch) = challenge.as_mut() {
-                    builder = builder.header(
-                        "Authorization",
-                        auth::authorization(ch, creds, method.as_str(), target),
-                    );
+                    builder = builder.header("Authorization", auth::authorization(ch, creds, method.as_str(), target));
                 }
             }
-            let request = builder
-                .body(body.clone())
-                .map_err(|e| self.config(url, e.to_string()))?;
-            let response = self
-                .agent
-                .run(request)
-                .map_err(|e| self.transport(url, e))?;
+            let request = builder.body(body.clone()).map_err(|e| self.config(url, e.to_string()))?;
+            let response = self.agent.run(request).map_err(|e| self.transport(url, e))?;
             let status = response.status().as_u16();
             if (200..300).contains(&status) {
                 let content_type = header(&response, "content-type").unwrap_or_default();
                 return Ok((content_type, Box::new(response.into_body().into_reader())));
             }
             if status == 401 && !retried && self.endpoint.credentials.is_some() {
-                if let Some(ch) =
-                    header(&response, "www-authenticate").and_then(|h| auth::parse_challenge(&h))
-                {
+                if let Some(ch) = header(&response, "www-authenticate").and_then(|h| auth::parse_challenge(&h)) {
                     *self.challenge.lock().unwrap_or_else(|p| p.into_inner()) = Some(ch);
                     retried = true;
                     drain(&mut response.into_body().into_reader());
@@ -324,40 +242,24 @@ impl Client {
                 }
             }
             let mut excerpt_bytes = Vec::new();
-            let _ = response
-                .into_body()
-                .into_reader()
-                .take(BODY_EXCERPT as u64 * 2)
-                .read_to_end(&mut excerpt_bytes);
-            return Err(Error::Status {
-                endpoint: url.to_owned(),
-                status,
-                body: excerpt(&excerpt_bytes),
-            });
+            let _ = response.into_body().into_reader().take(BODY_EXCERPT as u64 * 2).read_to_end(&mut excerpt_bytes);
+            return Err(Error::Status { endpoint: url.to_owned(), status, body: excerpt(&excerpt_bytes) });
         }
     }
 
     fn transport(&self, url: &str, e: ureq::Error) -> Error {
         match e {
-            ureq::Error::Timeout(_) => Error::Timeout {
-                endpoint: url.to_owned(),
-                timeout: self.endpoint.timeout.unwrap_or(Duration::ZERO),
-            },
+            ureq::Error::Timeout(_) => {
+                Error::Timeout { endpoint: url.to_owned(), timeout: self.endpoint.timeout.unwrap_or(Duration::ZERO) }
+            }
             ureq::Error::BadUri(cause) => self.config(url, format!("bad URL: {cause}")),
-            e => Error::Unreachable {
-                endpoint: url.to_owned(),
-                cause: e.to_string(),
-            },
+            e => Error::Unreachable { endpoint: url.to_owned(), cause: e.to_string() },
         }
     }
 }
 
 fn header<B>(response: &Response<B>, name: &str) -> Option<String> {
-    response
-        .headers()
-        .get(name)
-        .and_then(|v| v.to_str().ok())
-        .map(str::to_owned)
+    response.headers().get(name).and_then(|v| v.to_str().ok()).map(str::to_owned)
 }
 
 /// Reads what is left of a body, so the connection can be reused.
@@ -372,9 +274,9 @@ fn request_target(url: &str) -> &str {
 }
 
 fn check_url(url: &str) -> Result<()> {
-    let ok = url.strip_prefix("http://").is_some_and(|rest| {
-        !rest.is_empty() && !rest.starts_with('/') && !rest.contains(char::is_whitespace)
-    });
+    let ok = url
+        .strip_prefix("http://")
+        .is_some_and(|rest| !rest.is_empty() && !rest.starts_with('/') && !rest.contains(char::is_whitespace));
     if ok {
         Ok(())
     } else {
@@ -391,10 +293,7 @@ mod tests {
 
     #[test]
     fn request_target_is_path_and_query() {
-        assert_eq!(
-            request_target("http://h:1/sparql-auth?graph=x"),
-            "/sparql-auth?graph=x"
-        );
+        assert_eq!(request_target("http://h:1/sparql-auth?graph=x"), "/sparql-auth?graph=x");
         assert_eq!(request_target("http://h:1"), "/");
     }
 
@@ -403,10 +302,7 @@ mod tests {
         assert!(Client::new(Endpoint::new("http://127.0.0.1:1/q")).is_ok());
         for bad in ["https://h/q", "h/q", "http:///q", "http://h /q"] {
             let e = Client::new(Endpoint::new(bad)).err().unwrap();
-            assert!(
-                matches!(&e, Error::Config { endpoint, .. } if endpoint == bad),
-                "{bad}: {e:?}"
-            );
+            assert!(matches!(&e, Error::Config { endpoint, .. } if endpoint == bad), "{bad}: {e:?}");
         }
     }
 }

@@ -10,16 +10,8 @@ pub(crate) fn percent(s: &str) -> String {
             out.push(b as char);
         } else {
             out.push('%');
-            out.push(
-                char::from_digit(u32::from(b >> 4), 16)
-                    .unwrap()
-                    .to_ascii_uppercase(),
-            );
-            out.push(
-                char::from_digit(u32::from(b & 15), 16)
-                    .unwrap()
-                    .to_ascii_uppercase(),
-            );
+            out.push(char::from_digit(u32::from(b >> 4), 16).unwrap().to_ascii_uppercase());
+            out.push(char::from_digit(u32::from(b & 15), 16).unwrap().to_ascii_uppercase());
         }
     }
     out

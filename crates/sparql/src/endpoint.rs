@@ -34,13 +34,7 @@ impl Endpoint {
     /// An endpoint whose query and update URL is `query`, no Graph Store, no credentials and no
     /// time-out.
     pub fn new(query: impl Into<String>) -> Self {
-        Endpoint {
-            query: query.into(),
-            update: None,
-            store: None,
-            credentials: None,
-            timeout: None,
-        }
+        Endpoint { query: query.into(), update: None, store: None, credentials: None, timeout: None }
     }
 
     /// The URL updates are sent to.
@@ -58,10 +52,7 @@ pub struct Credentials {
 
 impl Credentials {
     pub fn new(user: impl Into<String>, password: impl Into<String>) -> Self {
-        Credentials {
-            user: user.into(),
-            password: password.into(),
-        }
+        Credentials { user: user.into(), password: password.into() }
     }
 
     /// [`USER_VAR`] and [`PASSWORD_VAR`] from the environment, when the user is set (a missing
@@ -75,10 +66,7 @@ impl Credentials {
 
 impl fmt::Debug for Credentials {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.debug_struct("Credentials")
-            .field("user", &self.user)
-            .field("password", &"***")
-            .finish()
+        f.debug_struct("Credentials").field("user", &self.user).field("password", &"***").finish()
     }
 }
 
@@ -109,10 +97,7 @@ mod tests {
     fn debug_hides_the_password() {
         let c = Credentials::new("u", "secret");
         let shown = format!("{c:?}");
-        assert!(
-            shown.contains("\"u\"") && !shown.contains("secret"),
-            "{shown}"
-        );
+        assert!(shown.contains("\"u\"") && !shown.contains("secret"), "{shown}");
     }
 
     #[test]

@@ -14,19 +14,11 @@ pub enum Error {
     Timeout { endpoint: String, timeout: Duration },
     /// The server answered with an HTTP error status; `body` is the start of its message.
     #[error("SPARQL endpoint {endpoint} answered HTTP {status}: {body}")]
-    Status {
-        endpoint: String,
-        status: u16,
-        body: String,
-    },
+    Status { endpoint: String, status: u16, body: String },
     /// The answer is not what the protocol promises (bad syntax, unknown media type), or the
     /// connection broke while it was being read.
     #[error("SPARQL endpoint {endpoint} sent an answer that is not valid {expected}: {cause}")]
-    BadAnswer {
-        endpoint: String,
-        expected: &'static str,
-        cause: String,
-    },
+    BadAnswer { endpoint: String, expected: &'static str, cause: String },
     /// The request cannot be made as configured (no Graph Store URL, a malformed URL...).
     #[error("SPARQL endpoint {endpoint}: {cause}")]
     Config { endpoint: String, cause: String },
@@ -78,10 +70,7 @@ mod tests {
 
     #[test]
     fn every_error_names_its_endpoint() {
-        let e = Error::Timeout {
-            endpoint: "http://h/q".into(),
-            timeout: Duration::from_secs(2),
-        };
+        let e = Error::Timeout { endpoint: "http://h/q".into(), timeout: Duration::from_secs(2) };
         assert_eq!(e.endpoint(), "http://h/q");
         assert!(e.to_string().contains("http://h/q"), "{e}");
     }

@@ -7,8 +7,8 @@ use std::sync::Arc;
 use oxrdf::{Triple, Variable};
 use oxrdfio::{RdfFormat, RdfParseError, RdfParser, ReaderQuadParser};
 use sparesults::{
-    QueryResultsFormat, QueryResultsParseError, QueryResultsParser, QuerySolution,
-    ReaderQueryResultsParserOutput, ReaderSolutionsParser,
+    QueryResultsFormat, QueryResultsParseError, QueryResultsParser, QuerySolution, ReaderQueryResultsParserOutput,
+    ReaderSolutionsParser,
 };
 
 use crate::error::Error;
@@ -74,33 +74,22 @@ impl Iterator for Triples {
         if item.is_err() {
             self.failed = true;
         }
-        Some(
-            item.map(Triple::from)
-                .map_err(|e| rdf_error(&self.endpoint, e)),
-        )
+        Some(item.map(Triple::from).map_err(|e| rdf_error(&self.endpoint, e)))
     }
 }
 
 /// The media type of a `Content-Type` value (without parameters), lower-cased.
 pub(crate) fn media_type(content_type: &str) -> String {
-    content_type
-        .split(';')
-        .next()
-        .unwrap_or("")
-        .trim()
-        .to_ascii_lowercase()
+    content_type.split(';').next().unwrap_or("").trim().to_ascii_lowercase()
 }
 
 /// The answer to a SELECT or ASK, `content_type` naming its format.
 pub(crate) fn results(endpoint: &str, content_type: &str, body: Body) -> Result<Answer, Error> {
-    let format =
-        QueryResultsFormat::from_media_type(&media_type(content_type)).ok_or_else(|| {
-            Error::BadAnswer {
-                endpoint: endpoint.to_owned(),
-                expected: "SPARQL results",
-                cause: format!("the media type {content_type:?} is not a SPARQL results format"),
-            }
-        })?;
+    let format = QueryResultsFormat::from_media_type(&media_type(content_type)).ok_or_else(|| Error::BadAnswer {
+        endpoint: endpoint.to_owned(),
+        expected: "SPARQL results",
+        cause: format!("the media type {content_type:?} is not a SPARQL results format"),
+    })?;
     match QueryResultsParser::from_format(format).for_reader(body) {
         Ok(ReaderQueryResultsParserOutput::Boolean(b)) => Ok(Answer::Boolean(b)),
         Ok(ReaderQueryResultsParserOutput::Solutions(parser)) => Ok(Answer::Solutions(Solutions {
@@ -115,39 +104,26 @@ pub(crate) fn results(endpoint: &str, content_type: &str, body: Body) -> Result<
 
 /// The triples of an RDF answer, `content_type` naming its syntax.
 pub(crate) fn triples(endpoint: &str, content_type: &str, body: Body) -> Result<Triples, Error> {
-    let format =
-        RdfFormat::from_media_type(&media_type(content_type)).ok_or_else(|| Error::BadAnswer {
-            endpoint: endpoint.to_owned(),
-            expected: "RDF",
-            cause: format!("the media type {content_type:?} is not an RDF syntax"),
-        })?;
-    let parser = RdfParser::from_format(format).for_reader(body);
-    Ok(Triples {
+    let format = RdfFormat::from_media_type(&media_type(content_type)).ok_or_else(|| Error::BadAnswer {
         endpoint: endpoint.to_owned(),
-        parser,
-        failed: false,
-    })
+        expected: "RDF",
+        cause: format!("the media type {content_type:?} is not an RDF syntax"),
+    })?;
+    let parser = RdfParser::from_format(format).for_reader(body);
+    Ok(Triples { endpoint: endpoint.to_owned(), parser, failed: false })
 }
 
 fn results_error(endpoint: &str, e: QueryResultsParseError) -> Error {
     match e {
         QueryResultsParseError::Io(e) => broken(endpoint, e),
-        e => Error::BadAnswer {
-            endpoint: endpoint.to_owned(),
-            expected: "SPARQL results",
-            cause: e.to_string(),
-        },
+        e => Error::BadAnswer { endpoint: endpoint.to_owned(), expected: "SPARQL results", cause: e.to_string() },
     }
 }
 
 fn rdf_error(endpoint: &str, e: RdfParseError) -> Error {
     match e {
         RdfParseError::Io(e) => broken(endpoint, e),
-        e => Error::BadAnswer {
-            endpoint: endpoint.to_owned(),
-            expected: "RDF",
-            cause: e.to_string(),
-        },
+        e => Error::BadAnswer { endpoint: endpoint.to_owned(), expected: "RDF", cause: e.to_string() },
     }
 }
 
@@ -172,18 +148,12 @@ mod tests {
         let json = r#"{"head":{"vars":["s","o"]},"results":{"bindings":[
             {"s":{"type":"uri","value":"http://a"},"o":{"type":"literal","value":"1"}},
             {"s":{"type":"uri","value":"http://b"}}]}}"#;
-        let Answer::Solutions(s) = results(
-            "http://h/q",
-            "application/sparql-results+json; charset=utf-8",
-            body(json),
-        )
-        .unwrap() else {
+        let Answer::Solutions(s) =
+            results("http://h/q", "application/sparql-results+json; charset=utf-8", body(json)).unwrap()
+        else {
             panic!("not solutions")
         };
-        assert_eq!(
-            s.variables().iter().map(|v| v.as_str()).collect::<Vec<_>>(),
-            ["s", "o"]
-        );
+        assert_eq!(s.variables().iter().map(|v| v.as_str()).collect::<Vec<_>>(), ["s", "o"]);
         let rows: Vec<_> = s.collect::<Result<_, _>>().unwrap();
         assert_eq!(rows.len(), 2);
         assert!(rows[1].get("o").is_none());
@@ -192,9 +162,7 @@ mod tests {
     #[test]
     fn a_truncated_answer_is_an_error_naming_the_endpoint() {
         let json = r#"{"head":{"vars":["s"]},"results":{"bindings":[{"s":{"type":"uri","value":"http://a"}},"#;
-        let Answer::Solutions(s) =
-            results("http://h/q", "application/sparql-results+json", body(json)).unwrap()
-        else {
+        let Answer::Solutions(s) = results("http://h/q", "application/sparql-results+json", body(json)).unwrap() else {
             panic!("not solutions")
         };
         let items: Vec<_> = s.collect();
@@ -205,44 +173,19 @@ mod tests {
 
     #[test]
     fn html_is_not_accepted_as_results_or_rdf() {
-        let e = results("http://h/q", "text/html", body("<html/>"))
-            .err()
-            .unwrap();
-        assert!(
-            matches!(
-                e,
-                Error::BadAnswer {
-                    expected: "SPARQL results",
-                    ..
-                }
-            ),
-            "{e:?}"
-        );
-        let e = triples("http://h/q", "text/html", body("<html/>"))
-            .err()
-            .unwrap();
-        assert!(
-            matches!(
-                e,
-                Error::BadAnswer {
-                    expected: "RDF",
-                    ..
-                }
-            ),
-            "{e:?}"
-        );
+        let e = results("http://h/q", "text/html", body("<html/>")).err().unwrap();
+        assert!(matches!(e, Error::BadAnswer { expected: "SPARQL results", .. }), "{e:?}");
+        let e = triples("http://h/q", "text/html", body("<html/>")).err().unwrap();
+        assert!(matches!(e, Error::BadAnswer { expected: "RDF", .. }), "{e:?}");
     }
 
     #[test]
     fn ntriples_stream_as_triples() {
-        let t: Vec<_> = triples(
-            "e",
-            "application/n-triples",
-            body("<http://a> <http://b> \"c\" .\n<http://a> <http://b> _:x .\n"),
-        )
-        .unwrap()
-        .collect::<Result<_, _>>()
-        .unwrap();
+        let t: Vec<_> =
+            triples("e", "application/n-triples", body("<http://a> <http://b> \"c\" .\n<http://a> <http://b> _:x .\n"))
+                .unwrap()
+                .collect::<Result<_, _>>()
+                .unwrap();
         assert_eq!(t.len(), 2);
     }
 }

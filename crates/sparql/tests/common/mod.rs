@@ -10,10 +10,7 @@ use std::process::Command;
 
 use howmodels_sparql::{Client, Credentials, Endpoint};
 
-pub const SCRIPT: &str = concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/../../scripts/sparql-servers.sh"
-);
+pub const SCRIPT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scripts/sparql-servers.sh");
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Kind {
@@ -44,12 +41,7 @@ impl Server {
         let tmp = tempfile::tempdir().expect("temporary directory");
         let dir = tmp.path().to_owned();
         match run_start(kind, &dir, extra) {
-            Ok(env) => Some(Server {
-                kind,
-                env,
-                dir,
-                _tmp: Some(tmp),
-            }),
+            Ok(env) => Some(Server { kind, env, dir, _tmp: Some(tmp) }),
             Err(why) => {
                 let msg = format!("{} server could not be started ({why})", kind.name());
                 if std::env::var("CI").as_deref() == Ok("true") {
@@ -59,11 +51,7 @@ impl Server {
                 // Collected into `make test`'s summary (scripts/test.sh).
                 if let Ok(log) = std::env::var("HOWMODELS_SKIP_LOG") {
                     use std::io::Write;
-                    if let Ok(mut f) = std::fs::OpenOptions::new()
-                        .append(true)
-                        .create(true)
-                        .open(log)
-                    {
+                    if let Ok(mut f) = std::fs::OpenOptions::new().append(true).create(true).open(log) {
                         let _ = writeln!(f, "SKIP: howmodels-sparql: {msg}");
                     }
                 }
@@ -74,11 +62,7 @@ impl Server {
 
     /// Stops the server (its data directory stays until the `Server` is dropped).
     pub fn stop(&self) {
-        let _ = Command::new("bash")
-            .arg(SCRIPT)
-            .arg("stop")
-            .arg(&self.dir)
-            .status();
+        let _ = Command::new("bash").arg(SCRIPT).arg("stop").arg(&self.dir).status();
     }
 
     /// Starts it again on the same directory and ports.
@@ -87,10 +71,7 @@ impl Server {
     }
 
     pub fn url(&self, key: &str) -> String {
-        self.env
-            .get(key)
-            .cloned()
-            .unwrap_or_else(|| panic!("no {key} in the server's env"))
+        self.env.get(key).cloned().unwrap_or_else(|| panic!("no {key} in the server's env"))
     }
 
     /// The anonymous endpoint (query, update, store).
@@ -139,17 +120,10 @@ fn run_start(kind: Kind, dir: &Path, extra: &[&str]) -> Result<HashMap<String, S
         return Err(String::from_utf8_lossy(&out.stderr).trim().to_owned());
     }
     let line = String::from_utf8_lossy(&out.stdout);
-    Ok(line
-        .split_whitespace()
-        .filter_map(|kv| kv.split_once('='))
-        .map(|(k, v)| (k.to_owned(), v.to_owned()))
-        .collect())
+    Ok(line.split_whitespace().filter_map(|kv| kv.split_once('=')).map(|(k, v)| (k.to_owned(), v.to_owned())).collect())
 }
 
 /// Both servers, each `None` when skipped.
 pub fn both() -> Vec<Server> {
-    [Kind::Oxigraph, Kind::Virtuoso]
-        .into_iter()
-        .filter_map(|k| Server::start(k, &[]))
-        .collect()
+    [Kind::Oxigraph, Kind::Virtuoso].into_iter().filter_map(|k| Server::start(k, &[])).collect()
 }
