@@ -217,6 +217,9 @@ predicates! {
             let l = match kb.location() {
                 howmodels_kb::Location::Memory => atom("memory"),
                 howmodels_kb::Location::Directory(d) => compound("directory", vec![atom(d.display().to_string())]),
+                howmodels_kb::Location::Sparql { endpoint, graph } => {
+                    compound("sparql", vec![atom(endpoint.clone()), atom(graph.clone())])
+                }
             };
             Ok(Some(vec![(loc, l)]))
         })

@@ -71,6 +71,10 @@ pub enum Error {
     /// The core's error (a segment, a parameter, a training set refused).
     #[error(transparent)]
     Core(#[from] howmodels_core::Error),
+    /// A SPARQL server's error (unreachable, a time-out, an error answer, an answer that is
+    /// not SPARQL results), naming the endpoint (see [`crate::remote`]).
+    #[error("knowledge base: {0}")]
+    Sparql(#[from] howmodels_sparql::Error),
 }
 
 /// Result alias for the knowledge base.
@@ -95,7 +99,7 @@ impl Error {
     }
 
     /// The kind of the error, as the Prolog layer raises it (`howmodels_error(Kind)`): `io`,
-    /// `parse`, `segment`, `param`, `model` or `kb`.
+    /// `parse`, `segment`, `param`, `model`, `kb` or `sparql`.
     pub fn kind(&self) -> &'static str {
         use howmodels_core::Error as Core;
         use howmodels_io::Error as Format;
@@ -115,6 +119,7 @@ impl Error {
             Error::Format(Format::Model { .. }) => "model",
             Error::Format(Format::Core(e)) | Error::Core(e) => core(e),
             Error::Format(_) => "parse",
+            Error::Sparql(_) => "sparql",
         }
     }
 }

@@ -13,6 +13,7 @@
 //! - [`prediction`]: AM-EvA's `Prediction` individuals, answered by the models;
 //! - [`options`]: the learning parameters by name;
 //! - [`rdfxml`]: DOCTYPE entity expansion for RDF/XML input;
+//! - [`remote`]: the knowledge base on a SPARQL 1.1 server (`howmodels-sparql`).
 
 //!
 //! # Example
@@ -45,6 +46,7 @@ pub mod spec;
 pub mod model;
 pub mod options;
 pub mod prediction;
+pub mod remote;
 
 pub use error::{Error, Result};
 pub use model::{ClusterInfo, KbConfig, RuleInfo, TrajectoryChoice, Status};
