@@ -104,6 +104,30 @@ pub fn read_recording(path: &Path, bvh_unit_mm: f64) -> Result<Recording> {
     }
 }
 
+/// Runs a third-party parser (`c3dio`, `bvh_anim`), turning a panic inside it into a parse
+/// error naming the file and the crate's message.
+///
+/// Why a guard: both crates index their input without checking it in places (c3dio 0.8 its
+/// parameter records and data blocks, bvh_anim 0.4 its hierarchy, where it `panic!`s on
+/// unexpected keywords). The readers pre-check what those places assume (`c3d::precheck`,
+/// `bvh::precheck`, from a reading of the crates' source), so no input known to reach them gets
+/// there; the guard is the backstop for the ones not known, so that a bad file is an error (exit
+/// 2, or a Prolog exception) and never a crash of the process or a panic across the Prolog
+/// boundary. The default panic hook still prints the crate's message on stderr (the hook is
+/// global to the process; swapping it around the call would race with other threads). Under
+/// the fuzzer, whose hook aborts on any panic, a panic caught here is still a crash: the fuzz
+/// targets test the pre-checks, not this guard.
+pub(crate) fn guarded<T>(file: &str, krate: &str, parse: impl FnOnce() -> T) -> Result<T> {
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(parse)).map_err(|payload| {
+        let msg = payload
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| payload.downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "no message".to_string());
+        Error::parse(file, 0, format!("malformed file: the `{krate}` reader failed on it ({msg})"))
+    })
+}
+
 /// Where labels come from.
 #[derive(Clone, Debug)]
 pub enum LabelSource {
