@@ -113,6 +113,9 @@ pub fn parse(text: &str, file: &str, unit_mm: f64) -> Result<Recording> {
                 }
             };
             let p = global[k].1 * unit_mm;
+            if !(p.x.is_finite() && p.y.is_finite() && p.z.is_finite()) {
+                return Err(Error::parse(file, lines[f], format!("frame {}, joint `{}`: non-finite position", f + 1, names[k])));
+            }
             positions[k].push(Some([p.x, -p.z, p.y]));
         }
     }
@@ -307,6 +310,11 @@ impl<'a> Cursor<'a> {
         if t.first() != Some(&"OFFSET") || t.len() != 4 {
             return Err(self.err(n, format!("expected `OFFSET x y z` for {of}, found `{}`", t.join(" "))));
         }
+        // bvh_anim reads an offset as f32: one that overflows it is infinite, and so would be
+        // every position below it.
+        if let Some(v) = t[1..].iter().find(|v| v.parse::<f32>().is_ok_and(|x| !x.is_finite())) {
+            return Err(self.err(n, format!("OFFSET of {of}: `{v}` is not a finite number")));
+        }
         if !joint {
             return Ok(0);
         }
@@ -393,6 +401,8 @@ Frame Time: 0.01
             (ARM.replace("Frames: 2", "Frames: 1000000000000"), "a.bvh:22: BVH: `Frames: 1000000000000`, but 2 frame lines follow"),
             // A frame with a value missing.
             (ARM.replace("0 100 0 0 0 0 90 0 0 0 0 0", "0 100 0 0 0 0 90 0 0 0 0"), "a.bvh:25: BVH: frame 2: 11 values, the hierarchy has 12 channels"),
+            // An offset beyond f32 (every position below it infinite; found by the fuzzer).
+            (ARM.replace("OFFSET 30 0 0", "OFFSET 30 0 1e39"), "a.bvh:12: BVH: OFFSET of joint `RightHand`: `1e39` is not a finite number"),
             // The file ends inside the hierarchy.
             (ARM[..ARM.find("  JOINT RightShoulder").unwrap()].to_string(), "a.bvh:6: BVH: the file ends where the end of joint `Hips` (opened at line 2) was expected"),
         ];
