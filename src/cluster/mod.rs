@@ -1,8 +1,8 @@
 //! Paper IV: the clustering procedure.
 //!
 //! [`cluster_traj`] is CLUSTERTRAJ (Fig. 5): outlier removal (eq. 12), Hopkins indices (eq. 10),
-//! cohesion (eq. 11), centroid, the stopping test, and 2-means on the `d` components with the
-//! highest Hopkins index. [`ClusterModel::classify`] is CLASSIFYTRAJ (Fig. 6).
+//! cohesion (eq. 11), centroid, the stopping test, and 2-means on the components with a high
+//! Hopkins index (`two_means.rs`). [`ClusterModel::classify`] is CLASSIFYTRAJ (Fig. 6).
 
 mod classify;
 mod cohesion;
@@ -22,4 +22,4 @@ pub use params::ClusterParams;
 pub use prepared::Prepared;
 pub use stop::{separation, SeparationParams, SplitTest, StopRule};
 pub use tree::{cluster_steps, cluster_steps_with_progress, cluster_traj, cluster_traj_with_progress, Clustering, Progress};
-pub use two_means::{two_means, TwoMeans};
+pub use two_means::{split_components, two_means, SplitComponents, TwoMeans, PRE_STARTS, WHOLE_NODE};

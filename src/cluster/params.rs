@@ -3,6 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::stop::{SeparationParams, StopRule};
+use super::two_means::SplitComponents;
 use super::ClassifyRule;
 use crate::error::{Error, Result};
 use crate::hopkins::HopkinsParams;
@@ -22,11 +23,12 @@ pub struct ClusterParams {
     /// `thr`: with [`StopRule::Paper`], a node whose cohesion (eq. 11) is below this becomes a
     /// leaf (paper: 0.15).
     pub threshold: f64,
-    /// `d`: the number of highest-Hopkins components used for 2-means (paper: 5, the default).
-    /// Measured on the UE-ADL recordings (all 160 movements, relative stop): d = 5 gives ARI
-    /// 0.681, d = 40 0.664; on the simulated kitchen of `make demo` d = 5 recovers the five
-    /// Reaching families exactly (ARI 1.000) while d = 10, 20 or 40 merge two of them (0.847).
+    /// `d`: the number of highest-Hopkins components used for 2-means (paper: 5, the default);
+    /// with [`SplitComponents::Clustered`] (the default) the least number.
     pub dims: usize,
+    /// Which components 2-means splits on: every clustered one (Hopkins index >= `hopkins_min`,
+    /// at least `dims`; the default) or the paper's `dims` highest (`two_means.rs` says why).
+    pub split_components: SplitComponents,
     /// The trajectory distance (eq. 5 by default, eq. 6 as an option).
     pub metric: Metric,
     /// A node is split only if some component's Hopkins index reaches this (paper: 0.5).
@@ -62,6 +64,7 @@ impl Default for ClusterParams {
             separation: SeparationParams::default(),
             threshold: 0.15,
             dims: 5,
+            split_components: SplitComponents::default(),
             metric: Metric::Angle,
             hopkins_min: 0.5,
             hopkins: HopkinsParams::default(),
@@ -109,9 +112,9 @@ impl ClusterParams {
         self.hopkins.validate()
     }
 
-    /// The paper's parameters: [`StopRule::Paper`] (cohesion below 0.15) and d = 5 split
-    /// components, everything else at its default.
+    /// The paper's parameters: [`StopRule::Paper`] (cohesion below 0.15) and the d = 5
+    /// highest-Hopkins split components, everything else at its default.
     pub fn paper() -> Self {
-        ClusterParams { stop: StopRule::Paper, dims: 5, ..ClusterParams::default() }
+        ClusterParams { stop: StopRule::Paper, dims: 5, split_components: SplitComponents::Top, ..ClusterParams::default() }
     }
 }

@@ -202,11 +202,9 @@ impl Builder<'_> {
             node.outliers = self.names(&removed);
             return leaf(node);
         }
-        // 6) the d components with the highest Hopkins index (ties: lower component first).
-        let mut order: Vec<usize> = (0..node.hopkins.len()).collect();
-        order.sort_by(|&a, &b| node.hopkins[b].total_cmp(&node.hopkins[a]).then(a.cmp(&b)));
-        let mut dims: Vec<usize> = order.into_iter().take(p.dims).collect();
-        dims.sort_unstable();
+        // 6) the components to split on: the d with the highest Hopkins index, or every
+        // clustered one (`two_means.rs`).
+        let dims = super::two_means::split_components(&node.hopkins, p.dims, p.split_components, p.hopkins_min);
         // 7-8) 2-means on those components with d_tau.
         let Some(split) = two_means(self.set, &members, &dims, metric, p.precluster_fraction, p.kmeans_iterations, mix(seed, 3)) else {
             node.outliers = self.names(&removed);

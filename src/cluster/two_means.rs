@@ -1,8 +1,25 @@
 //! Fig. 5 steps 6-8: 2-means on the chosen components with the metric d_tau (eq. 5).
 //!
 //! As IV-B says, the centroids are initialised by a pre-clustering of a 10% sample with randomly
-//! initialised centroids; we run that pre-clustering from several random starts and keep the one
-//! with the lowest total distance (a cheap guard against a bad start; the choice is seeded).
+//! initialised centroids; we run that pre-clustering from [`PRE_STARTS`] random starts and keep
+//! the one with the lowest total distance (the choice is seeded). The sample is never smaller
+//! than the whole node up to [`WHOLE_NODE`] members: IV-B's 10% saves time on large sets, but
+//! on a node of 120 movements it is 12 of them, and two random starts among 12 land in a poor
+//! local optimum often enough that the split, and so the tree, changed with the seed (held-out
+//! ARI on UE-ADL swung by +-0.1 between seeds; the simulator's demo set merged two Reaching
+//! families at d = 40 only through such a split). Pre-clustering the whole node from 10 starts
+//! gives the same tree for 10, 20 and 50 starts on every fold measured (README, "Real motion
+//! capture"): the split is then 2-means' answer, not its start's.
+//!
+//! Which components (Fig. 5 step 6, [`split_components`]): the paper takes the d = 5 with the
+//! highest Hopkins index ([`SplitComponents::Top`]); the default takes every component whose
+//! Hopkins index reaches the level at which Fig. 5 splits at all (`hopkins_min`, 0.5), and at
+//! least d ([`SplitComponents::Clustered`]). Why: the Hopkins index is the test of clustering
+//! tendency Fig. 5 already trusts for its stop, so the components it finds clustered are where
+//! the node's groups differ; a fixed 5 of 99 drops most of them where groups differ along the
+//! whole movement (real people: drinking and combing differ over their whole path), and keeps
+//! what little it sees of a difference confined to a few components.
+//!
 //! Centroids are component-wise means of the step vectors (the centroid of eq. 2's vectors is
 //! the step vector of the mean trajectory), compared by the angle metric.
 
@@ -10,12 +27,55 @@ use rand::seq::index::sample;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
 
 use crate::metric::Metric;
 use crate::trajectory::{OwnedSteps, StepSet};
 
 /// Random starts of the pre-clustering.
-const PRE_STARTS: usize = 5;
+pub const PRE_STARTS: usize = 10;
+
+/// Nodes up to this many members are pre-clustered whole (above it, IV-B's sample is at least
+/// this large).
+pub const WHOLE_NODE: usize = 1000;
+
+/// Which components 2-means splits a node on (Fig. 5 step 6).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SplitComponents {
+    /// The paper: the d components with the highest Hopkins index.
+    Top,
+    /// Every component whose Hopkins index reaches `hopkins_min` (Fig. 5's own level of
+    /// clustering tendency), and at least the d highest (see the module documentation).
+    #[default]
+    Clustered,
+}
+
+impl std::str::FromStr for SplitComponents {
+    type Err = String;
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        match s {
+            "top" | "paper" => Ok(SplitComponents::Top),
+            "clustered" => Ok(SplitComponents::Clustered),
+            _ => Err(format!("unknown split components `{s}` (clustered | top)")),
+        }
+    }
+}
+
+/// The components a node with per-component Hopkins indices `hopkins` is split on, ascending:
+/// by `rule`, the `d` highest (ties: the lower component first), or all those reaching
+/// `hopkins_min` if they are more.
+pub fn split_components(hopkins: &[f64], d: usize, rule: SplitComponents, hopkins_min: f64) -> Vec<usize> {
+    let mut order: Vec<usize> = (0..hopkins.len()).collect();
+    order.sort_by(|&a, &b| hopkins[b].total_cmp(&hopkins[a]).then(a.cmp(&b)));
+    let take = match rule {
+        SplitComponents::Top => d,
+        SplitComponents::Clustered => hopkins.iter().filter(|&&h| h >= hopkins_min).count().max(d),
+    };
+    let mut dims: Vec<usize> = order.into_iter().take(take).collect();
+    dims.sort_unstable();
+    dims
+}
 
 /// A centroid on all components (only `dims` are filled).
 #[derive(Clone, Debug)]
@@ -80,7 +140,7 @@ pub fn two_means(
         return None;
     }
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let pre_n = ((n as f64 * precluster_fraction).ceil() as usize).clamp(2.min(n), n).max(10.min(n));
+    let pre_n = ((n as f64 * precluster_fraction).ceil() as usize).clamp(2.min(n), n).max(WHOLE_NODE.min(n));
     let pre: Vec<usize> = sample(&mut rng, n, pre_n).into_iter().map(|i| members[i]).collect();
     let mut best: Option<(f64, [Centroid; 2])> = None;
     for _ in 0..PRE_STARTS {
@@ -175,6 +235,40 @@ mod tests {
         let side = |i: usize| r.left.contains(&i);
         assert!((0..40).all(|i| side(i) == side(i % 2)));
         assert_ne!(side(0), side(1));
+    }
+
+    #[test]
+    fn split_components_are_the_top_d_or_every_clustered_one() {
+        let h = [0.9, 0.4, 0.7, 0.55, 0.5, 0.3];
+        assert_eq!(split_components(&h, 2, SplitComponents::Top, 0.5), vec![0, 2]);
+        assert_eq!(split_components(&h, 2, SplitComponents::Clustered, 0.5), vec![0, 2, 3, 4]);
+        // Never fewer than d: the d highest when fewer components reach the level.
+        assert_eq!(split_components(&h, 5, SplitComponents::Clustered, 0.5), vec![0, 1, 2, 3, 4]);
+        assert_eq!("top".parse::<SplitComponents>().unwrap(), SplitComponents::Top);
+        assert!("all".parse::<SplitComponents>().is_err());
+    }
+
+    /// A node below [`WHOLE_NODE`] is pre-clustered whole: every seed finds the same split.
+    #[test]
+    fn a_small_node_gets_the_same_split_from_every_seed() {
+        let mut dirs = Vec::new();
+        for i in 0..60 {
+            let e = 0.004 * (i % 7) as f64;
+            dirs.push(if i % 3 == 0 { [1.0, 0.3 + e, 0.0] } else { [1.0, -0.3 - e, 0.1] });
+        }
+        let set = set_of(&dirs);
+        let members: Vec<usize> = (0..60).collect();
+        let sides = |seed| {
+            let r = two_means(&set, &members, &[0, 1, 2, 3], Metric::Angle, 0.1, 50, seed).unwrap();
+            let mut l = r.left.clone();
+            if l.contains(&0) {
+                l = r.right;
+            }
+            l
+        };
+        let first = sides(0);
+        assert_eq!(first, (0..60).filter(|i| i % 3 != 0).collect::<Vec<_>>());
+        assert!((1..20).all(|s| sides(s) == first));
     }
 
     #[test]

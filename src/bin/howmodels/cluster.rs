@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use howmodels::cluster::{ClassifyRule, Clustering, Prepared, SeparationParams, StopRule};
+use howmodels::cluster::{ClassifyRule, Clustering, Prepared, SeparationParams, SplitComponents, StopRule};
 use howmodels::hopkins::Frame;
 use howmodels::{ClusterParams, Error, Metric, Preprocess};
 
@@ -49,9 +49,14 @@ pub struct Args {
     /// Cohesion threshold thr of Fig. 5 (with --stop paper).
     #[arg(long, default_value_t = ClusterParams::default().threshold)]
     threshold: f64,
-    /// Number d of highest-Hopkins components used for 2-means.
+    /// Number d of highest-Hopkins components used for 2-means (with --split-components
+    /// clustered, the least number).
     #[arg(long, default_value_t = ClusterParams::default().dims)]
     dims: usize,
+    /// Components 2-means splits on: clustered (the default: every component whose Hopkins
+    /// index is at least 0.5, and at least --dims) or top (the paper: the --dims highest).
+    #[arg(long, default_value = "clustered")]
+    split_components: SplitComponents,
     /// Trajectory distance: angle (eq. 5) or angle-length (eq. 6).
     #[arg(long, default_value = "angle")]
     metric: Metric,
@@ -87,7 +92,7 @@ pub struct Args {
 
 impl Args {
     pub fn params(&self) -> ClusterParams {
-        let mut p = ClusterParams { stop: self.stop, relative_threshold: self.relative_threshold, threshold: self.threshold, dims: self.dims, metric: self.metric, classify: self.classify, seed: self.seed, ..ClusterParams::default() };
+        let mut p = ClusterParams { stop: self.stop, relative_threshold: self.relative_threshold, threshold: self.threshold, dims: self.dims, split_components: self.split_components, metric: self.metric, classify: self.classify, seed: self.seed, ..ClusterParams::default() };
         p.separation.min_gain = self.min_gain;
         p.separation.sigmas = self.sigmas;
         p.hopkins.k = self.k;
