@@ -9,10 +9,11 @@ use howmodels::mocap_experiment as mx;
 use howmodels::ClusterParams;
 
 /// At the defaults: 8 classes (task x arm) give 6-12 clusters (within a factor 1.5) with an ARI
-/// of at least 0.6 (measured 0.681 at d = 5); the reaching tasks alone (4 classes) 3-6 clusters,
-/// ARI >= 0.6 (measured 0.706); leaving each participant out, the model chosen on the other
-/// three has 6-12 clusters and classifies the held-out person's movements with an ARI >= 0.6
-/// (measured 0.611-0.764 at the defaults, 0.646-0.707 chosen per fold; HDBSCAN on the same step vectors 0.60-0.73, KMeans told k = 8 0.25-0.45).
+/// of at least 0.6 (measured 0.694); the reaching tasks alone (4 classes) 3-6 clusters, ARI >=
+/// 0.6 (measured 0.706); leaving each participant out, the default model learned on the other
+/// three has 6-12 clusters and classifies the held-out person's movements with an ARI >= 0.67
+/// (measured 0.680-0.793; HDBSCAN on the same step vectors 0.591-0.727, KMeans told k = 8
+/// 0.33-0.37), and the model chosen per fold on the others >= 0.6 (measured 0.646-0.764).
 #[test]
 fn real_recordings_cluster_into_task_and_arm_and_transfer_to_a_new_person() {
     let Some(dir) = common::ue_adl() else { return };
@@ -31,7 +32,7 @@ fn real_recordings_cluster_into_task_and_arm_and_transfer_to_a_new_person() {
         assert!((6..=12).contains(&f.clusters) && f.held_out_ari >= 0.6, "{}", mx::folds_text("all", &e.folds));
     }
     for f in &e.default_folds {
-        assert!((6..=12).contains(&f.clusters) && f.held_out_ari >= 0.6, "{}", mx::folds_text("defaults", &e.default_folds));
+        assert!((6..=12).contains(&f.clusters) && f.held_out_ari >= 0.67, "{}", mx::folds_text("defaults", &e.default_folds));
     }
     for f in &e.reaching_folds {
         assert!((3..=6).contains(&f.clusters) && f.held_out_ari >= 0.6, "{}", mx::folds_text("reaching", &e.reaching_folds));
@@ -51,5 +52,6 @@ fn the_paper_stop_rule_is_an_option() {
     let paper = mx::run(&dir, &MocapOptions::default(), &ClusterParams::paper(), false).unwrap();
     assert_eq!(paper.all.clustering.model.params.stop, howmodels::cluster::StopRule::Paper);
     assert_eq!(paper.all.clustering.model.params.dims, 5);
+    assert_eq!(paper.all.clustering.model.params.split_components, howmodels::cluster::SplitComponents::Top);
     assert!(paper.all.clustering.model.n_clusters >= 2);
 }

@@ -257,9 +257,8 @@ fn both_hands_handedness_glitches_and_world_rotation() {
 
 /// Other seeds: the families stay recoverable at the defaults, not just for seed 0 (Reaching
 /// ARI >= 0.9 for seeds 0-7, as the README says; measured 1.000 for every seed but seed 5,
-/// 0.903, where two silverware reaches join; issue 11's 0.95 is reached there only with d = 40,
-/// which breaks `make demo`'s seed 0); LoweringAnObject bounded below too; prints the table
-/// (`-- --nocapture`).
+/// 0.935, where two silverware reaches join, so issue 11's 0.95 is not reached); LoweringAnObject
+/// bounded below too; prints the table (`-- --nocapture`).
 #[test]
 fn reaching_families_are_recovered_for_other_seeds() {
     let mut worst = f64::INFINITY;

@@ -22,4 +22,4 @@ pub use params::ClusterParams;
 pub use prepared::Prepared;
 pub use stop::{separation, SeparationParams, SplitTest, StopRule};
 pub use tree::{cluster_steps, cluster_steps_with_progress, cluster_traj, cluster_traj_with_progress, Clustering, Progress};
-pub use two_means::{split_components, two_means, SplitComponents, TwoMeans, PRE_STARTS, WHOLE_NODE};
+pub use two_means::{split_components, two_means, SplitComponents, TwoMeans, PRE_STARTS, SAMPLED_STARTS, WHOLE_NODE};

@@ -1,15 +1,16 @@
 //! Fig. 5 steps 6-8: 2-means on the chosen components with the metric d_tau (eq. 5).
 //!
 //! As IV-B says, the centroids are initialised by a pre-clustering of a 10% sample with randomly
-//! initialised centroids; we run that pre-clustering from [`PRE_STARTS`] random starts and keep
-//! the one with the lowest total distance (the choice is seeded). The sample is never smaller
+//! initialised centroids; we run that pre-clustering from [`PRE_STARTS`] random starts
+//! ([`SAMPLED_STARTS`] on a sample) and keep the one with the lowest total distance (the choice
+//! is seeded). The sample is never smaller
 //! than the whole node up to [`WHOLE_NODE`] members: IV-B's 10% saves time on large sets, but
 //! on a node of 120 movements it is 12 of them, and two random starts among 12 land in a poor
 //! local optimum often enough that the split, and so the tree, changed with the seed (held-out
 //! ARI on UE-ADL swung by +-0.1 between seeds; the simulator's demo set merged two Reaching
-//! families at d = 40 only through such a split). Pre-clustering the whole node from 10 starts
-//! gives the same tree for 10, 20 and 50 starts on every fold measured (README, "Real motion
-//! capture"): the split is then 2-means' answer, not its start's.
+//! families at d = 40 only through such a split). With the whole node pre-clustered, 10 and 20
+//! starts give the same folds (README, "Real motion capture"): the split is then 2-means'
+//! answer, not its start's.
 //!
 //! Which components (Fig. 5 step 6, [`split_components`]): the paper takes the d = 5 with the
 //! highest Hopkins index ([`SplitComponents::Top`]); the default takes every component whose
@@ -17,8 +18,9 @@
 //! least d ([`SplitComponents::Clustered`]). Why: the Hopkins index is the test of clustering
 //! tendency Fig. 5 already trusts for its stop, so the components it finds clustered are where
 //! the node's groups differ; a fixed 5 of 99 drops most of them where groups differ along the
-//! whole movement (real people: drinking and combing differ over their whole path), and keeps
-//! what little it sees of a difference confined to a few components.
+//! whole movement (at the root of the 160 UE-ADL movements all 99 components are clustered,
+//! at the nodes below 6 to 85), while a difference confined to a few components still has at
+//! least the d highest.
 //!
 //! Centroids are component-wise means of the step vectors (the centroid of eq. 2's vectors is
 //! the step vector of the mean trajectory), compared by the angle metric.
@@ -32,8 +34,13 @@ use serde::{Deserialize, Serialize};
 use crate::metric::Metric;
 use crate::trajectory::{OwnedSteps, StepSet};
 
-/// Random starts of the pre-clustering.
+/// Random starts of the pre-clustering of a node pre-clustered whole (up to [`WHOLE_NODE`]).
 pub const PRE_STARTS: usize = 10;
+
+/// Random starts of the pre-clustering of a larger node's sample (at least [`WHOLE_NODE`]
+/// members, so one start finds what ten do on a small node; with all clustered components a
+/// start costs up to 20 times what it did with d = 5).
+pub const SAMPLED_STARTS: usize = 5;
 
 /// Nodes up to this many members are pre-clustered whole (above it, IV-B's sample is at least
 /// this large).
@@ -143,7 +150,7 @@ pub fn two_means(
     let pre_n = ((n as f64 * precluster_fraction).ceil() as usize).clamp(2.min(n), n).max(WHOLE_NODE.min(n));
     let pre: Vec<usize> = sample(&mut rng, n, pre_n).into_iter().map(|i| members[i]).collect();
     let mut best: Option<(f64, [Centroid; 2])> = None;
-    for _ in 0..PRE_STARTS {
+    for _ in 0..if n <= WHOLE_NODE { PRE_STARTS } else { SAMPLED_STARTS } {
         let s = sample(&mut rng, pre.len(), 2);
         let init = [
             Centroid::mean_of(set, &[pre[s.index(0)]], dims),
