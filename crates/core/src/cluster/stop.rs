@@ -20,8 +20,9 @@
 //! angle, says whether a node is still a mixture of movements. 0.4 is the paper's own rule
 //! expressed in its data's units (the simulator's Reaching root has cohesion 0.355, so 0.4 of
 //! it is 0.142, about the paper's 0.15), it reproduces the paper's tree on the simulator
-//! (Reaching ARI 1.000 for seeds 0-7), and leaving one participant out on UE-ADL chose 0.3 or
-//! 0.4 in every fold from 0.3 / 0.4 / 0.5 (README, "Real motion capture"). On four people the
+//! (Reaching ARI 1.000 for seeds 0-7 but seed 5, 0.935), and on UE-ADL it holds out better than
+//! choosing 0.3 / 0.4 / 0.5 on each fold's training people (the folds chose 0.3 three times and
+//! 0.5 once; README, "Real motion capture"). On four people the
 //! absolute and the relative threshold are close (root cohesion 0.385, so 0.4 of it is 0.154);
 //! they part where the recordings spread more, as the twelve people of issue 11 do. The root's
 //! cohesion is stored in the model (the root node),
