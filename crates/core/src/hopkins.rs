@@ -308,7 +308,10 @@ impl RefSampler {
                 hi[c] = hi[c].max(p[c]);
             }
         }
-        if frame == Frame::BoundingBox || dim == 1 || lo.iter().zip(&hi).any(|(a, b)| a == b) {
+        // At most `dim` points have no `dim`-dimensional hull (qhull needs dim + 1 in general
+        // position): their bounding box is the frame, as qhull's failure would make it anyway.
+        let too_few = data.len() / dim <= dim;
+        if frame == Frame::BoundingBox || dim == 1 || too_few || lo.iter().zip(&hi).any(|(a, b)| a == b) {
             return RefSampler::Box { lo, hi };
         }
         match hull_simplices(data, dim, false).or_else(|| hull_simplices(data, dim, true)) {

@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use howmodels_core::cluster::{ClassifyRule, Clustering, Prepared, SeparationParams, StopRule};
+use howmodels_core::cluster::{ClassifyRule, Clustering, Prepared, SeparationParams, SplitComponents, StopRule};
 use howmodels_core::hopkins::{Frame, HopkinsParams};
 use howmodels_core::{ClusterParams, Metric, Preprocess};
 use howmodels_cli::Error;
@@ -50,9 +50,14 @@ pub struct Args {
     /// Cohesion threshold thr of Fig. 5 (with --stop paper).
     #[arg(long, default_value_t = ClusterParams::default().threshold())]
     threshold: f64,
-    /// Number d of highest-Hopkins components used for 2-means.
+    /// Number d of highest-Hopkins components used for 2-means (with --split-components
+    /// clustered, the least number).
     #[arg(long, default_value_t = ClusterParams::default().dims())]
     dims: usize,
+    /// Components 2-means splits on: clustered (the default: every component whose Hopkins
+    /// index is at least 0.5, and at least --dims) or top (the paper: the --dims highest).
+    #[arg(long, default_value = "clustered")]
+    split_components: SplitComponents,
     /// Trajectory distance: angle (eq. 5) or angle-length (eq. 6).
     #[arg(long, default_value = "angle")]
     metric: Metric,
@@ -97,6 +102,7 @@ impl Args {
             .relative_threshold(self.relative_threshold)
             .threshold(self.threshold)
             .dims(self.dims)
+            .split_components(self.split_components)
             .metric(self.metric)
             .classify(self.classify)
             .seed(self.seed)
