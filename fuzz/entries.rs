@@ -12,12 +12,12 @@
 
 use std::path::Path;
 
-use howmodels_io::tum::{self, EpisodeText};
-use howmodels_kb::names::{local_name, resolve_name, resolve_object, short};
-use howmodels_kb::Arg;
 use howmodels_core::Segment;
 use howmodels_io::model::{cluster_model_from_json, cluster_model_to_json};
+use howmodels_io::tum::{self, EpisodeText};
 use howmodels_io::Error;
+use howmodels_kb::names::{local_name, resolve_name, resolve_object, short};
+use howmodels_kb::Arg;
 use oxigraph::model::NamedOrBlankNode;
 
 /// What became of one input.
@@ -51,7 +51,8 @@ pub const TARGETS: [(&str, Entry); 9] = [
 /// lone `\r` (a final line without an end counts). An upper bound for every reader's count.
 fn lines(text: &str) -> usize {
     let b = text.as_bytes();
-    let ends = b.iter().enumerate().filter(|&(i, &c)| c == b'\n' || (c == b'\r' && b.get(i + 1) != Some(&b'\n'))).count();
+    let ends =
+        b.iter().enumerate().filter(|&(i, &c)| c == b'\n' || (c == b'\r' && b.get(i + 1) != Some(&b'\n'))).count();
     ends + 1
 }
 
@@ -62,7 +63,11 @@ fn parse_error_of(e: Error, file: &str, text: &str) -> String {
     match &e {
         Error::Parse { file: f, line, .. } => {
             assert_eq!(f, file, "error names the wrong file: {msg}");
-            assert!((1..=lines(text) + 1).contains(line), "line {line} is not a line of the input ({} lines): {msg}", lines(text));
+            assert!(
+                (1..=lines(text) + 1).contains(line),
+                "line {line} is not a line of the input ({} lines): {msg}",
+                lines(text)
+            );
         }
         other => panic!("not a file:line error: {other:?}"),
     }
@@ -105,7 +110,8 @@ pub fn trajectory(data: &[u8]) -> Outcome {
     match howmodels_kb::owl::parse_trajectory(text) {
         Ok(p) => {
             assert!(p.iter().flatten().all(|v| v.is_finite()));
-            let back = howmodels_kb::owl::parse_trajectory(&howmodels_kb::owl::format_trajectory(&p)).expect("a formatted literal reads back");
+            let back = howmodels_kb::owl::parse_trajectory(&howmodels_kb::owl::format_trajectory(&p))
+                .expect("a formatted literal reads back");
             assert_eq!(back, p);
             Outcome::Parsed
         }

@@ -15,12 +15,12 @@
 //! SWI-Prolog calls `install_howmodels` (or `install_libhowmodels` / `install`, by file name)
 //! when it loads the library.
 
-pub mod term;
 mod handle;
 mod mocap;
 mod preds;
 mod sparql;
 mod stream;
+pub mod term;
 
 use std::sync::{Arc, RwLock};
 
@@ -87,9 +87,13 @@ impl From<howmodels_core::Error> for Fail {
     }
 }
 
-
 /// Raises `f` as a Prolog exception from predicate `name/arity`.
-pub(crate) fn raise<C: QueryableContextType>(ctx: &Context<'_, C>, name: &str, arity: i64, f: Fail) -> PrologResult<()> {
+pub(crate) fn raise<C: QueryableContextType>(
+    ctx: &Context<'_, C>,
+    name: &str,
+    arity: i64,
+    f: Fail,
+) -> PrologResult<()> {
     let (formal, msg) = match f {
         Fail::Unbound(msg) => (atom("instantiation_error"), msg),
         Fail::Bad(b, culprit) => (compound("type_error", vec![atom(b.expected), culprit]), b.message),

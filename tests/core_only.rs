@@ -10,7 +10,9 @@ fn a_program_depending_on_the_core_alone_clusters_trajectories() {
     let manifest = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/core-only/Cargo.toml");
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     // Its own target dir beside the workspace's: its dependency graph is the core's alone.
-    let target = std::env::var("CARGO_TARGET_DIR").map(|t| format!("{t}-core-only")).unwrap_or_else(|_| "target/core-only".into());
+    let target = std::env::var("CARGO_TARGET_DIR")
+        .map(|t| format!("{t}-core-only"))
+        .unwrap_or_else(|_| "target/core-only".into());
     let tree = Command::new(&cargo)
         .args(["tree", "--offline", "--edges", "normal", "--prefix", "none", "--manifest-path"])
         .arg(&manifest)
@@ -18,7 +20,8 @@ fn a_program_depending_on_the_core_alone_clusters_trajectories() {
         .expect("cargo runs");
     assert!(tree.status.success(), "cargo tree: {}", String::from_utf8_lossy(&tree.stderr));
     let deps = String::from_utf8_lossy(&tree.stdout);
-    for heavy in ["oxigraph", "swipl", "clap", "plotters", "csv", "c3dio", "indicatif", "howmodels-io", "howmodels-kb"] {
+    for heavy in ["oxigraph", "swipl", "clap", "plotters", "csv", "c3dio", "indicatif", "howmodels-io", "howmodels-kb"]
+    {
         assert!(!deps.lines().any(|l| l.starts_with(&format!("{heavy} "))), "the core pulls in {heavy}:\n{deps}");
     }
     let out = Command::new(&cargo)

@@ -42,7 +42,11 @@ fn replay(sub: &str) -> Vec<(&'static str, usize, usize, usize)> {
                     rejected += 1
                 }
                 Ok(Outcome::Skipped) => skipped += 1,
-                Err(_) => panic!("{target}: {} panics (replay: cd fuzz && RUSTC_BOOTSTRAP=1 cargo fuzz run {target} {})", f.display(), f.display()),
+                Err(_) => panic!(
+                    "{target}: {} panics (replay: cd fuzz && RUSTC_BOOTSTRAP=1 cargo fuzz run {target} {})",
+                    f.display(),
+                    f.display()
+                ),
             }
         }
         out.push((target, parsed, rejected, skipped));
@@ -81,10 +85,15 @@ fn local_crash_artifacts_are_fixed_and_kept_as_regressions() {
     let mut found = 0;
     for (target, parsed, rejected, skipped) in replay("artifacts") {
         found += parsed + rejected + skipped;
-        let kept: Vec<Vec<u8>> = files(&fuzz_dir().join("regressions").join(target)).iter().map(|f| std::fs::read(f).unwrap()).collect();
+        let kept: Vec<Vec<u8>> =
+            files(&fuzz_dir().join("regressions").join(target)).iter().map(|f| std::fs::read(f).unwrap()).collect();
         for f in files(&fuzz_dir().join("artifacts").join(target)) {
             let data = std::fs::read(&f).unwrap();
-            assert!(kept.contains(&data), "{} is not kept in fuzz/regressions/{target}/ (copy it there and commit it)", f.display());
+            assert!(
+                kept.contains(&data),
+                "{} is not kept in fuzz/regressions/{target}/ (copy it there and commit it)",
+                f.display()
+            );
         }
     }
     if found == 0 {

@@ -27,12 +27,9 @@ pub struct KbHandle {
 /// Prolog wrappers).
 pub(super) fn which(t: &Term) -> R<Arc<Kb>> {
     match t.get::<Arc<KbHandle>>() {
-        Ok(h) => h
-            .kb
-            .read()
-            .unwrap_or_else(|e| e.into_inner())
-            .clone()
-            .ok_or_else(|| Fail::Lib(howmodels_kb::Error::Closed)),
+        Ok(h) => {
+            h.kb.read().unwrap_or_else(|e| e.into_inner()).clone().ok_or_else(|| Fail::Lib(howmodels_kb::Error::Closed))
+        }
         Err(_) => Ok(current()?),
     }
 }

@@ -8,8 +8,8 @@ use swipl::prelude::*;
 
 use super::term::{number, put, read, show, Bad, Pl};
 use super::{current, raise, Fail};
-use howmodels_io::mocap::{self, labels::NamePattern, markers::MarkerOverrides, LabelSource, MocapOptions};
 use howmodels_core::trajectory::segmentation::Segmentation;
+use howmodels_io::mocap::{self, labels::NamePattern, markers::MarkerOverrides, LabelSource, MocapOptions};
 
 fn bad(p: &Pl, message: String) -> Fail {
     Fail::Bad(Bad { expected: "mocap_option", message }, p.clone())
@@ -36,19 +36,31 @@ fn num(o: &Pl, v: &Pl) -> Result<f64, Fail> {
 
 /// The options of `kb_load_mocap/2` (documented there) as [`MocapOptions`].
 fn options(list: &Pl) -> Result<MocapOptions, Fail> {
-    let Pl::List(items) = list else { return Err(Fail::Bad(Bad { expected: "list", message: format!("{} is not a list of options", show(list)) }, list.clone())) };
+    let Pl::List(items) = list else {
+        return Err(Fail::Bad(
+            Bad { expected: "list", message: format!("{} is not a list of options", show(list)) },
+            list.clone(),
+        ));
+    };
     let mut o = MocapOptions::default();
     let mut seg = Segmentation::default();
     let mut segment = true;
     for it in items {
-        let Pl::Compound(name, args) = it else { return Err(bad(it, format!("{} is not an option Name(Value)", show(it)))) };
+        let Pl::Compound(name, args) = it else {
+            return Err(bad(it, format!("{} is not an option Name(Value)", show(it))));
+        };
         let [v] = args.as_slice() else { return Err(bad(it, format!("{} is not an option Name(Value)", show(it)))) };
         match name.as_str() {
             "markers" => o.markers = o.markers.clone().merged(MarkerOverrides::parse_arg(&text(it, v)?)?),
-            "marker_map" => o.markers = MarkerOverrides::read_file(&PathBuf::from(text(it, v)?))?.merged(o.markers.clone()),
+            "marker_map" => {
+                o.markers = MarkerOverrides::read_file(&PathBuf::from(text(it, v)?))?.merged(o.markers.clone())
+            }
             "label_pattern" => o.labels = LabelSource::Pattern(NamePattern::new(&text(it, v)?)?),
             "manifest" => o.labels = LabelSource::Manifest(PathBuf::from(text(it, v)?)),
-            "skip" => o.skip = regex::Regex::new(&text(it, v)?).map_err(|e| howmodels_kb::Error::Core(howmodels_core::Error::param("skip", e.to_string())))?,
+            "skip" => {
+                o.skip = regex::Regex::new(&text(it, v)?)
+                    .map_err(|e| howmodels_kb::Error::Core(howmodels_core::Error::param("skip", e.to_string())))?
+            }
             "action" => o.action = text(it, v)?,
             "unlabelled" => o.require_labels = !flag(it, v)?,
             "max_gap" => match v {

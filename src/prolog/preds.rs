@@ -6,13 +6,13 @@ use std::path::PathBuf;
 use oxigraph::model::{NamedNode, NamedOrBlankNode, Term as Rdf, Triple};
 use swipl::prelude::*;
 
-use super::term::{atom, compound, contains_var, is_dash_var, number, put, rdf11, rdf_db, read, show, to_arg, Bad, Pl};
 use super::handle::which;
+use super::term::{atom, compound, contains_var, is_dash_var, number, put, rdf11, rdf_db, read, show, to_arg, Bad, Pl};
 use super::{current, raise, replace, Fail};
+use howmodels_core::trajectory::{Point, Segment};
 use howmodels_kb::names::local_name;
 use howmodels_kb::options::OptValue;
 use howmodels_kb::{Kb, Short, Status};
-use howmodels_core::trajectory::{Point, Segment};
 
 pub(super) type R<T> = std::result::Result<T, Fail>;
 
@@ -21,7 +21,12 @@ fn bad(expected: &'static str, p: &Pl, message: impl Into<String>) -> Fail {
 }
 
 /// Runs `f` and raises its failure as a Prolog exception of `name/arity`.
-fn run<'a, C: QueryableContextType>(ctx: &'a Context<'a, C>, name: &str, arity: i64, f: impl FnOnce() -> R<Option<Vec<(&'a Term<'a>, Pl)>>>) -> PrologResult<()> {
+fn run<'a, C: QueryableContextType>(
+    ctx: &'a Context<'a, C>,
+    name: &str,
+    arity: i64,
+    f: impl FnOnce() -> R<Option<Vec<(&'a Term<'a>, Pl)>>>,
+) -> PrologResult<()> {
     match f() {
         Ok(None) => Err(PrologError::Failure),
         Ok(Some(outs)) => {
@@ -70,7 +75,10 @@ pub(super) fn text(p: &Pl, what: &'static str) -> R<String> {
 fn triple(s: &Pl, p: &Pl, o: &Pl) -> R<Triple> {
     for (x, w) in [(s, "subject"), (p, "predicate"), (o, "object")] {
         if contains_var(x) && !is_dash_var(x) {
-            return Err(Fail::Unbound(format!("the {w} {} is not ground (owl_assert/owl_retract need ground triples)", show(x))));
+            return Err(Fail::Unbound(format!(
+                "the {w} {} is not ground (owl_assert/owl_retract need ground triples)",
+                show(x)
+            )));
         }
     }
     Ok(Triple::new(subject(s)?, iri(p)?, object(o)?))
@@ -105,7 +113,9 @@ fn trajectory(kb: &Kb, p: &Pl) -> R<Segment> {
                 match it {
                     Pl::List(c) if c.len() == 3 => {
                         let v: Option<Vec<f64>> = c.iter().map(number).collect();
-                        let v = v.ok_or_else(|| bad("trajectory", p, format!("{} is not a point [X,Y,Z] of numbers", show(it))))?;
+                        let v = v.ok_or_else(|| {
+                            bad("trajectory", p, format!("{} is not a point [X,Y,Z] of numbers", show(it)))
+                        })?;
                         pts.push([v[0], v[1], v[2]]);
                     }
                     _ => return Err(bad("trajectory", p, format!("{} is not a point [X,Y,Z]", show(it)))),
@@ -125,13 +135,19 @@ fn trajectory(kb: &Kb, p: &Pl) -> R<Segment> {
             kb.segment_of(&s, None)?
                 .ok_or_else(|| bad("trajectory", p, format!("{} has no howmodels:trajectory", show(p))))
         }
-        _ => Err(bad("trajectory", p, format!("{} is not a trajectory (a list of [X,Y,Z], a trajectory literal or an action with one)", show(p)))),
+        _ => Err(bad(
+            "trajectory",
+            p,
+            format!("{} is not a trajectory (a list of [X,Y,Z], a trajectory literal or an action with one)", show(p)),
+        )),
     }
 }
 
 /// `[objectActedOn='Cup', ...]` -> observable local name -> value local name.
 fn context_map(kb: &Kb, p: &Pl) -> R<BTreeMap<String, String>> {
-    let Pl::List(items) = p else { return Err(bad("list", p, format!("{} is not a list of Observable=Value", show(p)))) };
+    let Pl::List(items) = p else {
+        return Err(bad("list", p, format!("{} is not a list of Observable=Value", show(p))));
+    };
     let mut out = BTreeMap::new();
     for it in items {
         match it {

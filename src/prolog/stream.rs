@@ -11,9 +11,9 @@
 use oxigraph::model::{NamedOrBlankNode, Term as Rdf, Triple};
 use swipl::prelude::*;
 
+use super::handle::which;
 use super::preds::{iri, object, subject, text, R};
 use super::term::{atom, compound, contains_var, is_dash_var, put, rdf11, read, unify_rdf11, Pl};
-use super::handle::which;
 use super::{raise, Fail};
 use howmodels_kb::{Kb, Solutions, Triples};
 
@@ -87,7 +87,12 @@ macro_rules! attempt {
 }
 
 /// Unifies the arguments of `owl_has/3` that take the answer with triple `t`.
-fn unify_triple<C: QueryableContextType>(ctx: &Context<'_, C>, args: [&Term; 3], unify: [bool; 3], t: &Triple) -> PrologResult<()> {
+fn unify_triple<C: QueryableContextType>(
+    ctx: &Context<'_, C>,
+    args: [&Term; 3],
+    unify: [bool; 3],
+    t: &Triple,
+) -> PrologResult<()> {
     if unify[0] {
         match &t.subject {
             NamedOrBlankNode::NamedNode(n) => args[0].unify(atomable(n.as_str()))?,
@@ -110,7 +115,10 @@ fn unify_row<C: QueryableContextType>(ctx: &Context<'_, C>, row: &Term, values: 
 }
 
 /// Takes the answer read ahead and reads the next one; `None` when there is none.
-fn take<T, I: Iterator<Item = howmodels_kb::Result<T>>>(next: &mut Option<howmodels_kb::Result<T>>, iter: &mut I) -> Option<howmodels_kb::Result<T>> {
+fn take<T, I: Iterator<Item = howmodels_kb::Result<T>>>(
+    next: &mut Option<howmodels_kb::Result<T>>,
+    iter: &mut I,
+) -> Option<howmodels_kb::Result<T>> {
     let cur = next.take()?;
     *next = iter.next();
     Some(cur)

@@ -95,7 +95,8 @@ fn read_at<C: QueryableContextType>(ctx: &Context<'_, C>, t: &Term, depth: usize
         }
         TermType::CompoundTerm => {
             let f: Functor = t.get()?;
-            let args = ctx.compound_terms_vec(t)?.iter().map(|a| read_at(ctx, a, depth + 1)).collect::<PrologResult<_>>()?;
+            let args =
+                ctx.compound_terms_vec(t)?.iter().map(|a| read_at(ctx, a, depth + 1)).collect::<PrologResult<_>>()?;
             Pl::Compound(f.name_string(), args)
         }
         _ => Pl::Compound("$unsupported".into(), vec![]),
@@ -200,7 +201,9 @@ fn flat_name(p: &Pl) -> Option<String> {
         Pl::Int(i) => Some(i.to_string()),
         // The paper's listing written verbatim in Prolog makes `Mean` of `trajectory-Mean` a
         // variable: `Name-Var` reads as `Name-Mean`.
-        Pl::Compound(n, a) if n == "-" && a.len() == 2 && a[1] == Pl::Var => Some(format!("{}-Mean", flat_name(&a[0])?)),
+        Pl::Compound(n, a) if n == "-" && a.len() == 2 && a[1] == Pl::Var => {
+            Some(format!("{}-Mean", flat_name(&a[0])?))
+        }
         Pl::Compound(n, a) if n == "-" && a.len() == 2 => Some(format!("{}-{}", flat_name(&a[0])?, flat_name(&a[1])?)),
         _ => None,
     }
@@ -230,13 +233,17 @@ pub fn to_arg(p: &Pl) -> Result<Arg, Bad> {
             _ => return Err(e()),
         },
         Pl::Compound(n, a) if n == "-" && a.len() == 2 => Arg::Atom(flat_name(p).ok_or_else(e)?),
-        Pl::Compound(n, a) if n == "^^" && a.len() == 2 => Arg::Typed(lexical(&a[0]).ok_or_else(e)?, Box::new(to_arg(&a[1])?)),
+        Pl::Compound(n, a) if n == "^^" && a.len() == 2 => {
+            Arg::Typed(lexical(&a[0]).ok_or_else(e)?, Box::new(to_arg(&a[1])?))
+        }
         Pl::Compound(n, a) if n == "@" && a.len() == 2 => match (&a[0], &a[1]) {
             (Pl::Str(s) | Pl::Atom(s), Pl::Atom(l)) => Arg::Lang(s.clone(), l.clone()),
             _ => return Err(e()),
         },
         Pl::Compound(n, a) if n == "literal" && a.len() == 1 => match &a[0] {
-            Pl::Compound(k, b) if k == "type" && b.len() == 2 => Arg::Typed(lexical(&b[1]).ok_or_else(e)?, Box::new(to_arg(&b[0])?)),
+            Pl::Compound(k, b) if k == "type" && b.len() == 2 => {
+                Arg::Typed(lexical(&b[1]).ok_or_else(e)?, Box::new(to_arg(&b[0])?))
+            }
             Pl::Compound(k, b) if k == "lang" && b.len() == 2 => match (&b[0], lexical(&b[1])) {
                 (Pl::Atom(l), Some(v)) => Arg::Lang(v, l.clone()),
                 _ => return Err(e()),
@@ -301,7 +308,9 @@ enum Value<'a> {
 fn value_of(l: &oxigraph::model::Literal) -> Value<'_> {
     let v = l.value();
     match l.datatype().as_str() {
-        xsd::INTEGER | xsd::INT | xsd::LONG | xsd::NON_NEGATIVE_INTEGER => v.trim().parse::<i64>().map(Value::Int).unwrap_or(Value::Str(v)),
+        xsd::INTEGER | xsd::INT | xsd::LONG | xsd::NON_NEGATIVE_INTEGER => {
+            v.trim().parse::<i64>().map(Value::Int).unwrap_or(Value::Str(v))
+        }
         xsd::DOUBLE | xsd::FLOAT | xsd::DECIMAL => v.trim().parse::<f64>().map(Value::Float).unwrap_or(Value::Str(v)),
         xsd::BOOLEAN if v == "true" || v == "false" => Value::Atom(v),
         _ => Value::Str(v),

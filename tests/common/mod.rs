@@ -121,9 +121,9 @@ pub fn skip(what: &str) {
 /// (override with `HOWMODELS_KNOWROB`); `None` (after [`missing_prerequisite`]) when it is not
 /// readable.
 pub fn knowrob() -> Option<std::path::PathBuf> {
-    let p = std::env::var_os("HOWMODELS_KNOWROB").map(std::path::PathBuf::from).unwrap_or_else(|| {
-        repo_root().join("../shared/ontologies/knowrob.owl")
-    });
+    let p = std::env::var_os("HOWMODELS_KNOWROB")
+        .map(std::path::PathBuf::from)
+        .unwrap_or_else(|| repo_root().join("../shared/ontologies/knowrob.owl"));
     if std::fs::File::open(&p).is_ok() {
         Some(p)
     } else {

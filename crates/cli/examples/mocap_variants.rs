@@ -36,7 +36,12 @@ fn main() -> Result<(), String> {
     for spec in &args[1..] {
         let e = mx::run(&dir, &MocapOptions::default(), &params(spec)?, true).map_err(|e| e.to_string())?;
         let name = if spec.is_empty() { "defaults" } else { spec.as_str() };
-        println!("{name}: all {} movements: {} clusters, ARI {:.3}", e.all.segments.len(), e.all.clustering.model.n_clusters, e.all.ari().unwrap_or(f64::NAN));
+        println!(
+            "{name}: all {} movements: {} clusters, ARI {:.3}",
+            e.all.segments.len(),
+            e.all.clustering.model.n_clusters,
+            e.all.ari().unwrap_or(f64::NAN)
+        );
         print!("{}", mx::folds_text(name, &e.default_folds));
     }
     Ok(())

@@ -13,7 +13,11 @@ use howmodels_core::{ClusterParams, Preprocess};
 fn peak_rss_mib() -> f64 {
     std::fs::read_to_string("/proc/self/status")
         .ok()
-        .and_then(|s| s.lines().find(|l| l.starts_with("VmHWM:")).map(|l| l.split_whitespace().nth(1).unwrap_or("0").parse::<f64>().unwrap_or(0.0)))
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("VmHWM:"))
+                .map(|l| l.split_whitespace().nth(1).unwrap_or("0").parse::<f64>().unwrap_or(0.0))
+        })
         .unwrap_or(0.0)
         / 1024.0
 }
@@ -48,7 +52,8 @@ fn main() {
     let rss_prep = peak_rss_mib();
     let t1 = Instant::now();
     // `scale N paper`: the paper's stop rule and d = 5 (the defaults before issue 11).
-    let params = if args.get(2).is_some_and(|a| a == "paper") { ClusterParams::paper() } else { ClusterParams::default() };
+    let params =
+        if args.get(2).is_some_and(|a| a == "paper") { ClusterParams::paper() } else { ClusterParams::default() };
     let c = prepared.cluster(&params, &|_| {}).expect("clusters");
     let took = t1.elapsed();
     let got: Vec<usize> = c.assignments.iter().map(|a| a.cluster).collect();

@@ -7,12 +7,12 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-use howmodels_core::cluster::{cluster_traj, Clustering};
 use crate::error::{Error, Result};
+use howmodels_core::cluster::{cluster_traj, Clustering};
 use howmodels_core::eval::adjusted_rand_index;
 use howmodels_core::gram::{self, ActionModel, LearnParams, Spec, TRAJECTORY_MEAN};
-use howmodels_kb::owl;
 use howmodels_core::{ClusterModel, ClusterParams, Node, Preprocess, Segment};
+use howmodels_kb::owl;
 
 /// The observables of the paper's models.
 pub const OBSERVABLES: [&str; 2] = ["objectActedOn", "bodyPartsUsed"];
@@ -52,7 +52,12 @@ impl ActionResult {
         let fams = self.families.as_ref()?;
         let mut by_combo: BTreeMap<Vec<String>, BTreeMap<&str, usize>> = BTreeMap::new();
         for (s, f) in self.segments.iter().zip(fams) {
-            let key: Vec<String> = self.spec.observables.iter().map(|o| s.observables.get(o).cloned().unwrap_or_else(|| gram::UNKNOWN.into())).collect();
+            let key: Vec<String> = self
+                .spec
+                .observables
+                .iter()
+                .map(|o| s.observables.get(o).cloned().unwrap_or_else(|| gram::UNKNOWN.into()))
+                .collect();
             *by_combo.entry(key).or_default().entry(f.as_str()).or_default() += 1;
         }
         let learned: HashMap<Vec<String>, usize> =
@@ -60,7 +65,11 @@ impl ActionResult {
         let rows: Vec<StructureRow> = by_combo
             .into_iter()
             .map(|(k, counts)| {
-                let fam = counts.iter().max_by_key(|(f, c)| (**c, std::cmp::Reverse(**f))).map(|(f, _)| f.to_string()).unwrap_or_default();
+                let fam = counts
+                    .iter()
+                    .max_by_key(|(f, c)| (**c, std::cmp::Reverse(**f)))
+                    .map(|(f, _)| f.to_string())
+                    .unwrap_or_default();
                 let cl = learned.get(&k).copied().unwrap_or(0);
                 (k, fam, cl)
             })
@@ -73,15 +82,32 @@ impl ActionResult {
 }
 
 /// Clusters the segments of `action` and learns its model (observables [`OBSERVABLES`]).
-pub fn run_action(segments: &[Segment], action: &str, name: &str, families: Option<&HashMap<String, String>>, params: &ClusterParams) -> Result<ActionResult> {
+pub fn run_action(
+    segments: &[Segment],
+    action: &str,
+    name: &str,
+    families: Option<&HashMap<String, String>>,
+    params: &ClusterParams,
+) -> Result<ActionResult> {
     run_action_with(segments, action, name, &OBSERVABLES, families, params)
 }
 
 /// [`run_action`] with the observables the rules are learned from.
-pub fn run_action_with(segments: &[Segment], action: &str, name: &str, observables: &[&str], families: Option<&HashMap<String, String>>, params: &ClusterParams) -> Result<ActionResult> {
+pub fn run_action_with(
+    segments: &[Segment],
+    action: &str,
+    name: &str,
+    observables: &[&str],
+    families: Option<&HashMap<String, String>>,
+    params: &ClusterParams,
+) -> Result<ActionResult> {
     let segs: Vec<Segment> = segments.iter().filter(|s| s.action == action).cloned().collect();
     if segs.len() < 2 {
-        return Err(howmodels_core::Error::Training { model: action.to_string(), message: format!("{} segment(s): at least two are needed", segs.len()) }.into());
+        return Err(howmodels_core::Error::Training {
+            model: action.to_string(),
+            message: format!("{} segment(s): at least two are needed", segs.len()),
+        }
+        .into());
     }
     let t = Instant::now();
     let clustering = cluster_traj(&segs, params, &Preprocess::default())?;
@@ -100,12 +126,16 @@ pub fn read_ground_truth(path: &Path) -> Result<HashMap<String, String>> {
     let file = path.display().to_string();
     let mut rdr = csv::Reader::from_path(path).map_err(|e| Error::io(path, std::io::Error::other(e)))?;
     let headers = rdr.headers().map_err(|e| Error::parse(&file, 1, e.to_string()))?.clone();
-    let col = |name: &str| headers.iter().position(|h| h == name).ok_or_else(|| Error::parse(&file, 1, format!("no column `{name}`")));
+    let col = |name: &str| {
+        headers.iter().position(|h| h == name).ok_or_else(|| Error::parse(&file, 1, format!("no column `{name}`")))
+    };
     let (e, h, s, f) = (col("episode")?, col("hand")?, col("start")?, col("family")?);
     let mut out = HashMap::new();
     for (i, rec) in rdr.records().enumerate() {
         let rec = rec.map_err(|err| Error::parse(&file, i + 2, err.to_string()))?;
-        let start: i64 = rec[s].parse().map_err(|_| Error::parse(&file, i + 2, format!("column start: `{}` is not an integer", &rec[s])))?;
+        let start: i64 = rec[s]
+            .parse()
+            .map_err(|_| Error::parse(&file, i + 2, format!("column start: `{}` is not an integer", &rec[s])))?;
         out.insert(howmodels_io::tum::segment_id(&rec[e], &rec[h], start), rec[f].to_string());
     }
     Ok(out)
@@ -137,10 +167,20 @@ pub fn tree_text(model: &ClusterModel) -> String {
 pub fn table_one(r: &ActionResult) -> String {
     let mut s = String::new();
     let structure = r.structure();
-    let fam_of: HashMap<Vec<String>, String> =
-        structure.as_ref().map(|(rows, _)| rows.iter().map(|(k, f, _)| (k.clone(), f.clone())).collect()).unwrap_or_default();
+    let fam_of: HashMap<Vec<String>, String> = structure
+        .as_ref()
+        .map(|(rows, _)| rows.iter().map(|(k, f, _)| (k.clone(), f.clone())).collect())
+        .unwrap_or_default();
     let (oi, hi) = (0usize, 1usize); // OBSERVABLES order: objectActedOn (or the task), bodyPartsUsed
-    let _ = writeln!(s, "{:<14}{:<20}{:<10}{:<8}{}", r.spec.observables[hi], r.spec.observables[oi], "Cluster", "n", if structure.is_some() { "ground truth family" } else { "" });
+    let _ = writeln!(
+        s,
+        "{:<14}{:<20}{:<10}{:<8}{}",
+        r.spec.observables[hi],
+        r.spec.observables[oi],
+        "Cluster",
+        "n",
+        if structure.is_some() { "ground truth family" } else { "" }
+    );
     let mut rows: Vec<_> = r.model.table.iter().collect();
     rows.sort_by(|a, b| (&a.values[hi].1, &a.values[oi].1).cmp(&(&b.values[hi].1, &b.values[oi].1)));
     let mut last_hand = String::new();
@@ -149,7 +189,15 @@ pub fn table_one(r: &ActionResult) -> String {
         let shown = if *hand == last_hand { String::new() } else { hand.clone() };
         last_hand = hand.clone();
         let key: Vec<String> = row.values.iter().map(|(_, v)| v.clone()).collect();
-        let _ = writeln!(s, "{:<14}{:<20}{:<10}{:<8}{}", shown, row.values[oi].1, row.cluster, row.support, fam_of.get(&key).cloned().unwrap_or_default());
+        let _ = writeln!(
+            s,
+            "{:<14}{:<20}{:<10}{:<8}{}",
+            shown,
+            row.values[oi].1,
+            row.cluster,
+            row.support,
+            fam_of.get(&key).cloned().unwrap_or_default()
+        );
     }
     s
 }
@@ -159,13 +207,25 @@ pub fn report(r: &ActionResult) -> String {
     let mut s = String::new();
     let c = &r.clustering;
     let outliers = c.assignments.iter().filter(|a| a.outlier).count();
-    let _ = writeln!(s, "== {} ({}): {} segments, {} clusters, {} outliers{}", r.action, r.spec.name, r.segments.len(), c.model.n_clusters, outliers,
-        r.ari().map(|a| format!(", adjusted Rand index vs. families {a:.3}")).unwrap_or_default());
+    let _ = writeln!(
+        s,
+        "== {} ({}): {} segments, {} clusters, {} outliers{}",
+        r.action,
+        r.spec.name,
+        r.segments.len(),
+        c.model.n_clusters,
+        outliers,
+        r.ari().map(|a| format!(", adjusted Rand index vs. families {a:.3}")).unwrap_or_default()
+    );
     let _ = writeln!(s, "\nClustering tree (Fig. 8; Hopkins components 1-based):\n{}", tree_text(&c.model));
     let _ = writeln!(s, "Extensional action model (Table I):\n{}", table_one(r));
     let _ = writeln!(s, "Rules:\n{}", r.model.rules_text());
     if let Some((_, same)) = r.structure() {
-        let _ = writeln!(s, "Learned table groups (hand, object) as the ground-truth families do: {}\n", if same { "yes" } else { "no" });
+        let _ = writeln!(
+            s,
+            "Learned table groups (hand, object) as the ground-truth families do: {}\n",
+            if same { "yes" } else { "no" }
+        );
     }
     s
 }
@@ -208,7 +268,14 @@ pub struct HoldoutEval {
 /// Splits `action`'s segments with [`gram::holdout_split`] (share [`HELD_OUT`], `seed`),
 /// clusters and learns on the training part as [`run_action`] does, and evaluates
 /// [`gram::accuracy_by_fraction`] at `fractions` on the held-out part.
-pub fn holdout_eval(segments: &[Segment], action: &str, name: &str, params: &ClusterParams, seed: u64, fractions: &[f64]) -> Result<HoldoutEval> {
+pub fn holdout_eval(
+    segments: &[Segment],
+    action: &str,
+    name: &str,
+    params: &ClusterParams,
+    seed: u64,
+    fractions: &[f64],
+) -> Result<HoldoutEval> {
     let segs: Vec<&Segment> = segments.iter().filter(|s| s.action == action).collect();
     let (train, test) = gram::holdout_split(segs.len(), HELD_OUT, seed)?;
     let train: Vec<Segment> = train.iter().map(|&i| segs[i].clone()).collect();
@@ -222,7 +289,11 @@ pub fn holdout_eval(segments: &[Segment], action: &str, name: &str, params: &Clu
 pub fn holdout_text(e: &HoldoutEval) -> String {
     let mut s = String::new();
     let n = e.rows.first().map_or(0, |r| r.n);
-    let _ = writeln!(s, "Human use, held out: {} ({} clusters learned on {} segments, {} held out):", e.action, e.clusters, e.train, n);
+    let _ = writeln!(
+        s,
+        "Human use, held out: {} ({} clusters learned on {} segments, {} held out):",
+        e.action, e.clusters, e.train, n
+    );
     let obs: Vec<&String> = e.rows.first().map(|r| r.observable_accuracy.keys().collect()).unwrap_or_default();
     let _ = write!(s, "{:<10}{:<8}{:<10}", "fraction", "known", "cluster");
     for o in &obs {
@@ -280,7 +351,10 @@ mod tests {
         assert!(e.rows.windows(2).all(|w| w[0].known <= w[1].known));
         // The whole trajectory is classified as the whole trajectory.
         assert_eq!(e.rows.last().unwrap().cluster_accuracy, 1.0);
-        assert!(e.rows.iter().all(|r| (0.0..=1.0).contains(&r.cluster_accuracy) && r.observable_accuracy.len() == OBSERVABLES.len()));
+        assert!(e
+            .rows
+            .iter()
+            .all(|r| (0.0..=1.0).contains(&r.cluster_accuracy) && r.observable_accuracy.len() == OBSERVABLES.len()));
         let again = holdout_eval(&segs, "Reaching", "reachTrajModel", &params, 3, &FRACTIONS).unwrap();
         assert_eq!(again.rows, e.rows);
         let text = holdout_text(&e);

@@ -7,12 +7,12 @@ use std::collections::HashMap;
 use std::fmt::Write as _;
 use std::path::Path;
 
-use howmodels_core::cluster::StopRule;
 use crate::error::{Error, Result};
-use howmodels_core::eval::lopo::{leave_one_group_out, Candidate, Fold};
 use crate::experiment::{run_action_with, ActionResult};
-use howmodels_io::mocap::{self, MocapOptions};
+use howmodels_core::cluster::StopRule;
+use howmodels_core::eval::lopo::{leave_one_group_out, Candidate, Fold};
 use howmodels_core::{ClusterParams, Preprocess, Segment};
+use howmodels_io::mocap::{self, MocapOptions};
 
 /// The observables the rules are learned from: the task and the arm.
 pub const MOCAP_OBSERVABLES: [&str; 2] = ["task", "bodyPartsUsed"];
@@ -32,7 +32,13 @@ pub fn candidates(base: &ClusterParams) -> Vec<Candidate> {
     let mut out = Vec::new();
     for r in [0.3, 0.4, 0.5] {
         for d in [5, 20, 40] {
-            let params = base.to_builder().stop(StopRule::Relative).relative_threshold(r).dims(d).build().expect("the candidates are in range");
+            let params = base
+                .to_builder()
+                .stop(StopRule::Relative)
+                .relative_threshold(r)
+                .dims(d)
+                .build()
+                .expect("the candidates are in range");
             out.push(Candidate { name: format!("relative {r} d={d}"), params });
         }
     }
@@ -59,7 +65,14 @@ pub struct MocapExperiment {
 
 /// The class of a movement: `task x bodyPartsUsed`.
 pub fn class_of(s: &Segment) -> Result<String> {
-    let get = |k: &str| s.observables.get(k).ok_or_else(|| Error::from(howmodels_core::Error::segment(s.id.clone(), format!("no `{k}` label (the file-name pattern or manifest must give it)"))));
+    let get = |k: &str| {
+        s.observables.get(k).ok_or_else(|| {
+            Error::from(howmodels_core::Error::segment(
+                s.id.clone(),
+                format!("no `{k}` label (the file-name pattern or manifest must give it)"),
+            ))
+        })
+    };
     Ok(format!("{} {}", get("task")?, get("bodyPartsUsed")?))
 }
 
@@ -70,12 +83,23 @@ pub fn run(dir: &Path, opts: &MocapOptions, params: &ClusterParams, lopo: bool) 
     let data = mocap::load(dir, opts)?;
     let warnings = data.report.warnings();
     let segments = data.segments;
-    let reach: Vec<Segment> = segments.iter().filter(|s| s.observables.get("task").is_some_and(|t| REACHING_TASKS.contains(&t.as_str()))).cloned().collect();
+    let reach: Vec<Segment> = segments
+        .iter()
+        .filter(|s| s.observables.get("task").is_some_and(|t| REACHING_TASKS.contains(&t.as_str())))
+        .cloned()
+        .collect();
     let cluster = |segs: &[Segment]| -> Result<ActionResult> {
-        let classes: HashMap<String, String> = segs.iter().map(|s| Ok((s.id.clone(), class_of(s)?))).collect::<Result<_>>()?;
-        let action = segs.first().map(|s| s.action.clone()).ok_or_else(|| Error::parse(dir.display().to_string(), 0, "no movement found"))?;
+        let classes: HashMap<String, String> =
+            segs.iter().map(|s| Ok((s.id.clone(), class_of(s)?))).collect::<Result<_>>()?;
+        let action = segs
+            .first()
+            .map(|s| s.action.clone())
+            .ok_or_else(|| Error::parse(dir.display().to_string(), 0, "no movement found"))?;
         if let Some(s) = segs.iter().find(|s| s.action != action) {
-            return Err(Error::from(howmodels_core::Error::segment(s.id.clone(), format!("action `{}`, the others `{action}`: one action per experiment", s.action))));
+            return Err(Error::from(howmodels_core::Error::segment(
+                s.id.clone(),
+                format!("action `{}`, the others `{action}`: one action per experiment", s.action),
+            )));
         }
         run_action_with(segs, &action, MODEL_NAME, &MOCAP_OBSERVABLES, Some(&classes), params)
     };
@@ -88,11 +112,26 @@ pub fn run(dir: &Path, opts: &MocapOptions, params: &ClusterParams, lopo: bool) 
         let classes: Vec<String> = segs.iter().map(class_of).collect::<Result<_>>()?;
         let groups: Vec<String> = segs
             .iter()
-            .map(|s| s.observables.get(PARTICIPANT).cloned().ok_or_else(|| Error::from(howmodels_core::Error::segment(s.id.clone(), format!("no `{PARTICIPANT}` label to leave out")))))
+            .map(|s| {
+                s.observables.get(PARTICIPANT).cloned().ok_or_else(|| {
+                    Error::from(howmodels_core::Error::segment(
+                        s.id.clone(),
+                        format!("no `{PARTICIPANT}` label to leave out"),
+                    ))
+                })
+            })
             .collect::<Result<_>>()?;
         Ok(leave_one_group_out(segs, &classes, &groups, cands, &Preprocess::default())?)
     };
-    let mut e = MocapExperiment { all, reaching, folds: Vec::new(), reaching_folds: Vec::new(), default_folds: Vec::new(), default_reaching_folds: Vec::new(), warnings };
+    let mut e = MocapExperiment {
+        all,
+        reaching,
+        folds: Vec::new(),
+        reaching_folds: Vec::new(),
+        default_folds: Vec::new(),
+        default_reaching_folds: Vec::new(),
+        warnings,
+    };
     if lopo {
         let grid = candidates(params);
         let fixed = [Candidate { name: "defaults".into(), params: params.clone() }];
@@ -108,9 +147,17 @@ pub fn run(dir: &Path, opts: &MocapOptions, params: &ClusterParams, lopo: bool) 
 pub fn folds_text(title: &str, folds: &[Fold]) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "{title}: leaving one participant out (chosen on the others by their ARI; the held-out person classified by that model)");
-    let _ = writeln!(s, "{:<10}{:<22}{:<8}{:<8}{:<10}{:<12}held-out ARI", "held out", "chosen", "train", "test", "clusters", "train ARI");
+    let _ = writeln!(
+        s,
+        "{:<10}{:<22}{:<8}{:<8}{:<10}{:<12}held-out ARI",
+        "held out", "chosen", "train", "test", "clusters", "train ARI"
+    );
     for f in folds {
-        let _ = writeln!(s, "{:<10}{:<22}{:<8}{:<8}{:<10}{:<12.3}{:.3}", f.held_out, f.chosen, f.train, f.test, f.clusters, f.train_ari, f.held_out_ari);
+        let _ = writeln!(
+            s,
+            "{:<10}{:<22}{:<8}{:<8}{:<10}{:<12.3}{:.3}",
+            f.held_out, f.chosen, f.train, f.test, f.clusters, f.train_ari, f.held_out_ari
+        );
     }
     s
 }

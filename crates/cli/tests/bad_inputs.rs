@@ -131,7 +131,8 @@ fn dump(kb: &Kb) -> Vec<String> {
 fn rdf_files_leave_the_store_as_it_was() {
     let kb = Kb::memory().unwrap();
     let good = std::env::temp_dir().join(format!("hm-good-{}.ttl", std::process::id()));
-    std::fs::write(&good, "@prefix ex: <http://example.org/> .\nex:kept ex:p ex:o .\nex:kept ex:q \"v\"@en .\n").unwrap();
+    std::fs::write(&good, "@prefix ex: <http://example.org/> .\nex:kept ex:p ex:o .\nex:kept ex:q \"v\"@en .\n")
+        .unwrap();
     assert_eq!(kb.load(&good).unwrap(), 2);
     std::fs::remove_file(&good).unwrap();
     let before = dump(&kb);
@@ -151,7 +152,11 @@ fn limits_give_clear_errors() {
     // A sparse file over the segments limit: refused before it is read.
     let big = dir.path().join("big.jsonl");
     std::fs::File::create(&big).unwrap().set_len(howmodels_io::segments::MAX_FILE_BYTES + 1).unwrap();
-    expect_err(&big, howmodels_io::segments::read_segments(&big), "big.jsonl:0: 4294967297 bytes is over the limit of 4294967296 bytes");
+    expect_err(
+        &big,
+        howmodels_io::segments::read_segments(&big),
+        "big.jsonl:0: 4294967297 bytes is over the limit of 4294967296 bytes",
+    );
     let big = dir.path().join("big.csv");
     std::fs::File::create(&big).unwrap().set_len(howmodels_io::points::MAX_FILE_BYTES + 1).unwrap();
     expect_err(&big, howmodels_io::points::read_points(&big), "big.csv:0: 1073741825 bytes is over the limit");
@@ -163,7 +168,11 @@ fn limits_give_clear_errors() {
         line.push_str(if i == 0 { "[0,0,0]" } else { ",[0,0,0]" });
     }
     line.push_str("]}\n");
-    expect_err(Path::new("long.jsonl"), howmodels_io::segments::parse_segments(&line, "long.jsonl"), "long.jsonl:1: segment long: 1000001 points is over the limit of 1000000");
+    expect_err(
+        Path::new("long.jsonl"),
+        howmodels_io::segments::parse_segments(&line, "long.jsonl"),
+        "long.jsonl:1: segment long: 1000001 points is over the limit of 1000000",
+    );
 }
 
 // ---- regressions of bugs the corpus found --------------------------------------------------
@@ -181,6 +190,11 @@ fn a_byte_order_mark_is_ignored() {
 
 #[test]
 fn json_errors_name_the_file_line_once() {
-    let e = howmodels_io::segments::parse_segments("{\"id\":\"a\",\"points\":[[0,0,0],[1,0,0],[2,0,0],[3,1,0]]}\n{x\n", "f.jsonl").unwrap_err().to_string();
+    let e = howmodels_io::segments::parse_segments(
+        "{\"id\":\"a\",\"points\":[[0,0,0],[1,0,0],[2,0,0],[3,1,0]]}\n{x\n",
+        "f.jsonl",
+    )
+    .unwrap_err()
+    .to_string();
     assert_eq!(e, "f.jsonl:2: column 2: key must be a string");
 }

@@ -1,6 +1,5 @@
 //! The command line as a user runs it: outputs, files and exit codes.
 
-
 use std::path::Path;
 use std::process::Command;
 
@@ -9,7 +8,11 @@ use howmodels_core::eval::families::{families, Family, ALL};
 
 fn howmodels(args: &[&str]) -> (i32, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_howmodels")).args(args).env("HOWMODELS_LOG", "error").output().unwrap();
-    (out.status.code().unwrap_or(-1), String::from_utf8_lossy(&out.stdout).into(), String::from_utf8_lossy(&out.stderr).into())
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into(),
+        String::from_utf8_lossy(&out.stderr).into(),
+    )
 }
 
 /// Writes `n` segments of each family (one glitched); returns their families in file order.
@@ -34,7 +37,8 @@ fn cluster_then_classify() {
     let test_labels = write_segments(&test, 5, 2);
     let (model, asg, cls) = (dir.path().join("m.json"), dir.path().join("a.csv"), dir.path().join("c.csv"));
     let p = |x: &Path| x.to_str().unwrap().to_string();
-    let (code, out, err) = howmodels(&["cluster", &p(&train), "--out", &p(&model), "--assignments", &p(&asg), "--seed", "3"]);
+    let (code, out, err) =
+        howmodels(&["cluster", &p(&train), "--out", &p(&model), "--assignments", &p(&asg), "--seed", "3"]);
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("4 clusters"), "{out}");
     let csv = std::fs::read_to_string(&asg).unwrap();
@@ -91,11 +95,33 @@ fn bad_input_exits_2_naming_file_and_line() {
     };
     let ok = r#"{"id":"a","points":[[0,0,0],[1,0,0],[2,0,0],[3,1,0]]}"#;
     let cases: Vec<(Vec<String>, &str)> = vec![
-        (vec!["cluster".into(), p("bad.jsonl", &format!("{ok}\n{{not json\n")), "--out".into(), "m.json".into()], "bad.jsonl:2"),
-        (vec!["cluster".into(), p("short.jsonl", r#"{"id":"a","points":[[0,0,0]]}"#), "--out".into(), "m.json".into()], "short.jsonl:1"),
-        (vec!["cluster".into(), p("nan.jsonl", r#"{"id":"a","points":[[0,0,0],[1,0,0],[2,0,0],[3,1,1e999]]}"#), "--out".into(), "m.json".into()], "nan.jsonl:1"),
+        (
+            vec!["cluster".into(), p("bad.jsonl", &format!("{ok}\n{{not json\n")), "--out".into(), "m.json".into()],
+            "bad.jsonl:2",
+        ),
+        (
+            vec![
+                "cluster".into(),
+                p("short.jsonl", r#"{"id":"a","points":[[0,0,0]]}"#),
+                "--out".into(),
+                "m.json".into(),
+            ],
+            "short.jsonl:1",
+        ),
+        (
+            vec![
+                "cluster".into(),
+                p("nan.jsonl", r#"{"id":"a","points":[[0,0,0],[1,0,0],[2,0,0],[3,1,1e999]]}"#),
+                "--out".into(),
+                "m.json".into(),
+            ],
+            "nan.jsonl:1",
+        ),
         (vec!["cluster".into(), p("empty.jsonl", ""), "--out".into(), "m.json".into()], "no segments"),
-        (vec!["cluster".into(), p("one.jsonl", ok), "--out".into(), "m.json".into(), "--dims".into(), "0".into()], "dims"),
+        (
+            vec!["cluster".into(), p("one.jsonl", ok), "--out".into(), "m.json".into(), "--dims".into(), "0".into()],
+            "dims",
+        ),
         (vec!["hopkins".into(), p("w.csv", "1,2\n3,4,5\n")], "w.csv:2"),
         (vec!["hopkins".into(), p("k.csv", "1,2\n3,4\n5,6\n"), "--k".into(), "0".into()], "k"),
         (vec!["hopkins".into(), p("e.csv", "")], "no points"),
@@ -133,7 +159,12 @@ fn a_step_vector_file_clusters_as_its_segments_do() {
         let (model, asg) = (dir.path().join(format!("{tag}.json")), dir.path().join(format!("{tag}.csv")));
         let (code, out, err) = howmodels(&["cluster", &p(input), "--out", &p(&model), "--assignments", &p(&asg)]);
         assert_eq!(code, 0, "{err}");
-        let clusters: Vec<String> = std::fs::read_to_string(&asg).unwrap().lines().skip(1).map(|l| l.split_once(',').unwrap().1.to_string()).collect();
+        let clusters: Vec<String> = std::fs::read_to_string(&asg)
+            .unwrap()
+            .lines()
+            .skip(1)
+            .map(|l| l.split_once(',').unwrap().1.to_string())
+            .collect();
         (out.lines().next().unwrap().split("; model").next().unwrap().to_string(), clusters)
     };
     let (a, b) = (cluster(&segs, "from-segments"), cluster(&npy, "from-steps"));
@@ -158,7 +189,9 @@ fn experiment_end_to_end() {
     let (code, out, err) = howmodels(&["experiment", "--out", out_dir.to_str().unwrap()]);
     assert_eq!(code, 0, "{err}");
     assert!(out.starts_with("Simulated 20 episodes"), "{out}");
-    for (action, name, min_ari) in [("Reaching", "reachTrajModel", 0.9), ("LoweringAnObject", "lowerTrajModel", LOWERING_MIN_ARI)] {
+    for (action, name, min_ari) in
+        [("Reaching", "reachTrajModel", 0.9), ("LoweringAnObject", "lowerTrajModel", LOWERING_MIN_ARI)]
+    {
         let head = format!("== {action} ({name}): ");
         let line = out.lines().find(|l| l.starts_with(&head)).unwrap_or_else(|| panic!("no `{head}` line:\n{out}"));
         let ari: f64 = line.rsplit(' ').next().unwrap().parse().unwrap_or_else(|_| panic!("no ARI in `{line}`"));
@@ -169,7 +202,11 @@ fn experiment_end_to_end() {
         let cm = howmodels_io::model::read_cluster_model(&models.join(format!("{name}.clusters.json"))).unwrap();
         assert_eq!(cm.n_clusters, clusters, "{action}");
         let rules_file = models.join(format!("{name}.rules.json"));
-        let am = howmodels_io::model::action_model_from_json(&std::fs::read_to_string(&rules_file).unwrap(), &rules_file.display().to_string()).unwrap();
+        let am = howmodels_io::model::action_model_from_json(
+            &std::fs::read_to_string(&rules_file).unwrap(),
+            &rules_file.display().to_string(),
+        )
+        .unwrap();
         let section = &out[out.find(&head).unwrap()..];
         let rules = section.split("Rules:\n").nth(1).unwrap().split("\n\n").next().unwrap();
         assert_eq!(rules.trim(), am.rules_text().trim(), "{action}: the printed rules are the written ones");
@@ -201,8 +238,12 @@ fn experiment_end_to_end() {
         assert_eq!(ttl.len(), printed, "{name}.ttl");
         assert_eq!(ttl, xml, "{name}: the Turtle and the RDF/XML differ");
         // figures
-        let figures: Vec<_> = std::fs::read_dir(out_dir.join("figures").join(action)).unwrap().map(|e| e.unwrap().path()).collect();
-        assert!(figures.iter().filter(|p| p.extension().is_some_and(|e| e == "svg")).count() >= 5, "{action}: {figures:?}");
+        let figures: Vec<_> =
+            std::fs::read_dir(out_dir.join("figures").join(action)).unwrap().map(|e| e.unwrap().path()).collect();
+        assert!(
+            figures.iter().filter(|p| p.extension().is_some_and(|e| e == "svg")).count() >= 5,
+            "{action}: {figures:?}"
+        );
     }
     let index = std::fs::read_to_string(out_dir.join("index.html")).unwrap();
     assert!(index.contains("Reaching") && index.contains("LoweringAnObject"), "index.html");

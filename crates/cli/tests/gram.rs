@@ -15,7 +15,8 @@ fn spec() -> Spec {
 
 /// `n` instances with the given values in `cluster`; a `None` value is absent.
 fn push(out: &mut Vec<Instance>, obj: Option<&str>, hand: Option<&str>, cluster: usize, n: usize) {
-    let pairs: Vec<(&str, &str)> = [(OBJ, obj), (HAND, hand)].into_iter().filter_map(|(k, v)| v.map(|v| (k, v))).collect();
+    let pairs: Vec<(&str, &str)> =
+        [(OBJ, obj), (HAND, hand)].into_iter().filter_map(|(k, v)| v.map(|v| (k, v))).collect();
     common::push(out, &pairs, cluster, n);
 }
 
@@ -229,15 +230,18 @@ fn bad_training_sets_are_clear_errors() {
 #[test]
 fn json_round_trip() {
     let m = gram::learn(&table_i(), &spec(), &LearnParams::default()).unwrap();
-    let back = howmodels_io::model::action_model_from_json(&howmodels_io::model::action_model_to_json(&m), "m.json").unwrap();
+    let back =
+        howmodels_io::model::action_model_from_json(&howmodels_io::model::action_model_to_json(&m), "m.json").unwrap();
     assert_eq!(back, m);
     let mut broken = m.clone();
     broken.table[0].values.pop();
-    let e = howmodels_io::model::action_model_from_json(&howmodels_io::model::action_model_to_json(&broken), "m.json").unwrap_err();
+    let e = howmodels_io::model::action_model_from_json(&howmodels_io::model::action_model_to_json(&broken), "m.json")
+        .unwrap_err();
     assert!(e.to_string().contains("table row 1"), "{e}");
     let mut broken = m.clone();
     broken.rules[0].conditions[0].0 = "colour".into();
-    let e = howmodels_io::model::action_model_from_json(&howmodels_io::model::action_model_to_json(&broken), "m.json").unwrap_err();
+    let e = howmodels_io::model::action_model_from_json(&howmodels_io::model::action_model_to_json(&broken), "m.json")
+        .unwrap_err();
     assert!(e.to_string().contains("colour"), "{e}");
     let e = howmodels_io::model::action_model_from_json("{\"version\": 1}", "m.json").unwrap_err();
     assert!(e.to_string().starts_with("m.json:"), "{e}");
@@ -293,7 +297,8 @@ fn synth_segments(per_combination: usize, seed: u64) -> Vec<Segment> {
 #[test]
 fn end_to_end_from_segments() {
     let segments = synth_segments(6, 7);
-    let c = howmodels_core::cluster::cluster_traj(&segments, &ClusterParams::default(), &Preprocess::default()).unwrap();
+    let c =
+        howmodels_core::cluster::cluster_traj(&segments, &ClusterParams::default(), &Preprocess::default()).unwrap();
     let instances = gram::instances(&segments, &c.assignments, &spec()).unwrap();
     assert_eq!(instances.len(), segments.len());
     let m = gram::learn(&instances, &spec(), &LearnParams::default()).unwrap();
@@ -311,11 +316,13 @@ fn end_to_end_from_segments() {
     let (l, r) = ([1.0, 1.0, 1.4], [1.0, 1.4, 1.4]);
     let world = gram::anchor_trajectory(&mean, &c.model.preprocess, target, Some((l, r))).unwrap();
     assert_eq!(*world.last().unwrap(), target);
-    let norm = |p: [f64; 3], q: [f64; 3]| ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt();
+    let norm =
+        |p: [f64; 3], q: [f64; 3]| ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt();
     assert!((norm(world[0], target) - norm(mean[0], [0.0; 3])).abs() < 1e-9);
     assert!(gram::mean_trajectory(&c.model, 999).is_err());
     let anchor = gram::Anchor { target, shoulders: Some((l, r)) };
-    let (sel, traj) = gram::select_trajectory(&m, &c.model, &ctx(&[(OBJ, "Cup"), (HAND, "LeftHand")]), Some(&anchor)).unwrap();
+    let (sel, traj) =
+        gram::select_trajectory(&m, &c.model, &ctx(&[(OBJ, "Cup"), (HAND, "LeftHand")]), Some(&anchor)).unwrap();
     assert_eq!((sel, traj), (s.clone(), Some(world.clone())));
     let (sel, traj) = gram::select_trajectory(&m, &c.model, &ctx(&[(OBJ, "Spoon"), (HAND, "Foot")]), None).unwrap();
     assert_eq!((sel.cluster, traj), (None, None));
@@ -339,7 +346,9 @@ fn end_to_end_from_segments() {
     }
     assert!(gram::accuracy_by_fraction(&m, &c.model, &held_out, &[0.0]).is_err());
     // Deterministic: the same seed, the same model.
-    let again = gram::learn(&gram::instances(&segments, &c.assignments, &spec()).unwrap(), &spec(), &LearnParams::default()).unwrap();
+    let again =
+        gram::learn(&gram::instances(&segments, &c.assignments, &spec()).unwrap(), &spec(), &LearnParams::default())
+            .unwrap();
     assert_eq!(again, m);
 }
 
@@ -364,20 +373,44 @@ fn cli_learn_select_predict() {
     let exe = env!("CARGO_BIN_EXE_howmodels");
     let run = |args: &[&str]| {
         let o = std::process::Command::new(exe).args(args).output().unwrap();
-        (o.status.code(), String::from_utf8_lossy(&o.stdout).into_owned(), String::from_utf8_lossy(&o.stderr).into_owned())
+        (
+            o.status.code(),
+            String::from_utf8_lossy(&o.stdout).into_owned(),
+            String::from_utf8_lossy(&o.stderr).into_owned(),
+        )
     };
     let out = dir.path().join("model");
-    let (code, stdout, stderr) = run(&["learn", input.to_str().unwrap(), "--observables", "objectActedOn,bodyPartsUsed", "--out", out.to_str().unwrap(), "--name", "reachTrajModel"]);
+    let (code, stdout, stderr) = run(&[
+        "learn",
+        input.to_str().unwrap(),
+        "--observables",
+        "objectActedOn,bodyPartsUsed",
+        "--out",
+        out.to_str().unwrap(),
+        "--name",
+        "reachTrajModel",
+    ]);
     assert_eq!(code, Some(0), "{stderr}");
-    assert!(stdout.contains("rules:") && stdout.contains("-> cluster") && stdout.contains("objectActedOn\tbodyPartsUsed\tcluster"), "{stdout}");
+    assert!(
+        stdout.contains("rules:")
+            && stdout.contains("-> cluster")
+            && stdout.contains("objectActedOn\tbodyPartsUsed\tcluster"),
+        "{stdout}"
+    );
     for f in ["model.json", "action_model.json", "reachTrajModel.ttl", "reachTrajModel.owl"] {
         assert!(out.join(f).is_file(), "{f}");
     }
     let d = out.to_str().unwrap();
-    let (code, stdout, stderr) = run(&["select", d, "--context", "objectActedOn=Cup,bodyPartsUsed=LeftHand", "--target", "1,2,-0.5"]);
+    let (code, stdout, stderr) =
+        run(&["select", d, "--context", "objectActedOn=Cup,bodyPartsUsed=LeftHand", "--target", "1,2,-0.5"]);
     assert_eq!(code, Some(0), "{stderr}");
     let lines: Vec<&str> = stdout.lines().collect();
-    assert!(lines[0].starts_with("# cluster ") && lines[1].starts_with("# confidence ") && lines[2].starts_with("# match exact"), "{stdout}");
+    assert!(
+        lines[0].starts_with("# cluster ")
+            && lines[1].starts_with("# confidence ")
+            && lines[2].starts_with("# match exact"),
+        "{stdout}"
+    );
     assert_eq!(lines[3], "x,y,z");
     assert_eq!(lines.len(), 4 + 100);
     assert_eq!(*lines.last().unwrap(), "1,2,-0.5");

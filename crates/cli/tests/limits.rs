@@ -6,8 +6,8 @@
 use std::path::Path;
 use std::process::{Command, Stdio};
 
-use howmodels_kb::Kb;
 use howmodels_io::Error;
+use howmodels_kb::Kb;
 
 /// A sparse file of `len` bytes.
 fn sparse(path: &Path, len: u64) {
@@ -119,9 +119,34 @@ fn a_closed_output_pipe_is_not_an_error() {
         vec!["classify".into(), p("m.json"), p("s.jsonl")],
         vec!["hopkins".into(), p("p.csv")],
         vec!["steps".into(), p("s.jsonl"), "--out".into(), p("s.npy")],
-        vec!["families".into(), "--per-family".into(), "5".into(), "--out".into(), p("f.jsonl"), "--labels".into(), p("f.csv")],
-        vec!["synth".into(), "--out".into(), p("synth"), "--episodes".into(), "2".into(), "--subjects".into(), "2".into()],
-        vec!["experiment".into(), "--out".into(), p("exp"), "--episodes".into(), "4".into(), "--subjects".into(), "2".into(), "--no-plots".into()],
+        vec![
+            "families".into(),
+            "--per-family".into(),
+            "5".into(),
+            "--out".into(),
+            p("f.jsonl"),
+            "--labels".into(),
+            p("f.csv"),
+        ],
+        vec![
+            "synth".into(),
+            "--out".into(),
+            p("synth"),
+            "--episodes".into(),
+            "2".into(),
+            "--subjects".into(),
+            "2".into(),
+        ],
+        vec![
+            "experiment".into(),
+            "--out".into(),
+            p("exp"),
+            "--episodes".into(),
+            "4".into(),
+            "--subjects".into(),
+            "2".into(),
+            "--no-plots".into(),
+        ],
         vec!["--help".into()],
     ];
     for args in runs {
@@ -130,5 +155,8 @@ fn a_closed_output_pipe_is_not_an_error() {
         assert_eq!(code, Some(0), "{args:?}: {stderr}");
         assert!(!stderr.contains("panicked") && !stderr.contains("error"), "{args:?}: {stderr}");
     }
-    assert!(dir.path().join("m.json").is_file() && dir.path().join("exp/models").is_dir(), "the work was done before the output");
+    assert!(
+        dir.path().join("m.json").is_file() && dir.path().join("exp/models").is_dir(),
+        "the work was done before the output"
+    );
 }

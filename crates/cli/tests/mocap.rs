@@ -8,9 +8,9 @@ mod common;
 use std::path::Path;
 use std::process::Command;
 
-use howmodels_io::mocap::{self, markers::MarkerOverrides, LabelSource, MocapOptions, Recording};
 use howmodels_core::trajectory::segmentation::Segmentation;
 use howmodels_core::Segment;
+use howmodels_io::mocap::{self, markers::MarkerOverrides, LabelSource, MocapOptions, Recording};
 
 /// A file's frames as the test reads them itself: marker name -> column, and the rows.
 struct Csv {
@@ -24,7 +24,11 @@ fn read_csv(path: &Path) -> Csv {
     let lines: Vec<&str> = text.trim_start_matches('\u{feff}').lines().collect();
     let names: Vec<String> = lines[2].split(',').map(|s| s.to_string()).collect();
     let header: Vec<String> = lines[..5].iter().map(|s| s.to_string()).collect();
-    let rows = lines[5..].iter().filter(|l| !l.trim().is_empty()).map(|l| l.split(',').map(str::to_string).collect()).collect();
+    let rows = lines[5..]
+        .iter()
+        .filter(|l| !l.trim().is_empty())
+        .map(|l| l.split(',').map(str::to_string).collect())
+        .collect();
     Csv { names, header, rows }
 }
 
@@ -147,9 +151,10 @@ fn a_marker_map_override_changes_the_hand_point() {
     }
     // Shoulders stay those of the detected set.
     assert_eq!(s.left_shoulder, default.left_shoulder);
-    let e = mocap::load(&f, &MocapOptions { markers: MarkerOverrides::parse_arg("right_hand=RFTQ").unwrap(), ..whole() })
-        .unwrap_err()
-        .to_string();
+    let e =
+        mocap::load(&f, &MocapOptions { markers: MarkerOverrides::parse_arg("right_hand=RFTQ").unwrap(), ..whole() })
+            .unwrap_err()
+            .to_string();
     assert!(e.contains("ADL001FR1.csv") && e.contains("marker `RFTQ` (right_hand) is not in the file"), "{e}");
 }
 
@@ -193,7 +198,12 @@ fn gap_filling_reproduces_a_removed_stretch_and_a_long_gap_is_refused() {
     std::fs::write(&g, rest.text()).unwrap();
     let at_rest = one(&g, &whole());
     for r in 10..20 {
-        assert!(close(at_rest.points[r], orig.points[r], 0.5), "frame {r}: {:?} vs {:?}", at_rest.points[r], orig.points[r]);
+        assert!(
+            close(at_rest.points[r], orig.points[r], 0.5),
+            "frame {r}: {:?} vs {:?}",
+            at_rest.points[r],
+            orig.points[r]
+        );
     }
     std::fs::write(&g, csv.text()).unwrap();
     assert_eq!(filled.points[peak + 10], orig.points[peak + 10]);
@@ -210,7 +220,8 @@ fn three_movements_in_one_recording_split_into_three() {
     let Some(root) = common::ue_adl() else { return };
     let files = ["ADL001FR1", "ADL001AR1", "ADL001DR1"];
     let hand = ["RHAN1", "RHAN2", "RHAN3", "RHAN4"];
-    let singles: Vec<Segment> = files.iter().map(|f| one(&root.join(format!("ADL001/{f}.csv")), &MocapOptions::default())).collect();
+    let singles: Vec<Segment> =
+        files.iter().map(|f| one(&root.join(format!("ADL001/{f}.csv")), &MocapOptions::default())).collect();
     let mut out = read_csv(&root.join("ADL001/ADL001FR1.csv"));
     out.rows.clear();
     let mut starts = Vec::new();
@@ -250,7 +261,13 @@ fn three_movements_in_one_recording_split_into_three() {
         let (src, one) = (s.source.as_ref().unwrap(), single.source.as_ref().unwrap());
         // The same onset and offset as the file alone (frames counted from the piece's start).
         let (on, off) = (src.start - *start as i64, src.end - *start as i64);
-        assert!((on - one.start).abs() <= 2 && (off - one.end).abs() <= 2, "{}: {on}-{off} vs {}-{}", s.id, one.start, one.end);
+        assert!(
+            (on - one.start).abs() <= 2 && (off - one.end).abs() <= 2,
+            "{}: {on}-{off} vs {}-{}",
+            s.id,
+            one.start,
+            one.end
+        );
         assert_eq!(s.id, format!("ADL009FR1:{}-{}", src.start, src.end));
     }
 }
@@ -267,7 +284,10 @@ fn a_c3d_copy_of_a_recording_gives_the_same_segment_and_a_truncated_one_is_refus
     assert_eq!((back.markers.len(), back.len(), back.frame_rate), (rec.markers.len(), rec.len(), 100.0));
     assert_eq!(back.markers, rec.markers);
     let (a, b) = (one(&f, &MocapOptions::default()), one(&c, &MocapOptions::default()));
-    assert_eq!((a.source.as_ref().unwrap().start, a.source.as_ref().unwrap().end), (b.source.as_ref().unwrap().start, b.source.as_ref().unwrap().end));
+    assert_eq!(
+        (a.source.as_ref().unwrap().start, a.source.as_ref().unwrap().end),
+        (b.source.as_ref().unwrap().start, b.source.as_ref().unwrap().end)
+    );
     assert_eq!(a.observables, b.observables);
     for (p, q) in a.points.iter().zip(&b.points) {
         assert!(close(*p, *q, 1e-3), "{p:?} vs {q:?}"); // f32 in the C3D file
@@ -304,7 +324,10 @@ fn a_manifest_gives_ranges_and_labels() {
     assert_eq!((a.action.as_str(), a.observables["objectActedOn"].as_str()), ("Combing", "Hair"));
     let csv = read_csv(&f);
     assert!(close(a.points[0], csv.mean(19, &["RHAN1", "RHAN2", "RHAN3", "RHAN4"]), 1e-9));
-    assert_eq!((d.segments[1].action.as_str(), d.segments[1].observables["bodyPartsUsed"].as_str()), ("Reaching", "RightHand"));
+    assert_eq!(
+        (d.segments[1].action.as_str(), d.segments[1].observables["bodyPartsUsed"].as_str()),
+        ("Reaching", "RightHand")
+    );
     // The third line is segmented as the file alone would be.
     let alone = one(&g, &MocapOptions::default());
     assert_eq!(d.segments[2].source, alone.source);
@@ -321,7 +344,10 @@ fn the_segmentation_options_change_the_cut() {
     let Some(root) = common::ue_adl() else { return };
     let f = root.join("ADL001/ADL001CL1.csv");
     let d5 = one(&f, &MocapOptions::default());
-    let opts = MocapOptions { segmentation: Some(Segmentation { speed_share: 0.2, ..Segmentation::default() }), ..MocapOptions::default() };
+    let opts = MocapOptions {
+        segmentation: Some(Segmentation { speed_share: 0.2, ..Segmentation::default() }),
+        ..MocapOptions::default()
+    };
     let d20 = one(&f, &opts);
     let (a, b) = (d5.source.unwrap(), d20.source.unwrap());
     assert!(b.start > a.start && b.end < a.end, "5%: {a:?}, 20%: {b:?}");
@@ -329,7 +355,11 @@ fn the_segmentation_options_change_the_cut() {
 
 fn howmodels(args: &[&str]) -> (i32, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_howmodels")).args(args).env("HOWMODELS_LOG", "error").output().unwrap();
-    (out.status.code().unwrap_or(-1), String::from_utf8_lossy(&out.stdout).into(), String::from_utf8_lossy(&out.stderr).into())
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into(),
+        String::from_utf8_lossy(&out.stderr).into(),
+    )
 }
 
 #[test]
@@ -347,13 +377,24 @@ fn the_command_line_clusters_and_writes_steps_of_the_shared_recordings() {
     let model = dir.path().join("m.json");
     let a = dir.path().join("a.csv");
     let file = root.join("ADL001");
-    let (code, out, err) = howmodels(&["cluster", file.to_str().unwrap(), "--out", model.to_str().unwrap(), "--assignments", a.to_str().unwrap(), "--markers", "right_hand=RFTP,left_hand=LFTP"]);
+    let (code, out, err) = howmodels(&[
+        "cluster",
+        file.to_str().unwrap(),
+        "--out",
+        model.to_str().unwrap(),
+        "--assignments",
+        a.to_str().unwrap(),
+        "--markers",
+        "right_hand=RFTP,left_hand=LFTP",
+    ]);
     assert_eq!(code, 0, "{err}");
     assert!(out.starts_with("40 segments"), "{out}");
     assert_eq!(std::fs::read_to_string(&a).unwrap().lines().count(), 41);
     let (code, out, _) = howmodels(&["cluster", "--help"]);
     assert_eq!(code, 0);
-    for opt in ["--markers", "--marker-map", "--label-pattern", "--manifest", "--speed-share", "--max-gap", "--min-rest"] {
+    for opt in
+        ["--markers", "--marker-map", "--label-pattern", "--manifest", "--speed-share", "--max-gap", "--min-rest"]
+    {
         assert!(out.contains(opt), "{opt} is not in cluster --help");
     }
 }

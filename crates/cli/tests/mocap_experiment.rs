@@ -5,9 +5,9 @@
 #[path = "../../../tests/common/mod.rs"]
 mod common;
 
-use howmodels_io::mocap::MocapOptions;
 use howmodels_cli::mocap_experiment as mx;
 use howmodels_core::ClusterParams;
+use howmodels_io::mocap::MocapOptions;
 
 /// At the defaults: 8 classes (task x arm) give 6-12 clusters (within a factor 1.5) with an ARI
 /// of at least 0.6 (measured 0.694); the reaching tasks alone (4 classes) 3-6 clusters, ARI >=
@@ -33,10 +33,18 @@ fn real_recordings_cluster_into_task_and_arm_and_transfer_to_a_new_person() {
         assert!((6..=12).contains(&f.clusters) && f.held_out_ari >= 0.6, "{}", mx::folds_text("all", &e.folds));
     }
     for f in &e.default_folds {
-        assert!((6..=12).contains(&f.clusters) && f.held_out_ari >= 0.67, "{}", mx::folds_text("defaults", &e.default_folds));
+        assert!(
+            (6..=12).contains(&f.clusters) && f.held_out_ari >= 0.67,
+            "{}",
+            mx::folds_text("defaults", &e.default_folds)
+        );
     }
     for f in &e.reaching_folds {
-        assert!((3..=6).contains(&f.clusters) && f.held_out_ari >= 0.6, "{}", mx::folds_text("reaching", &e.reaching_folds));
+        assert!(
+            (3..=6).contains(&f.clusters) && f.held_out_ari >= 0.6,
+            "{}",
+            mx::folds_text("reaching", &e.reaching_folds)
+        );
     }
     // The rules come from the observables: every reach across has a rule naming its task.
     assert!(e.all.model.rules_text().contains("task = ReachAcross"), "{}", e.all.model.rules_text());

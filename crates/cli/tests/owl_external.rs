@@ -12,9 +12,9 @@ mod common;
 use std::path::Path;
 use std::process::Command;
 
+use common::clusters;
 use howmodels_core::gram::{self, Instance, LearnParams, Spec};
 use howmodels_kb::owl as hmowl;
-use common::clusters;
 
 /// Writes, in the experiment's layout under `dir` (models/NAME.{clusters,rules}.json,
 /// owl/NAME.{owl,ttl,count}), a model that the simulated kitchen does not produce: `unknown`
@@ -39,8 +39,10 @@ fn write_unknown_and_literal_model(dir: &Path) {
     let (models, owl) = (dir.join("models"), dir.join("owl"));
     std::fs::create_dir_all(&models).unwrap();
     std::fs::create_dir_all(&owl).unwrap();
-    std::fs::write(models.join(format!("{}.clusters.json", s.name)), howmodels_io::model::cluster_model_to_json(&cm)).unwrap();
-    std::fs::write(models.join(format!("{}.rules.json", s.name)), howmodels_io::model::action_model_to_json(&model)).unwrap();
+    std::fs::write(models.join(format!("{}.clusters.json", s.name)), howmodels_io::model::cluster_model_to_json(&cm))
+        .unwrap();
+    std::fs::write(models.join(format!("{}.rules.json", s.name)), howmodels_io::model::action_model_to_json(&model))
+        .unwrap();
     std::fs::write(owl.join(format!("{}.owl", s.name)), hmowl::to_rdf_xml(&triples).unwrap()).unwrap();
     std::fs::write(owl.join(format!("{}.ttl", s.name)), hmowl::to_turtle(&triples).unwrap()).unwrap();
     std::fs::write(owl.join(format!("{}.count", s.name)), triples.len().to_string()).unwrap();
@@ -81,7 +83,10 @@ fn learned_owl_loads_and_classifies_in_external_tools() {
         return missing(stderr.trim());
     }
     assert!(out.status.success(), "run.sh failed ({:?}):\n{stdout}\n{stderr}", out.status.code());
-    assert!(stdout.contains("all checks passed") && !stdout.contains("FAIL") && !stdout.contains("skip"), "{stdout}\n{stderr}");
+    assert!(
+        stdout.contains("all checks passed") && !stdout.contains("FAIL") && !stdout.contains("skip"),
+        "{stdout}\n{stderr}"
+    );
     let ok = |prefix: &str| stdout.lines().filter(|l| l.starts_with(prefix)).count();
     // Every check ran, for the experiment's two models and the hand-made one: rdflib, SWI's
     // rdf_load/1, the OWL API's OWL 2 DL profile, HermiT's consistency and classification.

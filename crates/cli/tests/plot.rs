@@ -5,8 +5,8 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use howmodels_io::tum;
 use howmodels_core::{ClusterParams, Preprocess};
+use howmodels_io::tum;
 
 /// A tiny deterministic generator (xorshift64*), uniform in [-1, 1).
 struct Rng(u64);
@@ -30,7 +30,8 @@ fn write_episode(root: &Path, name: &str, reaches: usize, seed: u64) {
     let mut rng = Rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1);
     let dir = root.join(name);
     std::fs::create_dir_all(&dir).unwrap();
-    let mut poses = String::from("instance,time,BECX,BECY,BECZ,SBLX,SBLY,SBLZ,SBRX,SBRY,SBRZ,HALX,HALY,HALZ,HARX,HARY,HARZ\n");
+    let mut poses =
+        String::from("instance,time,BECX,BECY,BECZ,SBLX,SBLY,SBLZ,SBRX,SBRY,SBRZ,HALX,HALY,HALZ,HARX,HARY,HARZ\n");
     let mut labels = String::from("instance,lefthand,righthand,trunk\n");
     let mut objects = String::from("instance,lefthand,righthand\n");
     let mut frame = 0usize;
@@ -70,7 +71,8 @@ fn write_episode(root: &Path, name: &str, reaches: usize, seed: u64) {
             for v in &mut hand {
                 *v += 4.0 * rng.next();
             }
-            let row: Vec<String> = [p, sbl, sbr, hand, har].iter().flat_map(|q| q.iter().map(|&c| format!("{c:.2}"))).collect();
+            let row: Vec<String> =
+                [p, sbl, sbr, hand, har].iter().flat_map(|q| q.iter().map(|&c| format!("{c:.2}"))).collect();
             poses += &format!("{frame},{:.3},{}\n", frame as f64 / 25.0, row.join(","));
             labels += &format!("{frame},{label},CarryingWhileLocomoting,StandingStill\n");
             objects += &format!("{frame},{o},\n");
@@ -131,7 +133,8 @@ fn figures_of_a_clustered_data_set() {
     let data = tum::read_dataset(tmp.path()).unwrap();
     let reaching = tum::filter_action(data.segments, "Reaching").unwrap();
     assert_eq!(reaching.len(), 40);
-    let c = howmodels_core::cluster::cluster_traj(&reaching, &ClusterParams::default(), &Preprocess::default()).unwrap();
+    let c =
+        howmodels_core::cluster::cluster_traj(&reaching, &ClusterParams::default(), &Preprocess::default()).unwrap();
     let n = c.model.n_clusters;
     assert!(n >= 2, "straight and arched reaches should split: {n} cluster(s), {:?}", c.warnings);
     let assign: BTreeMap<String, usize> = c.assignments.iter().map(|a| (a.id.clone(), a.cluster)).collect();
@@ -175,7 +178,8 @@ fn figures_of_the_model_alone_and_classified_members() {
     dataset(tmp.path());
     let data = tum::read_dataset(tmp.path()).unwrap();
     let reaching = tum::filter_action(data.segments, "Reaching").unwrap();
-    let c = howmodels_core::cluster::cluster_traj(&reaching, &ClusterParams::default(), &Preprocess::default()).unwrap();
+    let c =
+        howmodels_core::cluster::cluster_traj(&reaching, &ClusterParams::default(), &Preprocess::default()).unwrap();
 
     // No input: no trajectory figures, fir branches are centroids only.
     let out = tmp.path().join("alone");
@@ -206,7 +210,15 @@ fn cli_clusters_a_tum_directory_and_plots_it() {
     dataset(&data);
     let model = tmp_path.join("model.json");
     let csv = tmp_path.join("a.csv");
-    let o = Command::new(exe()).arg("cluster").arg(&data).arg("--out").arg(&model).arg("--assignments").arg(&csv).output().unwrap();
+    let o = Command::new(exe())
+        .arg("cluster")
+        .arg(&data)
+        .arg("--out")
+        .arg(&model)
+        .arg("--assignments")
+        .arg(&csv)
+        .output()
+        .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = text.lines();
@@ -238,7 +250,17 @@ fn cli_clusters_a_tum_directory_and_plots_it() {
     }
     // A bad assignments file: the error names file and line, exit code 2.
     std::fs::write(&csv, "id,cluster,outlier\n0-0/lefthand/0,99,false\n").unwrap();
-    let o = Command::new(exe()).arg("plot").arg(&model).arg("--out").arg(&out).arg("--input").arg(&data).arg("--assignments").arg(&csv).output().unwrap();
+    let o = Command::new(exe())
+        .arg("plot")
+        .arg(&model)
+        .arg("--out")
+        .arg(&out)
+        .arg("--input")
+        .arg(&data)
+        .arg("--assignments")
+        .arg(&csv)
+        .output()
+        .unwrap();
     assert_eq!(o.status.code(), Some(2));
     let e = String::from_utf8_lossy(&o.stderr);
     assert!(e.contains("a.csv:2:") && e.contains("99 is not a cluster"), "{e}");
@@ -265,14 +287,29 @@ fn a_one_leaf_model_and_a_segments_file() {
     howmodels_io::segments::write_segments(&seg_file, &few).unwrap();
     let model = tmp.path().join("m.json");
     let csv = tmp.path().join("a.csv");
-    let o = Command::new(exe()).arg("cluster").arg(&seg_file).arg("--out").arg(&model).arg("--assignments").arg(&csv).output().unwrap();
+    let o = Command::new(exe())
+        .arg("cluster")
+        .arg(&seg_file)
+        .arg("--out")
+        .arg(&model)
+        .arg("--assignments")
+        .arg(&csv)
+        .output()
+        .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let text = std::fs::read_to_string(&csv).unwrap();
     assert_eq!(text.lines().next(), Some("id,cluster,outlier"));
     assert_eq!(text.lines().nth(1), Some("0-0/lefthand/0,1,false"));
     let figs = tmp.path().join("figs");
     let o = Command::new(exe())
-        .args(["plot".as_ref(), model.as_os_str(), "--out".as_ref(), figs.as_os_str(), "--input".as_ref(), seg_file.as_os_str()])
+        .args([
+            "plot".as_ref(),
+            model.as_os_str(),
+            "--out".as_ref(),
+            figs.as_os_str(),
+            "--input".as_ref(),
+            seg_file.as_os_str(),
+        ])
         .arg("--assignments")
         .arg(&csv)
         .output()

@@ -5,8 +5,8 @@ use std::collections::{BTreeMap, HashMap};
 
 use howmodels_core::cluster::cluster_traj;
 use howmodels_core::eval::adjusted_rand_index;
-use howmodels_synth::{generate, write, Dataset, HandLabel, SynthParams, JOINTS};
 use howmodels_core::{ClusterParams, Preprocess};
+use howmodels_synth::{generate, write, Dataset, HandLabel, SynthParams, JOINTS};
 
 fn cluster_report(ds: &Dataset, action: HandLabel) -> (f64, String) {
     let segs = ds.segments(action);
@@ -70,7 +70,8 @@ fn same_seed_gives_byte_identical_files_and_another_seed_does_not() {
     howmodels_synth::write_dataset(a.path(), &p).unwrap();
     howmodels_synth::write_dataset(b.path(), &p).unwrap();
     howmodels_synth::write_dataset(c.path(), &SynthParams { seed: 8, ..p.clone() }).unwrap();
-    for f in ["0-0/poses.csv", "0-1/labels.csv", "1-1/objects.csv", "ground_truth.csv", "glitches.csv", "subjects.csv"] {
+    for f in ["0-0/poses.csv", "0-1/labels.csv", "1-1/objects.csv", "ground_truth.csv", "glitches.csv", "subjects.csv"]
+    {
         assert_eq!(read(&a.path().join(f)), read(&b.path().join(f)), "{f} differs between two runs with one seed");
     }
     assert_ne!(read(&a.path().join("0-0/poses.csv")), read(&c.path().join("0-0/poses.csv")));
@@ -116,7 +117,14 @@ fn files_have_the_tum_layout() {
         // Millimetres, world frame, z up: the head (KO) is above the pelvis (BEC), which is
         // above the knees (USL); the ball of the foot (FBL) is near the floor.
         let z = |j: usize| f[2 + 3 * j + 2].parse::<f64>().unwrap();
-        assert!(z(8) > 1000.0 && z(8) < 1900.0 && z(8) > z(0) + 250.0 && z(0) > z(11) && z(13) < 150.0, "line {}: KO z {} BEC z {} FBL z {}", i + 2, z(8), z(0), z(13));
+        assert!(
+            z(8) > 1000.0 && z(8) < 1900.0 && z(8) > z(0) + 250.0 && z(0) > z(11) && z(13) < 150.0,
+            "line {}: KO z {} BEC z {} FBL z {}",
+            i + 2,
+            z(8),
+            z(0),
+            z(13)
+        );
         n += 1;
     }
     assert!(n > 25 * 30, "an episode lasts more than 30 s, got {n} frames");
@@ -167,7 +175,12 @@ fn label_runs_match_ground_truth_and_objects() {
         assert_eq!(f.len(), 7, "{line}");
         let valid = HandLabel::ALL.iter().any(|l| l.as_str() == f[2]);
         assert!(valid, "unknown label in {line}");
-        by_episode.entry(f[0].into()).or_default().push((f[1].into(), f[2].into(), f[3].parse().unwrap(), f[4].parse().unwrap()));
+        by_episode.entry(f[0].into()).or_default().push((
+            f[1].into(),
+            f[2].into(),
+            f[3].parse().unwrap(),
+            f[4].parse().unwrap(),
+        ));
         objects_by_row.insert((f[0].into(), f[1].into(), f[3].parse().unwrap()), f[5].into());
     }
     for e in &ds.episodes {
@@ -176,15 +189,20 @@ fn label_runs_match_ground_truth_and_objects() {
         want.sort();
         assert_eq!(runs(&labels), want, "episode {}", e.name);
         // Trunk labels on every frame, both kinds present.
-        let trunks: std::collections::HashSet<&str> = labels.lines().skip(1).map(|l| l.rsplit(',').next().unwrap()).collect();
+        let trunks: std::collections::HashSet<&str> =
+            labels.lines().skip(1).map(|l| l.rsplit(',').next().unwrap()).collect();
         assert_eq!(trunks, ["StandingStill", "HumanWalkingProcess"].into_iter().collect());
         // objects.csv: the ground-truth object in every labelled frame, except Reaching may be empty.
-        let objs: Vec<Vec<String>> = read(&dir.path().join(&e.name).join("objects.csv")).lines().skip(1).map(|l| l.split(',').map(String::from).collect()).collect();
+        let objs: Vec<Vec<String>> = read(&dir.path().join(&e.name).join("objects.csv"))
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').map(String::from).collect())
+            .collect();
         for (hand, action, start, end) in runs(&labels) {
             let col = if hand == "lefthand" { 1 } else { 2 };
             let truth = &objects_by_row[&(e.name.clone(), hand.clone(), start)];
             let seen: std::collections::HashSet<&str> = objs[start..=end].iter().map(|r| r[col].as_str()).collect();
-            if action == "Reaching" && seen == ["" ].into_iter().collect() {
+            if action == "Reaching" && seen == [""].into_iter().collect() {
                 empty_reach += 1;
                 // The next run of this hand is TakingSomething of the same object.
                 let next = runs(&labels).into_iter().filter(|r| r.0 == hand && r.2 > end).min_by_key(|r| r.2).unwrap();

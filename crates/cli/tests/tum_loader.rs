@@ -12,15 +12,34 @@ const FIRST: i64 = 100;
 /// Left hand: Reaching 100-104 (no object: takes the next one's), TakingSomeThing 105-108
 /// (objects Cup, Cup, Plate, Cup), Reaching 109-111 (3 frames: skipped).
 const LEFT: [&str; N] = [
-    "Reaching", "Reaching", "Reaching", "Reaching", "Reaching", "TakingSomeThing", "TakingSomeThing", "TakingSomeThing",
-    "TakingSomeThing", "reaching", "reaching", "reaching",
+    "Reaching",
+    "Reaching",
+    "Reaching",
+    "Reaching",
+    "Reaching",
+    "TakingSomeThing",
+    "TakingSomeThing",
+    "TakingSomeThing",
+    "TakingSomeThing",
+    "reaching",
+    "reaching",
+    "reaching",
 ];
 const LEFT_OBJ: [&str; N] = ["", "", "", "", "", "Cup", "Cup", "Plate", "Cup", "", "", ""];
 /// Right hand: LoweringAnObject 100-101 (skipped), ReleasingGraspOfSomething 102-105 (Plate, Spoon,
 /// Spoon, Plate: a tie, the first seen wins), Reaching 106-111 (Bowl on two frames).
 const RIGHT: [&str; N] = [
-    "LoweringAnObject", "LoweringAnObject", "ReleasingGraspOfSomething", "ReleasingGraspOfSomething",
-    "ReleasingGraspOfSomething", "ReleasingGraspOfSomething", "Reaching", "Reaching", "Reaching", "Reaching", "Reaching",
+    "LoweringAnObject",
+    "LoweringAnObject",
+    "ReleasingGraspOfSomething",
+    "ReleasingGraspOfSomething",
+    "ReleasingGraspOfSomething",
+    "ReleasingGraspOfSomething",
+    "Reaching",
+    "Reaching",
+    "Reaching",
+    "Reaching",
+    "Reaching",
     "Reaching",
 ];
 const RIGHT_OBJ: [&str; N] = ["Plate", "Plate", "Plate", "Spoon", "Spoon", "Plate", "", "", "Bowl", "Bowl", "", ""];
@@ -309,7 +328,10 @@ fn labels_header_without_trunk() {
 #[test]
 fn labels_file_shorter_than_poses() {
     let text: String = labels_text().lines().take(N).map(|l| format!("{l}\n")).collect(); // header + 11 rows
-    assert_has(&error_with("labels.csv", &text), &["labels.csv:13:", "ends after 11 rows", "poses.csv has 12", "instance 111"]);
+    assert_has(
+        &error_with("labels.csv", &text),
+        &["labels.csv:13:", "ends after 11 rows", "poses.csv has 12", "instance 111"],
+    );
 }
 
 #[test]

@@ -72,7 +72,9 @@ fn d_tau(c: &mut Criterion) {
     }
     // Reference: the same loads and dot products, a square root, nothing else, compiled for the
     // same vector unit as the kernel (AVX2 when the CPU has it).
-    g.bench_function("reference dot+sqrt", |b| b.iter(|| pairs.iter().map(|&(i, j)| reference(set.view(i), set.view(j))).sum::<f32>()));
+    g.bench_function("reference dot+sqrt", |b| {
+        b.iter(|| pairs.iter().map(|&(i, j)| reference(set.view(i), set.view(j))).sum::<f32>())
+    });
     g.finish();
 }
 
@@ -94,7 +96,11 @@ fn split(c: &mut Criterion) {
     let members: Vec<usize> = (0..set.len()).collect();
     let mut g = c.benchmark_group("two_means");
     g.sample_size(10);
-    g.bench_function("10000", |b| b.iter(|| two_means(&set, &members, &[10, 20, 25, 30, 40], &TwoMeansParams::new(Metric::Angle, 0.1, 50).unwrap(), 1)));
+    g.bench_function("10000", |b| {
+        b.iter(|| {
+            two_means(&set, &members, &[10, 20, 25, 30, 40], &TwoMeansParams::new(Metric::Angle, 0.1, 50).unwrap(), 1)
+        })
+    });
     g.finish();
 }
 

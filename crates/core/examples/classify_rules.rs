@@ -39,7 +39,11 @@ fn main() {
         let right = |cluster: usize, l: Family| family.get(&cluster) == Some(&l);
         let outliers: Vec<bool> =
             c.assignments.iter().zip(&labels).filter(|(a, _)| a.outlier).map(|(a, l)| right(a.cluster, *l)).collect();
-        let seen_right = unseen.iter().zip(&unseen_labels).filter(|(s, l)| right(c.model.classify(s).expect("classifies"), **l)).count();
+        let seen_right = unseen
+            .iter()
+            .zip(&unseen_labels)
+            .filter(|(s, l)| right(c.model.classify(s).expect("classifies"), **l))
+            .count();
         let got: Vec<usize> = c.assignments.iter().map(|a| a.cluster).collect();
         println!(
             "{rule:?}: n = {}, {} clusters, ARI {:.4}; removed outliers in their family's cluster {}/{}; unseen {}/{}",

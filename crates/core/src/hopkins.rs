@@ -25,8 +25,8 @@ use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use crate::seed::mix;
 use crate::error::{Error, Result};
+use crate::seed::mix;
 use crate::trajectory::StepSet;
 
 /// Where the reference points R are drawn from.
@@ -146,14 +146,12 @@ pub fn hopkins_components(set: &StepSet, members: &[usize], params: &HopkinsPara
     (0..set.components())
         .into_par_iter()
         .map(|k| {
-            let data: Vec<f64> =
-                chosen.iter().flat_map(|&i| set.step(i, k)).map(f64::from).collect();
+            let data: Vec<f64> = chosen.iter().flat_map(|&i| set.step(i, k)).map(f64::from).collect();
             let mut rng = ChaCha8Rng::seed_from_u64(mix(seed, k as u64));
             with_knn(&data, 3, true, |knn| index_with(knn, &data, 3, params, &mut rng))
         })
         .collect()
 }
-
 
 /// Mean distance from a query to its k nearest points of X, skipping the point `skip`.
 trait Knn {
@@ -188,7 +186,11 @@ struct Tree<A: kiddo::float::kdtree::Axis, const K: usize> {
 
 impl<A, const K: usize> Knn for Tree<A, K>
 where
-    A: kiddo::float::kdtree::Axis + kiddo::float_leaf_slice::leaf_slice::LeafSliceFloat<u64> + kiddo::float_leaf_slice::leaf_slice::LeafSliceFloatChunk<u64, K> + Into<f64> + FromF64,
+    A: kiddo::float::kdtree::Axis
+        + kiddo::float_leaf_slice::leaf_slice::LeafSliceFloat<u64>
+        + kiddo::float_leaf_slice::leaf_slice::LeafSliceFloatChunk<u64, K>
+        + Into<f64>
+        + FromF64,
 {
     fn mean_knn(&self, q: &[f64], k: usize, skip: Option<usize>) -> f64 {
         let mut qa = [A::zero(); K];
@@ -199,7 +201,12 @@ where
         // Unsorted (a binary heap inside kiddo: O(log k) per candidate, where the sorted
         // collection shifts a vector); sorted here afterwards, so the sum is taken in ascending
         // order, whatever order kiddo returns them in.
-        let found = self.tree.nearest_n_within::<SquaredEuclidean>(&qa, A::infinity(), NonZero::new(want).expect("k >= 1"), false);
+        let found = self.tree.nearest_n_within::<SquaredEuclidean>(
+            &qa,
+            A::infinity(),
+            NonZero::new(want).expect("k >= 1"),
+            false,
+        );
         let mut d: Vec<(f64, u64)> = found.into_iter().map(|nn| (nn.distance.into().max(0.0), nn.item)).collect();
         d.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
         let mut sum = 0.0;
@@ -293,9 +300,16 @@ fn index_with(knn: &dyn Knn, data: &[f64], dim: usize, params: &HopkinsParams, r
 
 /// Draws reference points uniformly inside the hull (or box) of the data.
 enum RefSampler {
-    Box { lo: Vec<f64>, hi: Vec<f64> },
+    Box {
+        lo: Vec<f64>,
+        hi: Vec<f64>,
+    },
     /// Simplices as `dim + 1` vertices each (flat), with cumulative volumes.
-    Simplices { dim: usize, vertices: Vec<f64>, cumulative: Vec<f64> },
+    Simplices {
+        dim: usize,
+        vertices: Vec<f64>,
+        cumulative: Vec<f64>,
+    },
 }
 
 impl RefSampler {

@@ -34,14 +34,14 @@
 //! # Ok::<(), howmodels_core::Error>(())
 //! ```
 
-pub mod error;
-pub mod trajectory;
-pub mod metric;
-pub mod hopkins;
 pub mod cluster;
-pub mod gram;
-pub mod seed;
+pub mod error;
 pub mod eval;
+pub mod gram;
+pub mod hopkins;
+pub mod metric;
+pub mod seed;
+pub mod trajectory;
 
 pub use cluster::{Assignment, ClusterModel, ClusterParams, Node};
 pub use error::{Error, Result};

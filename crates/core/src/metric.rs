@@ -125,7 +125,11 @@ fn dot_term(dot: f32) -> f32 {
 fn fast_length_term(la: f32, lb: f32) -> f32 {
     let hi = la.max(lb);
     let lo = la.min(lb);
-    if hi > 0.0 { 1.0 - lo / hi } else { 0.0 }
+    if hi > 0.0 {
+        1.0 - lo / hi
+    } else {
+        0.0
+    }
 }
 
 /// The sum over the components of eq. 5 / 6's summands, in the widest vector unit the CPU has.
@@ -236,7 +240,8 @@ mod tests {
     #[test]
     fn the_lane_kernel_equals_the_component_sum() {
         use crate::trajectory::StepSet;
-        let a: Vec<[f64; 3]> = (0..19).map(|k| [k as f64, 1.0 - k as f64 * 0.3, if k % 5 == 0 { 0.0 } else { 0.5 }]).collect();
+        let a: Vec<[f64; 3]> =
+            (0..19).map(|k| [k as f64, 1.0 - k as f64 * 0.3, if k % 5 == 0 { 0.0 } else { 0.5 }]).collect();
         let mut b: Vec<[f64; 3]> = (0..19).map(|k| [(k as f64).sin(), (k as f64).cos(), 0.2]).collect();
         b[3] = [0.0; 3];
         b[0] = [0.0; 3];
@@ -244,7 +249,9 @@ mod tests {
         s.push(&a);
         s.push(&b);
         for m in [Metric::Angle, Metric::AngleLength] {
-            let slow: f32 = (0..19).map(|k| m.component(s.unit(0, k), s.norm(0, k), s.unit(1, k), s.norm(1, k))).sum::<f32>() / 19.0;
+            let slow: f32 =
+                (0..19).map(|k| m.component(s.unit(0, k), s.norm(0, k), s.unit(1, k), s.norm(1, k))).sum::<f32>()
+                    / 19.0;
             let fast = m.distance(s.view(0), s.view(1));
             assert!((slow - fast).abs() < 5e-5, "{m:?}: {slow} vs {fast}");
             let all: Vec<usize> = (0..19).collect();
@@ -257,10 +264,16 @@ mod tests {
         use crate::trajectory::StepSet;
         let mut s = StepSet::with_components(99);
         for t in 0..20 {
-            let steps: Vec<[f64; 3]> = (0..99).map(|k| {
-                let a = (t * 31 + k * 7) as f64;
-                if (t + k) % 13 == 0 { [0.0; 3] } else { [a.sin(), a.cos() * 0.5, (a * 0.3).sin() * 0.2] }
-            }).collect();
+            let steps: Vec<[f64; 3]> = (0..99)
+                .map(|k| {
+                    let a = (t * 31 + k * 7) as f64;
+                    if (t + k) % 13 == 0 {
+                        [0.0; 3]
+                    } else {
+                        [a.sin(), a.cos() * 0.5, (a * 0.3).sin() * 0.2]
+                    }
+                })
+                .collect();
             s.push(&steps);
         }
         for m in [Metric::Angle, Metric::AngleLength] {

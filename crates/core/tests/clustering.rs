@@ -1,11 +1,10 @@
 //! CLUSTERTRAJ / CLASSIFYTRAJ on synthetic families with known labels.
 
-
-use howmodels_core::eval::families::{families, Family, ALL};
 use howmodels_core::cluster::{cluster_traj, member_mean_distances, ClassifyRule, Sampling};
+use howmodels_core::eval::adjusted_rand_index;
+use howmodels_core::eval::families::{families, Family, ALL};
 use howmodels_core::metric::Metric;
 use howmodels_core::StepSet;
-use howmodels_core::eval::adjusted_rand_index;
 use howmodels_core::{ClusterModel, ClusterParams, Preprocess};
 
 fn ari(fams: &[Family], n: usize, seed: u64) -> (f64, howmodels_core::cluster::Clustering, Vec<Family>) {
@@ -52,7 +51,10 @@ fn smoothing_spline_recovers_the_noisy_families_and_interpolating_does_not() {
         eprintln!("seed {seed}: smoothing ARI {smoothing:.3}, interpolating ARI {interpolating:.3}");
         assert!(Preprocess::default().smoothing_knots.is_some());
         assert!(smoothing >= 0.9, "seed {seed}: smoothing ARI {smoothing}");
-        assert!(interpolating <= 0.7 && interpolating < smoothing - 0.3, "seed {seed}: interpolating ARI {interpolating}, smoothing {smoothing}");
+        assert!(
+            interpolating <= 0.7 && interpolating < smoothing - 0.3,
+            "seed {seed}: interpolating ARI {interpolating}, smoothing {smoothing}"
+        );
     }
 }
 
@@ -154,7 +156,14 @@ fn impossible_sets_give_one_leaf_with_a_warning() {
     let c = cluster_traj(&segs, &ClusterParams::default(), &Preprocess::default()).unwrap();
     assert_eq!(c.model.n_clusters, 1);
     assert!(!c.warnings.is_empty());
-    let same = vec![segs[0].clone(); 5].into_iter().enumerate().map(|(i, mut s)| { s.id = format!("x{i}"); s }).collect::<Vec<_>>();
+    let same = vec![segs[0].clone(); 5]
+        .into_iter()
+        .enumerate()
+        .map(|(i, mut s)| {
+            s.id = format!("x{i}");
+            s
+        })
+        .collect::<Vec<_>>();
     let c = cluster_traj(&same, &ClusterParams::default(), &Preprocess::default()).unwrap();
     assert_eq!(c.model.n_clusters, 1);
     assert!(c.assignments.iter().all(|a| a.cluster == 1));

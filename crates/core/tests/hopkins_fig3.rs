@@ -22,10 +22,12 @@ fn random(seed: u64) -> Vec<f64> {
 fn two_gaussians(seed: u64) -> Vec<f64> {
     let mut r = ChaCha8Rng::seed_from_u64(seed);
     let g = Normal::new(0.0, 0.03).unwrap();
-    (0..N).flat_map(|i| {
-        let c = if i % 2 == 0 { [0.25, 0.25] } else { [0.75, 0.7] };
-        [c[0] + g.sample(&mut r), c[1] + g.sample(&mut r)]
-    }).collect()
+    (0..N)
+        .flat_map(|i| {
+            let c = if i % 2 == 0 { [0.25, 0.25] } else { [0.75, 0.7] };
+            [c[0] + g.sample(&mut r), c[1] + g.sample(&mut r)]
+        })
+        .collect()
 }
 
 fn grid() -> Vec<f64> {

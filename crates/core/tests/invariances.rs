@@ -12,10 +12,12 @@ fn seg(points: Vec<[f64; 3]>, l: [f64; 3], r: [f64; 3]) -> Segment {
 }
 
 fn curve(n: usize) -> Vec<[f64; 3]> {
-    (0..n).map(|i| {
-        let t = i as f64 / (n - 1) as f64;
-        [0.3 * (3.0 * t).sin(), 0.5 * t, 1.0 + 0.2 * t * t]
-    }).collect()
+    (0..n)
+        .map(|i| {
+            let t = i as f64 / (n - 1) as f64;
+            [0.3 * (3.0 * t).sin(), 0.5 * t, 1.0 + 0.2 * t * t]
+        })
+        .collect()
 }
 
 fn steps(p: &Preprocess, s: &Segment) -> StepSet {
@@ -31,7 +33,11 @@ fn dist(m: Metric, a: &StepSet, b: &StepSet) -> f32 {
 fn the_metric_ignores_translation_and_uniform_scale() {
     let p = Preprocess { shoulder_frame: false, ..Preprocess::default() };
     let base = seg(curve(40), [0.0; 3], [0.0; 3]);
-    let moved = seg(curve(40).into_iter().map(|q| [3.0 * q[0] + 5.0, 3.0 * q[1] - 2.0, 3.0 * q[2] + 1.0]).collect(), [0.0; 3], [0.0; 3]);
+    let moved = seg(
+        curve(40).into_iter().map(|q| [3.0 * q[0] + 5.0, 3.0 * q[1] - 2.0, 3.0 * q[2] + 1.0]).collect(),
+        [0.0; 3],
+        [0.0; 3],
+    );
     let (a, b) = (steps(&p, &base), steps(&p, &moved));
     assert!(dist(Metric::Angle, &a, &b) < 1e-3);
     // eq. 6 sees the scale: every step is 3x longer, so the length term is 1 - 1/3 per step.

@@ -43,8 +43,6 @@ pub fn write_assignments(path: &Path, rows: &[Assignment]) -> Result<()> {
     std::fs::write(path, to_csv(rows)).map_err(|e| Error::io(path, e))
 }
 
-
-
 /// Writes `episode,hand,action,start,end,objectActedOn,cluster,outlier` for segments loaded from
 /// a TUM directory; `assignments[i]` belongs to `segments[i]`.
 pub fn write_tum_assignments(path: &Path, segments: &[Segment], assignments: &[Assignment]) -> Result<()> {
@@ -58,8 +56,7 @@ pub fn write_tum_assignments(path: &Path, segments: &[Segment], assignments: &[A
         };
         let obj = s.observables.get("objectActedOn").map_or("", String::as_str);
         let cluster = a.cluster.to_string();
-        w.write_record([ep, hand, s.action.as_str(), &start, &end, obj, &cluster, flag(a.outlier)])
-            .map_err(io)?;
+        w.write_record([ep, hand, s.action.as_str(), &start, &end, obj, &cluster, flag(a.outlier)]).map_err(io)?;
     }
     w.flush().map_err(|e| Error::io(path, e))
 }
@@ -103,15 +100,21 @@ pub fn read_assignments(path: &Path, n_clusters: usize) -> Result<BTreeMap<Strin
         let id = match key {
             Key::Id(i) => rec[i].to_string(),
             Key::Tum(e, h, s) => {
-                let start: i64 =
-                    rec[s].parse().map_err(|_| Error::parse(&file, line, format!("column start: `{}` is not an integer", &rec[s])))?;
+                let start: i64 = rec[s]
+                    .parse()
+                    .map_err(|_| Error::parse(&file, line, format!("column start: `{}` is not an integer", &rec[s])))?;
                 segment_id(&rec[e], &rec[h], start)
             }
         };
         let c = &rec[cluster_col];
-        let cluster: usize = c.parse().map_err(|_| Error::parse(&file, line, format!("column cluster: `{c}` is not a cluster id")))?;
+        let cluster: usize =
+            c.parse().map_err(|_| Error::parse(&file, line, format!("column cluster: `{c}` is not a cluster id")))?;
         if cluster == 0 || cluster > n_clusters {
-            return Err(Error::parse(&file, line, format!("column cluster: {cluster} is not a cluster of the model (1..={n_clusters})")));
+            return Err(Error::parse(
+                &file,
+                line,
+                format!("column cluster: {cluster} is not a cluster of the model (1..={n_clusters})"),
+            ));
         }
         if out.insert(id.clone(), cluster).is_some() {
             return Err(Error::parse(&file, line, format!("segment `{id}` appears twice")));

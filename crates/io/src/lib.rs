@@ -79,7 +79,6 @@ impl<'a> LineCursor<'a> {
         LineCursor { text, at: 0, line: 1 }
     }
 
-
     /// The line of the record whose position is `byte` (the blank lines the reader skipped
     /// before it, if the position includes them, are passed over).
     pub(crate) fn line_of(&mut self, byte: usize) -> usize {

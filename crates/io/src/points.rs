@@ -20,7 +20,8 @@ pub fn read_points(path: &Path) -> Result<(Vec<f64>, usize)> {
 
 /// [`read_points`] on text; `file` names it in errors.
 pub fn parse_points(text: &str, file: &str) -> Result<(Vec<f64>, usize)> {
-    let mut rdr = csv::ReaderBuilder::new().has_headers(false).flexible(true).trim(csv::Trim::All).from_reader(text.as_bytes());
+    let mut rdr =
+        csv::ReaderBuilder::new().has_headers(false).flexible(true).trim(csv::Trim::All).from_reader(text.as_bytes());
     let mut values = Vec::new();
     let mut dim = 0usize;
     let mut rows = 0usize;
@@ -41,7 +42,8 @@ pub fn parse_points(text: &str, file: &str) -> Result<(Vec<f64>, usize)> {
             Ok(r) => r,
             Err(_) if rows == 0 && dim == 0 && values.is_empty() && line == 1 => continue, // header
             Err(_) => {
-                let (col, bad) = rec.iter().enumerate().find(|(_, f)| f.parse::<f64>().is_err()).expect("one field fails");
+                let (col, bad) =
+                    rec.iter().enumerate().find(|(_, f)| f.parse::<f64>().is_err()).expect("one field fails");
                 return Err(Error::parse(file, line, format!("column {}: `{bad}` is not a number", col + 1)));
             }
         };

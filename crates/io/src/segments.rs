@@ -58,7 +58,12 @@ pub fn parse_segments(text: &str, file: &str) -> Result<Vec<Segment>> {
 
 /// The reader behind [`for_each_chunk`] and [`parse_segments`]: lines in chunks, parsed in
 /// parallel, checked in order (UTF-8, a leading byte-order mark dropped, unique ids).
-fn read_chunks(mut r: impl BufRead, file: &str, chunk_lines: usize, mut f: impl FnMut(Vec<Segment>) -> Result<()>) -> Result<usize> {
+fn read_chunks(
+    mut r: impl BufRead,
+    file: &str,
+    chunk_lines: usize,
+    mut f: impl FnMut(Vec<Segment>) -> Result<()>,
+) -> Result<usize> {
     let mut seen = HashSet::new();
     let (mut line_no, mut offset, mut total) = (0usize, 0usize, 0usize);
     loop {
@@ -70,10 +75,12 @@ fn read_chunks(mut r: impl BufRead, file: &str, chunk_lines: usize, mut f: impl 
                 break;
             }
             line_no += 1;
-            let text = String::from_utf8(buf)
-                .map_err(|e| Error::parse(file, line_no, format!("invalid UTF-8 at byte {}", offset + e.utf8_error().valid_up_to())))?;
+            let text = String::from_utf8(buf).map_err(|e| {
+                Error::parse(file, line_no, format!("invalid UTF-8 at byte {}", offset + e.utf8_error().valid_up_to()))
+            })?;
             offset += got;
-            let text = if line_no == 1 { text.strip_prefix('\u{feff}').map(str::to_string).unwrap_or(text) } else { text };
+            let text =
+                if line_no == 1 { text.strip_prefix('\u{feff}').map(str::to_string).unwrap_or(text) } else { text };
             lines.push((line_no, text));
         }
         if lines.is_empty() {

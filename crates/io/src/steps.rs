@@ -55,7 +55,11 @@ fn read_header(r: &mut impl Read) -> std::result::Result<Header, String> {
     let h = String::from_utf8(h).map_err(|_| "the header is not text".to_string())?;
     let value = |key: &str| -> std::result::Result<&str, String> {
         let at = h.find(&format!("'{key}'")).ok_or_else(|| format!("the header has no '{key}'"))?;
-        let rest = h[at + key.len() + 2..].trim_start().strip_prefix(':').ok_or_else(|| format!("'{key}' has no value"))?.trim_start();
+        let rest = h[at + key.len() + 2..]
+            .trim_start()
+            .strip_prefix(':')
+            .ok_or_else(|| format!("'{key}' has no value"))?
+            .trim_start();
         let end = if rest.starts_with('(') { rest.find(')').map(|e| e + 1) } else { rest.find([',', '}']) };
         Ok(rest[..end.ok_or_else(|| format!("'{key}' has no end"))?].trim())
     };
@@ -81,7 +85,11 @@ fn write_header(w: &mut impl Write, h: &Header) -> std::io::Result<()> {
         1 => format!("({},)", h.shape[0]),
         _ => format!("({})", h.shape.iter().map(u64::to_string).collect::<Vec<_>>().join(", ")),
     };
-    let mut dict = format!("{{'descr': '{}', 'fortran_order': {}, 'shape': {shape}, }}", h.descr, if h.fortran_order { "True" } else { "False" });
+    let mut dict = format!(
+        "{{'descr': '{}', 'fortran_order': {}, 'shape': {shape}, }}",
+        h.descr,
+        if h.fortran_order { "True" } else { "False" }
+    );
     while (10 + dict.len() + 1) % 64 != 0 {
         dict.push(' ');
     }
@@ -117,12 +125,16 @@ pub fn for_each_row(path: &Path, mut f: impl FnMut(&[Point]) -> Result<()>) -> R
         return Err(bad("Fortran order: write the array in C order (numpy's default)".into()));
     }
     if rows == 0 || width == 0 || width % 3 != 0 || width / 3 > MAX_COMPONENTS {
-        return Err(bad(format!("shape ({rows}, {width}): expected at least one row of 3 x c values, c in 1..={MAX_COMPONENTS}")));
+        return Err(bad(format!(
+            "shape ({rows}, {width}): expected at least one row of 3 x c values, c in 1..={MAX_COMPONENTS}"
+        )));
     }
     let size = match h.descr.as_str() {
         "<f8" => 8,
         "<f4" => 4,
-        other => return Err(bad(format!("dtype '{other}': expected little-endian float32 or float64 ('<f4' or '<f8')"))),
+        other => {
+            return Err(bad(format!("dtype '{other}': expected little-endian float32 or float64 ('<f4' or '<f8')")))
+        }
     };
     let mut bytes = vec![0u8; width * size];
     let mut row = vec![[0.0f64; 3]; width / 3];
@@ -130,7 +142,11 @@ pub fn for_each_row(path: &Path, mut f: impl FnMut(&[Point]) -> Result<()>) -> R
         r.read_exact(&mut bytes).map_err(|_| bad(format!("row {i}: the file ends early ({rows} rows announced)")))?;
         for j in 0..width {
             let b = &bytes[j * size..(j + 1) * size];
-            let v = if size == 8 { f64::from_le_bytes(b.try_into().expect("8 bytes")) } else { f64::from(f32::from_le_bytes(b.try_into().expect("4 bytes"))) };
+            let v = if size == 8 {
+                f64::from_le_bytes(b.try_into().expect("8 bytes"))
+            } else {
+                f64::from(f32::from_le_bytes(b.try_into().expect("4 bytes")))
+            };
             if !v.is_finite() {
                 return Err(bad(format!("row {i}, column {j}: value {v} is not finite")));
             }
@@ -147,7 +163,11 @@ pub fn write_npy(path: &Path, rows: &[Vec<Point>]) -> Result<()> {
     let io = |e: std::io::Error| Error::io(path, e);
     let width = rows.first().map_or(0, |r| 3 * r.len());
     let mut w = std::io::BufWriter::new(std::fs::File::create(path).map_err(io)?);
-    write_header(&mut w, &Header { descr: "<f4".into(), fortran_order: false, shape: vec![rows.len() as u64, width as u64] }).map_err(io)?;
+    write_header(
+        &mut w,
+        &Header { descr: "<f4".into(), fortran_order: false, shape: vec![rows.len() as u64, width as u64] },
+    )
+    .map_err(io)?;
     for r in rows {
         for d in r {
             for v in d {

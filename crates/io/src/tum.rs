@@ -162,7 +162,10 @@ pub fn read_dataset(root: &Path) -> Result<TumData> {
 /// is not a hand label is an error.
 pub fn filter_action(segments: Vec<Segment>, action: &str) -> Result<Vec<Segment>> {
     let Some(canon) = canonical_label(action) else {
-        return Err(Error::param("action", format!("`{action}` is not a hand label; known: {}", HAND_LABELS.join(", "))));
+        return Err(Error::param(
+            "action",
+            format!("`{action}` is not a hand label; known: {}", HAND_LABELS.join(", ")),
+        ));
     };
     Ok(segments.into_iter().filter(|s| s.action == canon).collect())
 }
@@ -222,8 +225,11 @@ impl Table {
     /// Parses the text of the CSV file `file` (its name, for errors).
     fn parse(text: &str, file: String) -> Result<Table> {
         let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-        let mut rdr =
-            csv::ReaderBuilder::new().has_headers(false).flexible(true).trim(csv::Trim::All).from_reader(text.as_bytes());
+        let mut rdr = csv::ReaderBuilder::new()
+            .has_headers(false)
+            .flexible(true)
+            .trim(csv::Trim::All)
+            .from_reader(text.as_bytes());
         let mut header: Option<(usize, Vec<String>)> = None;
         let mut rows = Vec::new();
         let mut rec = csv::StringRecord::new();
@@ -245,7 +251,11 @@ impl Table {
                 None => header = Some((line, fields)),
                 Some((_, h)) => {
                     if fields.len() != h.len() {
-                        return Err(Error::parse(&file, line, format!("{} fields, the header has {}", fields.len(), h.len())));
+                        return Err(Error::parse(
+                            &file,
+                            line,
+                            format!("{} fields, the header has {}", fields.len(), h.len()),
+                        ));
                     }
                     rows.push((line, fields));
                 }
@@ -258,7 +268,11 @@ impl Table {
         // take quadratic time.
         let mut seen = std::collections::HashSet::with_capacity(header.len());
         if let Some((i, dup)) = header.iter().enumerate().find(|(_, h)| !seen.insert(h.as_str())) {
-            return Err(Error::parse(&file, header_line, format!("header: column `{dup}` appears twice (column {})", i + 1)));
+            return Err(Error::parse(
+                &file,
+                header_line,
+                format!("header: column `{dup}` appears twice (column {})", i + 1),
+            ));
         }
         if rows.is_empty() {
             return Err(Error::parse(&file, header_line + 1, "no data rows after the header"));
@@ -280,7 +294,8 @@ impl Table {
         if v.is_empty() {
             return Err(Error::parse(&self.file, line, format!("column {name}: missing value")));
         }
-        let x: f64 = v.parse().map_err(|_| Error::parse(&self.file, line, format!("column {name}: `{v}` is not a number")))?;
+        let x: f64 =
+            v.parse().map_err(|_| Error::parse(&self.file, line, format!("column {name}: `{v}` is not a number")))?;
         if !x.is_finite() {
             return Err(Error::parse(&self.file, line, format!("column {name}: `{v}` is not finite")));
         }
@@ -302,7 +317,11 @@ impl Table {
                 .map_err(|_| Error::parse(&self.file, *line, format!("column instance: `{v}` is not an integer")))?;
             if let Some(&p) = out.last() {
                 if i == p {
-                    return Err(Error::parse(&self.file, *line, format!("instance {i} is duplicated (also on line {prev_line})")));
+                    return Err(Error::parse(
+                        &self.file,
+                        *line,
+                        format!("instance {i} is duplicated (also on line {prev_line})"),
+                    ));
                 }
                 if i < p {
                     return Err(Error::parse(
@@ -320,13 +339,18 @@ impl Table {
 
     /// Checks that this table's instances are `reference`'s, row by row.
     fn check_join(&self, mine: &[i64], reference: &Table, theirs: &[i64]) -> Result<()> {
-        let rfile = Path::new(&reference.file).file_name().map_or(reference.file.clone(), |f| f.to_string_lossy().into_owned());
+        let rfile =
+            Path::new(&reference.file).file_name().map_or(reference.file.clone(), |f| f.to_string_lossy().into_owned());
         for (k, (a, b)) in mine.iter().zip(theirs).enumerate() {
             if a != b {
                 return Err(Error::parse(
                     &self.file,
                     self.rows[k].0,
-                    format!("instance {a} does not join: row {} of {rfile} (line {}) has instance {b}", k + 1, reference.rows[k].0),
+                    format!(
+                        "instance {a} does not join: row {} of {rfile} (line {}) has instance {b}",
+                        k + 1,
+                        reference.rows[k].0
+                    ),
                 ));
             }
         }
@@ -412,7 +436,11 @@ pub fn parse_episode(name: &str, dir: &Path, text: EpisodeText<'_>) -> Result<Ep
         let t = poses.number(*line, row, tc)?;
         if let Some(&p) = times.last() {
             if t <= p {
-                return Err(Error::parse(&poses.file, *line, format!("column time: {t} is not after the previous frame's {p}")));
+                return Err(Error::parse(
+                    &poses.file,
+                    *line,
+                    format!("column time: {t} is not after the previous frame's {p}"),
+                ));
             }
         }
         times.push(t);
@@ -473,7 +501,11 @@ pub fn parse_episode(name: &str, dir: &Path, text: EpisodeText<'_>) -> Result<Ep
         for h in Hand::BOTH {
             let v = &row[oc[h.index()]];
             if v.chars().any(|c| c.is_whitespace()) {
-                return Err(Error::parse(&objects.file, *line, format!("column {}: `{v}` is not a class local name", h.column())));
+                return Err(Error::parse(
+                    &objects.file,
+                    *line,
+                    format!("column {}: `{v}` is not a class local name", h.column()),
+                ));
             }
             objs[h.index()].push((!v.is_empty()).then(|| v.clone()));
         }
@@ -536,8 +568,12 @@ pub fn segments_of(ep: &Episode) -> (Vec<Segment>, Vec<SegmentSource>) {
         let rs: Vec<(usize, usize)> = runs(labels).into_iter().filter(|&(a, _)| !labels[a].is_empty()).collect();
         let objects: Vec<Option<String>> = rs.iter().map(|&(a, b)| main_object(&objs[a..=b])).collect();
         for (k, &(a, b)) in rs.iter().enumerate() {
-            let source =
-                SegmentSource { episode: ep.name.clone(), hand: hand.column().to_string(), start: ep.instances[a], end: ep.instances[b] };
+            let source = SegmentSource {
+                episode: ep.name.clone(),
+                hand: hand.column().to_string(),
+                start: ep.instances[a],
+                end: ep.instances[b],
+            };
             if b + 1 - a < MIN_POINTS {
                 skipped.push(source);
                 continue;

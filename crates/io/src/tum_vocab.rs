@@ -160,11 +160,34 @@ mod tests {
     #[test]
     fn joint_indices_name_their_joints() {
         let idx = [
-            ("BEC", j::BEC), ("ULW", j::ULW), ("OLW", j::OLW), ("UBW", j::UBW), ("OBW", j::OBW), ("UHW", j::UHW),
-            ("BRK", j::BRK), ("OHW", j::OHW), ("KO", j::KO), ("SEH", j::SEH), ("OSL", j::OSL), ("USL", j::USL),
-            ("FUL", j::FUL), ("FBL", j::FBL), ("OSR", j::OSR), ("USR", j::USR), ("FUR", j::FUR), ("FBR", j::FBR),
-            ("SBL", j::SBL), ("OAL", j::OAL), ("UAL", j::UAL), ("HAL", j::HAL), ("FIL", j::FIL), ("SBR", j::SBR),
-            ("OAR", j::OAR), ("UAR", j::UAR), ("HAR", j::HAR), ("FIR", j::FIR),
+            ("BEC", j::BEC),
+            ("ULW", j::ULW),
+            ("OLW", j::OLW),
+            ("UBW", j::UBW),
+            ("OBW", j::OBW),
+            ("UHW", j::UHW),
+            ("BRK", j::BRK),
+            ("OHW", j::OHW),
+            ("KO", j::KO),
+            ("SEH", j::SEH),
+            ("OSL", j::OSL),
+            ("USL", j::USL),
+            ("FUL", j::FUL),
+            ("FBL", j::FBL),
+            ("OSR", j::OSR),
+            ("USR", j::USR),
+            ("FUR", j::FUR),
+            ("FBR", j::FBR),
+            ("SBL", j::SBL),
+            ("OAL", j::OAL),
+            ("UAL", j::UAL),
+            ("HAL", j::HAL),
+            ("FIL", j::FIL),
+            ("SBR", j::SBR),
+            ("OAR", j::OAR),
+            ("UAR", j::UAR),
+            ("HAR", j::HAR),
+            ("FIR", j::FIR),
         ];
         assert_eq!(idx.len(), NUM_JOINTS);
         for (name, i) in idx {
@@ -189,6 +212,9 @@ mod tests {
     #[test]
     fn hands_are_named_as_the_files_and_knowrob_name_them() {
         assert_eq!((Hand::Left.column(), Hand::Left.joint(), Hand::Left.body_part()), ("lefthand", "HAL", "LeftHand"));
-        assert_eq!((Hand::Right.column(), Hand::Right.joint(), Hand::Right.body_part()), ("righthand", "HAR", "RightHand"));
+        assert_eq!(
+            (Hand::Right.column(), Hand::Right.joint(), Hand::Right.body_part()),
+            ("righthand", "HAR", "RightHand")
+        );
     }
 }

@@ -28,8 +28,8 @@
 
 use oxigraph::model::{Literal, NamedNode, NamedOrBlankNode, Term, Triple};
 
-use super::owl::trajectory_literal;
 use super::names::{in_ns, local_name, sanitize_local, valid_local, Names};
+use super::owl::trajectory_literal;
 use super::store::Kb;
 use super::vocab::{howmodels, instance, owl, rdf, rdfs, xsd};
 use crate::error::Result;

@@ -112,7 +112,11 @@ impl Error {
         }
         match self {
             Error::Io { .. } => "io",
-            Error::Store { .. } | Error::Name { .. } | Error::Option { .. } | Error::Unsupported { .. } | Error::Closed => "kb",
+            Error::Store { .. }
+            | Error::Name { .. }
+            | Error::Option { .. }
+            | Error::Unsupported { .. }
+            | Error::Closed => "kb",
             Error::Model { .. } | Error::Failed(_) => "model",
             Error::Format(Format::Io { .. }) => "io",
             Error::Format(Format::Parse { .. }) => "parse",

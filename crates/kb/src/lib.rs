@@ -34,23 +34,23 @@
 //! # Ok::<(), howmodels_kb::Error>(())
 //! ```
 
-pub mod error;
-pub mod vocab;
-pub mod owl;
-pub mod names;
-pub mod rdfxml;
-pub mod store;
-pub mod cursor;
 pub mod actions;
-pub mod spec;
+pub mod cursor;
+pub mod error;
 pub mod model;
+pub mod names;
 pub mod options;
+pub mod owl;
 pub mod prediction;
+pub mod rdfxml;
 pub mod remote;
+pub mod spec;
+pub mod store;
+pub mod vocab;
 
-pub use error::{Error, Result};
-pub use model::{ClusterInfo, KbConfig, RuleInfo, TrajectoryChoice, Status};
-pub use spec::{ModelSpec, TrainingSet};
 pub use cursor::{Solutions, Triples};
+pub use error::{Error, Result};
+pub use model::{ClusterInfo, KbConfig, RuleInfo, Status, TrajectoryChoice};
 pub use names::{Arg, Names, Short};
+pub use spec::{ModelSpec, TrainingSet};
 pub use store::{Compaction, Kb, Location, Rows, COMPACT_FLOOR, PERSISTENT};

@@ -29,12 +29,12 @@ use std::sync::Arc;
 use oxigraph::model::{GraphName, GraphNameRef, Literal, NamedNode, NamedOrBlankNode, Quad, Term, Triple};
 
 use super::owl::{cluster_class as cluster_iri, learned_triples};
-use howmodels_core::gram::ActionModel;
 use super::spec::ModelSpec;
 use super::store::{store_err, Changes, Kb};
 use super::vocab::{self, actionmodel as am, howmodels, rdf, xsd};
-use howmodels_core::cluster::{cluster_traj, ClusterModel, ClusterParams, Node};
 use crate::error::{Error, Result};
+use howmodels_core::cluster::{cluster_traj, ClusterModel, ClusterParams, Node};
+use howmodels_core::gram::ActionModel;
 use howmodels_core::gram::{Instance, LearnParams, Spec};
 use howmodels_core::trajectory::{Point, Preprocess, Segment};
 
@@ -225,7 +225,9 @@ impl Kb {
     fn touched(&self, t: &Triple, touched: &mut BTreeSet<NamedNode>) -> Result<()> {
         let s = &t.subject;
         if let NamedOrBlankNode::NamedNode(n) = s {
-            if (t.predicate.as_str() == rdf::TYPE && t.object == Term::from(nn(am::ACTION_MODEL))) || self.is_model(s)? {
+            if (t.predicate.as_str() == rdf::TYPE && t.object == Term::from(nn(am::ACTION_MODEL)))
+                || self.is_model(s)?
+            {
                 touched.insert(n.clone());
             }
         }
@@ -269,7 +271,10 @@ impl Kb {
                 log::warn!("clearing the predictions of {} failed: {e2}", m.as_str());
             }
             let g = self.generation();
-            self.models.lock().unwrap_or_else(|e| e.into_inner()).insert(m.as_str().to_string(), ModelEntry::Failed(e.to_string(), g));
+            self.models
+                .lock()
+                .unwrap_or_else(|e| e.into_inner())
+                .insert(m.as_str().to_string(), ModelEntry::Failed(e.to_string(), g));
         }
         r
     }
@@ -277,7 +282,9 @@ impl Kb {
     fn learn_locked(&self, m: &NamedNode) -> Result<Status> {
         let ms = match self.model_spec(m)? {
             Ok(ms) => ms,
-            Err(missing) => return Err(Error::model(m.as_str(), format!("incomplete spec, missing {}", missing.join(", ")))),
+            Err(missing) => {
+                return Err(Error::model(m.as_str(), format!("incomplete spec, missing {}", missing.join(", "))))
+            }
         };
         let generation = self.generation();
         let (segs, fingerprint) = self.training_data(&ms)?;
@@ -292,7 +299,12 @@ impl Kb {
         let instances: Vec<Instance> = segs
             .iter()
             .zip(&clustering.assignments)
-            .map(|(s, a)| Instance { id: s.id.clone(), values: s.observables.clone(), cluster: a.cluster, outlier: a.outlier })
+            .map(|(s, a)| Instance {
+                id: s.id.clone(),
+                values: s.observables.clone(),
+                cluster: a.cluster,
+                outlier: a.outlier,
+            })
             .collect();
         if instances.is_empty() {
             return Err(Error::model(&ms.spec.name, "no training instances"));
@@ -301,8 +313,16 @@ impl Kb {
         let mut triples = learned_triples(m, &ms.spec, &learned, &clustering.model, cfg.names.knowrob());
         let ms_node: NamedOrBlankNode = m.clone().into();
         let lit = |s: String| -> Term { Literal::new_simple_literal(s).into() };
-        triples.push(Triple::new(ms_node.clone(), nn(howmodels::CLUSTER_MODEL_JSON), lit(howmodels_io::model::cluster_model_to_json(&clustering.model))));
-        triples.push(Triple::new(ms_node.clone(), nn(howmodels::ACTION_MODEL_JSON), lit(howmodels_io::model::action_model_to_json(&learned))));
+        triples.push(Triple::new(
+            ms_node.clone(),
+            nn(howmodels::CLUSTER_MODEL_JSON),
+            lit(howmodels_io::model::cluster_model_to_json(&clustering.model)),
+        ));
+        triples.push(Triple::new(
+            ms_node.clone(),
+            nn(howmodels::ACTION_MODEL_JSON),
+            lit(howmodels_io::model::action_model_to_json(&learned)),
+        ));
         triples.push(Triple::new(ms_node.clone(), nn(howmodels::TRAINING_FINGERPRINT), lit(fingerprint.clone())));
         triples.push(Triple::new(
             ms_node,
@@ -320,7 +340,11 @@ impl Kb {
             parts.push((super::prediction::prediction_graph(&p), answers));
         }
         self.replace_graphs(&parts, &stale)?;
-        let status = Status::Learned { instances: segs.len(), clusters: clustering.model.n_clusters, rules: learned.rules.len() };
+        let status = Status::Learned {
+            instances: segs.len(),
+            clusters: clustering.model.n_clusters,
+            rules: learned.rules.len(),
+        };
         let entry = LearnedModel {
             iri: m.clone(),
             spec: ms.spec,
@@ -330,7 +354,10 @@ impl Kb {
             n_instances: segs.len(),
             checked_generation: AtomicU64::new(generation),
         };
-        self.models.lock().unwrap_or_else(|e| e.into_inner()).insert(m.as_str().to_string(), ModelEntry::Learned(Arc::new(entry)));
+        self.models
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .insert(m.as_str().to_string(), ModelEntry::Learned(Arc::new(entry)));
         Ok(status)
     }
 
@@ -371,7 +398,9 @@ impl Kb {
                         continue; // asserted by someone else: not ours to retract later
                     }
                     tx.insert(d);
-                    tx.insert(Quad::new(t.subject.clone(), t.predicate.clone(), t.object.clone(), gname.clone()).as_ref());
+                    tx.insert(
+                        Quad::new(t.subject.clone(), t.predicate.clone(), t.object.clone(), gname.clone()).as_ref(),
+                    );
                     added += 2;
                 }
             }
@@ -387,13 +416,25 @@ impl Kb {
         }
         let s: NamedOrBlankNode = m.clone().into();
         let text = |p: &str| -> Result<Option<String>> {
-            Ok(self.objects(&s, p)?.into_iter().find_map(|o| if let Term::Literal(l) = o { Some(l.value().to_string()) } else { None }))
+            Ok(self.objects(&s, p)?.into_iter().find_map(|o| {
+                if let Term::Literal(l) = o {
+                    Some(l.value().to_string())
+                } else {
+                    None
+                }
+            }))
         };
-        let (Some(cj), Some(aj), Some(fp)) = (text(howmodels::CLUSTER_MODEL_JSON)?, text(howmodels::ACTION_MODEL_JSON)?, text(howmodels::TRAINING_FINGERPRINT)?) else {
+        let (Some(cj), Some(aj), Some(fp)) = (
+            text(howmodels::CLUSTER_MODEL_JSON)?,
+            text(howmodels::ACTION_MODEL_JSON)?,
+            text(howmodels::TRAINING_FINGERPRINT)?,
+        ) else {
             return Ok(None);
         };
-        let clusters = howmodels_io::model::cluster_model_from_json(&cj, "stored cluster model (howmodels:clusterModelJson)")?;
-        let learned = howmodels_io::model::action_model_from_json(&aj, "stored action model (howmodels:actionModelJson)")?;
+        let clusters =
+            howmodels_io::model::cluster_model_from_json(&cj, "stored cluster model (howmodels:clusterModelJson)")?;
+        let learned =
+            howmodels_io::model::action_model_from_json(&aj, "stored action model (howmodels:actionModelJson)")?;
         let entry = Arc::new(LearnedModel {
             iri: m.clone(),
             spec: learned.spec.clone(),
@@ -438,7 +479,11 @@ impl Kb {
             Some(ModelEntry::Failed(msg, _)) => Status::Failed(msg),
             Some(ModelEntry::Learned(lm)) => {
                 if self.is_fresh(&lm, &ms)? {
-                    Status::Learned { instances: lm.n_instances, clusters: lm.clusters.n_clusters, rules: lm.learned.rules.len() }
+                    Status::Learned {
+                        instances: lm.n_instances,
+                        clusters: lm.clusters.n_clusters,
+                        rules: lm.learned.rules.len(),
+                    }
                 } else {
                     Status::Stale
                 }
@@ -450,7 +495,12 @@ impl Kb {
     pub fn ensure_learned(&self, m: &NamedNode) -> Result<Arc<LearnedModel>> {
         let ms = match self.model_spec(m)? {
             Ok(ms) => ms,
-            Err(missing) => return Err(Error::model(m.as_str(), format!("incomplete action model, missing {}", missing.join(", ")))),
+            Err(missing) => {
+                return Err(Error::model(
+                    m.as_str(),
+                    format!("incomplete action model, missing {}", missing.join(", ")),
+                ))
+            }
         };
         if let Some(ModelEntry::Learned(lm)) = self.entry(m)? {
             if self.is_fresh(&lm, &ms)? {
@@ -514,8 +564,16 @@ impl Kb {
         let Some(cluster) = sel.cluster else {
             return Err(Error::model(&lm.spec.name, format!("no rule covers the context {context:?}")));
         };
-        let leaf = lm.clusters.leaf(cluster).ok_or_else(|| Error::model(&lm.spec.name, format!("cluster {cluster} is not in the tree")))?;
-        Ok(TrajectoryChoice { cluster, class: cluster_iri(m, cluster), trajectory: leaf.centroid_points.clone(), confidence: sel.confidence })
+        let leaf = lm
+            .clusters
+            .leaf(cluster)
+            .ok_or_else(|| Error::model(&lm.spec.name, format!("cluster {cluster} is not in the tree")))?;
+        Ok(TrajectoryChoice {
+            cluster,
+            class: cluster_iri(m, cluster),
+            trajectory: leaf.centroid_points.clone(),
+            confidence: sel.confidence,
+        })
     }
 
     /// Human use: trajectory -> cluster (CLASSIFYTRAJ on the model's tree).

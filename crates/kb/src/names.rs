@@ -147,7 +147,11 @@ impl Names {
     /// A short name's IRI (the table's, moved into this KnowRob namespace).
     fn table_iri(&self, name: &str) -> Option<String> {
         let full = short_table().get(name)?;
-        Some(if self.knowrob == knowrob::NS { full.clone() } else { vocab::knowrob_in(full, self.knowrob).unwrap_or_else(|| full.clone()) })
+        Some(if self.knowrob == knowrob::NS {
+            full.clone()
+        } else {
+            vocab::knowrob_in(full, self.knowrob).unwrap_or_else(|| full.clone())
+        })
     }
 
     /// The short name of an IRI, if the table has one in this resolution.
@@ -208,7 +212,9 @@ impl Names {
     pub fn resolve_iri(&self, arg: &Arg) -> Result<NamedNode> {
         match self.resolve_subject(arg)? {
             NamedOrBlankNode::NamedNode(n) => Ok(n),
-            NamedOrBlankNode::BlankNode(b) => Err(Error::name(format!("a blank node (_:{}) is not allowed here", b.as_str()))),
+            NamedOrBlankNode::BlankNode(b) => {
+                Err(Error::name(format!("a blank node (_:{}) is not allowed here", b.as_str())))
+            }
         }
     }
 
@@ -266,11 +272,28 @@ pub fn short_table() -> &'static HashMap<&'static str, String> {
             }
         };
         add(rdf::NS, &["type", "first", "rest", "nil", "Property"]);
-        add(owl::NS, &[
-            "Class", "Restriction", "onProperty", "hasValue", "someValuesFrom", "allValuesFrom",
-            "equivalentClass", "intersectionOf", "unionOf", "ObjectProperty", "DatatypeProperty",
-            "AnnotationProperty", "NamedIndividual", "Thing", "Ontology", "imports", "sameAs",
-        ]);
+        add(
+            owl::NS,
+            &[
+                "Class",
+                "Restriction",
+                "onProperty",
+                "hasValue",
+                "someValuesFrom",
+                "allValuesFrom",
+                "equivalentClass",
+                "intersectionOf",
+                "unionOf",
+                "ObjectProperty",
+                "DatatypeProperty",
+                "AnnotationProperty",
+                "NamedIndividual",
+                "Thing",
+                "Ontology",
+                "imports",
+                "sameAs",
+            ],
+        );
         add(rdfs::NS, &["subClassOf", "subPropertyOf", "label", "comment", "domain", "range"]);
         add(actionmodel::NS, actionmodel::SHORT_NAMES);
         add(howmodels::NS, howmodels::SHORT_NAMES);
@@ -297,7 +320,8 @@ pub fn valid_local(s: &str) -> bool {
 
 /// Turns any text into a valid local name (invalid characters become `_`).
 pub fn sanitize_local(s: &str) -> String {
-    let mut out: String = s.chars().map(|c| if c.is_alphanumeric() || matches!(c, '_' | '-' | '.') { c } else { '_' }).collect();
+    let mut out: String =
+        s.chars().map(|c| if c.is_alphanumeric() || matches!(c, '_' | '-' | '.') { c } else { '_' }).collect();
     if !out.chars().next().is_some_and(|c| c.is_alphanumeric() || c == '_') {
         out.insert(0, '_');
     }

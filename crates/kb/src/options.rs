@@ -48,9 +48,24 @@ pub enum OptValue {
 
 /// The option names, in the order [`Kb::options`] lists them.
 pub const NAMES: &[&str] = &[
-    "paper_stop", "separation_min_gain", "separation_sigmas", "cluster_threshold", "cluster_dims", "hopkins_min", "remove_outliers", "outlier_sigma", "min_split_size",
-    "cluster_seed", "trim_start", "trim_end", "resample", "shoulder_frame", "align_end", "min_support",
-    "confidence_factor", "knowrob_namespace",
+    "paper_stop",
+    "separation_min_gain",
+    "separation_sigmas",
+    "cluster_threshold",
+    "cluster_dims",
+    "hopkins_min",
+    "remove_outliers",
+    "outlier_sigma",
+    "min_split_size",
+    "cluster_seed",
+    "trim_start",
+    "trim_end",
+    "resample",
+    "shoulder_frame",
+    "align_end",
+    "min_support",
+    "confidence_factor",
+    "knowrob_namespace",
 ];
 
 fn get(c: &KbConfig, name: &str) -> OptValue {
@@ -99,9 +114,15 @@ fn set(c: &mut KbConfig, name: &str, v: &OptValue) -> Result<()> {
     let separation = || c.cluster.separation().clone();
     let cluster = |b: ClusterParamsBuilder| -> Result<ClusterParams> { Ok(b.build()?) };
     match name {
-        "paper_stop" => c.cluster = cluster(b.stop(if boolean()? { StopRule::Paper } else { ClusterParams::default().stop() }))?,
-        "separation_min_gain" => c.cluster = cluster(b.separation(SeparationParams { min_gain: float()?, ..separation() }))?,
-        "separation_sigmas" => c.cluster = cluster(b.separation(SeparationParams { sigmas: float()?, ..separation() }))?,
+        "paper_stop" => {
+            c.cluster = cluster(b.stop(if boolean()? { StopRule::Paper } else { ClusterParams::default().stop() }))?
+        }
+        "separation_min_gain" => {
+            c.cluster = cluster(b.separation(SeparationParams { min_gain: float()?, ..separation() }))?
+        }
+        "separation_sigmas" => {
+            c.cluster = cluster(b.separation(SeparationParams { sigmas: float()?, ..separation() }))?
+        }
         "cluster_threshold" => c.cluster = cluster(b.threshold(float()?))?,
         "cluster_dims" => c.cluster = cluster(b.dims(count()?))?,
         "hopkins_min" => c.cluster = cluster(b.hopkins_min(float()?))?,

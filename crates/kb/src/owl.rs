@@ -55,8 +55,8 @@ use oxigraph::io::RdfFormat;
 use oxigraph::model::{BlankNode, Literal, NamedNode, Term, Triple};
 
 use super::vocab::{actionmodel, howmodels, knowrob, owl, rdf, rdfs, xsd};
-use howmodels_core::cluster::ClusterModel;
 use crate::error::{Error, Result};
+use howmodels_core::cluster::ClusterModel;
 use howmodels_core::gram::{ActionModel, Rule, Spec, UNKNOWN};
 use howmodels_core::trajectory::Point;
 
@@ -139,7 +139,11 @@ fn encode_local(s: &str) -> String {
 pub fn format_trajectory(points: &[Point]) -> String {
     let num = |v: f64| {
         let a = v.abs();
-        if a != 0.0 && !(1e-6..1e16).contains(&a) { format!("{v:e}") } else { format!("{v}") }
+        if a != 0.0 && !(1e-6..1e16).contains(&a) {
+            format!("{v:e}")
+        } else {
+            format!("{v}")
+        }
     };
     points.iter().map(|p| format!("{} {} {}", num(p[0]), num(p[1]), num(p[2]))).collect::<Vec<_>>().join(", ")
 }
@@ -270,7 +274,12 @@ pub fn model_triples(spec: &Spec, model: &ActionModel, clusters: &ClusterModel) 
 
 /// [`model_triples`] with the KnowRob terms in the namespace `knowrob` (one of
 /// [`super::vocab::KNOWROB_NAMESPACES`]).
-pub fn model_triples_in(spec: &Spec, model: &ActionModel, clusters: &ClusterModel, knowrob: &'static str) -> Vec<Triple> {
+pub fn model_triples_in(
+    spec: &Spec,
+    model: &ActionModel,
+    clusters: &ClusterModel,
+    knowrob: &'static str,
+) -> Vec<Triple> {
     build(spec, model, clusters, knowrob, Target::File)
 }
 
@@ -300,14 +309,21 @@ pub fn trajectory_literal(points: &[Point]) -> Literal {
     Literal::new_typed_literal(format_trajectory(points), nn(TRAJECTORY))
 }
 
-fn build(spec: &Spec, model: &ActionModel, clusters: &ClusterModel, knowrob: &'static str, target: Target<'_>) -> Vec<Triple> {
+fn build(
+    spec: &Spec,
+    model: &ActionModel,
+    clusters: &ClusterModel,
+    knowrob: &'static str,
+    target: Target<'_>,
+) -> Vec<Triple> {
     let mut b = Builder { out: Vec::new(), blanks: 0, knowrob, fresh_blanks: matches!(target, Target::Store(_)) };
     let action = nn(&term_iri(knowrob, &spec.action));
     let model_node = match target {
         Target::File => nn(&model_iri(&spec.name)),
         Target::Store(n) => n.clone(),
     };
-    let mut classes: BTreeSet<String> = BTreeSet::from([action.as_str().to_string(), actionmodel::ACTION_MODEL.to_string()]);
+    let mut classes: BTreeSet<String> =
+        BTreeSet::from([action.as_str().to_string(), actionmodel::ACTION_MODEL.to_string()]);
     // The spec's observables, and any other that the model's rules use.
     let mut observables: Vec<&String> = spec.observables.iter().collect();
     for o in model.rules.iter().flat_map(|r| r.conditions.iter().map(|(o, _)| o)) {
@@ -355,7 +371,11 @@ fn build(spec: &Spec, model: &ActionModel, clusters: &ClusterModel, knowrob: &'s
         b.add(class.clone(), rdfs::LABEL, Literal::new_simple_literal(format!("{} cluster {k}", spec.name)));
         b.add(class.clone(), CLUSTER_ID, Literal::new_typed_literal(k.to_string(), nn(xsd::INTEGER)));
         b.add(class.clone(), OF_MODEL, model_node.clone());
-        b.add(class.clone(), predictable.as_str(), Literal::new_typed_literal(format_trajectory(&leaf.centroid_points), nn(TRAJECTORY)));
+        b.add(
+            class.clone(),
+            predictable.as_str(),
+            Literal::new_typed_literal(format_trajectory(&leaf.centroid_points), nn(TRAJECTORY)),
+        );
         let rules: Vec<&Rule> = model.rules.iter().filter(|r| r.cluster == k).collect();
         let exprs: Vec<Term> = rules.iter().map(|r| b.rule_expression(&action, r, &props)).collect();
         match exprs.len() {
@@ -393,15 +413,23 @@ fn build(spec: &Spec, model: &ActionModel, clusters: &ClusterModel, knowrob: &'s
     let body = std::mem::take(&mut b.out);
     let ont = nn(&ontology_iri(&spec.name));
     b.add(ont.clone(), rdf::TYPE, nn(owl::ONTOLOGY));
-    b.add(ont, rdfs::COMMENT, Literal::new_simple_literal(format!(
-        "Extensional action model {} for {} (GrAM, learned by howmodels)",
-        spec.name, spec.action
-    )));
+    b.add(
+        ont,
+        rdfs::COMMENT,
+        Literal::new_simple_literal(format!(
+            "Extensional action model {} for {} (GrAM, learned by howmodels)",
+            spec.name, spec.action
+        )),
+    );
     for c in &classes {
         b.add(nn(c), rdf::TYPE, nn(owl::CLASS));
     }
     for (_, p, kind) in &props {
-        b.add(p.clone(), rdf::TYPE, nn(if *kind == Kind::Object { owl::OBJECT_PROPERTY } else { owl::DATATYPE_PROPERTY }));
+        b.add(
+            p.clone(),
+            rdf::TYPE,
+            nn(if *kind == Kind::Object { owl::OBJECT_PROPERTY } else { owl::DATATYPE_PROPERTY }),
+        );
     }
     for p in [actionmodel::FOR_ACTION, actionmodel::OBSERVABLE, actionmodel::PREDICTABLE] {
         b.add(nn(p), rdf::TYPE, nn(owl::OBJECT_PROPERTY));
@@ -410,9 +438,13 @@ fn build(spec: &Spec, model: &ActionModel, clusters: &ClusterModel, knowrob: &'s
         b.add(nn(p), rdf::TYPE, nn(owl::ANNOTATION_PROPERTY));
     }
     b.add(nn(TRAJECTORY), rdf::TYPE, nn(RDFS_DATATYPE));
-    b.add(nn(TRAJECTORY), rdfs::COMMENT, Literal::new_simple_literal(
-        "A trajectory: points separated by commas, the x y z coordinates of a point by white space",
-    ));
+    b.add(
+        nn(TRAJECTORY),
+        rdfs::COMMENT,
+        Literal::new_simple_literal(
+            "A trajectory: points separated by commas, the x y z coordinates of a point by white space",
+        ),
+    );
     b.out.extend(body);
     b.out
 }

@@ -44,15 +44,15 @@ use std::collections::BTreeMap;
 
 use oxigraph::model::{BlankNode, Literal, NamedNode, NamedOrBlankNode, Term, Triple};
 
-use super::owl::cluster_class as cluster_iri;
-use howmodels_core::gram::ActionModel;
 use super::model::graph_name;
+use super::owl::cluster_class as cluster_iri;
 use super::owl::{is_class_name, term_iri};
 use super::spec::ModelSpec;
 use super::store::Kb;
 use super::vocab::{actionmodel as am, howmodels, rdf, PREDICTION_GRAPH_PREFIX};
-use howmodels_core::cluster::ClusterModel;
 use crate::error::{Error, Result};
+use howmodels_core::cluster::ClusterModel;
+use howmodels_core::gram::ActionModel;
 use howmodels_core::gram::UNKNOWN;
 
 fn nn(s: &str) -> NamedNode {
@@ -175,8 +175,11 @@ impl Kb {
         if !self.is_prediction(p)? {
             return Ok(Err("not an am:Prediction".into()));
         }
-        let mut models: Vec<NamedNode> =
-            self.objects(p, am::BY_ACTIONMODEL)?.into_iter().filter_map(|t| if let Term::NamedNode(n) = t { Some(n) } else { None }).collect();
+        let mut models: Vec<NamedNode> = self
+            .objects(p, am::BY_ACTIONMODEL)?
+            .into_iter()
+            .filter_map(|t| if let Term::NamedNode(n) = t { Some(n) } else { None })
+            .collect();
         models.sort();
         let Some(m) = models.into_iter().next() else { return Ok(Err("no am:byActionmodel".into())) };
         let first = |prop: &str| -> Result<Option<NamedOrBlankNode>> {
@@ -195,7 +198,13 @@ impl Kb {
     }
 
     /// The answers of prediction `p` from a learned model of spec `ms` (see the module doc).
-    pub(crate) fn prediction_answers(&self, p: &NamedOrBlankNode, ms: &ModelSpec, learned: &ActionModel, clusters: &ClusterModel) -> Result<Vec<Triple>> {
+    pub(crate) fn prediction_answers(
+        &self,
+        p: &NamedOrBlankNode,
+        ms: &ModelSpec,
+        learned: &ActionModel,
+        clusters: &ClusterModel,
+    ) -> Result<Vec<Triple>> {
         let question = match self.question(p)? {
             Ok((_, q)) => q,
             Err(why) => return Err(Error::model(node_text(p), why)),
@@ -214,9 +223,8 @@ impl Kb {
                 out.push(Triple::new(p.clone(), nn(am::WITH_PROBABILITY), prob(sel.confidence)));
             }
             Question::Trajectory(x) => {
-                let seg = self
-                    .segment_of(&x, None)?
-                    .ok_or_else(|| Error::model(node_text(&x), "no howmodels:trajectory"))?;
+                let seg =
+                    self.segment_of(&x, None)?.ok_or_else(|| Error::model(node_text(&x), "no howmodels:trajectory"))?;
                 let k = clusters.classify(&seg)?;
                 out.push(Triple::new(p.clone(), nn(am::TO_ACTION), cluster_iri(m, k)));
                 // The most probable whole context among the cluster's training instances.
@@ -242,7 +250,11 @@ impl Kb {
                         continue;
                     }
                     let Some(i) = ms.spec.observables.iter().position(|o| o == name) else { continue };
-                    let value: Term = if is_class_name(v) { nn(&term_iri(kr, v)).into() } else { Literal::new_simple_literal(v).into() };
+                    let value: Term = if is_class_name(v) {
+                        nn(&term_iri(kr, v)).into()
+                    } else {
+                        Literal::new_simple_literal(v).into()
+                    };
                     out.push(Triple::new(sit.clone(), ms.observables[i].clone(), value));
                 }
                 out.push(Triple::new(p.clone(), nn(am::WITH_PROBABILITY), prob(count as f64 / total as f64)));
@@ -272,8 +284,12 @@ impl Kb {
         let answers = match self.question(p)? {
             Err(_) => Ok(Vec::new()),
             Ok((m, _)) => match self.model_spec(&m)? {
-                Err(missing) => Err(Error::model(m.as_str(), format!("incomplete action model, missing {}", missing.join(", ")))),
-                Ok(ms) => self.ensure_learned(&m).and_then(|lm| self.prediction_answers(p, &ms, &lm.learned, &lm.clusters)),
+                Err(missing) => {
+                    Err(Error::model(m.as_str(), format!("incomplete action model, missing {}", missing.join(", "))))
+                }
+                Ok(ms) => {
+                    self.ensure_learned(&m).and_then(|lm| self.prediction_answers(p, &ms, &lm.learned, &lm.clusters))
+                }
             },
         };
         let stale = self.old_answers(p)?;

@@ -58,26 +58,33 @@ pub fn expand_doctype(text: &str, file: &str) -> Result<String> {
                 if rest.starts_with('%') {
                     return Err(err(decl_start, "parameter entities are not supported".into()));
                 }
-                let name_len = rest.find(|c: char| c.is_whitespace()).ok_or_else(|| err(decl_start, "malformed ENTITY".into()))?;
+                let name_len =
+                    rest.find(|c: char| c.is_whitespace()).ok_or_else(|| err(decl_start, "malformed ENTITY".into()))?;
                 let name = &rest[..name_len];
                 let after = rest[name_len..].trim_start();
                 let q = after.chars().next().ok_or_else(|| err(decl_start, "malformed ENTITY".into()))?;
                 if q != '\'' && q != '"' {
-                    return Err(err(decl_start, format!("entity {name}: only internal entities with a quoted value are supported")));
+                    return Err(err(
+                        decl_start,
+                        format!("entity {name}: only internal entities with a quoted value are supported"),
+                    ));
                 }
-                let val_end = after[1..].find(q).ok_or_else(|| err(decl_start, format!("entity {name}: unterminated value")))?;
+                let val_end =
+                    after[1..].find(q).ok_or_else(|| err(decl_start, format!("entity {name}: unterminated value")))?;
                 let value = &after[1..1 + val_end];
                 let consumed = (text.len() - i) - after.len() + val_end + 2; // from i to after the closing quote
                 let _ = name_start;
                 i += consumed;
-                let close = text[i..].find('>').ok_or_else(|| err(decl_start, format!("entity {name}: missing '>'")))?;
+                let close =
+                    text[i..].find('>').ok_or_else(|| err(decl_start, format!("entity {name}: missing '>'")))?;
                 if !text[i..i + close].trim().is_empty() {
                     return Err(err(decl_start, format!("entity {name}: unexpected text after the value")));
                 }
                 i += close + 1;
                 // Values may refer to earlier entities.
-                let value = substitute(value, &entities, MAX_ENTITY_BYTES)
-                    .ok_or_else(|| err(decl_start, format!("entity {name}: expands to more than {MAX_ENTITY_BYTES} bytes")))?;
+                let value = substitute(value, &entities, MAX_ENTITY_BYTES).ok_or_else(|| {
+                    err(decl_start, format!("entity {name}: expands to more than {MAX_ENTITY_BYTES} bytes"))
+                })?;
                 entities.push((name.to_string(), value));
                 continue;
             }

@@ -22,8 +22,8 @@ use std::collections::{BTreeSet, VecDeque};
 use oxigraph::model::{NamedNode, NamedOrBlankNode, Term, Triple};
 
 use super::actions::value_of;
-use super::owl::{format_trajectory, parse_trajectory};
 use super::names::local_name;
+use super::owl::{format_trajectory, parse_trajectory};
 use super::store::Kb;
 use super::vocab::{self, actionmodel as am, howmodels, owl, rdf, rdfs};
 use crate::error::{Error, Result};
@@ -72,7 +72,8 @@ fn term_variants(t: &Term) -> Vec<Term> {
 }
 
 fn first_named(v: Vec<Term>) -> Option<NamedNode> {
-    let mut names: Vec<NamedNode> = v.into_iter().filter_map(|t| if let Term::NamedNode(n) = t { Some(n) } else { None }).collect();
+    let mut names: Vec<NamedNode> =
+        v.into_iter().filter_map(|t| if let Term::NamedNode(n) = t { Some(n) } else { None }).collect();
     names.sort();
     names.into_iter().next()
 }
@@ -124,7 +125,9 @@ impl Kb {
                 match fs {
                     None => missing.push("forAction (a class or restriction, not a literal)".into()),
                     Some(fs) => {
-                        let is_restriction = !self.triples(Some(&fs), Some(&nn(rdf::TYPE)), Some(&nn(owl::RESTRICTION).into()))?.is_empty();
+                        let is_restriction = !self
+                            .triples(Some(&fs), Some(&nn(rdf::TYPE)), Some(&nn(owl::RESTRICTION).into()))?
+                            .is_empty();
                         let on = first_named(self.objects(&fs, owl::ON_PROPERTY)?);
                         let val = self.objects(&fs, owl::HAS_VALUE)?.into_iter().min_by_key(|t| t.to_string());
                         if is_restriction || on.is_some() {
@@ -148,8 +151,11 @@ impl Kb {
                 }
             }
         }
-        let mut observables: Vec<NamedNode> =
-            self.objects(&s, am::OBSERVABLE)?.into_iter().filter_map(|t| if let Term::NamedNode(n) = t { Some(n) } else { None }).collect();
+        let mut observables: Vec<NamedNode> = self
+            .objects(&s, am::OBSERVABLE)?
+            .into_iter()
+            .filter_map(|t| if let Term::NamedNode(n) = t { Some(n) } else { None })
+            .collect();
         observables.sort();
         if observables.is_empty() {
             missing.push("observable".into());
@@ -258,7 +264,11 @@ impl Kb {
 
     /// The spec's observable values of `x` (observable local name -> value, see
     /// [`value_of`]; the smallest when there are several, [`UNKNOWN`] when there is none).
-    pub fn context_of(&self, x: &NamedOrBlankNode, ms: &ModelSpec) -> Result<std::collections::BTreeMap<String, String>> {
+    pub fn context_of(
+        &self,
+        x: &NamedOrBlankNode,
+        ms: &ModelSpec,
+    ) -> Result<std::collections::BTreeMap<String, String>> {
         let mut out = std::collections::BTreeMap::new();
         for (name, p) in ms.spec.observables.iter().zip(&ms.observables) {
             let mut vals = Vec::new();

@@ -279,7 +279,8 @@ impl Kb {
         let graphs: Vec<NamedOrBlankNode> =
             old.named_graphs().collect::<std::result::Result<_, _>>().map_err(|e| store_err("compaction", e))?;
         // Newest first: inserted in reverse so that the new store iterates in the same order.
-        let mut quads: Vec<Quad> = old.iter().collect::<std::result::Result<_, _>>().map_err(|e| store_err("compaction", e))?;
+        let mut quads: Vec<Quad> =
+            old.iter().collect::<std::result::Result<_, _>>().map_err(|e| store_err("compaction", e))?;
         quads.reverse();
         let new = Store::new().map_err(|e| store_err("compaction", e))?;
         let mut tx = new.start_transaction().map_err(|e| store_err("compaction", e))?;
@@ -352,7 +353,12 @@ impl Kb {
     }
 
     /// The default graph's triples matching a pattern (`None` = any), in store order.
-    pub fn triples(&self, s: Option<&NamedOrBlankNode>, p: Option<&NamedNode>, o: Option<&Term>) -> Result<Vec<Triple>> {
+    pub fn triples(
+        &self,
+        s: Option<&NamedOrBlankNode>,
+        p: Option<&NamedNode>,
+        o: Option<&Term>,
+    ) -> Result<Vec<Triple>> {
         self.pattern(s, p, o).collect()
     }
 
@@ -499,15 +505,14 @@ impl Kb {
             evaluator = evaluator.with_prefix(p, ns).map_err(|e| store_err("prefix", e))?;
         }
         let store = self.store();
-        let prepared = evaluator
-            .parse_query(query)
-            .map_err(|e| store_err("SPARQL syntax", e))?
-            .on_store(&store);
+        let prepared = evaluator.parse_query(query).map_err(|e| store_err("SPARQL syntax", e))?.on_store(&store);
         let cursor = Cursor::open(&self.reads);
         match prepared.execute().map_err(|e| store_err("SPARQL", e))? {
             QueryResults::Solutions(sols) => Ok(Solutions::new(sols, cursor)),
             QueryResults::Boolean(b) => Ok(Solutions::boolean(b, cursor)),
-            QueryResults::Graph(_) => Err(Error::Unsupported { message: "kb_sparql: CONSTRUCT / DESCRIBE queries are not supported, use SELECT".into() }),
+            QueryResults::Graph(_) => Err(Error::Unsupported {
+                message: "kb_sparql: CONSTRUCT / DESCRIBE queries are not supported, use SELECT".into(),
+            }),
         }
     }
 }

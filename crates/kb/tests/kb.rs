@@ -4,11 +4,11 @@
 use std::collections::BTreeMap;
 use std::sync::Arc;
 
+use howmodels_core::Segment;
 use howmodels_kb::actions::{assert_segments, segment_iri};
 use howmodels_kb::names::{resolve_iri, resolve_name, resolve_object, resolve_subject, short};
 use howmodels_kb::vocab::{actionmodel, howmodels as hm, instance, knowrob, owl, rdf};
 use howmodels_kb::{Arg, Kb, Short, Status};
-use howmodels_core::Segment;
 use oxigraph::model::graph::CanonicalizationAlgorithm;
 use oxigraph::model::{Graph, NamedNode, Term, Triple};
 use rand::{Rng, SeedableRng};
@@ -144,7 +144,8 @@ fn names_cannot_inject() {
 fn segments_become_knowrob_individuals() {
     let kb = Kb::memory().unwrap();
     let mut segs = dataset(2);
-    segs[0].source = Some(howmodels_core::SegmentSource { episode: "0-3".into(), hand: "lefthand".into(), start: 10, end: 50 });
+    segs[0].source =
+        Some(howmodels_core::SegmentSource { episode: "0-3".into(), hand: "lefthand".into(), start: 10, end: 50 });
     assert_eq!(assert_segments(&kb, &segs).unwrap(), 6);
     let me = segment_iri(&segs[0]);
     assert_eq!(me.as_str(), format!("{}Reaching_0", instance::NS));
@@ -172,8 +173,13 @@ fn paper_listing_learns_and_answers() {
     assert!(clusters >= 3, "{clusters} clusters");
     assert!(rules >= 3);
     // Each family's context selects the cluster that its trajectories classify into.
-    for (f, (o, h)) in [("Cup", "LeftHand"), ("DinnerPlate", "RightHand"), ("Napkin", "LeftHand")].into_iter().enumerate() {
-        let ctx = BTreeMap::from([("objectActedOn".to_string(), o.to_string()), ("bodyPartsUsed".to_string(), h.to_string())]);
+    for (f, (o, h)) in
+        [("Cup", "LeftHand"), ("DinnerPlate", "RightHand"), ("Napkin", "LeftHand")].into_iter().enumerate()
+    {
+        let ctx = BTreeMap::from([
+            ("objectActedOn".to_string(), o.to_string()),
+            ("bodyPartsUsed".to_string(), h.to_string()),
+        ]);
         let sel = kb.select(&m, &ctx).unwrap();
         let (c, class) = kb.classify(&m, &segs[12 * f + 3]).unwrap();
         assert_eq!(sel.cluster, c, "family {f}");
@@ -217,7 +223,9 @@ fn relearning_replaces_and_new_data_makes_stale() {
 fn incomplete_and_failed_models_say_why() {
     let kb = Kb::memory().unwrap();
     kb.assert_triple(&triple(a("m"), a("type"), a("ActionModel"))).unwrap();
-    let Status::Incomplete(missing) = kb.status(&NamedNode::new(format!("{}m", instance::NS)).unwrap()).unwrap() else { panic!() };
+    let Status::Incomplete(missing) = kb.status(&NamedNode::new(format!("{}m", instance::NS)).unwrap()).unwrap() else {
+        panic!()
+    };
     assert!(missing.iter().any(|m| m == "forAction"), "{missing:?}");
     // Complete spec but no data: the assert succeeds, the status says why.
     paper_listing(&kb);
@@ -249,7 +257,8 @@ fn files_round_trip_in_every_format() {
         // The same triples, literals and blank-node structure included, not just as many.
         let got = canonical(&kb2);
         if got != want {
-            let missing: Vec<String> = want.iter().filter(|t| !got.contains(*t)).take(5).map(|t| t.to_string()).collect();
+            let missing: Vec<String> =
+                want.iter().filter(|t| !got.contains(*t)).take(5).map(|t| t.to_string()).collect();
             let extra: Vec<String> = got.iter().filter(|t| !want.contains(*t)).take(5).map(|t| t.to_string()).collect();
             panic!("{ext}: the reloaded graph differs; missing {missing:?}, extra {extra:?}");
         }
@@ -335,7 +344,9 @@ fn threads_assert_and_query_while_a_model_learns() {
     for w in writers {
         w.join().unwrap();
     }
-    assert!(kb.subjects(rdf::TYPE, &NamedNode::new(format!("{}Cup", knowrob::NS)).unwrap().into()).unwrap().len() >= 200);
+    assert!(
+        kb.subjects(rdf::TYPE, &NamedNode::new(format!("{}Cup", knowrob::NS)).unwrap().into()).unwrap().len() >= 200
+    );
     assert!(matches!(kb.status(&model()).unwrap(), Status::Learned { .. }));
 }
 
@@ -346,7 +357,8 @@ fn relearning_is_one_transaction_and_a_failure_keeps_the_old_state() {
     paper_listing(&kb);
     let m = model();
     let classes = |kb: &Kb| {
-        let mut v: Vec<String> = kb.objects(&m.clone().into(), hm::HAS_CLUSTER).unwrap().iter().map(|t| t.to_string()).collect();
+        let mut v: Vec<String> =
+            kb.objects(&m.clone().into(), hm::HAS_CLUSTER).unwrap().iter().map(|t| t.to_string()).collect();
         v.sort();
         v
     };

@@ -9,11 +9,11 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 use std::time::Instant;
 
+use howmodels_core::Segment;
 use howmodels_kb::actions::assert_segments;
 use howmodels_kb::names::{resolve_iri, resolve_object, resolve_subject};
 use howmodels_kb::vocab::instance;
 use howmodels_kb::{Arg, Kb, Status, COMPACT_FLOOR};
-use howmodels_core::Segment;
 use oxigraph::model::{Literal, NamedNode, Triple};
 
 fn a(s: &str) -> Arg {
@@ -37,7 +37,11 @@ fn segments() -> Vec<Segment> {
             let pts = (0..30)
                 .map(|k| {
                     let t = k as f64 / 29.0;
-                    if f == 0 { [t, 0.3 * (3.0 * t).sin() + d, 0.0] } else { [0.0, t + d, 0.5 * t] }
+                    if f == 0 {
+                        [t, 0.3 * (3.0 * t).sin() + d, 0.0]
+                    } else {
+                        [0.0, t + d, 0.5 * t]
+                    }
                 })
                 .collect();
             let mut s = Segment::new(format!("{i}"), pts);
@@ -210,7 +214,11 @@ fn a_persistent_store_needs_no_compaction() {
 
 fn rss_kb() -> u64 {
     let s = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
-    s.lines().find(|l| l.starts_with("VmRSS:")).and_then(|l| l.split_whitespace().nth(1)).and_then(|v| v.parse().ok()).unwrap_or(0)
+    s.lines()
+        .find(|l| l.starts_with("VmRSS:"))
+        .and_then(|l| l.split_whitespace().nth(1))
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(0)
 }
 
 /// Measurement, not a check: `cargo test --release --test kb_churn -- --ignored --nocapture
@@ -227,7 +235,12 @@ fn compaction_cost() {
         }
         let t0 = Instant::now();
         let c = kb.compact().unwrap().unwrap();
-        println!("compaction of {} live quads ({} removed): {:.1} ms", c.quads, c.removed, t0.elapsed().as_secs_f64() * 1e3);
+        println!(
+            "compaction of {} live quads ({} removed): {:.1} ms",
+            c.quads,
+            c.removed,
+            t0.elapsed().as_secs_f64() * 1e3
+        );
     }
 }
 

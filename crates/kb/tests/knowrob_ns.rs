@@ -5,12 +5,12 @@
 
 use std::collections::{BTreeMap, BTreeSet};
 
+use howmodels_core::Segment;
 use howmodels_kb::names::Names;
 use howmodels_kb::options::OptValue;
 use howmodels_kb::vocab::{self, actionmodel as am, howmodels as hm, instance, knowrob, knowrob_org, rdf};
 use howmodels_kb::{Arg, Kb};
 use howmodels_synth::SynthParams;
-use howmodels_core::Segment;
 use oxigraph::model::{NamedNode, NamedOrBlankNode, Term, Triple};
 
 /// The simulator's Reaching (and other) segments of a small data set, read back from its TUM
@@ -33,7 +33,8 @@ fn a(s: &str) -> Arg {
 /// Asserts `s p o` with the knowledge base's own name resolution (as owl_assert/3 does).
 fn assert3(kb: &Kb, s: &str, p: &str, o: &str) {
     let n = kb.names();
-    let t = Triple::new(n.resolve_subject(&a(s)).unwrap(), n.resolve_iri(&a(p)).unwrap(), n.resolve_object(&a(o)).unwrap());
+    let t =
+        Triple::new(n.resolve_subject(&a(s)).unwrap(), n.resolve_iri(&a(p)).unwrap(), n.resolve_object(&a(o)).unwrap());
     kb.assert_triple(&t).unwrap();
 }
 
@@ -85,7 +86,8 @@ fn literal(kb: &Kb, p: &str) -> String {
 
 fn learned_triples(kb: &Kb) -> Vec<Triple> {
     let g = howmodels_kb::model::learned_graph(&model());
-    let store = kb.sparql_select(&format!("SELECT ?s ?p ?o WHERE {{ GRAPH <{}> {{ ?s ?p ?o }} }}", g.as_str())).unwrap();
+    let store =
+        kb.sparql_select(&format!("SELECT ?s ?p ?o WHERE {{ GRAPH <{}> {{ ?s ?p ?o }} }}", g.as_str())).unwrap();
     store
         .rows
         .into_iter()
@@ -114,7 +116,9 @@ fn outcome(kb: &Kb) -> Outcome {
     let to_paper = |t: &Term| -> Option<String> {
         match t {
             Term::BlankNode(_) => None,
-            Term::NamedNode(n) => Some(vocab::knowrob_in(n.as_str(), knowrob::NS).unwrap_or_else(|| n.as_str().to_string())),
+            Term::NamedNode(n) => {
+                Some(vocab::knowrob_in(n.as_str(), knowrob::NS).unwrap_or_else(|| n.as_str().to_string()))
+            }
             other => Some(other.to_string()),
         }
     };
@@ -126,10 +130,20 @@ fn outcome(kb: &Kb) -> Outcome {
                 NamedOrBlankNode::BlankNode(b) => b.clone().into(),
             });
             let o = to_paper(&t.object);
-            Some(format!("{} {} {}", s.unwrap_or_else(|| "_".into()), to_paper(&t.predicate.clone().into())?, o.unwrap_or_else(|| "_".into())))
+            Some(format!(
+                "{} {} {}",
+                s.unwrap_or_else(|| "_".into()),
+                to_paper(&t.predicate.clone().into())?,
+                o.unwrap_or_else(|| "_".into())
+            ))
         })
         .collect();
-    Outcome { cluster_json: literal(kb, hm::CLUSTER_MODEL_JSON), rules_json: literal(kb, hm::ACTION_MODEL_JSON), partition, owl }
+    Outcome {
+        cluster_json: literal(kb, hm::CLUSTER_MODEL_JSON),
+        rules_json: literal(kb, hm::ACTION_MODEL_JSON),
+        partition,
+        owl,
+    }
 }
 
 /// The KnowRob IRIs the learned OWL uses, by namespace.
@@ -161,14 +175,22 @@ fn the_listing_learns_the_same_model_under_either_namespace_and_a_mix() {
     let (p, o) = knowrob_iris_in_owl(&org);
     assert!(p == 0 && o > 0, "knowrob.org KB: {p} paper / {o} knowrob.org IRIs in its OWL");
     // The data really are under knowrob.org.
-    let typed = |kb: &Kb, ns: &str| kb.subjects(rdf::TYPE, &NamedNode::new(format!("{ns}Reaching")).unwrap().into()).unwrap().len();
+    let typed = |kb: &Kb, ns: &str| {
+        kb.subjects(rdf::TYPE, &NamedNode::new(format!("{ns}Reaching")).unwrap().into()).unwrap().len()
+    };
     assert_eq!((typed(&org, knowrob_org::NS), typed(&org, knowrob::NS)), (reaching, 0));
 
     for (what, kb) in [
         ("knowrob.org data, paper names", learned(&segs, |_| knowrob_org::NS, knowrob::NS)),
         ("paper data, knowrob.org names", learned(&segs, |_| knowrob::NS, knowrob_org::NS)),
-        ("mixed data, paper names", learned(&segs, |i| if i % 2 == 0 { knowrob::NS } else { knowrob_org::NS }, knowrob::NS)),
-        ("mixed data, knowrob.org names", learned(&segs, |i| if i % 3 == 0 { knowrob::NS } else { knowrob_org::NS }, knowrob_org::NS)),
+        (
+            "mixed data, paper names",
+            learned(&segs, |i| if i % 2 == 0 { knowrob::NS } else { knowrob_org::NS }, knowrob::NS),
+        ),
+        (
+            "mixed data, knowrob.org names",
+            learned(&segs, |i| if i % 3 == 0 { knowrob::NS } else { knowrob_org::NS }, knowrob_org::NS),
+        ),
     ] {
         assert_eq!(outcome(&kb), reference, "{what}");
     }
@@ -190,12 +212,18 @@ fn short_names_and_answers_follow_the_namespace() {
     let paper_reaching = format!("{}Reaching", knowrob::NS);
     assert_eq!(n.short(&paper_reaching), howmodels_kb::Short::Iri(paper_reaching.clone()));
     assert_eq!(Names::PAPER.short(&paper_reaching), howmodels_kb::Short::Name("Reaching".into()));
-    assert_eq!(Names::PAPER.short(&format!("{}Mug", knowrob_org::NS)), howmodels_kb::Short::Iri(format!("{}Mug", knowrob_org::NS)));
+    assert_eq!(
+        Names::PAPER.short(&format!("{}Mug", knowrob_org::NS)),
+        howmodels_kb::Short::Iri(format!("{}Mug", knowrob_org::NS))
+    );
     assert!(Names::for_knowrob("http://example.org/kb#").unwrap_err().to_string().contains("not a KnowRob namespace"));
     // SPARQL's knowrob: prefix is the knowledge base's.
     let kb = Kb::memory().unwrap();
     set_ns(&kb, knowrob_org::NS);
-    assert_eq!(kb.options().iter().find(|(k, _)| *k == "knowrob_namespace").unwrap().1, OptValue::Text(knowrob_org::NS.into()));
+    assert_eq!(
+        kb.options().iter().find(|(k, _)| *k == "knowrob_namespace").unwrap().1,
+        OptValue::Text(knowrob_org::NS.into())
+    );
     assert3(&kb, "cup_1", "type", "Cup");
     let rows = kb.sparql_select("SELECT ?x WHERE { ?x a knowrob:Cup }").unwrap();
     assert_eq!(rows.rows.len(), 1);
@@ -274,7 +302,12 @@ fn predictions_are_answered_and_follow_a_relearn() {
     assert!(matches!(one(&kb, &p3, hm::PREDICTION_ERROR), Some(Term::Literal(_))));
     assert_eq!(one(&kb, &p3, am::TO_ACTION), None);
     let n = kb.names();
-    kb.retract_triple(&Triple::new(p3.clone(), n.resolve_iri(&a("type")).unwrap(), n.resolve_object(&a("Prediction")).unwrap())).unwrap();
+    kb.retract_triple(&Triple::new(
+        p3.clone(),
+        n.resolve_iri(&a("type")).unwrap(),
+        n.resolve_object(&a("Prediction")).unwrap(),
+    ))
+    .unwrap();
     assert_eq!(one(&kb, &p3, hm::PREDICTION_ERROR), None);
 
     // A change of the situation re-answers at once.
@@ -302,13 +335,20 @@ fn predictions_are_answered_and_follow_a_relearn() {
     assert_ne!(literal(&kb, hm::CLUSTER_MODEL_JSON), before_json, "the relearned model is the same");
     let (_, class2) = kb.classify(&m, &seg).unwrap();
     assert_eq!(one(&kb, &p2, am::TO_ACTION), Some(class2.into()), "toAction after the relearn");
-    let ctx_now = kb.context_of(&nn(&format!("{}sit_1", instance::NS)).into(), &kb.model_spec(&m).unwrap().unwrap()).unwrap();
+    let ctx_now =
+        kb.context_of(&nn(&format!("{}sit_1", instance::NS)).into(), &kb.model_spec(&m).unwrap().unwrap()).unwrap();
     match kb.select(&m, &ctx_now) {
         Ok(sel) => assert_eq!(one(&kb, &p1, am::TO_ACTION), Some(sel.class.into())),
         Err(_) => assert!(one(&kb, &p1, hm::PREDICTION_ERROR).is_some()),
     }
     // Every answer triple is in the default graph once and recorded in its prediction's graph.
     let g = howmodels_kb::prediction::prediction_graph(&p2);
-    let in_graph = kb.sparql_select(&format!("SELECT ?p ?o WHERE {{ GRAPH <{}> {{ <{}> ?p ?o }} }}", g.as_str(), nn(&format!("{}pred_2", instance::NS)).as_str())).unwrap();
+    let in_graph = kb
+        .sparql_select(&format!(
+            "SELECT ?p ?o WHERE {{ GRAPH <{}> {{ <{}> ?p ?o }} }}",
+            g.as_str(),
+            nn(&format!("{}pred_2", instance::NS)).as_str()
+        ))
+        .unwrap();
     assert_eq!(in_graph.rows.len(), 3, "toAction, toSituation, withProbability");
 }

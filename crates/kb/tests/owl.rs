@@ -17,7 +17,6 @@ mod common;
 
 use common::{clusters, push, table_i, HAND, OBJ};
 
-
 fn spec() -> Spec {
     Spec::new("reachTrajModel", "Reaching", &[OBJ, HAND])
 }
@@ -81,7 +80,9 @@ fn holds(g: &Graph, e: TermRef<'_>, ind: &Individual) -> bool {
                 return list(g, l).into_iter().any(|x| holds(g, x, ind));
             }
             assert!(objects(g, e, rdf::TYPE).contains(&nn(owl::RESTRICTION).into()), "unexpected expression {e}");
-            let Some(TermRef::NamedNode(p)) = one(g, e, owl::ON_PROPERTY) else { panic!("restriction without property") };
+            let Some(TermRef::NamedNode(p)) = one(g, e, owl::ON_PROPERTY) else {
+                panic!("restriction without property")
+            };
             let p = p.as_str();
             if let Some(TermRef::NamedNode(c)) = one(g, e, owl::SOME_VALUES_FROM) {
                 return ind.objects.get(p).map(String::as_str) == Some(c.as_str());
@@ -107,7 +108,11 @@ fn individual(g: &Graph, action: &str, values: &[(String, String)]) -> Individua
             continue;
         }
         let p = hmowl::term_iri(knowrob::NS, o);
-        if g.contains(&Triple::new(nn(&p).into_owned(), nn(rdf::TYPE).into_owned(), nn(owl::OBJECT_PROPERTY).into_owned())) {
+        if g.contains(&Triple::new(
+            nn(&p).into_owned(),
+            nn(rdf::TYPE).into_owned(),
+            nn(owl::OBJECT_PROPERTY).into_owned(),
+        )) {
             ind.objects.insert(p, hmowl::term_iri(knowrob::NS, v));
         } else {
             ind.literals.insert(p, v.clone());
@@ -161,7 +166,8 @@ fn table_i_as_owl() {
     let model = gram::learn(&table_i(), &spec(), &LearnParams::default()).unwrap();
     let cm = clusters(5);
     let g = check_model(&spec(), &model, &cm);
-    let ty = |s: &str, c: &str| g.contains(&Triple::new(nn(s).into_owned(), nn(rdf::TYPE).into_owned(), nn(c).into_owned()));
+    let ty =
+        |s: &str, c: &str| g.contains(&Triple::new(nn(s).into_owned(), nn(rdf::TYPE).into_owned(), nn(c).into_owned()));
     let name = "reachTrajModel";
     // Header, model individual, declarations.
     assert!(ty(&hmowl::ontology_iri(name), owl::ONTOLOGY));
@@ -169,7 +175,12 @@ fn table_i_as_owl() {
     assert_eq!(m, format!("{}reachTrajModel", hm::NS));
     assert!(ty(&m, actionmodel::ACTION_MODEL));
     assert!(ty(knowrob::OBJECT_ACTED_ON, owl::OBJECT_PROPERTY) && ty(knowrob::BODY_PARTS_USED, owl::OBJECT_PROPERTY));
-    for c in [knowrob::REACHING, actionmodel::ACTION_MODEL, &format!("{}Cup", knowrob::NS), &format!("{}SilverwarePiece", knowrob::NS)] {
+    for c in [
+        knowrob::REACHING,
+        actionmodel::ACTION_MODEL,
+        &format!("{}Cup", knowrob::NS),
+        &format!("{}SilverwarePiece", knowrob::NS),
+    ] {
         assert!(ty(c, owl::CLASS), "{c} declared");
     }
     for p in [hmowl::CLUSTER_ID, hmowl::OF_MODEL, hmowl::HAS_CLUSTER, hmowl::SUPPORT, hmowl::CONFIDENCE] {
@@ -269,7 +280,9 @@ fn output_is_deterministic() {
 
 /// Up to five triples of each graph that the other lacks (N-Triples; canonical blank nodes).
 fn differences(got: &Graph, want: &Graph) -> String {
-    let only = |a: &Graph, b: &Graph| a.iter().filter(|t| !b.contains(*t)).take(5).map(|t| t.to_string()).collect::<Vec<_>>().join("\n  ");
+    let only = |a: &Graph, b: &Graph| {
+        a.iter().filter(|t| !b.contains(*t)).take(5).map(|t| t.to_string()).collect::<Vec<_>>().join("\n  ")
+    };
     format!("only read:\n  {}\nonly written:\n  {}", only(got, want), only(want, got))
 }
 
@@ -290,7 +303,9 @@ fn swipl_loads_both_syntaxes() {
     }
     want.canonicalize(CanonicalizationAlgorithm::Unstable);
     let dir = tempfile::tempdir().unwrap();
-    for (file, text) in [("m.owl", hmowl::to_rdf_xml(&triples).unwrap()), ("m.ttl", hmowl::to_turtle(&triples).unwrap())] {
+    for (file, text) in
+        [("m.owl", hmowl::to_rdf_xml(&triples).unwrap()), ("m.ttl", hmowl::to_turtle(&triples).unwrap())]
+    {
         let path = dir.path().join(file);
         let back = dir.path().join(format!("{file}.swi.rdf"));
         std::fs::write(&path, text).unwrap();

@@ -14,8 +14,8 @@ use plotters::prelude::*;
 use super::style::{cluster_colour, draw_err, equal_ranges, tick, View, FONT};
 use super::trajectories::{panel, Line, Spec};
 use super::{Figure, Member};
-use howmodels_core::cluster::{ClusterModel, Node};
 use crate::error::Result;
+use howmodels_core::cluster::{ClusterModel, Node};
 use howmodels_core::trajectory::{step_vectors, Point};
 
 /// Largest number of members whose needles are drawn per cluster (the first ones in input order).
@@ -47,11 +47,16 @@ pub fn needles(leaf: &Node, members: &[&Member]) -> Vec<(Point, Point)> {
 fn needle_length(c: &[Point]) -> f64 {
     let ext = (0..3)
         .map(|d| {
-            let (lo, hi) = c.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| (lo.min(p[d]), hi.max(p[d])));
+            let (lo, hi) =
+                c.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| (lo.min(p[d]), hi.max(p[d])));
             hi - lo
         })
         .fold(0.0, f64::max);
-    if ext > 0.0 && ext.is_finite() { 0.1 * ext } else { 1.0 }
+    if ext > 0.0 && ext.is_finite() {
+        0.1 * ext
+    } else {
+        1.0
+    }
 }
 
 fn branch_panel(
@@ -119,10 +124,10 @@ pub fn draw(leaf: &Node, members: Option<&[Member]>, shoulder_frame: bool, out: 
     if with_members {
         let p = root.split_evenly((2, 2));
         for (row, (view, vname)) in views.iter().enumerate() {
-            let lines: Vec<Line> =
-                mine.iter().map(|m| Line { points: &m.pre, colour, width: 1, alpha: 0.6 }).collect();
+            let lines: Vec<Line> = mine.iter().map(|m| Line { points: &m.pre, colour, width: 1, alpha: 0.6 }).collect();
             let legend = [(format!("cluster {id} (n={})", mine.len()), colour)];
-            let (t1, t2) = (format!("cluster {id}: trajectories, {vname}"), format!("cluster {id}: fir branch, {vname}"));
+            let (t1, t2) =
+                (format!("cluster {id}: trajectories, {vname}"), format!("cluster {id}: fir branch, {vname}"));
             panel(&p[2 * row], &path, Spec { title: &t1, view: *view, unit }, &lines, &[], &legend)?;
             branch_panel(&p[2 * row + 1], &path, Spec { title: &t2, view: *view, unit }, leaf, &needles, colour)?;
         }
@@ -142,7 +147,11 @@ pub fn draw(leaf: &Node, members: Option<&[Member]>, shoulder_frame: bool, out: 
             mine.len(),
             leaf.size,
             leaf.cohesion,
-            if mine.len() > MAX_NEEDLE_MEMBERS { format!(" (first {MAX_NEEDLE_MEMBERS} members)") } else { String::new() }
+            if mine.len() > MAX_NEEDLE_MEMBERS {
+                format!(" (first {MAX_NEEDLE_MEMBERS} members)")
+            } else {
+                String::new()
+            }
         )
     } else {
         format!(

@@ -9,8 +9,8 @@ use plotters::prelude::*;
 
 use super::style::{draw_err, FONT};
 use super::{dims_label, node_names, Figure};
-use howmodels_core::cluster::ClusterModel;
 use crate::error::Result;
+use howmodels_core::cluster::ClusterModel;
 
 /// Most panels drawn (the first inner nodes in pre-order).
 pub const MAX_PANELS: usize = 24;
@@ -73,7 +73,8 @@ pub fn draw(model: &ClusterModel, out: &Path) -> Result<Figure> {
             }))
             .map_err(&err)?;
         let blue = RGBColor(31, 119, 180);
-        let pts: Vec<(f64, f64)> = node.hopkins.iter().enumerate().map(|(k, h)| (k as f64 + 1.0, h.clamp(0.0, 1.0))).collect();
+        let pts: Vec<(f64, f64)> =
+            node.hopkins.iter().enumerate().map(|(k, h)| (k as f64 + 1.0, h.clamp(0.0, 1.0))).collect();
         chart.draw_series(LineSeries::new(pts.iter().copied(), blue.stroke_width(2))).map_err(&err)?;
         chart.draw_series(pts.iter().map(|&p| Circle::new(p, 2, blue.filled()))).map_err(&err)?;
         chart

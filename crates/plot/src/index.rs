@@ -4,16 +4,13 @@ use std::path::{Path, PathBuf};
 
 use super::style::escape;
 use super::Figure;
-use howmodels_core::cluster::ClusterModel;
 use crate::error::{Error, Result};
+use howmodels_core::cluster::ClusterModel;
 
 /// Writes `index.html` into `out` and returns its path.
 pub fn write(model: &ClusterModel, figures: &[Figure], out: &Path) -> Result<PathBuf> {
     let path = out.join("index.html");
-    let title = format!(
-        "How-model figures{}",
-        model.action.as_ref().map_or(String::new(), |a| format!(": {a}"))
-    );
+    let title = format!("How-model figures{}", model.action.as_ref().map_or(String::new(), |a| format!(": {a}")));
     let mut html = format!(
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{t}</title>\n<style>\n\
          body {{ font-family: sans-serif; max-width: 1450px; margin: 1em auto; }}\n\

@@ -43,8 +43,8 @@ pub mod tree;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use howmodels_core::cluster::ClusterModel;
 pub use error::{Error, Result};
+use howmodels_core::cluster::ClusterModel;
 use howmodels_core::trajectory::{Point, Segment};
 
 /// A written figure: its file name inside the output directory and its caption.
@@ -83,7 +83,12 @@ pub fn members<'a>(
         let pre = match model.preprocess.apply(seg) {
             Ok(p) if p.len() == model.components + 1 => p,
             Ok(p) => {
-                unusable.push(format!("{} ({} points after preprocessing, the model has {})", seg.id, p.len(), model.components + 1));
+                unusable.push(format!(
+                    "{} ({} points after preprocessing, the model has {})",
+                    seg.id,
+                    p.len(),
+                    model.components + 1
+                ));
                 continue;
             }
             Err(e) => {

@@ -68,7 +68,12 @@ impl View {
 
 /// Axis ranges enclosing `pts` (projected by `view`) with a 5% margin, widened so that one unit
 /// has the same length on both axes in a plot area of `w` x `h` pixels (no distorted shapes).
-pub fn equal_ranges<'a>(pts: impl IntoIterator<Item = &'a Point>, view: View, w: f64, h: f64) -> ((f64, f64), (f64, f64)) {
+pub fn equal_ranges<'a>(
+    pts: impl IntoIterator<Item = &'a Point>,
+    view: View,
+    w: f64,
+    h: f64,
+) -> ((f64, f64), (f64, f64)) {
     let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
     for p in pts {
         let (a, b) = view.project(p);
@@ -99,7 +104,11 @@ pub fn equal_ranges<'a>(pts: impl IntoIterator<Item = &'a Point>, view: View, w:
 pub fn tick(v: &f64) -> String {
     let s = format!("{v:.3}");
     let s = s.trim_end_matches('0').trim_end_matches('.');
-    if s == "-0" { "0".into() } else { s.into() }
+    if s == "-0" {
+        "0".into()
+    } else {
+        s.into()
+    }
 }
 
 /// Escapes text for HTML / XML.

@@ -15,8 +15,8 @@ use plotters::prelude::*;
 
 use super::style::{cluster_colour, draw_err, equal_ranges, tick, View, FONT};
 use super::{Figure, Member};
-use howmodels_core::cluster::ClusterModel;
 use crate::error::Result;
+use howmodels_core::cluster::ClusterModel;
 use howmodels_core::trajectory::Point;
 
 /// A polyline to draw: points, colour, stroke width.
@@ -161,12 +161,20 @@ pub fn object_positions(members: &[Member]) -> Vec<(String, Point, usize)> {
 
 /// Axis unit suffix of the world figure: millimetres for TUM segments, else none.
 pub(crate) fn world_unit(members: &[Member]) -> &'static str {
-    if members.iter().all(|m| m.segment.source.is_some()) { " [mm]" } else { "" }
+    if members.iter().all(|m| m.segment.source.is_some()) {
+        " [mm]"
+    } else {
+        ""
+    }
 }
 
 /// Axis suffix of preprocessed figures.
 pub(crate) fn preprocessed_unit(shoulder_frame: bool) -> &'static str {
-    if shoulder_frame { " (shoulder frame)" } else { "" }
+    if shoulder_frame {
+        " (shoulder frame)"
+    } else {
+        ""
+    }
 }
 
 fn action_of(model: &ClusterModel) -> String {
@@ -215,7 +223,12 @@ pub fn preprocessed(model: &ClusterModel, members: &[Member], out: &Path) -> Res
     let leaves = model.root.leaves();
     for leaf in &leaves {
         lines.push(Line { points: &leaf.centroid_points, colour: RGBColor(0, 0, 0), width: 4, alpha: 1.0 });
-        lines.push(Line { points: &leaf.centroid_points, colour: cluster_colour(leaf.cluster_id.unwrap_or(0)), width: 2, alpha: 1.0 });
+        lines.push(Line {
+            points: &leaf.centroid_points,
+            colour: cluster_colour(leaf.cluster_id.unwrap_or(0)),
+            width: 2,
+            alpha: 1.0,
+        });
     }
     let mut legend = cluster_legend(members);
     legend.push(("centroids (bold)".into(), RGBColor(0, 0, 0)));
@@ -242,7 +255,11 @@ pub fn preprocessed(model: &ClusterModel, members: &[Member], out: &Path) -> Res
             100.0 * model.preprocess.trim_start,
             100.0 * model.preprocess.trim_end,
             model.components + 1,
-            if model.preprocess.align_end { "shifted to a common end point (the origin)" } else { "end points not aligned" },
+            if model.preprocess.align_end {
+                "shifted to a common end point (the origin)"
+            } else {
+                "end points not aligned"
+            },
             leaves.len()
         ),
     })

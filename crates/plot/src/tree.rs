@@ -9,8 +9,8 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::style::{cluster_colour, draw_err, FONT};
 use super::{dims_label, Figure};
-use howmodels_core::cluster::{ClusterModel, Node};
 use crate::error::Result;
+use howmodels_core::cluster::{ClusterModel, Node};
 
 const LEVEL: i32 = 110;
 const BOX_H: i32 = 46;
@@ -59,7 +59,9 @@ pub fn draw(model: &ClusterModel, out: &Path) -> Result<Figure> {
     let path = out.join(file);
     let err = draw_err(&path);
     let nodes = layout(&model.root);
-    let box_w: i32 = nodes.iter().map(|(n, _, _)| text_width(&node_text(n).0).max(text_width(&node_text(n).1))).max().unwrap_or(60) + 18;
+    let box_w: i32 =
+        nodes.iter().map(|(n, _, _)| text_width(&node_text(n).0).max(text_width(&node_text(n).1))).max().unwrap_or(60)
+            + 18;
     let spacing = (box_w + 24).max(110);
     let leaves = nodes.iter().filter(|(n, _, _)| n.is_leaf()).count() as i32;
     let depth = nodes.iter().map(|(_, d, _)| *d).max().unwrap_or(0) as i32;

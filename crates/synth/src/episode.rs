@@ -95,11 +95,18 @@ fn plan(rng: &mut ChaCha8Rng, s: &Subject) -> Vec<Trip> {
             // One item per hand in one trip.
             let first = if g == Group::Tray {
                 // The fork (placed left) mostly goes to the left hand.
-                if rng.random_bool(0.75) { Hand::Left } else { Hand::Right }
+                if rng.random_bool(0.75) {
+                    Hand::Left
+                } else {
+                    Hand::Right
+                }
             } else {
                 pick_hand(rng, s)
             };
-            trips.push(Trip { group: g, items: vec![(items[0].0, first, items[0].1), (items[1].0, first.other(), items[1].1)] });
+            trips.push(Trip {
+                group: g,
+                items: vec![(items[0].0, first, items[0].1), (items[1].0, first.other(), items[1].1)],
+            });
         } else {
             for (o, side) in items {
                 let h = pick_hand(rng, s);
@@ -214,7 +221,11 @@ impl<'t, 'a> Script<'t, 'a> {
     /// (a walk, or a step when close; nothing when already there).
     fn go_to(&mut self, target: Point, local: [f64; 2], yaw: f64) {
         // People do not stand square to the furniture: up to ~17 degrees either way.
-        let pose = Pose2::placing(target, [local[0] + self.tl.u(-30.0, 30.0), local[1] + self.tl.u(-30.0, 30.0)], yaw + self.tl.u(-0.3, 0.3));
+        let pose = Pose2::placing(
+            target,
+            [local[0] + self.tl.u(-30.0, 30.0), local[1] + self.tl.u(-30.0, 30.0)],
+            yaw + self.tl.u(-0.3, 0.3),
+        );
         let cur = self.tl.cur.pose;
         let d = ((pose.pos[0] - cur.pos[0]).powi(2) + (pose.pos[1] - cur.pos[1]).powi(2)).sqrt();
         let turn = (pose.yaw - cur.yaw + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI;
@@ -261,8 +272,12 @@ impl<'t, 'a> Script<'t, 'a> {
         let h = self.tl.subject.height;
         let l = self.tl.subject.arm_length();
         let (local, yaw, family, lift) = match o {
-            Obj::Cup | Obj::DinnerPlate => ([hand.side() * 0.12 * h, 0.78 * l], Kitchen::CUPBOARD_YAW, "take-shelf", [0.0, -170.0, 45.0]),
-            Obj::PlaceMat | Obj::Napkin => ([hand.side() * 0.13 * h, 0.62 * l], Kitchen::DRAWER_YAW, "take-drawer", [0.0, -50.0, 160.0]),
+            Obj::Cup | Obj::DinnerPlate => {
+                ([hand.side() * 0.12 * h, 0.78 * l], Kitchen::CUPBOARD_YAW, "take-shelf", [0.0, -170.0, 45.0])
+            }
+            Obj::PlaceMat | Obj::Napkin => {
+                ([hand.side() * 0.13 * h, 0.62 * l], Kitchen::DRAWER_YAW, "take-drawer", [0.0, -50.0, 160.0])
+            }
             _ => ([0.17 * h, 0.55 * l], Kitchen::DRAWER_YAW, "take-tray", [-30.0, -30.0, 110.0]),
         };
         self.go_to(target, local, yaw);
@@ -326,7 +341,11 @@ impl<'t, 'a> Script<'t, 'a> {
         let secs = self.dur(1.6);
         let tag = Tag { action: HandLabel::ClosingADoor, object: Obj::Cupboard, visible: true, family: "close-door" };
         self.tl.move_hand(hand, secs, Some(tag), k.handle_at(0.8), |t| {
-            if t < c { approach.at(t / c) } else { k.handle_at(a0 + (a1 - a0) * min_jerk((t - c) / (1.0 - c))) }
+            if t < c {
+                approach.at(t / c)
+            } else {
+                k.handle_at(a0 + (a1 - a0) * min_jerk((t - c) / (1.0 - c)))
+            }
         });
         self.tl.pause(0.0, 0.2);
         let secs = self.dur(0.8);
@@ -362,7 +381,11 @@ impl<'t, 'a> Script<'t, 'a> {
         let secs = self.dur(1.4);
         let tag = Tag { action: HandLabel::ClosingADrawer, object: Obj::Drawer, visible: true, family: "close-drawer" };
         self.tl.move_hand(hand, secs, Some(tag), front, |t| {
-            if t < c { approach.at(t / c) } else { k.drawer_handle_at(pull * (1.0 - min_jerk((t - c) / (1.0 - c)))) }
+            if t < c {
+                approach.at(t / c)
+            } else {
+                k.drawer_handle_at(pull * (1.0 - min_jerk((t - c) / (1.0 - c))))
+            }
         });
         self.tl.pause(0.0, 0.2);
         let secs = self.dur(0.8);
@@ -445,7 +468,16 @@ mod tests {
     use rand::SeedableRng;
 
     fn seg(hand: Hand, a: usize, b: usize, action: HandLabel) -> LabelledSegment {
-        LabelledSegment { hand, action, start: a, end: b, motion: (a, b), object: Obj::Cup, object_in_file: true, family: "f" }
+        LabelledSegment {
+            hand,
+            action,
+            start: a,
+            end: b,
+            motion: (a, b),
+            object: Obj::Cup,
+            object_in_file: true,
+            family: "f",
+        }
     }
 
     #[test]

@@ -64,10 +64,10 @@ use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
 use rayon::prelude::*;
 
+use howmodels_core::trajectory::{Point, Segment, SegmentSource};
 /// The simulator's errors are the formats' ([`howmodels_io::Error`]): it writes the TUM Kitchen
 /// layout, and refuses parameters with the core's [`howmodels_core::Error::Param`] inside.
 pub use howmodels_io::{Error, Result};
-use howmodels_core::trajectory::{Point, Segment, SegmentSource};
 
 pub use episode::reach_family;
 pub use kitchen::{Kitchen, Obj, Pose2};
@@ -107,12 +107,22 @@ impl SynthParams {
         }
         let n = Subject::roster().len();
         if self.subjects == 0 || self.subjects > n {
-            return Err(Error::param("subjects", format!("{} must be in 1..={n} (the simulated subjects)", self.subjects)));
+            return Err(Error::param(
+                "subjects",
+                format!("{} must be in 1..={n} (the simulated subjects)", self.subjects),
+            ));
         }
         let n = &self.noise;
         let ok = |v: f64| v.is_finite() && v >= 0.0;
-        if !ok(n.drift_sd) || !ok(n.white_sd) || !(0.0..1.0).contains(&n.drift_rho) || !(0.0..=1.0).contains(&n.glitch_rate) {
-            return Err(Error::param("noise", "standard deviations must be >= 0, drift_rho in [0, 1), glitch_rate in [0, 1]"));
+        if !ok(n.drift_sd)
+            || !ok(n.white_sd)
+            || !(0.0..1.0).contains(&n.drift_rho)
+            || !(0.0..=1.0).contains(&n.glitch_rate)
+        {
+            return Err(Error::param(
+                "noise",
+                "standard deviations must be >= 0, drift_rho in [0, 1), glitch_rate in [0, 1]",
+            ));
         }
         Ok(())
     }
@@ -184,7 +194,12 @@ impl Episode {
             left_shoulder: Some(frames.iter().map(|f| f[skeleton::j::SBL]).collect()),
             right_shoulder: Some(frames.iter().map(|f| f[skeleton::j::SBR]).collect()),
             observables,
-            source: Some(SegmentSource { episode: self.name.clone(), hand: s.hand.column().to_string(), start: s.start as i64, end: s.end as i64 }),
+            source: Some(SegmentSource {
+                episode: self.name.clone(),
+                hand: s.hand.column().to_string(),
+                start: s.start as i64,
+                end: s.end as i64,
+            }),
         }
     }
 }
@@ -255,13 +270,27 @@ pub fn generate(p: &SynthParams) -> Result<Dataset> {
         .into_par_iter()
         .map(|k| {
             let (si, n) = p.episode_subject(k);
-            simulate_episode(format!("{si}-{n}"), si, &subjects[si], &kitchen, p, howmodels_core::seed::mix(p.seed, k as u64))
+            simulate_episode(
+                format!("{si}-{n}"),
+                si,
+                &subjects[si],
+                &kitchen,
+                p,
+                howmodels_core::seed::mix(p.seed, k as u64),
+            )
         })
         .collect();
     Ok(Dataset { subjects, episodes })
 }
 
-fn simulate_episode(name: String, si: usize, subject: &Subject, kitchen: &Kitchen, p: &SynthParams, seed: u64) -> Episode {
+fn simulate_episode(
+    name: String,
+    si: usize,
+    subject: &Subject,
+    kitchen: &Kitchen,
+    p: &SynthParams,
+    seed: u64,
+) -> Episode {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let seat = kitchen.seats()[rng.random_range(0..4)];
     let (frames, trunk, mut segments) = {

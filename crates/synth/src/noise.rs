@@ -50,7 +50,12 @@ pub struct Glitch {
 }
 
 /// Adds the noise to `poses` in place and returns the glitches it made.
-pub fn add_noise(poses: &mut [[Point; NUM_JOINTS]], segments: &[LabelledSegment], p: &NoiseParams, rng: &mut ChaCha8Rng) -> Vec<Glitch> {
+pub fn add_noise(
+    poses: &mut [[Point; NUM_JOINTS]],
+    segments: &[LabelledSegment],
+    p: &NoiseParams,
+    rng: &mut ChaCha8Rng,
+) -> Vec<Glitch> {
     let std = Normal::new(0.0, 1.0).expect("unit normal");
     if p.drift_sd > 0.0 || p.white_sd > 0.0 {
         // Millions of draws per data set: a small generator seeded from `rng` keeps this fast
@@ -78,7 +83,13 @@ pub fn add_noise(poses: &mut [[Point; NUM_JOINTS]], segments: &[LabelledSegment]
         }
         let [_, _, ua, ha, fi] = arm_joints(s.hand);
         let r = rng.random::<f64>();
-        let joint = if r < 0.5 { ha } else if r < 0.75 { ua } else { fi };
+        let joint = if r < 0.5 {
+            ha
+        } else if r < 0.75 {
+            ua
+        } else {
+            fi
+        };
         let len = rng.random_range(2..=8usize).min(s.len());
         let start = s.start + rng.random_range(0..=(s.len() - len));
         let end = start + len - 1;

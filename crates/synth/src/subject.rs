@@ -27,10 +27,38 @@ impl Subject {
     /// The simulated subjects: four people of different height, arm length and handedness.
     pub fn roster() -> [Subject; 4] {
         [
-            Subject { height: 1790.0, arm_scale: 1.00, dominant: Hand::Right, preference: 0.70, walk_speed: 1100.0, tempo: 1.00 },
-            Subject { height: 1640.0, arm_scale: 0.96, dominant: Hand::Right, preference: 0.75, walk_speed: 950.0, tempo: 1.12 },
-            Subject { height: 1860.0, arm_scale: 1.05, dominant: Hand::Left, preference: 0.68, walk_speed: 1200.0, tempo: 0.92 },
-            Subject { height: 1720.0, arm_scale: 0.98, dominant: Hand::Right, preference: 0.62, walk_speed: 1000.0, tempo: 1.05 },
+            Subject {
+                height: 1790.0,
+                arm_scale: 1.00,
+                dominant: Hand::Right,
+                preference: 0.70,
+                walk_speed: 1100.0,
+                tempo: 1.00,
+            },
+            Subject {
+                height: 1640.0,
+                arm_scale: 0.96,
+                dominant: Hand::Right,
+                preference: 0.75,
+                walk_speed: 950.0,
+                tempo: 1.12,
+            },
+            Subject {
+                height: 1860.0,
+                arm_scale: 1.05,
+                dominant: Hand::Left,
+                preference: 0.68,
+                walk_speed: 1200.0,
+                tempo: 0.92,
+            },
+            Subject {
+                height: 1720.0,
+                arm_scale: 0.98,
+                dominant: Hand::Right,
+                preference: 0.62,
+                walk_speed: 1000.0,
+                tempo: 1.05,
+            },
         ]
     }
 

@@ -57,7 +57,17 @@ impl<'a> Timeline<'a> {
             bob: 0.0,
             gaze: pose.to_world([0.0, 1500.0, 800.0]),
         };
-        Timeline { subject, kitchen, rng, frames: Vec::new(), trunk: Vec::new(), segments: Vec::new(), cur, holding: [None; 2], gait: 0.0 }
+        Timeline {
+            subject,
+            kitchen,
+            rng,
+            frames: Vec::new(),
+            trunk: Vec::new(),
+            segments: Vec::new(),
+            cur,
+            holding: [None; 2],
+            gait: 0.0,
+        }
     }
 
     /// Frames for `secs` seconds (at least 2).
@@ -174,7 +184,9 @@ impl<'a> Timeline<'a> {
         let a = [start.pos[0], start.pos[1], 0.0];
         let b = [target.pos[0], target.pos[1], 0.0];
         let via = self.kitchen.detour(start.pos, target.pos, 250.0);
-        let dist_of = |p: &[Point]| p.windows(2).map(|w| ((w[1][0] - w[0][0]).powi(2) + (w[1][1] - w[0][1]).powi(2)).sqrt()).sum::<f64>();
+        let dist_of = |p: &[Point]| {
+            p.windows(2).map(|w| ((w[1][0] - w[0][0]).powi(2) + (w[1][1] - w[0][1]).powi(2)).sqrt()).sum::<f64>()
+        };
         let (path, dist) = match via {
             Some(v) => {
                 let v = [v[0], v[1], 0.0];
@@ -205,7 +217,9 @@ impl<'a> Timeline<'a> {
             let yaw = if dist < 150.0 {
                 start.yaw + wrap(target.yaw - start.yaw) * min_jerk(t)
             } else {
-                heading + wrap(start.yaw - heading) * (1.0 - smooth01(t / 0.3)) + wrap(target.yaw - heading) * smooth01((t - 0.7) / 0.3)
+                heading
+                    + wrap(start.yaw - heading) * (1.0 - smooth01(t / 0.3))
+                    + wrap(target.yaw - heading) * smooth01((t - 0.7) / 0.3)
             };
             let ds = ((p[0] - prev[0]).powi(2) + (p[1] - prev[1]).powi(2)).sqrt();
             prev = p;
@@ -221,7 +235,11 @@ impl<'a> Timeline<'a> {
                     let u = (phase - 0.6) / 0.4;
                     (-0.5 + smooth01(u), (std::f64::consts::PI * u).sin())
                 };
-                feet[hand.index()] = pose.to_world([hand.side() * 0.055 * h, -0.01 * h + y * stride * 0.5 * amp, 0.04 * h + 0.035 * h * lift * amp]);
+                feet[hand.index()] = pose.to_world([
+                    hand.side() * 0.055 * h,
+                    -0.01 * h + y * stride * 0.5 * amp,
+                    0.04 * h + 0.035 * h * lift * amp,
+                ]);
             }
             self.cur.pose = pose;
             self.cur.feet = feet;

@@ -102,7 +102,11 @@ pub fn write(dir: &Path, ds: &Dataset) -> Result<Summary> {
     let mut s = String::from("episode,joint,start,end,dx,dy,dz\n");
     for e in &ds.episodes {
         for g in &e.glitches {
-            let _ = writeln!(s, "{},{},{},{},{:.1},{:.1},{:.1}", e.name, JOINTS[g.joint], g.start, g.end, g.offset[0], g.offset[1], g.offset[2]);
+            let _ = writeln!(
+                s,
+                "{},{},{},{},{:.1},{:.1},{:.1}",
+                e.name, JOINTS[g.joint], g.start, g.end, g.offset[0], g.offset[1], g.offset[2]
+            );
         }
     }
     save(&dir.join("glitches.csv"), &s)?;

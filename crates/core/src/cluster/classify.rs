@@ -97,7 +97,11 @@ fn descend<'a>(root: &'a Node, set: &StepSet, i: usize, metric: Metric, known: O
         let dims: Vec<usize> = match known {
             Some(c) => {
                 let split: Vec<usize> = node.dims.iter().copied().filter(|&d| d < c).collect();
-                if split.is_empty() { (0..c.min(components)).collect() } else { split }
+                if split.is_empty() {
+                    (0..c.min(components)).collect()
+                } else {
+                    split
+                }
             }
             None => node.dims.clone(),
         };
@@ -122,7 +126,13 @@ fn descend<'a>(root: &'a Node, set: &StepSet, i: usize, metric: Metric, known: O
 /// The leaf of the subtree whose centroid is nearest on the known components (all with
 /// `known = None`; ties go to the earlier leaf). With no known component the largest leaf is
 /// taken (the prior). The one margin is the runner-up's distance minus the nearest's.
-fn nearest_leaf<'a>(leaves: &[(&'a Node, Vec<bool>, OwnedSteps)], set: &StepSet, i: usize, metric: Metric, known: Option<usize>) -> Route<'a> {
+fn nearest_leaf<'a>(
+    leaves: &[(&'a Node, Vec<bool>, OwnedSteps)],
+    set: &StepSet,
+    i: usize,
+    metric: Metric,
+    known: Option<usize>,
+) -> Route<'a> {
     let c = known.unwrap_or(usize::MAX).min(set.components());
     let t = set.view(i).prefix(c);
     let mut best: Option<(usize, f32)> = None;
@@ -215,7 +225,11 @@ impl ClusterModel {
     pub fn classify_in(&self, set: &StepSet, i: usize, known: Option<usize>) -> Classification {
         assert_eq!(set.components(), self.components, "step set and model disagree on components");
         let r = Router::new(&self.root, self.params.metric, self.params.classify).route(set, i, known);
-        Classification { cluster: r.leaf.cluster_id.expect("leaves carry cluster ids"), path: r.path, margins: r.margins }
+        Classification {
+            cluster: r.leaf.cluster_id.expect("leaves carry cluster ids"),
+            path: r.path,
+            margins: r.margins,
+        }
     }
 
     /// The leaf with cluster id `id`.
@@ -249,7 +263,10 @@ mod tests {
     /// Root split on component 1 only; the larger child 1 goes +x then +y, the smaller child 2
     /// goes -x then -y.
     fn model() -> ClusterModel {
-        ClusterModel { params: ClusterParams { classify: ClassifyRule::Tree, ..ClusterParams::default() }, ..nearest_model() }
+        ClusterModel {
+            params: ClusterParams { classify: ClassifyRule::Tree, ..ClusterParams::default() },
+            ..nearest_model()
+        }
     }
 
     fn nearest_model() -> ClusterModel {

@@ -70,21 +70,31 @@ pub struct Cohesion {
 /// standard deviations, and the cohesion is the mean of the per-reference means, whose standard
 /// error is measured from their spread.
 /// An error when a member is not in `set`.
-pub fn member_mean_distances(set: &StepSet, members: &[usize], metric: Metric, sampling: Sampling, seed: u64) -> Result<(Vec<f64>, Cohesion)> {
+pub fn member_mean_distances(
+    set: &StepSet,
+    members: &[usize],
+    metric: Metric,
+    sampling: Sampling,
+    seed: u64,
+) -> Result<(Vec<f64>, Cohesion)> {
     check_members(set, members)?;
     Ok(mean_distances(set, members, metric, sampling, seed))
 }
 
 /// [`member_mean_distances`] on members known to be in `set`.
-pub(crate) fn mean_distances(set: &StepSet, members: &[usize], metric: Metric, sampling: Sampling, seed: u64) -> (Vec<f64>, Cohesion) {
+pub(crate) fn mean_distances(
+    set: &StepSet,
+    members: &[usize],
+    metric: Metric,
+    sampling: Sampling,
+    seed: u64,
+) -> (Vec<f64>, Cohesion) {
     let Sampling { exact_limit, refs } = sampling;
     let n = members.len();
     if n < 2 {
         return (vec![0.0; n], Cohesion { value: 0.0, error: 0.0 });
     }
-    let dist = |a: usize, b: usize| {
-        f64::from(metric.distance(set.view(a), set.view(b)))
-    };
+    let dist = |a: usize, b: usize| f64::from(metric.distance(set.view(a), set.view(b)));
     if n <= exact_limit {
         let sums = (0..n)
             .into_par_iter()
@@ -99,10 +109,13 @@ pub(crate) fn mean_distances(set: &StepSet, members: &[usize], metric: Metric, s
                     acc
                 },
             )
-            .reduce(|| vec![0.0f64; n], |mut a, b| {
-                a.iter_mut().zip(b).for_each(|(x, y)| *x += y);
-                a
-            });
+            .reduce(
+                || vec![0.0f64; n],
+                |mut a, b| {
+                    a.iter_mut().zip(b).for_each(|(x, y)| *x += y);
+                    a
+                },
+            );
         let total: f64 = sums.iter().sum();
         let x = sums.iter().map(|s| s / (n - 1) as f64).collect();
         return (x, Cohesion { value: total / (n * n) as f64, error: 0.0 });
@@ -155,7 +168,13 @@ impl RowSums {
 /// The distances of the members at positions `rows` to those at positions `refs`: per row its
 /// [`RowSums`] (in `rows` order) and per reference the sum over the rows. Parallel, without
 /// storing the `rows x refs` distances (each worker folds into its own column sums).
-pub(crate) fn row_sums(set: &StepSet, members: &[usize], metric: Metric, rows: &[usize], refs: &[usize]) -> (Vec<RowSums>, Vec<f64>) {
+pub(crate) fn row_sums(
+    set: &StepSet,
+    members: &[usize],
+    metric: Metric,
+    rows: &[usize],
+    refs: &[usize],
+) -> (Vec<RowSums>, Vec<f64>) {
     let nr = refs.len();
     let (mut out, cols) = rows
         .par_iter()
@@ -191,7 +210,14 @@ pub(crate) fn row_sums(set: &StepSet, members: &[usize], metric: Metric, rows: &
 }
 
 /// Adds the distances to `refs` to the [`RowSums`] of the members at positions `rows`.
-pub(crate) fn extend_rows(set: &StepSet, members: &[usize], metric: Metric, rows: &[usize], sums: &mut [RowSums], refs: &[usize]) {
+pub(crate) fn extend_rows(
+    set: &StepSet,
+    members: &[usize],
+    metric: Metric,
+    rows: &[usize],
+    sums: &mut [RowSums],
+    refs: &[usize],
+) {
     let (more, _) = row_sums(set, members, metric, rows, refs);
     for (&k, m) in rows.iter().zip(more) {
         sums[k].add(m);

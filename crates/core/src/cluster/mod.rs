@@ -14,12 +14,16 @@ mod stop;
 mod tree;
 mod two_means;
 
-pub use classify::{ClassifyRule, Classification};
+pub use classify::{Classification, ClassifyRule};
 pub use cohesion::{cohesion, member_mean_distances, Cohesion, Sampling};
 pub use model::{Assignment, ClusterModel, Node, MODEL_VERSION};
 pub use outliers::outliers;
 pub use params::{ClusterParams, ClusterParamsBuilder};
 pub use prepared::Prepared;
 pub use stop::{separation, SeparationParams, SplitTest, StopRule};
-pub use tree::{cluster_steps, cluster_steps_with_progress, cluster_traj, cluster_traj_with_progress, Clustering, Progress};
-pub use two_means::{split_components, two_means, SplitComponents, TwoMeans, TwoMeansParams, PRE_STARTS, SAMPLED_STARTS, WHOLE_NODE};
+pub use tree::{
+    cluster_steps, cluster_steps_with_progress, cluster_traj, cluster_traj_with_progress, Clustering, Progress,
+};
+pub use two_means::{
+    split_components, two_means, SplitComponents, TwoMeans, TwoMeansParams, PRE_STARTS, SAMPLED_STARTS, WHOLE_NODE,
+};

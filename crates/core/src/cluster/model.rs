@@ -48,11 +48,19 @@ impl ClusterModel {
         let mut ids = Vec::new();
         for n in self.root.walk() {
             if n.centroid_steps.len() != self.components {
-                return Err(Error::InvalidModel { message: format!("a node has {} centroid steps, expected {}", n.centroid_steps.len(), self.components) });
+                return Err(Error::InvalidModel {
+                    message: format!(
+                        "a node has {} centroid steps, expected {}",
+                        n.centroid_steps.len(),
+                        self.components
+                    ),
+                });
             }
             match (&n.children, n.cluster_id) {
                 (Some(_), _) if n.dims.is_empty() || n.dims.iter().any(|&d| d >= self.components) => {
-                    return Err(Error::InvalidModel { message: format!("an inner node has dims {:?} outside 0..{}", n.dims, self.components) });
+                    return Err(Error::InvalidModel {
+                        message: format!("an inner node has dims {:?} outside 0..{}", n.dims, self.components),
+                    });
                 }
                 (None, Some(id)) => ids.push(id),
                 (None, None) => return Err(Error::InvalidModel { message: "a leaf has no cluster id".into() }),

@@ -1,6 +1,8 @@
 //! Eq. 12: outlier detection.
 
-use super::cohesion::{extend_rows, mean_distances, reference_sample, row_sums, sampled_cohesion, Cohesion, RowSums, Sampling};
+use super::cohesion::{
+    extend_rows, mean_distances, reference_sample, row_sums, sampled_cohesion, Cohesion, RowSums, Sampling,
+};
 use crate::metric::Metric;
 use crate::trajectory::StepSet;
 
@@ -61,7 +63,14 @@ pub struct Scan {
 /// sample would decide the borderline ones; the work drops from `n refs` distances to about
 /// `n refs / 4` plus the borderline rows. Where the spread of the row means is smaller than
 /// the estimates' noise (so the threshold itself is uncertain), every row gets all `refs`.
-pub(crate) fn scan(set: &StepSet, members: &[usize], metric: Metric, sampling: Sampling, test: OutlierTest, seed: u64) -> Scan {
+pub(crate) fn scan(
+    set: &StepSet,
+    members: &[usize],
+    metric: Metric,
+    sampling: Sampling,
+    test: OutlierTest,
+    seed: u64,
+) -> Scan {
     let OutlierTest { sigma, min_n } = test;
     let (exact_limit, refs) = (sampling.exact_limit(), sampling.refs());
     let n = members.len();
@@ -89,7 +98,8 @@ pub(crate) fn scan(set: &StepSet, members: &[usize], metric: Metric, sampling: S
     }
     let threshold = mean + sigma * sd;
     if refined == 0 {
-        let borderline: Vec<usize> = (0..n).filter(|&k| (sums[k].mean() - threshold).abs() < 3.0 * sums[k].variance_of_mean().sqrt()).collect();
+        let borderline: Vec<usize> =
+            (0..n).filter(|&k| (sums[k].mean() - threshold).abs() < 3.0 * sums[k].variance_of_mean().sqrt()).collect();
         extend_rows(set, members, metric, &borderline, &mut sums, &all[first..]);
         refined = borderline.len();
     }
@@ -139,7 +149,12 @@ mod tests {
             let missed = exact.outliers.iter().filter(|k| !s.outliers.contains(k)).count();
             let extra = s.outliers.iter().filter(|k| !exact.outliers.contains(k)).count();
             assert!(missed + extra <= 3, "seed {seed}: {missed} missed, {extra} extra of {}", exact.outliers.len());
-            assert!((s.cohesion.value - exact.cohesion.value).abs() <= s.cohesion.error.max(1e-3), "{:?} vs {:?}", s.cohesion, exact.cohesion);
+            assert!(
+                (s.cohesion.value - exact.cohesion.value).abs() <= s.cohesion.error.max(1e-3),
+                "{:?} vs {:?}",
+                s.cohesion,
+                exact.cohesion
+            );
             assert!(s.cohesion.error > 0.0);
         }
     }

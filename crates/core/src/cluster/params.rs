@@ -125,7 +125,12 @@ impl ClusterParams {
     /// The paper's parameters: [`StopRule::Paper`] (cohesion below 0.15) and the d = 5
     /// highest-Hopkins split components, everything else at its default.
     pub fn paper() -> Self {
-        ClusterParams { stop: StopRule::Paper, dims: 5, split_components: SplitComponents::Top, ..ClusterParams::default() }
+        ClusterParams {
+            stop: StopRule::Paper,
+            dims: 5,
+            split_components: SplitComponents::Top,
+            ..ClusterParams::default()
+        }
     }
 }
 

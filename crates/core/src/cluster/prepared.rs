@@ -26,7 +26,13 @@ impl Prepared {
     /// An empty set that will preprocess with `preprocess` (validated here).
     pub fn new(preprocess: &Preprocess) -> Result<Self> {
         preprocess.validate()?;
-        Ok(Prepared { preprocess: preprocess.clone(), set: None, ids: Vec::new(), last: Vec::new(), actions: Default::default() })
+        Ok(Prepared {
+            preprocess: preprocess.clone(),
+            set: None,
+            ids: Vec::new(),
+            last: Vec::new(),
+            actions: Default::default(),
+        })
     }
 
     /// Preprocesses `segments` (in parallel) and adds them. Every trajectory must have as many
@@ -55,7 +61,11 @@ impl Prepared {
             if t.len() != set.components() + 1 {
                 return Err(Error::Segment {
                     id: seg.id.clone(),
-                    message: format!("{} points after preprocessing, the first segment has {}; resample to a common length", t.len(), set.components() + 1),
+                    message: format!(
+                        "{} points after preprocessing, the first segment has {}; resample to a common length",
+                        t.len(),
+                        set.components() + 1
+                    ),
                 });
             }
             set.push(&crate::trajectory::step_vectors(t));

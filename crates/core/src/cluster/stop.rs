@@ -58,8 +58,8 @@ use serde::{Deserialize, Serialize};
 
 use super::two_means::{two_means_checked, TwoMeansParams};
 use crate::error::{Error, Result};
-use crate::seed::mix;
 use crate::metric::Metric;
+use crate::seed::mix;
 use crate::trajectory::{Point, StepSet};
 
 /// Which rule ends the recursion of CLUSTERTRAJ.
@@ -203,7 +203,14 @@ pub(crate) struct Splitter<'a> {
 
 /// The separation test of a node whose 2-means split is `left` / `right` (see the module
 /// documentation); `seed` fixes the sample and the references.
-pub(crate) fn test_split(set: &StepSet, left: &[usize], right: &[usize], split: Splitter<'_>, p: &SeparationParams, seed: u64) -> SplitTest {
+pub(crate) fn test_split(
+    set: &StepSet,
+    left: &[usize],
+    right: &[usize],
+    split: Splitter<'_>,
+    p: &SeparationParams,
+    seed: u64,
+) -> SplitTest {
     let members: Vec<usize> = left.iter().chain(right).copied().collect();
     let n = members.len();
     let m = n.min(p.max_points);
@@ -212,14 +219,22 @@ pub(crate) fn test_split(set: &StepSet, left: &[usize], right: &[usize], split: 
     pick.sort_unstable();
     // `members` is `left` followed by `right`: a position below `left.len()` is on the left.
     let (a, b): (Vec<usize>, Vec<usize>) = pick.iter().partition(|&&k| k < left.len());
-    let (a, b): (Vec<usize>, Vec<usize>) = (a.iter().map(|&k| members[k]).collect(), b.iter().map(|&k| members[k]).collect());
+    let (a, b): (Vec<usize>, Vec<usize>) =
+        (a.iter().map(|&k| members[k]).collect(), b.iter().map(|&k| members[k]).collect());
     let s = separation(set, &a, &b, split.metric);
     let sample_members: Vec<usize> = pick.iter().map(|&k| members[k]).collect();
     let refs: Vec<f64> = (0..p.references as u64)
         .map(|r| {
             let reference = gaussian_reference(set, &sample_members, mix(seed, 10 + r));
             let all: Vec<usize> = (0..reference.len()).collect();
-            match two_means_checked(&reference, &all, split.dims, &TwoMeansParams::new(split.metric, split.precluster_fraction, split.iterations).expect("checked clustering parameters"), mix(seed, 1000 + r)) {
+            match two_means_checked(
+                &reference,
+                &all,
+                split.dims,
+                &TwoMeansParams::new(split.metric, split.precluster_fraction, split.iterations)
+                    .expect("checked clustering parameters"),
+                mix(seed, 1000 + r),
+            ) {
                 Some(t) => separation(&reference, &t.left, &t.right, split.metric),
                 None => 0.0,
             }
@@ -238,10 +253,8 @@ pub(crate) fn test_split(set: &StepSet, left: &[usize], right: &[usize], split: 
 fn gaussian_reference(set: &StepSet, members: &[usize], seed: u64) -> StepSet {
     let c = set.components();
     let m = members.len();
-    let rows: Vec<Vec<f64>> = members
-        .iter()
-        .map(|&i| (0..c).flat_map(|k| set.step(i, k)).map(f64::from).collect())
-        .collect();
+    let rows: Vec<Vec<f64>> =
+        members.iter().map(|&i| (0..c).flat_map(|k| set.step(i, k)).map(f64::from).collect()).collect();
     let mut mean = vec![0.0; 3 * c];
     for r in &rows {
         mean.iter_mut().zip(r).for_each(|(a, b)| *a += b);
@@ -279,7 +292,9 @@ mod tests {
 
     #[test]
     fn separation_is_zero_for_mixed_halves_and_near_one_for_far_points() {
-        let dirs: Vec<[f64; 3]> = (0..20).map(|i| if i % 2 == 0 { [1.0, 0.01 * i as f64, 0.0] } else { [0.0, 1.0, 0.01 * i as f64] }).collect();
+        let dirs: Vec<[f64; 3]> = (0..20)
+            .map(|i| if i % 2 == 0 { [1.0, 0.01 * i as f64, 0.0] } else { [0.0, 1.0, 0.01 * i as f64] })
+            .collect();
         let set = set_of(&dirs, 4);
         let even: Vec<usize> = (0..20).step_by(2).collect();
         let odd: Vec<usize> = (1..20).step_by(2).collect();

@@ -3,8 +3,8 @@
 use rayon::prelude::*;
 
 use super::cohesion::{mean_distances, Sampling};
-use super::outliers::OutlierTest;
 use super::model::{Assignment, ClusterModel, Node, MODEL_VERSION};
+use super::outliers::OutlierTest;
 use super::two_means::{two_means_checked, TwoMeansParams};
 use super::ClusterParams;
 use crate::error::{Error, Result};
@@ -36,7 +36,12 @@ pub fn cluster_traj(segments: &[Segment], params: &ClusterParams, preprocess: &P
 }
 
 /// [`cluster_traj`] reporting progress (e.g. to a progress bar).
-pub fn cluster_traj_with_progress(segments: &[Segment], params: &ClusterParams, preprocess: &Preprocess, progress: Progress<'_>) -> Result<Clustering> {
+pub fn cluster_traj_with_progress(
+    segments: &[Segment],
+    params: &ClusterParams,
+    preprocess: &Preprocess,
+    progress: Progress<'_>,
+) -> Result<Clustering> {
     params.validate()?;
     let mut prepared = super::Prepared::new(preprocess)?;
     if let Some((first, rest)) = segments.split_first() {
@@ -54,7 +59,13 @@ pub fn cluster_steps(set: &StepSet, ids: &[String], last: &[Point], params: &Clu
 }
 
 /// [`cluster_steps`] reporting progress.
-pub fn cluster_steps_with_progress(set: &StepSet, ids: &[String], last: &[Point], params: &ClusterParams, progress: Progress<'_>) -> Result<Clustering> {
+pub fn cluster_steps_with_progress(
+    set: &StepSet,
+    ids: &[String],
+    last: &[Point],
+    params: &ClusterParams,
+    progress: Progress<'_>,
+) -> Result<Clustering> {
     params.validate()?;
     if ids.len() != set.len() {
         return Err(Error::Lengths { what: "trajectories and their ids", left: set.len(), right: ids.len() });
@@ -80,8 +91,10 @@ pub fn cluster_steps_with_progress(set: &StepSet, ids: &[String], last: &[Point]
     // model's `classify` gives for it. (Placing it only within the subtree of the node that
     // removed it cannot undo the 2-means split above that node that sent it the wrong way.)
     let router = super::classify::Router::new(&root, params.metric, params.classify);
-    let placed: Vec<(usize, usize, bool)> =
-        raw.par_iter().map(|&(i, leaf, outlier)| (i, if outlier { router.route(set, i, None).index } else { leaf }, outlier)).collect();
+    let placed: Vec<(usize, usize, bool)> = raw
+        .par_iter()
+        .map(|&(i, leaf, outlier)| (i, if outlier { router.route(set, i, None).index } else { leaf }, outlier))
+        .collect();
     for (i, leaf, outlier) in placed {
         assignments[i] = Some(Assignment { id: ids[i].clone(), cluster: leaf + 1, outlier });
     }
@@ -101,7 +114,11 @@ pub fn cluster_steps_with_progress(set: &StepSet, ids: &[String], last: &[Point]
         n_clusters: next_id,
         root,
     };
-    Ok(Clustering { model, assignments: assignments.into_iter().map(|a| a.expect("every trajectory is assigned")).collect(), warnings })
+    Ok(Clustering {
+        model,
+        assignments: assignments.into_iter().map(|a| a.expect("every trajectory is assigned")).collect(),
+        warnings,
+    })
 }
 
 /// Gives leaves ids 0.. in pre-order (left first): Fig. 5's static counter.
@@ -144,7 +161,14 @@ impl Builder<'_> {
         let t0 = std::time::Instant::now();
         // 1) removeOutliers(T), with the mean distances of eq. 11 (exact or sampled).
         let (x, coh0, out_pos, refined) = if p.remove_outliers {
-            let s = super::outliers::scan(self.set, input, metric, Sampling::of(p), OutlierTest { sigma: p.outlier_sigma, min_n: OUTLIER_MIN_N }, mix(seed, 1));
+            let s = super::outliers::scan(
+                self.set,
+                input,
+                metric,
+                Sampling::of(p),
+                OutlierTest { sigma: p.outlier_sigma, min_n: OUTLIER_MIN_N },
+                mix(seed, 1),
+            );
             (s.x, s.cohesion, s.outliers, s.refined)
         } else {
             let (x, c) = mean_distances(self.set, input, metric, Sampling::of(p), mix(seed, 1));
@@ -217,7 +241,12 @@ impl Builder<'_> {
             return leaf(node);
         };
         if p.stop == super::StopRule::Separation {
-            let splitter = super::stop::Splitter { dims: &dims, metric, precluster_fraction: p.precluster_fraction, iterations: p.kmeans_iterations };
+            let splitter = super::stop::Splitter {
+                dims: &dims,
+                metric,
+                precluster_fraction: p.precluster_fraction,
+                iterations: p.kmeans_iterations,
+            };
             let t = super::stop::test_split(self.set, &split.left, &split.right, splitter, &p.separation, mix(seed, 6));
             node.split_test = Some(t);
             if !t.accepted {

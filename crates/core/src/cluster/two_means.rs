@@ -68,7 +68,6 @@ impl TwoMeansParams {
     }
 }
 
-
 /// Random starts of the pre-clustering of a node pre-clustered whole (up to [`WHOLE_NODE`]).
 pub const PRE_STARTS: usize = 10;
 
@@ -169,7 +168,13 @@ pub struct TwoMeans {
 /// metric; deterministic in `seed`. `Ok(None)` when fewer than two members are given or when no
 /// split with two non-empty sides exists (e.g. all members identical on `dims`); an error when
 /// a member or a component is not in `set`, or `dims` is empty.
-pub fn two_means(set: &StepSet, members: &[usize], dims: &[usize], params: &TwoMeansParams, seed: u64) -> Result<Option<TwoMeans>> {
+pub fn two_means(
+    set: &StepSet,
+    members: &[usize],
+    dims: &[usize],
+    params: &TwoMeansParams,
+    seed: u64,
+) -> Result<Option<TwoMeans>> {
     if dims.is_empty() {
         return Err(Error::param("dims", "at least one component is needed"));
     }
@@ -183,7 +188,13 @@ pub fn two_means(set: &StepSet, members: &[usize], dims: &[usize], params: &TwoM
 }
 
 /// [`two_means`] on inputs known to be in range (CLUSTERTRAJ's own calls).
-pub(crate) fn two_means_checked(set: &StepSet, members: &[usize], dims: &[usize], params: &TwoMeansParams, seed: u64) -> Option<TwoMeans> {
+pub(crate) fn two_means_checked(
+    set: &StepSet,
+    members: &[usize],
+    dims: &[usize],
+    params: &TwoMeansParams,
+    seed: u64,
+) -> Option<TwoMeans> {
     let TwoMeansParams { metric, precluster_fraction, iterations } = *params;
     let n = members.len();
     if n < 2 {
@@ -195,10 +206,7 @@ pub(crate) fn two_means_checked(set: &StepSet, members: &[usize], dims: &[usize]
     let mut best: Option<(f64, [Centroid; 2])> = None;
     for _ in 0..if n <= WHOLE_NODE { PRE_STARTS } else { SAMPLED_STARTS } {
         let s = sample(&mut rng, pre.len(), 2);
-        let init = [
-            Centroid::mean_of(set, &[pre[s.index(0)]], dims),
-            Centroid::mean_of(set, &[pre[s.index(1)]], dims),
-        ];
+        let init = [Centroid::mean_of(set, &[pre[s.index(0)]], dims), Centroid::mean_of(set, &[pre[s.index(1)]], dims)];
         if let Some(r) = lloyd(set, &pre, dims, metric, init, iterations) {
             if best.as_ref().is_none_or(|(c, _)| r.0 < *c) {
                 best = Some((r.0, r.1));
@@ -213,7 +221,14 @@ pub(crate) fn two_means_checked(set: &StepSet, members: &[usize], dims: &[usize]
 
 type Split = (f64, [Centroid; 2], Vec<usize>, Vec<usize>, usize);
 
-fn lloyd(set: &StepSet, members: &[usize], dims: &[usize], metric: Metric, init: [Centroid; 2], iterations: usize) -> Option<(f64, [Centroid; 2])> {
+fn lloyd(
+    set: &StepSet,
+    members: &[usize],
+    dims: &[usize],
+    metric: Metric,
+    init: [Centroid; 2],
+    iterations: usize,
+) -> Option<(f64, [Centroid; 2])> {
     lloyd_full(set, members, dims, metric, init, iterations).map(|(c, cents, ..)| (c, cents))
 }
 
@@ -232,7 +247,11 @@ fn lloyd_full(
             .map(|&i| {
                 let a = cents[0].distance(metric, dims, set, i);
                 let b = cents[1].distance(metric, dims, set, i);
-                if b < a { (true, f64::from(b)) } else { (false, f64::from(a)) }
+                if b < a {
+                    (true, f64::from(b))
+                } else {
+                    (false, f64::from(a))
+                }
             })
             .collect();
         let new_assign: Vec<bool> = next.iter().map(|x| x.0).collect();
@@ -241,7 +260,11 @@ fn lloyd_full(
             let mut l = Vec::new();
             let mut r = Vec::new();
             for (&m, &side) in members.iter().zip(&new_assign) {
-                if side { r.push(m) } else { l.push(m) }
+                if side {
+                    r.push(m)
+                } else {
+                    l.push(m)
+                }
             }
             (l, r)
         };

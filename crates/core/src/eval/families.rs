@@ -59,7 +59,11 @@ pub fn families(fams: &[Family], per_family: usize, glitches: usize, seed: u64) 
                 let u = t.powf(speed_skew);
                 let s = 10.0 * u.powi(3) - 15.0 * u.powi(4) + 6.0 * u.powi(5);
                 let p = shape(f, s);
-                let p = [scale * p[0] + noise.sample(&mut rng), scale * p[1] + noise.sample(&mut rng), scale * p[2] + noise.sample(&mut rng)];
+                let p = [
+                    scale * p[0] + noise.sample(&mut rng),
+                    scale * p[1] + noise.sample(&mut rng),
+                    scale * p[2] + noise.sample(&mut rng),
+                ];
                 rot(p)
             })
             .collect();

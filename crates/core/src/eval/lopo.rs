@@ -47,7 +47,13 @@ pub struct Fold {
 
 /// [`Fold`] for every participant in `groups` (sorted), with the candidate chosen per fold.
 /// `classes[i]` and `groups[i]` are the known class and the participant of `segments[i]`.
-pub fn leave_one_group_out(segments: &[Segment], classes: &[String], groups: &[String], candidates: &[Candidate], preprocess: &Preprocess) -> Result<Vec<Fold>> {
+pub fn leave_one_group_out(
+    segments: &[Segment],
+    classes: &[String],
+    groups: &[String],
+    candidates: &[Candidate],
+    preprocess: &Preprocess,
+) -> Result<Vec<Fold>> {
     if classes.len() != segments.len() || groups.len() != segments.len() {
         let right = if classes.len() != segments.len() { classes.len() } else { groups.len() };
         return Err(Error::Lengths { what: "segments and their classes and groups", left: segments.len(), right });
@@ -57,12 +63,22 @@ pub fn leave_one_group_out(segments: &[Segment], classes: &[String], groups: &[S
     }
     let people: BTreeSet<&String> = groups.iter().collect();
     if people.len() < 2 {
-        return Err(Error::param("groups", format!("{} participant(s): leaving one out needs at least two", people.len())));
+        return Err(Error::param(
+            "groups",
+            format!("{} participant(s): leaving one out needs at least two", people.len()),
+        ));
     }
     people.into_iter().map(|p| fold(segments, classes, groups, p, candidates, preprocess)).collect()
 }
 
-fn fold(segments: &[Segment], classes: &[String], groups: &[String], held_out: &str, candidates: &[Candidate], preprocess: &Preprocess) -> Result<Fold> {
+fn fold(
+    segments: &[Segment],
+    classes: &[String],
+    groups: &[String],
+    held_out: &str,
+    candidates: &[Candidate],
+    preprocess: &Preprocess,
+) -> Result<Fold> {
     let (train, test): (Vec<usize>, Vec<usize>) = (0..segments.len()).partition(|&i| groups[i] != held_out);
     if train.len() < 2 || test.is_empty() {
         return Err(Error::Training {
@@ -107,7 +123,10 @@ mod tests {
         let classes: Vec<String> = labels.iter().map(|f| format!("{f:?}")).collect();
         let groups: Vec<String> = (0..segs.len()).map(|i| format!("p{}", i % 3)).collect();
         let cands = [
-            Candidate { name: "one leaf".into(), params: ClusterParams { min_split_size: 10_000, ..ClusterParams::default() } },
+            Candidate {
+                name: "one leaf".into(),
+                params: ClusterParams { min_split_size: 10_000, ..ClusterParams::default() },
+            },
             Candidate { name: "default".into(), params: ClusterParams::default() },
         ];
         let folds = leave_one_group_out(&segs, &classes, &groups, &cands, &Preprocess::default()).unwrap();
@@ -117,7 +136,8 @@ mod tests {
             assert_eq!(f.train + f.test, segs.len());
             assert!(f.held_out_ari > 0.9, "{f:?}");
         }
-        assert!(leave_one_group_out(&segs, &classes, &vec!["p".into(); segs.len()], &cands, &Preprocess::default()).is_err());
+        assert!(leave_one_group_out(&segs, &classes, &vec!["p".into(); segs.len()], &cands, &Preprocess::default())
+            .is_err());
         assert!(leave_one_group_out(&segs, &classes[1..], &groups, &cands, &Preprocess::default()).is_err());
     }
 }

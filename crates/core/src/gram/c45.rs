@@ -108,10 +108,14 @@ fn info(counts: &[usize]) -> f64 {
         return 0.0;
     }
     let n = n as f64;
-    counts.iter().filter(|&&c| c > 0).map(|&c| {
-        let p = c as f64 / n;
-        -p * p.log2()
-    }).sum()
+    counts
+        .iter()
+        .filter(|&&c| c > 0)
+        .map(|&c| {
+            let p = c as f64 / n;
+            -p * p.log2()
+        })
+        .sum()
 }
 
 fn sum_counts(data: &Data, rows: &[usize]) -> Vec<usize> {
@@ -153,7 +157,13 @@ type Partition = Vec<(u32, Vec<usize>)>;
 
 /// C4.5's choice: the highest gain ratio among admissible attributes whose gain is at least
 /// the average gain of the admissible ones.
-fn best_split(data: &Data, rows: &[usize], used: &[bool], counts: &[usize], min_support: usize) -> Option<(usize, Partition)> {
+fn best_split(
+    data: &Data,
+    rows: &[usize],
+    used: &[bool],
+    counts: &[usize],
+    min_support: usize,
+) -> Option<(usize, Partition)> {
     let n: f64 = counts.iter().sum::<usize>() as f64;
     let base = info(counts);
     let mut cands: Vec<(usize, f64, f64, Partition)> = Vec::new();
@@ -165,19 +175,25 @@ fn best_split(data: &Data, rows: &[usize], used: &[bool], counts: &[usize], min_
         if parts.len() < 2 {
             continue;
         }
-        let sizes: Vec<(usize, Vec<usize>)> = parts.values().map(|rs| {
-            let c = sum_counts(data, rs);
-            (c.iter().sum(), c)
-        }).collect();
+        let sizes: Vec<(usize, Vec<usize>)> = parts
+            .values()
+            .map(|rs| {
+                let c = sum_counts(data, rs);
+                (c.iter().sum(), c)
+            })
+            .collect();
         if sizes.iter().filter(|(s, _)| *s >= min_support).count() < 2 {
             continue;
         }
         let rest: f64 = sizes.iter().map(|(s, c)| *s as f64 / n * info(c)).sum();
         let gain = base - rest;
-        let split_info: f64 = sizes.iter().map(|(s, _)| {
-            let p = *s as f64 / n;
-            -p * p.log2()
-        }).sum();
+        let split_info: f64 = sizes
+            .iter()
+            .map(|(s, _)| {
+                let p = *s as f64 / n;
+                -p * p.log2()
+            })
+            .sum();
         if gain <= 1e-10 || split_info <= 1e-10 {
             continue;
         }
@@ -212,7 +228,11 @@ pub(crate) fn prune(node: &mut Node, cf: f64) -> f64 {
         return leaf_est;
     }
     node.merge_uniform_children();
-    if node.split.is_none() { leaf_est } else { subtree }
+    if node.split.is_none() {
+        leaf_est
+    } else {
+        subtree
+    }
 }
 
 /// C4.5's extra errors: `N * U_CF(e, N) - e`, with `U_CF` the upper limit of the confidence
@@ -241,12 +261,30 @@ pub(crate) fn add_errs(n: f64, e: f64, cf: f64) -> f64 {
 /// The standard normal quantile (P. J. Acklam's rational approximation, relative error below
 /// 1.2e-9), for `p` in (0, 1).
 pub(crate) fn inv_normal(p: f64) -> f64 {
-    const A: [f64; 6] = [-3.969683028665376e1, 2.209460984245205e2, -2.759285104469687e2, 1.38357751867269e2, -3.066479806614716e1, 2.506628277459239];
-    const B: [f64; 5] = [-5.447609879822406e1, 1.615858368580409e2, -1.556989798598866e2, 6.680131188771972e1, -1.328068155288572e1];
-    const C: [f64; 6] = [-7.784894002430293e-3, -3.223964580411365e-1, -2.400758277161838, -2.549732539343734, 4.374664141464968, 2.938163982698783];
+    const A: [f64; 6] = [
+        -3.969683028665376e1,
+        2.209460984245205e2,
+        -2.759285104469687e2,
+        1.38357751867269e2,
+        -3.066479806614716e1,
+        2.506628277459239,
+    ];
+    const B: [f64; 5] =
+        [-5.447609879822406e1, 1.615858368580409e2, -1.556989798598866e2, 6.680131188771972e1, -1.328068155288572e1];
+    const C: [f64; 6] = [
+        -7.784894002430293e-3,
+        -3.223964580411365e-1,
+        -2.400758277161838,
+        -2.549732539343734,
+        4.374664141464968,
+        2.938163982698783,
+    ];
     const D: [f64; 4] = [7.784695709041462e-3, 3.224671290700398e-1, 2.445134137142996, 3.754408661907416];
     const LOW: f64 = 0.02425;
-    let tail = |q: f64| (((((C[0] * q + C[1]) * q + C[2]) * q + C[3]) * q + C[4]) * q + C[5]) / ((((D[0] * q + D[1]) * q + D[2]) * q + D[3]) * q + 1.0);
+    let tail = |q: f64| {
+        (((((C[0] * q + C[1]) * q + C[2]) * q + C[3]) * q + C[4]) * q + C[5])
+            / ((((D[0] * q + D[1]) * q + D[2]) * q + D[3]) * q + 1.0)
+    };
     if p < LOW {
         tail((-2.0 * p.ln()).sqrt())
     } else if p > 1.0 - LOW {
@@ -254,7 +292,8 @@ pub(crate) fn inv_normal(p: f64) -> f64 {
     } else {
         let q = p - 0.5;
         let r = q * q;
-        (((((A[0] * r + A[1]) * r + A[2]) * r + A[3]) * r + A[4]) * r + A[5]) * q / (((((B[0] * r + B[1]) * r + B[2]) * r + B[3]) * r + B[4]) * r + 1.0)
+        (((((A[0] * r + A[1]) * r + A[2]) * r + A[3]) * r + A[4]) * r + A[5]) * q
+            / (((((B[0] * r + B[1]) * r + B[2]) * r + B[3]) * r + B[4]) * r + 1.0)
     }
 }
 

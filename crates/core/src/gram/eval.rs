@@ -36,7 +36,12 @@ pub fn known_components(clusters: &ClusterModel, fraction: f64) -> Result<usize>
 
 /// Classifies an observed trajectory (its first `known` step components when given) and
 /// returns the cluster with the distribution of the observables in it.
-pub fn classify_and_predict(model: &ActionModel, clusters: &ClusterModel, seg: &Segment, known: Option<usize>) -> Result<HumanPrediction> {
+pub fn classify_and_predict(
+    model: &ActionModel,
+    clusters: &ClusterModel,
+    seg: &Segment,
+    known: Option<usize>,
+) -> Result<HumanPrediction> {
     let c = clusters.classify_detailed(seg, known)?;
     Ok(HumanPrediction { cluster: c.cluster, known, distribution: model.predict(c.cluster) })
 }
@@ -59,7 +64,12 @@ pub struct FractionAccuracy {
 
 /// For every fraction, how well the beginning of a trajectory predicts its cluster and its
 /// context, on `held_out` segments (not used for training). Fractions in (0, 1].
-pub fn accuracy_by_fraction(model: &ActionModel, clusters: &ClusterModel, held_out: &[Segment], fractions: &[f64]) -> Result<Vec<FractionAccuracy>> {
+pub fn accuracy_by_fraction(
+    model: &ActionModel,
+    clusters: &ClusterModel,
+    held_out: &[Segment],
+    fractions: &[f64],
+) -> Result<Vec<FractionAccuracy>> {
     if held_out.is_empty() {
         return Err(Error::Empty { what: "held-out segments to evaluate on" });
     }

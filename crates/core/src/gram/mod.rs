@@ -38,7 +38,9 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
-pub use eval::{accuracy_by_fraction, classify_and_predict, holdout_split, known_components, FractionAccuracy, HumanPrediction};
+pub use eval::{
+    accuracy_by_fraction, classify_and_predict, holdout_split, known_components, FractionAccuracy, HumanPrediction,
+};
 pub use model::{learn, ActionModel, LearnParams, ACTION_MODEL_VERSION};
 pub use select::{anchor_trajectory, mean_trajectory, select_trajectory, Anchor, Selection};
 
@@ -175,19 +177,31 @@ pub fn context_value<'a>(context: &'a BTreeMap<String, String>, observable: &str
 /// Values are taken as they are: resolving individuals to their classes is the caller's job.
 pub fn instances(segments: &[Segment], assignments: &[Assignment], spec: &Spec) -> Result<Vec<Instance>> {
     if segments.len() != assignments.len() {
-        return Err(Error::Lengths { what: "segments and assignments", left: segments.len(), right: assignments.len() });
+        return Err(Error::Lengths {
+            what: "segments and assignments",
+            left: segments.len(),
+            right: assignments.len(),
+        });
     }
     segments
         .iter()
         .zip(assignments)
         .map(|(s, a)| {
             if s.id != a.id {
-                return Err(Error::Segment { id: s.id.clone(), message: format!("assigned as `{}`: segments and assignments are not in the same order", a.id) });
+                return Err(Error::Segment {
+                    id: s.id.clone(),
+                    message: format!("assigned as `{}`: segments and assignments are not in the same order", a.id),
+                });
             }
             let values = spec
                 .observables
                 .iter()
-                .map(|o| (o.clone(), s.observables.get(o).filter(|v| !v.is_empty()).cloned().unwrap_or_else(|| UNKNOWN.to_string())))
+                .map(|o| {
+                    (
+                        o.clone(),
+                        s.observables.get(o).filter(|v| !v.is_empty()).cloned().unwrap_or_else(|| UNKNOWN.to_string()),
+                    )
+                })
                 .collect();
             Ok(Instance { id: s.id.clone(), values, cluster: a.cluster, outlier: a.outlier })
         })

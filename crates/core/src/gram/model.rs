@@ -102,7 +102,8 @@ pub fn learn(instances: &[Instance], spec: &Spec, params: &LearnParams) -> Resul
             set.into_iter().map(str::to_string).collect()
         })
         .collect();
-    let clusters: Vec<usize> = instances.iter().map(|i| i.cluster).collect::<std::collections::BTreeSet<_>>().into_iter().collect();
+    let clusters: Vec<usize> =
+        instances.iter().map(|i| i.cluster).collect::<std::collections::BTreeSet<_>>().into_iter().collect();
     let class_of = |c: usize| clusters.binary_search(&c).expect("cluster collected above");
     let mut grouped: BTreeMap<Vec<u32>, Vec<usize>> = BTreeMap::new();
     for inst in instances {
@@ -188,7 +189,9 @@ impl ActionModel {
         }
         counts
             .into_iter()
-            .map(|(o, vs)| (o.to_string(), vs.into_iter().map(|(v, c)| (v.to_string(), c as f64 / total as f64)).collect()))
+            .map(|(o, vs)| {
+                (o.to_string(), vs.into_iter().map(|(v, c)| (v.to_string(), c as f64 / total as f64)).collect())
+            })
             .collect()
     }
 
@@ -208,7 +211,10 @@ impl ActionModel {
     pub fn validate(&self) -> Result<()> {
         if self.version != ACTION_MODEL_VERSION {
             return Err(Error::InvalidModel {
-                message: format!("action model version {} is not supported (expected {ACTION_MODEL_VERSION})", self.version),
+                message: format!(
+                    "action model version {} is not supported (expected {ACTION_MODEL_VERSION})",
+                    self.version
+                ),
             });
         }
         self.spec.validate()?;
@@ -221,7 +227,9 @@ impl ActionModel {
         let obs = &self.spec.observables;
         for (i, row) in self.table.iter().enumerate() {
             if row.values.len() != obs.len() || row.values.iter().zip(obs).any(|((o, _), s)| o != s) {
-                return Err(Error::InvalidModel { message: format!("table row {}: its values do not follow the observables {obs:?}", i + 1) });
+                return Err(Error::InvalidModel {
+                    message: format!("table row {}: its values do not follow the observables {obs:?}", i + 1),
+                });
             }
         }
         for (i, r) in self.rules.iter().enumerate() {

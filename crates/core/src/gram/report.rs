@@ -14,7 +14,11 @@ impl ActionModel {
             } else {
                 r.conditions.iter().map(|(o, v)| format!("{o} = {v}")).collect::<Vec<_>>().join(" AND ")
             };
-            let _ = writeln!(s, "{cond} -> cluster {}   (support {}, confidence {:.2})", r.cluster, r.support, r.confidence);
+            let _ = writeln!(
+                s,
+                "{cond} -> cluster {}   (support {}, confidence {:.2})",
+                r.cluster, r.support, r.confidence
+            );
         }
         s
     }
@@ -27,7 +31,15 @@ impl ActionModel {
         for row in &self.table {
             let vals: Vec<&str> = row.values.iter().map(|(_, v)| v.as_str()).collect();
             let counts: Vec<String> = row.counts.iter().map(|(k, c)| format!("{k}:{c}")).collect();
-            let _ = writeln!(s, "{}\t{}\t{}\t{}\t{}", vals.join("\t"), row.cluster, row.predicted, row.support, counts.join(" "));
+            let _ = writeln!(
+                s,
+                "{}\t{}\t{}\t{}\t{}",
+                vals.join("\t"),
+                row.cluster,
+                row.predicted,
+                row.support,
+                counts.join(" ")
+            );
         }
         s
     }

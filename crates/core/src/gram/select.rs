@@ -48,7 +48,11 @@ impl ActionModel {
             if !self.spec.observables.contains(k) {
                 return Err(Error::param(
                     "context",
-                    format!("`{k}` is not an observable of model `{}` (observables: {})", self.spec.name, self.spec.observables.join(", ")),
+                    format!(
+                        "`{k}` is not an observable of model `{}` (observables: {})",
+                        self.spec.name,
+                        self.spec.observables.join(", ")
+                    ),
                 ));
             }
         }
@@ -56,20 +60,28 @@ impl ActionModel {
         for r in self.rules.iter().filter(|r| r.covers(context)) {
             let better = match best {
                 None => true,
-                Some(b) => (r.confidence, r.support, r.conditions.len()) > (b.confidence, b.support, b.conditions.len()),
+                Some(b) => {
+                    (r.confidence, r.support, r.conditions.len()) > (b.confidence, b.support, b.conditions.len())
+                }
             };
             if better {
                 best = Some(r);
             }
         }
         if let Some(r) = best {
-            return Ok(Selection { cluster: Some(r.cluster), confidence: r.confidence, matched: r.conditions.clone(), exact: true });
+            return Ok(Selection {
+                cluster: Some(r.cluster),
+                confidence: r.confidence,
+                matched: r.conditions.clone(),
+                exact: true,
+            });
         }
         Ok(self.partial_match(context))
     }
 
     fn partial_match(&self, context: &BTreeMap<String, String>) -> Selection {
-        let pairs: Vec<(&str, &str)> = self.spec.observables.iter().map(|o| (o.as_str(), context_value(context, o))).collect();
+        let pairs: Vec<(&str, &str)> =
+            self.spec.observables.iter().map(|o| (o.as_str(), context_value(context, o))).collect();
         let n = pairs.len();
         let masks: Vec<u32> = if n <= FULL_SEARCH_MAX {
             let mut m: Vec<u32> = (1..(1u32 << n)).collect();
@@ -104,11 +116,17 @@ impl ActionModel {
         let Some((_, mask, counts, total)) = found else {
             return Selection { cluster: None, confidence: 0.0, matched: Vec::new(), exact: false };
         };
-        let (&cluster, &hits) = counts.iter().fold(None::<(&usize, &usize)>, |b, kc| match b {
-            Some(b) if b.1 >= kc.1 => Some(b),
-            _ => Some(kc),
-        }).expect("total > 0");
-        let matched = (0..n).filter(|&i| mask & (1 << i) != 0).map(|i| (pairs[i].0.to_string(), pairs[i].1.to_string())).collect();
+        let (&cluster, &hits) = counts
+            .iter()
+            .fold(None::<(&usize, &usize)>, |b, kc| match b {
+                Some(b) if b.1 >= kc.1 => Some(b),
+                _ => Some(kc),
+            })
+            .expect("total > 0");
+        let matched = (0..n)
+            .filter(|&i| mask & (1 << i) != 0)
+            .map(|i| (pairs[i].0.to_string(), pairs[i].1.to_string()))
+            .collect();
         Selection { cluster: Some(cluster), confidence: hits as f64 / total as f64, matched, exact: false }
     }
 }
@@ -162,7 +180,12 @@ pub fn mean_trajectory(clusters: &ClusterModel, cluster: usize) -> Result<Vec<Po
 /// model's number of points.
 ///
 /// Errors: non-finite input, or shoulders for a model that was not learned in the shoulder frame.
-pub fn anchor_trajectory(traj: &[Point], preprocess: &Preprocess, target: Point, shoulders: Option<(Point, Point)>) -> Result<Vec<Point>> {
+pub fn anchor_trajectory(
+    traj: &[Point],
+    preprocess: &Preprocess,
+    target: Point,
+    shoulders: Option<(Point, Point)>,
+) -> Result<Vec<Point>> {
     let finite = |p: &Point| p.iter().all(|v| v.is_finite());
     if !finite(&target) {
         return Err(Error::param("target", format!("non-finite position {target:?}")));
@@ -181,7 +204,11 @@ pub fn anchor_trajectory(traj: &[Point], preprocess: &Preprocess, target: Point,
             }
             let (dx, dy) = (r[0] - l[0], r[1] - l[1]);
             let len = (dx * dx + dy * dy).sqrt();
-            if len > 0.0 { (dx / len, dy / len) } else { (1.0, 0.0) }
+            if len > 0.0 {
+                (dx / len, dy / len)
+            } else {
+                (1.0, 0.0)
+            }
         }
     };
     Ok(traj
@@ -201,12 +228,20 @@ mod tests {
 
     #[test]
     fn anchoring_inverts_the_preprocessing() {
-        let pts: Vec<Point> = (0..8).map(|i| [3.0 + i as f64 * 0.1, 2.0 - (i * i) as f64 * 0.02, 1.0 + i as f64 * 0.05]).collect();
+        let pts: Vec<Point> =
+            (0..8).map(|i| [3.0 + i as f64 * 0.1, 2.0 - (i * i) as f64 * 0.02, 1.0 + i as f64 * 0.05]).collect();
         let mut seg = Segment::new("s", pts.clone());
         let (l, r) = ([2.5, 1.0, 1.4], [2.9, 1.3, 1.45]);
         seg.left_shoulder = Some(vec![l; 8]);
         seg.right_shoulder = Some(vec![r; 8]);
-        let pre = Preprocess { trim_start: 0.0, trim_end: 0.0, resample: None, smoothing_knots: None, shoulder_frame: true, align_end: true };
+        let pre = Preprocess {
+            trim_start: 0.0,
+            trim_end: 0.0,
+            resample: None,
+            smoothing_knots: None,
+            shoulder_frame: true,
+            align_end: true,
+        };
         let local = pre.apply(&seg).unwrap();
         assert_eq!(*local.last().unwrap(), [0.0; 3]);
         let back = anchor_trajectory(&local, &pre, *pts.last().unwrap(), Some((l, r))).unwrap();
@@ -219,7 +254,8 @@ mod tests {
 
     #[test]
     fn shoulders_for_a_world_frame_model_are_an_error() {
-        let e = anchor_trajectory(&[[0.0; 3]], &Preprocess::none(), [1.0; 3], Some(([0.0; 3], [1.0, 0.0, 0.0]))).unwrap_err();
+        let e = anchor_trajectory(&[[0.0; 3]], &Preprocess::none(), [1.0; 3], Some(([0.0; 3], [1.0, 0.0, 0.0])))
+            .unwrap_err();
         assert!(e.to_string().contains("shoulder"), "{e}");
     }
 }

@@ -85,10 +85,7 @@ impl Segment {
     pub fn validate(&self) -> Result<()> {
         let err = |message: String| Err(Error::Segment { id: self.id.clone(), message });
         if self.points.len() < MIN_POINTS {
-            return err(format!(
-                "points: {} points, at least {MIN_POINTS} are needed",
-                self.points.len()
-            ));
+            return err(format!("points: {} points, at least {MIN_POINTS} are needed", self.points.len()));
         }
         let arrays = [
             ("points", Some(&self.points)),
@@ -98,11 +95,7 @@ impl Segment {
         for (field, arr) in arrays {
             let Some(arr) = arr else { continue };
             if arr.len() != self.points.len() {
-                return err(format!(
-                    "{field}: {} positions, but there are {} points",
-                    arr.len(),
-                    self.points.len()
-                ));
+                return err(format!("{field}: {} positions, but there are {} points", arr.len(), self.points.len()));
             }
             if let Some((i, p)) = arr.iter().enumerate().find(|(_, p)| p.iter().any(|v| !v.is_finite())) {
                 return err(format!("{field}[{i}]: non-finite coordinate {p:?}"));

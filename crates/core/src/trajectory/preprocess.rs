@@ -33,14 +33,28 @@ pub struct Preprocess {
 
 impl Default for Preprocess {
     fn default() -> Self {
-        Preprocess { trim_start: 0.16, trim_end: 0.09, resample: Some(100), smoothing_knots: Some(10), shoulder_frame: true, align_end: true }
+        Preprocess {
+            trim_start: 0.16,
+            trim_end: 0.09,
+            resample: Some(100),
+            smoothing_knots: Some(10),
+            shoulder_frame: true,
+            align_end: true,
+        }
     }
 }
 
 impl Preprocess {
     /// No step at all: the points are used as given.
     pub fn none() -> Self {
-        Preprocess { trim_start: 0.0, trim_end: 0.0, resample: None, smoothing_knots: None, shoulder_frame: false, align_end: false }
+        Preprocess {
+            trim_start: 0.0,
+            trim_end: 0.0,
+            resample: None,
+            smoothing_knots: None,
+            shoulder_frame: false,
+            align_end: false,
+        }
     }
 
     /// Checks the parameters.
@@ -49,7 +63,10 @@ impl Preprocess {
         if !ok(self.trim_start) || !ok(self.trim_end) || self.trim_start + self.trim_end >= 1.0 {
             return Err(Error::param(
                 "trim",
-                format!("trim_start {} and trim_end {} must be in [0, 1) and sum below 1", self.trim_start, self.trim_end),
+                format!(
+                    "trim_start {} and trim_end {} must be in [0, 1) and sum below 1",
+                    self.trim_start, self.trim_end
+                ),
             ));
         }
         if self.smoothing_knots.is_some_and(|k| k < 4) {

@@ -251,9 +251,14 @@ mod tests {
     fn a_twitch_at_rest_is_no_movement() {
         let (a, b) = ([0.0, 0.0, 0.0], [300.0, 0.0, 0.0]);
         // A 10 mm shift of the resting hand long before the reach.
-        let pts: Vec<Point> =
-            [rest(a, 50), reach(a, [10.0, 0.0, 0.0], 20), rest([10.0, 0.0, 0.0], 200), reach([10.0, 0.0, 0.0], b, 80), rest(b, 100)]
-                .concat();
+        let pts: Vec<Point> = [
+            rest(a, 50),
+            reach(a, [10.0, 0.0, 0.0], 20),
+            rest([10.0, 0.0, 0.0], 200),
+            reach([10.0, 0.0, 0.0], b, 80),
+            rest(b, 100),
+        ]
+        .concat();
         let m = movements(&pts, 100.0, &Segmentation::default()).unwrap();
         assert_eq!(m.movements.len(), 1);
         assert!(m.movements[0].onset > 270, "{:?}", m.movements);
@@ -270,6 +275,9 @@ mod tests {
     fn bad_parameters_are_named() {
         let p = Segmentation { speed_share: 1.5, ..Segmentation::default() };
         assert!(movements(&[[0.0; 3]; 10], 100.0, &p).unwrap_err().to_string().contains("speed_share"));
-        assert!(movements(&[[0.0; 3]; 10], 0.0, &Segmentation::default()).unwrap_err().to_string().contains("frame_rate"));
+        assert!(movements(&[[0.0; 3]; 10], 0.0, &Segmentation::default())
+            .unwrap_err()
+            .to_string()
+            .contains("frame_rate"));
     }
 }

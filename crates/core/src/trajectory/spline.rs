@@ -26,10 +26,7 @@ pub fn resample_natural_cubic(points: &[Point], m: usize) -> Vec<Point> {
                 let (y0, y1) = (points[i][c], points[i + 1][c]);
                 let (m0, m1) = (second[i][c], second[i + 1][c]);
                 // Cubic on [i, i+1] with h = 1.
-                *o = (1.0 - u) * y0
-                    + u * y1
-                    + ((1.0 - u).powi(3) - (1.0 - u)) * m0 / 6.0
-                    + (u.powi(3) - u) * m1 / 6.0;
+                *o = (1.0 - u) * y0 + u * y1 + ((1.0 - u).powi(3) - (1.0 - u)) * m0 / 6.0 + (u.powi(3) - u) * m1 / 6.0;
             }
             out
         })
@@ -154,7 +151,10 @@ fn eval_uniform_spline(y: &[f64], m2: &[f64], h: f64, ts: &[f64]) -> Vec<f64> {
             let u = x - i as f64;
             // natural_second_derivatives assumes unit spacing; the curvature terms scale with h^2
             // consistently, so evaluating in knot units is exact.
-            (1.0 - u) * y[i] + u * y[i + 1] + ((1.0 - u).powi(3) - (1.0 - u)) * m2[i] / 6.0 + (u.powi(3) - u) * m2[i + 1] / 6.0
+            (1.0 - u) * y[i]
+                + u * y[i + 1]
+                + ((1.0 - u).powi(3) - (1.0 - u)) * m2[i] / 6.0
+                + (u.powi(3) - u) * m2[i + 1] / 6.0
         })
         .collect()
 }

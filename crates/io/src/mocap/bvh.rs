@@ -89,7 +89,11 @@ pub fn parse(text: &str, file: &str, unit_mm: f64) -> Result<Recording> {
             for ch in d.channels() {
                 let v = frame[ch] as f64;
                 if !v.is_finite() {
-                    return Err(Error::parse(file, lines[f], format!("frame {}, joint `{}`: non-finite channel value", f + 1, names[k])));
+                    return Err(Error::parse(
+                        file,
+                        lines[f],
+                        format!("frame {}, joint `{}`: non-finite channel value", f + 1, names[k]),
+                    ));
                 }
                 let axis = |a: usize| {
                     let mut e = Vector3::zeros();
@@ -114,7 +118,11 @@ pub fn parse(text: &str, file: &str, unit_mm: f64) -> Result<Recording> {
             };
             let p = global[k].1 * unit_mm;
             if !(p.x.is_finite() && p.y.is_finite() && p.z.is_finite()) {
-                return Err(Error::parse(file, lines[f], format!("frame {}, joint `{}`: non-finite position", f + 1, names[k])));
+                return Err(Error::parse(
+                    file,
+                    lines[f],
+                    format!("frame {}, joint `{}`: non-finite position", f + 1, names[k]),
+                ));
             }
             positions[k].push(Some([p.x, -p.z, p.y]));
         }
@@ -296,7 +304,9 @@ impl<'a> Cursor<'a> {
     fn joint_name(&self, n: usize, line: &str, t: &[&str], kw: &str) -> Result<String> {
         let rest: Vec<&str> = line.split_ascii_whitespace().skip(1).collect();
         match rest.as_slice() {
-            [name] if name.contains(':') => Err(self.err(n, format!("joint name `{name}` has a `:` (bvh_anim cuts names there)"))),
+            [name] if name.contains(':') => {
+                Err(self.err(n, format!("joint name `{name}` has a `:` (bvh_anim cuts names there)")))
+            }
             [name] if t.len() == 2 && t[0] == kw => Ok(name.to_string()),
             [] => Err(self.err(n, format!("`{kw}` without a joint name"))),
             _ => Err(self.err(n, format!("`{}`: expected `{kw}` and one joint name", line.trim()))),
@@ -322,7 +332,10 @@ impl<'a> Cursor<'a> {
         match t.as_slice() {
             ["CHANNELS", c, names @ ..] => match c.parse::<usize>() {
                 Ok(c) if c == names.len() && c <= 6 => Ok(c),
-                Ok(c) => Err(self.err(n, format!("`CHANNELS {c}` lists {} channels (a count of its channels, at most 6)", names.len()))),
+                Ok(c) => Err(self.err(
+                    n,
+                    format!("`CHANNELS {c}` lists {} channels (a count of its channels, at most 6)", names.len()),
+                )),
                 Err(_) => Err(self.err(n, format!("`CHANNELS {c}`: the count is not a number"))),
             },
             _ => Err(self.err(n, format!("expected `CHANNELS n ...` for {of}, found `{}`", t.join(" ")))),
@@ -382,7 +395,10 @@ Frame Time: 0.01
     fn the_precheck_refuses_what_bvh_anim_would_panic_on_or_misread() {
         let cases: &[(String, &str)] = &[
             // A second HIERARCHY (bvh_anim: `panic!("Unexpected hierarchy")`).
-            (ARM.replace("    JOINT RightHand", "    HIERARCHY\n    JOINT RightHand"), "a.bvh:10: BVH: unexpected `HIERARCHY` in joint `RightShoulder`"),
+            (
+                ARM.replace("    JOINT RightHand", "    HIERARCHY\n    JOINT RightHand"),
+                "a.bvh:10: BVH: unexpected `HIERARCHY` in joint `RightShoulder`",
+            ),
             // A `}` more than `{` (its depth counter underflows).
             (ARM.replace("MOTION", "}\nMOTION"), "a.bvh:21: BVH: expected `MOTION` after the hierarchy, found `}`"),
             // `End` without `Site`.
@@ -390,21 +406,48 @@ Frame Time: 0.01
             // JOINT without a name.
             (ARM.replace("JOINT RightHand", "JOINT"), "a.bvh:10: BVH: `JOINT` without a joint name"),
             // A `{` sharing its line (bvh_anim would drop the OFFSET after it).
-            (ARM.replace("{\n    OFFSET 20 0 0", "{ OFFSET 20 0 0"), "a.bvh:7: BVH: expected `{` alone on its line for joint `RightShoulder`, found `{ OFFSET 20 0 0`"),
+            (
+                ARM.replace("{\n    OFFSET 20 0 0", "{ OFFSET 20 0 0"),
+                "a.bvh:7: BVH: expected `{` alone on its line for joint `RightShoulder`, found `{ OFFSET 20 0 0`",
+            ),
             // CHANNELS listing other than its count.
-            (ARM.replace("CHANNELS 3 Zrotation Xrotation Yrotation\n    JOINT", "CHANNELS 2 Zrotation Xrotation Yrotation\n    JOINT"), "a.bvh:9: BVH: `CHANNELS 2` lists 3 channels"),
+            (
+                ARM.replace(
+                    "CHANNELS 3 Zrotation Xrotation Yrotation\n    JOINT",
+                    "CHANNELS 2 Zrotation Xrotation Yrotation\n    JOINT",
+                ),
+                "a.bvh:9: BVH: `CHANNELS 2` lists 3 channels",
+            ),
             // A leaf without End Site (bvh_anim would never store the joint).
-            (ARM.replace("      End Site\n      {\n        OFFSET 5 0 0\n      }\n", ""), "a.bvh:14: BVH: joint `RightHand` has neither a child joint nor an End Site"),
+            (
+                ARM.replace("      End Site\n      {\n        OFFSET 5 0 0\n      }\n", ""),
+                "a.bvh:14: BVH: joint `RightHand` has neither a child joint nor an End Site",
+            ),
             // A name with `:` (bvh_anim cuts it there).
-            (ARM.replace("JOINT RightHand", "JOINT arm:RightHand"), "a.bvh:10: BVH: joint name `arm:RightHand` has a `:`"),
+            (
+                ARM.replace("JOINT RightHand", "JOINT arm:RightHand"),
+                "a.bvh:10: BVH: joint name `arm:RightHand` has a `:`",
+            ),
             // A frame count that would make bvh_anim reserve 12 x 10^12 values.
-            (ARM.replace("Frames: 2", "Frames: 1000000000000"), "a.bvh:22: BVH: `Frames: 1000000000000`, but 2 frame lines follow"),
+            (
+                ARM.replace("Frames: 2", "Frames: 1000000000000"),
+                "a.bvh:22: BVH: `Frames: 1000000000000`, but 2 frame lines follow",
+            ),
             // A frame with a value missing.
-            (ARM.replace("0 100 0 0 0 0 90 0 0 0 0 0", "0 100 0 0 0 0 90 0 0 0 0"), "a.bvh:25: BVH: frame 2: 11 values, the hierarchy has 12 channels"),
+            (
+                ARM.replace("0 100 0 0 0 0 90 0 0 0 0 0", "0 100 0 0 0 0 90 0 0 0 0"),
+                "a.bvh:25: BVH: frame 2: 11 values, the hierarchy has 12 channels",
+            ),
             // An offset beyond f32 (every position below it infinite; found by the fuzzer).
-            (ARM.replace("OFFSET 30 0 0", "OFFSET 30 0 1e39"), "a.bvh:12: BVH: OFFSET of joint `RightHand`: `1e39` is not a finite number"),
+            (
+                ARM.replace("OFFSET 30 0 0", "OFFSET 30 0 1e39"),
+                "a.bvh:12: BVH: OFFSET of joint `RightHand`: `1e39` is not a finite number",
+            ),
             // The file ends inside the hierarchy.
-            (ARM[..ARM.find("  JOINT RightShoulder").unwrap()].to_string(), "a.bvh:6: BVH: the file ends where the end of joint `Hips` (opened at line 2) was expected"),
+            (
+                ARM[..ARM.find("  JOINT RightShoulder").unwrap()].to_string(),
+                "a.bvh:6: BVH: the file ends where the end of joint `Hips` (opened at line 2) was expected",
+            ),
         ];
         for (text, want) in cases {
             let e = parse(text, "a.bvh", 10.0).unwrap_err().to_string();

@@ -49,7 +49,10 @@ pub fn parse(bytes: &[u8], file: &str) -> Result<Recording> {
         return Err(Error::parse(
             file,
             0,
-            format!("truncated: the header announces {announced} frames ({}-{}), the data holds {frames}", pts.first_frame, pts.last_frame),
+            format!(
+                "truncated: the header announces {announced} frames ({}-{}), the data holds {frames}",
+                pts.first_frame, pts.last_frame
+            ),
         ));
     }
     let unit: String = pts.units.iter().collect::<String>().trim().trim_matches('\0').to_string();
@@ -75,7 +78,11 @@ pub fn parse(bytes: &[u8], file: &str) -> Result<Recording> {
             let m = &pts[i][j];
             let p = [m.point[0] as f64 * scale, m.point[1] as f64 * scale, m.point[2] as f64 * scale];
             if !p.iter().all(|v| v.is_finite()) {
-                return Err(Error::parse(file, 0, format!("frame {}, marker `{}`: non-finite position {p:?}", first + i as i64, names[j])));
+                return Err(Error::parse(
+                    file,
+                    0,
+                    format!("frame {}, marker `{}`: non-finite position {p:?}", first + i as i64, names[j]),
+                ));
             }
             track.push((m.residual >= 0.0).then_some(p));
         }
@@ -91,7 +98,8 @@ pub fn parse(bytes: &[u8], file: &str) -> Result<Recording> {
 }
 
 /// The groups c3dio 0.8 adds when a file lacks them, in its order (`REQUIRED_GROUPS`).
-const CRATE_GROUPS: [&str; 8] = ["POINT", "ANALOG", "FORCE_PLATFORM", "EVENT", "EVENT_CONTEXT", "TRIAL", "MANUFACTURER", "SEG"];
+const CRATE_GROUPS: [&str; 8] =
+    ["POINT", "ANALOG", "FORCE_PLATFORM", "EVENT", "EVENT_CONTEXT", "TRIAL", "MANUFACTURER", "SEG"];
 
 /// Byte order of a C3D file, from its parameter block's processor byte.
 #[derive(Clone, Copy)]
@@ -158,21 +166,33 @@ struct Param<'a> {
 fn precheck(bytes: &[u8], file: &str) -> Result<()> {
     let err = |msg: String| Error::parse(file, 0, msg);
     if bytes.len() < 1024 {
-        return Err(err(format!("{} bytes: a C3D file has a 512-byte header and at least one parameter block", bytes.len())));
+        return Err(err(format!(
+            "{} bytes: a C3D file has a 512-byte header and at least one parameter block",
+            bytes.len()
+        )));
     }
     let h = &bytes[..512];
     if h[0] != 2 {
-        return Err(err(format!("the header puts the parameters at block {} (read: block 2, where the C3D standard puts them)", h[0])));
+        return Err(err(format!(
+            "the header puts the parameters at block {} (read: block 2, where the C3D standard puts them)",
+            h[0]
+        )));
     }
     let proc = match bytes[512 + 3] {
         0x54 => Processor::Intel,
         0x55 => Processor::Dec,
         0x56 => Processor::Sgi,
-        b => return Err(err(format!("processor byte {b:#04x} of the parameter block is not 0x54 (Intel), 0x55 (DEC) or 0x56 (SGI)"))),
+        b => {
+            return Err(err(format!(
+                "processor byte {b:#04x} of the parameter block is not 0x54 (Intel), 0x55 (DEC) or 0x56 (SGI)"
+            )))
+        }
     };
     let data_block = proc.u16(&h[16..]) as usize;
     if data_block < 3 {
-        return Err(err(format!("the header puts the data at block {data_block}: no room for the parameters (block 2 on)")));
+        return Err(err(format!(
+            "the header puts the data at block {data_block}: no room for the parameters (block 2 on)"
+        )));
     }
     let (markers, analog_per_frame) = (proc.u16(&h[2..]) as usize, proc.u16(&h[4..]) as usize);
     let (first, last) = (proc.u16(&h[6..]), proc.u16(&h[8..]));
@@ -186,16 +206,22 @@ fn precheck(bytes: &[u8], file: &str) -> Result<()> {
     }
     let (point_bytes, analog_bytes) = if float { (16, 4) } else { (8, 2) };
     if markers * point_bytes > u16::MAX as usize {
-        return Err(err(format!("{markers} markers per frame: c3dio reads at most {}", u16::MAX as usize / point_bytes)));
+        return Err(err(format!(
+            "{markers} markers per frame: c3dio reads at most {}",
+            u16::MAX as usize / point_bytes
+        )));
     }
     let frame_bytes = markers * point_bytes + analog_per_frame * analog_bytes;
     let announced = (last - first) as usize + 1;
     let data_start = 512 * (data_block - 1);
     let held = bytes.len().saturating_sub(data_start) / frame_bytes;
     if held < announced {
-        return Err(err(format!("truncated: the header announces {announced} frames ({first}-{last}), the data holds {held}")));
+        return Err(err(format!(
+            "truncated: the header announces {announced} frames ({first}-{last}), the data holds {held}"
+        )));
     }
-    let params = parameters(&bytes[512..data_start], proc).map_err(|(at, msg)| err(format!("parameter section, byte {}: {msg}", 512 + at)))?;
+    let params = parameters(&bytes[512..data_start], proc)
+        .map_err(|(at, msg)| err(format!("parameter section, byte {}: {msg}", 512 + at)))?;
     let get = |g: &str, p: &str| params.get(&(g.to_string(), p.to_string()));
     let int = |p: &Param| (p.ty == 2 && p.data.len() == 2).then(|| proc.i16(p.data));
     for name in ["FRAMES", "LONG_FRAMES"] {
@@ -211,7 +237,9 @@ fn precheck(bytes: &[u8], file: &str) -> Result<()> {
         if let Some(p) = get("TRIAL", name).filter(|p| p.ty == 2 && p.dims.len() == 1 && p.data.len() == 4) {
             let (lo, hi) = (proc.u16(p.data) as usize, proc.u16(&p.data[2..]));
             if hi > 1 {
-                return Err(err(format!("TRIAL:{name}: more than 131,070 frames (high word {hi}; c3dio 0.8 miscounts them)")));
+                return Err(err(format!(
+                    "TRIAL:{name}: more than 131,070 frames (high word {hi}; c3dio 0.8 miscounts them)"
+                )));
             }
             fields[k] = Some(lo + hi as usize * 65535);
         }
@@ -223,7 +251,9 @@ fn precheck(bytes: &[u8], file: &str) -> Result<()> {
     }
     if let Some(used) = get("EVENT", "USED").and_then(int) {
         if !(0..=52).contains(&used) {
-            return Err(err(format!("EVENT:USED = {used} events: c3dio reads event times from the header, which holds at most 52")));
+            return Err(err(format!(
+                "EVENT:USED = {used} events: c3dio reads event times from the header, which holds at most 52"
+            )));
         }
     }
     if let Some(used) = get("ANALOG", "USED").and_then(int).map(|u| u as u16 as usize).filter(|&u| u > 0) {
@@ -233,7 +263,8 @@ fn precheck(bytes: &[u8], file: &str) -> Result<()> {
             )));
         }
     }
-    if get("FORCE_PLATFORM", "USED").and_then(int).is_some_and(|u| u != 0) && get("FORCE_PLATFORM", "CHANNEL").is_none() {
+    if get("FORCE_PLATFORM", "USED").and_then(int).is_some_and(|u| u != 0) && get("FORCE_PLATFORM", "CHANNEL").is_none()
+    {
         return Err(err("FORCE_PLATFORM:USED is not 0 but FORCE_PLATFORM:CHANNEL is missing".to_string()));
     }
     Ok(())
@@ -241,7 +272,10 @@ fn precheck(bytes: &[u8], file: &str) -> Result<()> {
 
 /// The parameters of the parameter blocks `pb` (from the start of block 2), by (group name,
 /// upper-cased parameter name), as c3dio 0.8 reads them; an error is (offset in `pb`, message).
-fn parameters(pb: &[u8], proc: Processor) -> std::result::Result<HashMap<(String, String), Param<'_>>, (usize, String)> {
+fn parameters(
+    pb: &[u8],
+    proc: Processor,
+) -> std::result::Result<HashMap<(String, String), Param<'_>>, (usize, String)> {
     let mut groups: Vec<(i8, String)> = Vec::new();
     let mut params: Vec<(i8, String, Param)> = Vec::new();
     let mut index = 4;
@@ -254,7 +288,12 @@ fn parameters(pb: &[u8], proc: Processor) -> std::result::Result<HashMap<(String
         }
         let past = |what: &str| (at, format!("the {kind} record's {what} runs past the end of the parameter blocks"));
         let mut i = index + 2;
-        let name: String = pb.get(i..i + len.unsigned_abs() as usize).ok_or_else(|| past("name"))?.iter().map(|&b| b as char).collect();
+        let name: String = pb
+            .get(i..i + len.unsigned_abs() as usize)
+            .ok_or_else(|| past("name"))?
+            .iter()
+            .map(|&b| b as char)
+            .collect();
         i += len.unsigned_abs() as usize;
         let next = proc.u16(pb.get(i..i + 2).ok_or_else(|| past("offset"))?) as usize + i;
         i += 2;
@@ -272,11 +311,16 @@ fn parameters(pb: &[u8], proc: Processor) -> std::result::Result<HashMap<(String
             i += 2;
             let raw = pb.get(i..i + n).ok_or_else(|| past("dimensions"))?;
             i += n;
-            let mut dims: Vec<usize> = raw.iter().map(|&d| d as usize).filter(|&d| d != 0 && (ty == -1 || d != 1)).collect();
+            let mut dims: Vec<usize> =
+                raw.iter().map(|&d| d as usize).filter(|&d| d != 0 && (ty == -1 || d != 1)).collect();
             if dims.is_empty() {
                 dims.push(1);
             }
-            let bytes = dims.iter().try_fold(size, |a, &d| a.checked_mul(d)).filter(|&b| b <= pb.len()).ok_or_else(|| past("data"))?;
+            let bytes = dims
+                .iter()
+                .try_fold(size, |a, &d| a.checked_mul(d))
+                .filter(|&b| b <= pb.len())
+                .ok_or_else(|| past("data"))?;
             let data = pb.get(i..i + bytes).ok_or_else(|| past("data"))?;
             i += bytes;
             params.push((id, name.to_ascii_uppercase(), Param { ty, dims, data }));
@@ -292,7 +336,9 @@ fn parameters(pb: &[u8], proc: Processor) -> std::result::Result<HashMap<(String
     let mut top = names.keys().copied().max().unwrap_or(0);
     for g in CRATE_GROUPS {
         if !groups.iter().any(|(_, n)| n == g) {
-            top = top.checked_add(1).ok_or((0, format!("group ids up to 127 leave no id for the {g} group c3dio adds")))?;
+            top = top
+                .checked_add(1)
+                .ok_or((0, format!("group ids up to 127 leave no id for the {g} group c3dio adds")))?;
             names.insert(top, g.to_string());
         }
     }
@@ -396,9 +442,18 @@ mod tests {
             (with(&|b| b[0] = 3), "a.c3d:0: the header puts the parameters at block 3"),
             (with(&|b| b[515] = 0x99), "a.c3d:0: processor byte 0x99 of the parameter block"),
             (with(&|b| b[16..18].copy_from_slice(&1u16.to_le_bytes())), "a.c3d:0: the header puts the data at block 1"),
-            (with(&|b| b[6..8].copy_from_slice(&50u16.to_le_bytes())), "a.c3d:0: the header's frames 50-40 are not a range"),
-            (with(&|b| b[2..4].copy_from_slice(&5000u16.to_le_bytes())), "a.c3d:0: 5000 markers per frame: c3dio reads at most 4095"),
-            (with(&|b| b[2..4].copy_from_slice(&4000u16.to_le_bytes())), "a.c3d:0: truncated: the header announces 40 frames (1-40), the data holds 0"),
+            (
+                with(&|b| b[6..8].copy_from_slice(&50u16.to_le_bytes())),
+                "a.c3d:0: the header's frames 50-40 are not a range",
+            ),
+            (
+                with(&|b| b[2..4].copy_from_slice(&5000u16.to_le_bytes())),
+                "a.c3d:0: 5000 markers per frame: c3dio reads at most 4095",
+            ),
+            (
+                with(&|b| b[2..4].copy_from_slice(&4000u16.to_le_bytes())),
+                "a.c3d:0: truncated: the header announces 40 frames (1-40), the data holds 0",
+            ),
             (
                 with(&|b| {
                     // POINT:LABELS' dimensions (its data follows them) made 255 x 255.

@@ -79,7 +79,8 @@ pub fn fill(track: &[Option<Point>], max_gap: usize, marker: &str, at: &FrameNam
             continue;
         }
         // Knots: up to CONTEXT seen frames before and after, contiguous with the gap.
-        let before: Vec<usize> = (start.saturating_sub(CONTEXT)..start).rev().take_while(|&k| track[k].is_some()).collect();
+        let before: Vec<usize> =
+            (start.saturating_sub(CONTEXT)..start).rev().take_while(|&k| track[k].is_some()).collect();
         let after: Vec<usize> = (end + 1..(end + 1 + CONTEXT).min(n)).take_while(|&k| track[k].is_some()).collect();
         let knots: Vec<usize> = before.into_iter().rev().chain(after).collect();
         let xs: Vec<f64> = knots.iter().map(|&k| k as f64).collect();
@@ -141,10 +142,12 @@ mod tests {
 
     #[test]
     fn a_gap_in_a_smooth_motion_is_filled_by_the_spline() {
-        let truth: Vec<Point> = (0..60).map(|i| {
-            let t = i as f64 / 100.0;
-            [300.0 * (2.0 * t).sin(), 100.0 * t * t, 50.0]
-        }).collect();
+        let truth: Vec<Point> = (0..60)
+            .map(|i| {
+                let t = i as f64 / 100.0;
+                [300.0 * (2.0 * t).sin(), 100.0 * t * t, 50.0]
+            })
+            .collect();
         let mut track: Vec<Option<Point>> = truth.iter().copied().map(Some).collect();
         for p in &mut track[20..28] {
             *p = None;
@@ -166,10 +169,13 @@ mod tests {
             *p = None;
         }
         let (f, l) = names(40);
-        let e = fill(&track, 10, "RHAN2", &FrameNames { file: "a.csv", frames: &f, lines: &l }).unwrap_err().to_string();
+        let e =
+            fill(&track, 10, "RHAN2", &FrameNames { file: "a.csv", frames: &f, lines: &l }).unwrap_err().to_string();
         assert!(e.starts_with("a.csv:16:") && e.contains("`RHAN2`") && e.contains("frames 11-25"), "{e}");
         let none = vec![None; 5];
-        let e = fill(&none, 10, "X", &FrameNames { file: "a.csv", frames: &f[..5], lines: &l[..5] }).unwrap_err().to_string();
+        let e = fill(&none, 10, "X", &FrameNames { file: "a.csv", frames: &f[..5], lines: &l[..5] })
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("whole recording"), "{e}");
     }
 

@@ -111,7 +111,11 @@ impl NamePattern {
                 "action" => out.action = Some(text.to_string()),
                 "arm" | "hand" => {
                     let hand = parse_hand(text).ok_or_else(|| {
-                        Error::parse(file, 0, format!("file name group `{name}` is `{text}`, not a hand (L, R, Left, Right)"))
+                        Error::parse(
+                            file,
+                            0,
+                            format!("file name group `{name}` is `{text}`, not a hand (L, R, Left, Right)"),
+                        )
                     })?;
                     out.hand = Some(hand);
                     out.observables.insert("bodyPartsUsed".into(), hand.body_part().into());
@@ -157,7 +161,11 @@ pub fn parse_manifest(text: &str, file: &str, dir: &Path) -> Result<Vec<Manifest
         }
         let fields: Vec<&str> = t.split(',').map(str::trim).collect();
         if fields.len() < 4 {
-            return Err(Error::parse(file, no, format!("{} fields, expected file,start,end,action[,observable=value...]", fields.len())));
+            return Err(Error::parse(
+                file,
+                no,
+                format!("{} fields, expected file,start,end,action[,observable=value...]", fields.len()),
+            ));
         }
         if fields[0].is_empty() {
             return Err(Error::parse(file, no, "file: empty"));
@@ -166,7 +174,10 @@ pub fn parse_manifest(text: &str, file: &str, dir: &Path) -> Result<Vec<Manifest
             if fields[k].is_empty() {
                 return Ok(None);
             }
-            fields[k].parse::<i64>().map(Some).map_err(|_| Error::parse(file, no, format!("{what}: `{}` is not a frame number", fields[k])))
+            fields[k]
+                .parse::<i64>()
+                .map(Some)
+                .map_err(|_| Error::parse(file, no, format!("{what}: `{}` is not a frame number", fields[k])))
         };
         let range = match (frame(1, "start")?, frame(2, "end")?) {
             (Some(a), Some(b)) if a <= b => Some((a, b)),
@@ -179,7 +190,8 @@ pub fn parse_manifest(text: &str, file: &str, dir: &Path) -> Result<Vec<Manifest
             if f.is_empty() {
                 continue;
             }
-            let (k, v) = f.split_once('=').ok_or_else(|| Error::parse(file, no, format!("`{f}`: expected observable=value")))?;
+            let (k, v) =
+                f.split_once('=').ok_or_else(|| Error::parse(file, no, format!("`{f}`: expected observable=value")))?;
             let (k, v) = (k.trim(), v.trim());
             if k.is_empty() || v.is_empty() {
                 return Err(Error::parse(file, no, format!("`{f}`: empty observable or value")));
@@ -240,7 +252,13 @@ mod tests {
         assert_eq!(m[0].labels.hand, Some(Hand::Right));
         assert_eq!(m[0].labels.observables["objectActedOn"], "Cup");
         assert_eq!((m[1].range, m[1].labels.action.clone()), (None, None));
-        for (bad, what) in [("a.csv,x,2,R", "start"), ("a.csv,5,2,R", "after end"), ("a.csv,5,,R", "both"), ("a.csv,1,2,R,zz", "observable=value"), ("a.csv,1,2,R,arm=up", "not a hand")] {
+        for (bad, what) in [
+            ("a.csv,x,2,R", "start"),
+            ("a.csv,5,2,R", "after end"),
+            ("a.csv,5,,R", "both"),
+            ("a.csv,1,2,R,zz", "observable=value"),
+            ("a.csv,1,2,R,arm=up", "not a hand"),
+        ] {
             let e = parse_manifest(bad, "m.csv", Path::new(".")).unwrap_err().to_string();
             assert!(e.starts_with("m.csv:1:") && e.contains(what), "{bad}: {e}");
         }

@@ -139,15 +139,13 @@ impl MarkerOverrides {
     /// Adds (or, for a role given before, replaces) one `role = markers` entry.
     fn add(&mut self, entry: &str) -> std::result::Result<(), String> {
         let (key, markers) = entry.split_once('=').ok_or("expected `role = markers`")?;
-        let role = Role::from_key(key).ok_or_else(|| {
-            format!(
-                "unknown role `{}` (one of {})",
-                key.trim(),
-                Role::ALL.map(Role::key).join(", ")
-            )
-        })?;
-        let names: Vec<String> =
-            markers.split(|c: char| c.is_whitespace() || c == '+').filter(|m| !m.is_empty()).map(str::to_string).collect();
+        let role = Role::from_key(key)
+            .ok_or_else(|| format!("unknown role `{}` (one of {})", key.trim(), Role::ALL.map(Role::key).join(", ")))?;
+        let names: Vec<String> = markers
+            .split(|c: char| c.is_whitespace() || c == '+')
+            .filter(|m| !m.is_empty())
+            .map(str::to_string)
+            .collect();
         if names.is_empty() {
             return Err(format!("role `{}` names no marker", role.key()));
         }
@@ -241,7 +239,9 @@ pub fn resolve(names: &[String], overrides: &MarkerOverrides, file: &str) -> Res
             .zip(set.markers)
             .filter(|(role, _)| !roles.contains_key(role))
             .filter(|(role, _)| !(a_hand && matches!(role, Role::LeftHand | Role::RightHand)))
-            .flat_map(|(role, ms)| ms.iter().filter(|m| find(m).is_none()).map(move |m| format!("`{m}` ({})", role.key())))
+            .flat_map(|(role, ms)| {
+                ms.iter().filter(|m| find(m).is_none()).map(move |m| format!("`{m}` ({})", role.key()))
+            })
             .collect();
         return Err(Error::parse(
             file,
@@ -305,7 +305,8 @@ mod tests {
     fn tum_and_bvh_names_are_detected() {
         let r = resolve(&names(&["HAL", "HAR", "SBL", "SBR"]), &MarkerOverrides::default(), "f").unwrap();
         assert_eq!(r.set, Some("tum"));
-        let n: Vec<String> = ["Hips", "mixamorig:RightHand", "LeftShoulder", "RightShoulder"].map(String::from).to_vec();
+        let n: Vec<String> =
+            ["Hips", "mixamorig:RightHand", "LeftShoulder", "RightShoulder"].map(String::from).to_vec();
         let r = resolve(&n, &MarkerOverrides::default(), "f").unwrap();
         assert_eq!((r.set, r.role(Role::LeftHand)), (Some("bvh"), None));
         assert_eq!(r.role(Role::RightHand).unwrap()[0].1, 1);
@@ -326,7 +327,10 @@ mod tests {
     fn absent_markers_are_named() {
         let n = names(&["HAL", "HAR", "SBL"]);
         let e = resolve(&n, &MarkerOverrides::default(), "f.csv").unwrap_err().to_string();
-        assert!(e.contains("f.csv") && e.contains("marker set tum: marker `SBR` (right_shoulder) not in the file"), "{e}");
+        assert!(
+            e.contains("f.csv") && e.contains("marker set tum: marker `SBR` (right_shoulder) not in the file"),
+            "{e}"
+        );
         let e = resolve(&names(&["A", "B"]), &MarkerOverrides::default(), "f.csv").unwrap_err().to_string();
         assert!(e.contains("no built-in marker set") && e.contains("left_shoulder, right_shoulder, a hand"), "{e}");
         let o = MarkerOverrides::parse_arg("right_shoulder=XYZ").unwrap();

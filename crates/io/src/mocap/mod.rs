@@ -195,11 +195,18 @@ impl MocapReport {
         if !self.incomplete.is_empty() {
             let n: usize = self.incomplete.iter().map(|x| x.1).sum();
             let ex: Vec<&str> = self.incomplete.iter().take(5).map(|x| x.0.as_str()).collect();
-            w.push(format!("dropped {n} movement(s) cut by the start or end of their recording (e.g. {})", ex.join(", ")));
+            w.push(format!(
+                "dropped {n} movement(s) cut by the start or end of their recording (e.g. {})",
+                ex.join(", ")
+            ));
         }
         if !self.without_movement.is_empty() {
             let ex: Vec<&str> = self.without_movement.iter().take(5).map(String::as_str).collect();
-            w.push(format!("no movement found in {} recording(s) (e.g. {})", self.without_movement.len(), ex.join(", ")));
+            w.push(format!(
+                "no movement found in {} recording(s) (e.g. {})",
+                self.without_movement.len(),
+                ex.join(", ")
+            ));
         }
         w
     }
@@ -398,7 +405,12 @@ fn travel(t: &[Point]) -> f64 {
 }
 
 /// The segments of a read recording for the given jobs (see the module documentation).
-fn recording_segments(rec: &Recording, id: &str, jobs: &[Job], opts: &MocapOptions) -> Result<(Vec<Segment>, usize, bool)> {
+fn recording_segments(
+    rec: &Recording,
+    id: &str,
+    jobs: &[Job],
+    opts: &MocapOptions,
+) -> Result<(Vec<Segment>, usize, bool)> {
     if rec.len() < MIN_POINTS {
         return Err(Error::parse(&rec.file, 0, format!("{} frames, at least {MIN_POINTS} are needed", rec.len())));
     }
@@ -412,7 +424,11 @@ fn recording_segments(rec: &Recording, id: &str, jobs: &[Job], opts: &MocapOptio
                 return Err(Error::parse(
                     &rec.file,
                     0,
-                    format!("the labels say {}, but the marker map has no {} (see --markers)", h.body_part(), Role::hand(h).key()),
+                    format!(
+                        "the labels say {}, but the marker map has no {} (see --markers)",
+                        h.body_part(),
+                        Role::hand(h).key()
+                    ),
                 ))
             }
             // The hand that travels farther (the only one the map has, if so).

@@ -81,7 +81,11 @@ pub fn parse(text: &str, file: &str) -> Result<Recording> {
         }
         let bare = super::markers::bare_name(f);
         if let Some(k) = markers.iter().position(|m| m.eq_ignore_ascii_case(bare)) {
-            return Err(Error::parse(file, names_no, format!("marker `{bare}` appears twice (columns {} and {})", columns[k] + 1, c + 1)));
+            return Err(Error::parse(
+                file,
+                names_no,
+                format!("marker `{bare}` appears twice (columns {} and {})", columns[k] + 1, c + 1),
+            ));
         }
         markers.push(bare.to_string());
         columns.push(c);
@@ -103,13 +107,21 @@ pub fn parse(text: &str, file: &str) -> Result<Recording> {
     let (axes_no, axes_line) = next("`Frame,Sub Frame,X,Y,Z` header")?;
     let axes: Vec<&str> = axes_line.split(',').map(str::trim).collect();
     if !axes.first().is_some_and(|a| a.eq_ignore_ascii_case("frame")) {
-        return Err(Error::parse(file, axes_no, format!("expected `Frame,Sub Frame,X,Y,Z,...`, found `{}`", axes.first().unwrap_or(&""))));
+        return Err(Error::parse(
+            file,
+            axes_no,
+            format!("expected `Frame,Sub Frame,X,Y,Z,...`, found `{}`", axes.first().unwrap_or(&"")),
+        ));
     }
     for (m, &c) in markers.iter().zip(&columns) {
         for (d, want) in ["X", "Y", "Z"].iter().enumerate() {
             let got = axes.get(c + d).copied().unwrap_or("");
             if !got.eq_ignore_ascii_case(want) {
-                return Err(Error::parse(file, axes_no, format!("marker `{m}`: column {} is `{got}`, expected `{want}`", c + d + 1)));
+                return Err(Error::parse(
+                    file,
+                    axes_no,
+                    format!("marker `{m}`: column {} is `{got}`, expected `{want}`", c + d + 1),
+                ));
             }
         }
     }
@@ -138,8 +150,9 @@ pub fn parse(text: &str, file: &str) -> Result<Recording> {
         }
         let fields: Vec<&str> = l.split(',').collect();
         let frame_text = fields[0].trim();
-        let frame: i64 =
-            frame_text.parse().map_err(|_| Error::parse(file, no, format!("Frame: `{frame_text}` is not a frame number")))?;
+        let frame: i64 = frame_text
+            .parse()
+            .map_err(|_| Error::parse(file, no, format!("Frame: `{frame_text}` is not a frame number")))?;
         if let Some(&last) = rec.frames.last() {
             if frame <= last {
                 return Err(Error::parse(file, no, format!("Frame: {frame} does not follow frame {last}")));
@@ -158,7 +171,12 @@ pub fn parse(text: &str, file: &str) -> Result<Recording> {
                             Error::parse(
                                 file,
                                 no,
-                                format!("frame {frame}, marker `{}`: {} = `{}` is not a number", rec.markers[k], ["X", "Y", "Z"][d], raw[d]),
+                                format!(
+                                    "frame {frame}, marker `{}`: {} = `{}` is not a number",
+                                    rec.markers[k],
+                                    ["X", "Y", "Z"][d],
+                                    raw[d]
+                                ),
                             )
                         })?;
                         p[d] = v * scales[k];
@@ -169,7 +187,11 @@ pub fn parse(text: &str, file: &str) -> Result<Recording> {
                     return Err(Error::parse(
                         file,
                         no,
-                        format!("frame {frame}, marker `{}`: some of X, Y, Z are empty, not all (`{}`)", rec.markers[k], raw.join(",")),
+                        format!(
+                            "frame {frame}, marker `{}`: some of X, Y, Z are empty, not all (`{}`)",
+                            rec.markers[k],
+                            raw.join(",")
+                        ),
                     ))
                 }
             };
@@ -204,7 +226,10 @@ mod tests {
     #[test]
     fn errors_name_line_frame_marker_and_field() {
         let e = parse(&OK.replace("4,5,6", "4,x5,6"), "f.csv").unwrap_err().to_string();
-        assert!(e.starts_with("f.csv:7:") && e.contains("frame 2") && e.contains("`A`") && e.contains("Y = `x5`"), "{e}");
+        assert!(
+            e.starts_with("f.csv:7:") && e.contains("frame 2") && e.contains("`A`") && e.contains("Y = `x5`"),
+            "{e}"
+        );
         let e = parse(&OK.replace(",,mm,mm,mm,m", ",,mm,mm,mm,in"), "f.csv").unwrap_err().to_string();
         assert!(e.starts_with("f.csv:5:") && e.contains("`B`") && e.contains("`in`"), "{e}");
         let e = parse(&OK.replace("4,5,6", "4,,6"), "f.csv").unwrap_err().to_string();
@@ -221,7 +246,10 @@ mod tests {
 
     #[test]
     fn other_sections_are_skipped() {
-        let text = format!("Devices\n1000\n,,Force\nFrame,Sub Frame,Fx\n,,N\n1,0,3\n\n{}\n\nModel Outputs\n", OK.trim_start_matches('\u{feff}'));
+        let text = format!(
+            "Devices\n1000\n,,Force\nFrame,Sub Frame,Fx\n,,N\n1,0,3\n\n{}\n\nModel Outputs\n",
+            OK.trim_start_matches('\u{feff}')
+        );
         let r = parse(&text, "f.csv").unwrap();
         assert_eq!((r.frames.len(), r.markers.len()), (2, 2));
     }

@@ -25,7 +25,11 @@ pub struct Args {
 
 pub fn run(a: Args) -> howmodels_cli::Result<()> {
     let model = howmodels_io::model::read_cluster_model(&a.model)?;
-    let segments = if a.mocap.applies(&a.input) { a.mocap.read(&a.input)? } else { howmodels_io::segments::read_segments(&a.input)? };
+    let segments = if a.mocap.applies(&a.input) {
+        a.mocap.read(&a.input)?
+    } else {
+        howmodels_io::segments::read_segments(&a.input)?
+    };
     let rows: Vec<Assignment> = segments
         .par_iter()
         .map(|s| Ok(Assignment { id: s.id.clone(), cluster: model.classify(s)?, outlier: false }))

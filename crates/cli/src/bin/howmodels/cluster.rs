@@ -2,10 +2,10 @@
 
 use std::path::PathBuf;
 
+use howmodels_cli::Error;
 use howmodels_core::cluster::{ClassifyRule, Clustering, Prepared, SeparationParams, SplitComponents, StopRule};
 use howmodels_core::hopkins::{Frame, HopkinsParams};
 use howmodels_core::{ClusterParams, Metric, Preprocess};
-use howmodels_cli::Error;
 
 use crate::common;
 
@@ -112,7 +112,12 @@ impl Args {
             .build()
     }
     pub fn preprocess(&self) -> Preprocess {
-        Preprocess { trim_start: self.trim_start, trim_end: self.trim_end, resample: Some(self.resample), ..Preprocess::default() }
+        Preprocess {
+            trim_start: self.trim_start,
+            trim_end: self.trim_end,
+            resample: Some(self.resample),
+            ..Preprocess::default()
+        }
     }
 }
 
@@ -121,10 +126,17 @@ pub fn run(a: Args) -> howmodels_cli::Result<()> {
     // The TUM segments are kept for their assignment rows (episode, hand, ...).
     let (c, tum) = if a.mocap.applies(&a.input) {
         let (segments, _) = common::read_input(&a.input, a.action.as_deref(), &a.mocap)?;
-        (cluster_with_bar(segments.len() as u64, |p| howmodels_core::cluster::cluster_traj_with_progress(&segments, &params, &a.preprocess(), p))?, None)
+        (
+            cluster_with_bar(segments.len() as u64, |p| {
+                howmodels_core::cluster::cluster_traj_with_progress(&segments, &params, &a.preprocess(), p)
+            })?,
+            None,
+        )
     } else if a.input.is_dir() {
         let (segments, _) = common::read_input(&a.input, a.action.as_deref(), &a.mocap)?;
-        let c = cluster_with_bar(segments.len() as u64, |p| howmodels_core::cluster::cluster_traj_with_progress(&segments, &params, &a.preprocess(), p))?;
+        let c = cluster_with_bar(segments.len() as u64, |p| {
+            howmodels_core::cluster::cluster_traj_with_progress(&segments, &params, &a.preprocess(), p)
+        })?;
         (c, Some(segments))
     } else if a.input.extension().is_some_and(|e| e == "npy") {
         (cluster_steps_file(&a)?, None)
@@ -165,14 +177,19 @@ fn cluster_steps_file(a: &Args) -> howmodels_cli::Result<Clustering> {
     let set = set.expect("for_each_row reads at least one row");
     let ids: Vec<String> = (0..set.len()).map(|i| i.to_string()).collect();
     let last = vec![[0.0; 3]; set.len()];
-    let mut c = cluster_with_bar(set.len() as u64, |p| howmodels_core::cluster::cluster_steps_with_progress(&set, &ids, &last, &params, p))?;
+    let mut c = cluster_with_bar(set.len() as u64, |p| {
+        howmodels_core::cluster::cluster_steps_with_progress(&set, &ids, &last, &params, p)
+    })?;
     c.model.preprocess = Preprocess::default();
     c.model.action = a.action.clone();
     Ok(c)
 }
 
 /// Runs `f` under a progress bar of `n` trajectories and prints the warnings.
-fn cluster_with_bar(n: u64, f: impl FnOnce(howmodels_core::cluster::Progress<'_>) -> howmodels_core::Result<Clustering>) -> howmodels_cli::Result<Clustering> {
+fn cluster_with_bar(
+    n: u64,
+    f: impl FnOnce(howmodels_core::cluster::Progress<'_>) -> howmodels_core::Result<Clustering>,
+) -> howmodels_cli::Result<Clustering> {
     let pb = common::progress(n, "clustering");
     let c = f(&|k| pb.inc(k))?;
     pb.finish_and_clear();
@@ -185,9 +202,19 @@ fn cluster_with_bar(n: u64, f: impl FnOnce(howmodels_core::cluster::Progress<'_>
 fn summary(a: &Args, c: &Clustering) -> howmodels_cli::Result<()> {
     let n = c.assignments.len();
     let outliers = c.assignments.iter().filter(|x| x.outlier).count();
-    let mut out = format!("{n} segments, {} clusters, {} outliers; model written to {}\n", c.model.n_clusters, outliers, a.out.display());
+    let mut out = format!(
+        "{n} segments, {} clusters, {} outliers; model written to {}\n",
+        c.model.n_clusters,
+        outliers,
+        a.out.display()
+    );
     for leaf in c.model.root.leaves() {
-        out.push_str(&format!("cluster {}: {} trajectories, cohesion {:.3}\n", leaf.cluster_id.unwrap_or(0), leaf.size, leaf.cohesion));
+        out.push_str(&format!(
+            "cluster {}: {} trajectories, cohesion {:.3}\n",
+            leaf.cluster_id.unwrap_or(0),
+            leaf.size,
+            leaf.cohesion
+        ));
     }
     common::emit(&out)?;
     Ok(())

@@ -36,7 +36,11 @@ pub fn emit(text: &str) -> howmodels_cli::Result<()> {
 /// them: `mocap`), a TUM Kitchen directory (an episode or a root of episodes; only the segments
 /// of `action`, default `Reaching`) or a segments JSON Lines file (only those of `action` when
 /// given). Returns the segments and whether INPUT was a TUM directory.
-pub fn read_input(input: &std::path::Path, action: Option<&str>, mocap: &crate::mocap::MocapArgs) -> howmodels_cli::Result<(Vec<howmodels_core::Segment>, bool)> {
+pub fn read_input(
+    input: &std::path::Path,
+    action: Option<&str>,
+    mocap: &crate::mocap::MocapArgs,
+) -> howmodels_cli::Result<(Vec<howmodels_core::Segment>, bool)> {
     let name = input.display().to_string();
     let none = |action: &str| Error::parse(name.clone(), 0, format!("no segment has action `{action}`"));
     if mocap.applies(input) {

@@ -5,8 +5,8 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use howmodels_cli::experiment::{self, ACTIONS};
-use howmodels_core::ClusterParams;
 use howmodels_cli::Error;
+use howmodels_core::ClusterParams;
 
 use crate::common::emit;
 
@@ -92,14 +92,16 @@ pub fn run(a: Args) -> howmodels_cli::Result<()> {
         let models = a.out.join("models");
         std::fs::create_dir_all(&models).map_err(|e| Error::io(&models, e))?;
         let mj = models.join(format!("{name}.clusters.json"));
-        std::fs::write(&mj, howmodels_io::model::cluster_model_to_json(&r.clustering.model)).map_err(|e| Error::io(&mj, e))?;
+        std::fs::write(&mj, howmodels_io::model::cluster_model_to_json(&r.clustering.model))
+            .map_err(|e| Error::io(&mj, e))?;
         let aj = models.join(format!("{name}.rules.json"));
         std::fs::write(&aj, howmodels_io::model::action_model_to_json(&r.model)).map_err(|e| Error::io(&aj, e))?;
         let (files, n) = experiment::write_owl_counted(&r, &a.out.join("owl"))?;
         owl_files.extend(files);
         owl_counts.push(format!("OWL triples: {name} {n}\n"));
         if action == "Reaching" {
-            let e = experiment::holdout_eval(&loaded.segments, action, name, &params, a.sim.seed, &experiment::FRACTIONS)?;
+            let e =
+                experiment::holdout_eval(&loaded.segments, action, name, &params, a.sim.seed, &experiment::FRACTIONS)?;
             out += &experiment::holdout_text(&e);
             out += "\n";
         }
@@ -110,7 +112,8 @@ pub fn run(a: Args) -> howmodels_cli::Result<()> {
     if !a.no_plots {
         for r in results {
             let dir = a.out.join("figures").join(&r.action);
-            let asg: BTreeMap<String, usize> = r.clustering.assignments.iter().map(|x| (x.id.clone(), x.cluster)).collect();
+            let asg: BTreeMap<String, usize> =
+                r.clustering.assignments.iter().map(|x| (x.id.clone(), x.cluster)).collect();
             let rendered = howmodels_plot::render_all(&r.clustering.model, Some(&r.segments), Some(&asg), &dir)?;
             indexed.push((r, rendered.index));
         }
@@ -145,14 +148,19 @@ fn run_mocap(a: &Args, dir: &std::path::Path) -> howmodels_cli::Result<()> {
         let models = a.out.join("models").join(tag);
         std::fs::create_dir_all(&models).map_err(|e| Error::io(&models, e))?;
         let mj = models.join(format!("{}.clusters.json", r.spec.name));
-        std::fs::write(&mj, howmodels_io::model::cluster_model_to_json(&r.clustering.model)).map_err(|e| Error::io(&mj, e))?;
+        std::fs::write(&mj, howmodels_io::model::cluster_model_to_json(&r.clustering.model))
+            .map_err(|e| Error::io(&mj, e))?;
         let aj = models.join(format!("{}.rules.json", r.spec.name));
         std::fs::write(&aj, howmodels_io::model::action_model_to_json(&r.model)).map_err(|e| Error::io(&aj, e))?;
         let (files, n) = experiment::write_owl_counted(r, &a.out.join("owl").join(tag))?;
-        out += &format!("OWL triples: {n} ({})\n\n", files.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(", "));
+        out += &format!(
+            "OWL triples: {n} ({})\n\n",
+            files.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(", ")
+        );
         if !a.no_plots {
             let fig = a.out.join("figures").join(tag);
-            let asg: BTreeMap<String, usize> = r.clustering.assignments.iter().map(|x| (x.id.clone(), x.cluster)).collect();
+            let asg: BTreeMap<String, usize> =
+                r.clustering.assignments.iter().map(|x| (x.id.clone(), x.cluster)).collect();
             let rendered = howmodels_plot::render_all(&r.clustering.model, Some(&r.segments), Some(&asg), &fig)?;
             indexed.push((r.clone(), rendered.index));
         }

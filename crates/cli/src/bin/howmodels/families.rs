@@ -4,8 +4,8 @@
 
 use std::path::{Path, PathBuf};
 
-use howmodels_core::eval::families::{families, Family, ALL};
 use howmodels_cli::Error;
+use howmodels_core::eval::families::{families, Family, ALL};
 
 /// Writes `N` noisy segments of each of the four reaching-like families (straight, curved to
 /// the left, up, down; random speed, length, scale and placement) as a segments file, and

@@ -29,7 +29,8 @@ pub struct Args {
 
 pub fn run(a: Args) -> howmodels_cli::Result<()> {
     let (data, dim) = howmodels_io::points::read_points(&a.points)?;
-    let params = HopkinsParams { k: a.k, samples: a.samples, repeats: a.repeats, frame: a.frame, max_points: usize::MAX };
+    let params =
+        HopkinsParams { k: a.k, samples: a.samples, repeats: a.repeats, frame: a.frame, max_points: usize::MAX };
     let h = hopkins_index(&data, dim, &params, a.seed)?;
     crate::common::emit(&format!(
         "points: {}, dimension: {dim}, k: {}, samples: {}\n{h:.6}\n",

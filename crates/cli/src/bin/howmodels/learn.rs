@@ -3,13 +3,13 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use howmodels_core::gram::{self, LearnParams, Spec, TRAJECTORY_MEAN};
-use howmodels_kb::owl;
-use howmodels_core::{ClusterParams, Preprocess};
 use howmodels_cli::Error;
+use howmodels_core::gram::{self, LearnParams, Spec, TRAJECTORY_MEAN};
+use howmodels_core::{ClusterParams, Preprocess};
+use howmodels_kb::owl;
 
-use crate::common::emit;
 use crate::common;
+use crate::common::emit;
 
 /// GrAM (paper V): clusters the segments of INPUT (CLUSTERTRAJ with default parameters) and
 /// learns rules from their observable values to their clusters. Prints the rules (with
@@ -65,13 +65,24 @@ pub fn run(a: Args) -> howmodels_cli::Result<()> {
             let actions: std::collections::BTreeSet<&str> = segments.iter().map(|s| s.action.as_str()).collect();
             match actions.into_iter().collect::<Vec<_>>()[..] {
                 [one] if !one.is_empty() => one.to_string(),
-                [] | [_] => return Err(Error::param("action", format!("the segments of {file} name no action; give --action"))),
-                ref many => return Err(Error::param("action", format!("the segments of {file} have actions {}; choose one with --action", many.join(", ")))),
+                [] | [_] => {
+                    return Err(Error::param("action", format!("the segments of {file} name no action; give --action")))
+                }
+                ref many => {
+                    return Err(Error::param(
+                        "action",
+                        format!("the segments of {file} have actions {}; choose one with --action", many.join(", ")),
+                    ))
+                }
             }
         }
     };
     if segments.len() < 2 {
-        return Err(Error::parse(file, 0, format!("{} segment(s) of {action}, at least two trajectories are needed", segments.len())));
+        return Err(Error::parse(
+            file,
+            0,
+            format!("{} segment(s) of {action}, at least two trajectories are needed", segments.len()),
+        ));
     }
     let name = a.name.clone().unwrap_or_else(|| {
         let mut c = action.chars();
@@ -106,7 +117,8 @@ pub fn run(a: Args) -> howmodels_cli::Result<()> {
     write(&ttl, &owl::to_turtle(&triples)?)?;
     write(&rdf, &owl::to_rdf_xml(&triples)?)?;
 
-    let _ = writeln!(buf, 
+    let _ = writeln!(
+        buf,
         "{}: {} {} segments, {} clusters, {} outliers, {} rules",
         spec.name,
         segments.len(),
@@ -119,7 +131,8 @@ pub fn run(a: Args) -> howmodels_cli::Result<()> {
     let _ = write!(buf, "{}", model.rules_text());
     let _ = writeln!(buf, "\nall observed combinations:");
     let _ = write!(buf, "{}", model.table_text());
-    let _ = writeln!(buf, 
+    let _ = writeln!(
+        buf,
         "\nwritten: {}, {}, {}, {}",
         a.out.join("model.json").display(),
         a.out.join("action_model.json").display(),

@@ -10,13 +10,13 @@ mod common;
 mod experiment;
 mod families;
 mod hopkins;
+mod learn;
 mod mocap;
 mod plot;
-mod learn;
 mod predict;
 mod select;
-mod synth;
 mod steps;
+mod synth;
 
 use clap::{Parser, Subcommand};
 

@@ -2,10 +2,10 @@
 
 use std::path::{Path, PathBuf};
 
-use howmodels_io::mocap::{self, labels, markers::MarkerOverrides, LabelSource, MocapOptions};
+use howmodels_cli::Error;
 use howmodels_core::trajectory::segmentation::Segmentation;
 use howmodels_core::Segment;
-use howmodels_cli::Error;
+use howmodels_io::mocap::{self, labels, markers::MarkerOverrides, LabelSource, MocapOptions};
 
 /// How a motion-capture INPUT (a Vicon Nexus trajectories `.csv`, a `.c3d`, a `.bvh`, or a
 /// directory of them at any depth) becomes segments: the marker map gives the hand point and

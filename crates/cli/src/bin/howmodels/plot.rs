@@ -2,8 +2,8 @@
 
 use std::path::PathBuf;
 
-use howmodels_core::{ClusterModel, Segment};
 use howmodels_cli::Error;
+use howmodels_core::{ClusterModel, Segment};
 
 /// The paper's figures of a model written by `howmodels cluster`, as SVG files and an
 /// index.html in DIR: Fig. 1 / 7 (trajectories by cluster, world frame and preprocessed; need

@@ -34,12 +34,20 @@ pub struct Args {
 pub fn run(a: Args) -> howmodels_cli::Result<()> {
     let mut buf = String::new();
     let (clusters, model) = load(&a.dir)?;
-    let segments = if a.mocap.applies(&a.input) { a.mocap.read(&a.input)? } else { howmodels_io::segments::read_segments(&a.input)? };
+    let segments = if a.mocap.applies(&a.input) {
+        a.mocap.read(&a.input)?
+    } else {
+        howmodels_io::segments::read_segments(&a.input)?
+    };
     if a.evaluate {
         let fractions: Vec<f64> = (1..=10).map(|i| f64::from(i) / 10.0).collect();
         let rows = gram::accuracy_by_fraction(&model, &clusters, &segments, &fractions)?;
         let obs = &model.spec.observables;
-        let _ = writeln!(buf, "fraction,components,n,cluster_accuracy,{}", obs.iter().map(|o| format!("{o}_accuracy")).collect::<Vec<_>>().join(","));
+        let _ = writeln!(
+            buf,
+            "fraction,components,n,cluster_accuracy,{}",
+            obs.iter().map(|o| format!("{o}_accuracy")).collect::<Vec<_>>().join(",")
+        );
         for r in rows {
             let accs: Vec<String> = obs.iter().map(|o| format!("{:.3}", r.observable_accuracy[o])).collect();
             let _ = writeln!(buf, "{},{},{},{:.3},{}", r.fraction, r.known, r.n, r.cluster_accuracy, accs.join(","));

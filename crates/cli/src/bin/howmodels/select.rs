@@ -1,13 +1,13 @@
 //! `howmodels select DIR --context objectActedOn=Cup,bodyPartsUsed=LeftHand`.
 
 use crate::common::emit;
-use std::fmt::Write as _;
 use std::collections::BTreeMap;
+use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+use howmodels_cli::Error;
 use howmodels_core::gram::{self, ActionModel};
 use howmodels_core::ClusterModel;
-use howmodels_cli::Error;
 
 /// Robot use of a model written by `howmodels learn`: the cluster for a context and its mean
 /// trajectory. Prints `# cluster`, `# confidence` and `# match` lines, then the trajectory as
@@ -93,7 +93,12 @@ pub fn run(a: Args) -> howmodels_cli::Result<()> {
     let matched: Vec<String> = sel.matched.iter().map(|(o, v)| format!("{o}={v}")).collect();
     let _ = writeln!(buf, "# cluster {cluster}");
     let _ = writeln!(buf, "# confidence {}", sel.confidence);
-    let _ = writeln!(buf, "# match {} {}", if sel.exact { "exact" } else { "partial" }, if matched.is_empty() { "(always)".to_string() } else { matched.join(",") });
+    let _ = writeln!(
+        buf,
+        "# match {} {}",
+        if sel.exact { "exact" } else { "partial" },
+        if matched.is_empty() { "(always)".to_string() } else { matched.join(",") }
+    );
     let _ = writeln!(buf, "x,y,z");
     for p in traj {
         let _ = writeln!(buf, "{},{},{}", p[0], p[1], p[2]);

@@ -5,9 +5,9 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
+use howmodels_cli::Error;
 use howmodels_core::trajectory::step_vectors;
 use howmodels_core::{Preprocess, Segment};
-use howmodels_cli::Error;
 use rayon::prelude::*;
 
 /// Preprocesses every segment of a segments file as `howmodels cluster` does by default (trim
@@ -48,16 +48,26 @@ pub fn run(a: Args) -> howmodels_cli::Result<()> {
         write_rows(&a.out, &ids, &rows)?;
     }
     let components = rows.first().map_or(0, Vec::len);
-    crate::common::emit(&format!("{} segments, {components} step vectors each, written to {}\n", rows.len(), a.out.display()))
+    crate::common::emit(&format!(
+        "{} segments, {components} step vectors each, written to {}\n",
+        rows.len(),
+        a.out.display()
+    ))
 }
 
 /// The step vectors of every preprocessed segment; all segments must end up with the same
 /// number of points (they do whenever `preprocess` resamples): `first`, the count of the file's
 /// first segment when it came in an earlier chunk, else this chunk's first.
-pub fn step_rows(segments: &[Segment], preprocess: &Preprocess, first: Option<usize>) -> howmodels_core::Result<Vec<Vec<[f64; 3]>>> {
+pub fn step_rows(
+    segments: &[Segment],
+    preprocess: &Preprocess,
+    first: Option<usize>,
+) -> howmodels_core::Result<Vec<Vec<[f64; 3]>>> {
     preprocess.validate()?;
-    let rows: Vec<Vec<[f64; 3]>> =
-        segments.par_iter().map(|s| preprocess.apply(s).map(|p| step_vectors(&p))).collect::<howmodels_core::Result<_>>()?;
+    let rows: Vec<Vec<[f64; 3]>> = segments
+        .par_iter()
+        .map(|s| preprocess.apply(s).map(|p| step_vectors(&p)))
+        .collect::<howmodels_core::Result<_>>()?;
     if let Some(first) = first.or_else(|| rows.first().map(Vec::len)) {
         if let Some((s, r)) = segments.iter().zip(&rows).find(|(_, r)| r.len() != first) {
             return Err(howmodels_core::Error::segment(
