@@ -126,6 +126,11 @@ start_oxigraph() {
   [ "$ro" = 1 ] && cmd=serve-read-only
   port="$(port_of "$dir" http)"
   mkdir -p "$dir/data"
+  # serve-read-only opens an existing database only: a fresh directory gets an empty one first.
+  if [ "$ro" = 1 ] && [ ! -e "$dir/data/CURRENT" ]; then
+    "$oxigraph_bin" load --location "$dir/data" --format nt </dev/null >>"$dir/server.log" 2>&1 ||
+      { cat "$dir/server.log" >&2; die "oxigraph: could not create an empty database in $dir/data"; }
+  fi
   detach "$dir" "$dir/server.log" "$oxigraph_bin" "$cmd" --location "$dir/data" --bind "127.0.0.1:$port"
   pid=$!
   local base="http://127.0.0.1:$port"
