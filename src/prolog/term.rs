@@ -307,7 +307,7 @@ enum Value<'a> {
 /// Numbers and booleans as Prolog numbers / atoms, everything else as a string.
 fn value_of(l: &oxigraph::model::Literal) -> Value<'_> {
     let v = l.value();
-    match l.datatype().as_str() {
+    match l.datatype() {
         xsd::INTEGER | xsd::INT | xsd::LONG | xsd::NON_NEGATIVE_INTEGER => {
             v.trim().parse::<i64>().map(Value::Int).unwrap_or(Value::Str(v))
         }

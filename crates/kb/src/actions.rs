@@ -26,7 +26,7 @@
 //! literal's text. The same reading turns a context of `select` into values, so a context may
 //! name classes (`'Cup'`) or individuals (`cup_3`).
 
-use oxigraph::model::{Literal, NamedNode, NamedOrBlankNode, Term, Triple};
+use oxigraph::model::{Literal, NamedNode, NamedNodeRef, NamedOrBlankNode, Term, Triple};
 
 use super::names::{in_ns, local_name, sanitize_local, valid_local, Names};
 use super::owl::trajectory_literal;
@@ -70,7 +70,8 @@ pub fn segment_triples(seg: &Segment, names: Names) -> Result<Vec<Triple>> {
     let ind = local_name(me.as_str()).to_string();
     let s: NamedOrBlankNode = me.clone().into();
     let mut out = Vec::new();
-    let mut add = |s: &NamedOrBlankNode, p: &str, o: Term| out.push(Triple::new(s.clone(), nn(p), o));
+    let mut add =
+        |s: &NamedOrBlankNode, p: NamedNodeRef<'_>, o: Term| out.push(Triple::new(s.clone(), p.into_owned(), o));
     let action = if seg.action.is_empty() { "Action".to_string() } else { sanitize_local(&seg.action) };
     add(&s, rdf::TYPE, in_ns(kr, &action)?.into());
     add(&s, howmodels::SEGMENT_ID, Literal::new_simple_literal(seg.id.clone()).into());
@@ -84,9 +85,9 @@ pub fn segment_triples(seg: &Segment, names: Names) -> Result<Vec<Triple>> {
         if valid_local(v) {
             let obj: NamedOrBlankNode = nn(&format!("{}{v}_{ind}", instance::NS)).into();
             add(&obj, rdf::TYPE, in_ns(kr, v)?.into());
-            add(&s, p.as_str(), obj.into());
+            add(&s, p.as_ref(), obj.into());
         } else {
-            add(&s, p.as_str(), Literal::new_simple_literal(v.clone()).into());
+            add(&s, p.as_ref(), Literal::new_simple_literal(v.clone()).into());
         }
     }
     if let Some(src) = &seg.source {
@@ -97,8 +98,8 @@ pub fn segment_triples(seg: &Segment, names: Names) -> Result<Vec<Triple>> {
                 nn(&format!("{}timepoint_{}_{frame}", instance::NS, sanitize_local(&src.episode))).into();
             add(&tp, rdf::TYPE, in_ns(kr, "TimePoint")?.into());
             add(&tp, howmodels::EPISODE, Literal::new_simple_literal(src.episode.clone()).into());
-            add(&tp, howmodels::FRAME, Literal::new_typed_literal(frame.to_string(), nn(xsd::INTEGER)).into());
-            add(&s, prop.as_str(), tp.into());
+            add(&tp, howmodels::FRAME, Literal::new_typed_literal(frame.to_string(), xsd::INTEGER.into_owned()).into());
+            add(&s, prop.as_ref(), tp.into());
         }
     }
     Ok(out)
@@ -152,7 +153,11 @@ pub fn value_of(kb: &Kb, o: &Term) -> Result<String> {
                     !types.iter().any(|u| {
                         u != *t
                             && kb
-                                .triples(Some(&nn(u).into()), Some(&nn(rdfs::SUB_CLASS_OF)), Some(&nn(t).into()))
+                                .triples(
+                                    Some(&nn(u).into()),
+                                    Some(&rdfs::SUB_CLASS_OF.into_owned()),
+                                    Some(&nn(t).into()),
+                                )
                                 .is_ok_and(|v| !v.is_empty())
                     })
                 })

@@ -26,7 +26,9 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Arc;
 
-use oxigraph::model::{GraphName, GraphNameRef, Literal, NamedNode, NamedOrBlankNode, Quad, Term, Triple};
+use oxigraph::model::{
+    GraphName, GraphNameRef, Literal, NamedNode, NamedNodeRef, NamedOrBlankNode, Quad, Term, Triple,
+};
 
 use super::owl::{cluster_class as cluster_iri, learned_triples};
 use super::spec::ModelSpec;
@@ -225,7 +227,7 @@ impl Kb {
     fn touched(&self, t: &Triple, touched: &mut BTreeSet<NamedNode>) -> Result<()> {
         let s = &t.subject;
         if let NamedOrBlankNode::NamedNode(n) = s {
-            if (t.predicate.as_str() == rdf::TYPE && t.object == Term::from(nn(am::ACTION_MODEL)))
+            if (t.predicate.as_str() == rdf::TYPE && t.object == Term::from(am::ACTION_MODEL.into_owned()))
                 || self.is_model(s)?
             {
                 touched.insert(n.clone());
@@ -235,7 +237,7 @@ impl Kb {
             NamedOrBlankNode::NamedNode(n) => n.clone().into(),
             NamedOrBlankNode::BlankNode(b) => b.clone().into(),
         };
-        for m in self.pattern(None, Some(&nn(am::FOR_ACTION)), Some(&as_obj)) {
+        for m in self.pattern(None, Some(&am::FOR_ACTION.into_owned()), Some(&as_obj)) {
             if let NamedOrBlankNode::NamedNode(n) = m?.subject {
                 touched.insert(n);
             }
@@ -315,19 +317,23 @@ impl Kb {
         let lit = |s: String| -> Term { Literal::new_simple_literal(s).into() };
         triples.push(Triple::new(
             ms_node.clone(),
-            nn(howmodels::CLUSTER_MODEL_JSON),
+            howmodels::CLUSTER_MODEL_JSON.into_owned(),
             lit(howmodels_io::model::cluster_model_to_json(&clustering.model)),
         ));
         triples.push(Triple::new(
             ms_node.clone(),
-            nn(howmodels::ACTION_MODEL_JSON),
+            howmodels::ACTION_MODEL_JSON.into_owned(),
             lit(howmodels_io::model::action_model_to_json(&learned)),
         ));
-        triples.push(Triple::new(ms_node.clone(), nn(howmodels::TRAINING_FINGERPRINT), lit(fingerprint.clone())));
+        triples.push(Triple::new(
+            ms_node.clone(),
+            howmodels::TRAINING_FINGERPRINT.into_owned(),
+            lit(fingerprint.clone()),
+        ));
         triples.push(Triple::new(
             ms_node,
-            nn(howmodels::TRAINING_SIZE),
-            Term::from(Literal::new_typed_literal(segs.len().to_string(), nn(xsd::INTEGER))),
+            howmodels::TRAINING_SIZE.into_owned(),
+            Term::from(Literal::new_typed_literal(segs.len().to_string(), xsd::INTEGER.into_owned())),
         ));
         // The model's predictions are answered anew in the same transaction.
         let mut parts = vec![(learned_graph(m), triples)];
@@ -415,7 +421,7 @@ impl Kb {
             return Ok(Some(e.clone()));
         }
         let s: NamedOrBlankNode = m.clone().into();
-        let text = |p: &str| -> Result<Option<String>> {
+        let text = |p: NamedNodeRef<'_>| -> Result<Option<String>> {
             Ok(self.objects(&s, p)?.into_iter().find_map(|o| {
                 if let Term::Literal(l) = o {
                     Some(l.value().to_string())

@@ -230,12 +230,12 @@ impl Names {
                 let ty = self.resolve_iri(ty)?;
                 Literal::new_typed_literal(lex.clone(), ty).into()
             }
-            Arg::Int(i) => Literal::new_typed_literal(i.to_string(), NamedNode::new_unchecked(xsd::INTEGER)).into(),
+            Arg::Int(i) => Literal::new_typed_literal(i.to_string(), xsd::INTEGER.into_owned()).into(),
             Arg::Float(f) => {
                 if !f.is_finite() {
                     return Err(Error::name(format!("non-finite float {f}")));
                 }
-                Literal::new_typed_literal(format!("{f:?}"), NamedNode::new_unchecked(xsd::DOUBLE)).into()
+                Literal::new_typed_literal(format!("{f:?}"), xsd::DOUBLE.into_owned()).into()
             }
         })
     }

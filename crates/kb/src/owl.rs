@@ -52,7 +52,7 @@ use std::collections::BTreeSet;
 use std::io::Write;
 
 use oxigraph::io::RdfFormat;
-use oxigraph::model::{BlankNode, Literal, NamedNode, Term, Triple};
+use oxigraph::model::{BlankNode, Literal, NamedNode, NamedNodeRef, Term, Triple};
 
 use super::vocab::{actionmodel, howmodels, knowrob, owl, rdf, rdfs, xsd};
 use crate::error::{Error, Result};
@@ -61,23 +61,31 @@ use howmodels_core::gram::{ActionModel, Rule, Spec, UNKNOWN};
 use howmodels_core::trajectory::Point;
 
 /// Datatype of the trajectory literal.
-pub const TRAJECTORY: &str = howmodels::TRAJECTORY;
+pub const TRAJECTORY: NamedNodeRef<'static> = howmodels::TRAJECTORY;
 /// Annotation: a cluster class's cluster id (`xsd:integer`).
-pub const CLUSTER_ID: &str = "http://howmodels.org/ontology/howmodels.owl#clusterId";
+pub const CLUSTER_ID: NamedNodeRef<'static> =
+    NamedNodeRef::new_unchecked("http://howmodels.org/ontology/howmodels.owl#clusterId");
 /// Annotation: the model individual a cluster or rule class belongs to.
-pub const OF_MODEL: &str = "http://howmodels.org/ontology/howmodels.owl#ofModel";
+pub const OF_MODEL: NamedNodeRef<'static> =
+    NamedNodeRef::new_unchecked("http://howmodels.org/ontology/howmodels.owl#ofModel");
 /// Annotation: from the model individual to each of its cluster classes.
-pub const HAS_CLUSTER: &str = "http://howmodels.org/ontology/howmodels.owl#hasCluster";
+pub const HAS_CLUSTER: NamedNodeRef<'static> =
+    NamedNodeRef::new_unchecked("http://howmodels.org/ontology/howmodels.owl#hasCluster");
 /// Annotation: training instances a rule covers (`xsd:integer`).
-pub const SUPPORT: &str = "http://howmodels.org/ontology/howmodels.owl#support";
+pub const SUPPORT: NamedNodeRef<'static> =
+    NamedNodeRef::new_unchecked("http://howmodels.org/ontology/howmodels.owl#support");
 /// Annotation: share of them in the rule's cluster (`xsd:double`).
-pub const CONFIDENCE: &str = "http://howmodels.org/ontology/howmodels.owl#confidence";
+pub const CONFIDENCE: NamedNodeRef<'static> =
+    NamedNodeRef::new_unchecked("http://howmodels.org/ontology/howmodels.owl#confidence");
 /// `rdfs:Datatype`.
-const RDFS_DATATYPE: &str = "http://www.w3.org/2000/01/rdf-schema#Datatype";
+const RDFS_DATATYPE: NamedNodeRef<'static> =
+    NamedNodeRef::new_unchecked("http://www.w3.org/2000/01/rdf-schema#Datatype");
 /// `owl:maxCardinality`.
-const MAX_CARDINALITY: &str = "http://www.w3.org/2002/07/owl#maxCardinality";
+const MAX_CARDINALITY: NamedNodeRef<'static> =
+    NamedNodeRef::new_unchecked("http://www.w3.org/2002/07/owl#maxCardinality");
 /// `xsd:nonNegativeInteger`.
-const NON_NEGATIVE_INTEGER: &str = "http://www.w3.org/2001/XMLSchema#nonNegativeInteger";
+const NON_NEGATIVE_INTEGER: NamedNodeRef<'static> =
+    NamedNodeRef::new_unchecked("http://www.w3.org/2001/XMLSchema#nonNegativeInteger");
 
 /// The IRI of the ontology holding model `name`.
 pub fn ontology_iri(name: &str) -> String {
@@ -209,8 +217,8 @@ struct Builder {
 }
 
 impl Builder {
-    fn add(&mut self, s: impl Into<oxigraph::model::NamedOrBlankNode>, p: &str, o: impl Into<Term>) {
-        self.out.push(Triple::new(s, nn(p), o));
+    fn add(&mut self, s: impl Into<oxigraph::model::NamedOrBlankNode>, p: NamedNodeRef<'_>, o: impl Into<Term>) {
+        self.out.push(Triple::new(s, p.into_owned(), o));
     }
 
     fn blank(&mut self) -> BlankNode {
@@ -223,7 +231,7 @@ impl Builder {
 
     /// An RDF list (rdf:first / rdf:rest / rdf:nil) of the items.
     fn list(&mut self, items: Vec<Term>) -> Term {
-        let mut head: Term = nn(rdf::NIL).into();
+        let mut head: Term = rdf::NIL.into_owned().into();
         let nodes: Vec<BlankNode> = items.iter().map(|_| self.blank()).collect();
         for (node, item) in nodes.iter().zip(items).rev() {
             self.add(node.clone(), rdf::FIRST, item);
@@ -235,10 +243,10 @@ impl Builder {
 
     fn restriction(&mut self, property: &NamedNode, value: &str, kind: Kind) -> Term {
         let r = self.blank();
-        self.add(r.clone(), rdf::TYPE, nn(owl::RESTRICTION));
+        self.add(r.clone(), rdf::TYPE, owl::RESTRICTION.into_owned());
         self.add(r.clone(), owl::ON_PROPERTY, property.clone());
         if value == UNKNOWN {
-            self.add(r.clone(), MAX_CARDINALITY, Literal::new_typed_literal("0", nn(NON_NEGATIVE_INTEGER)));
+            self.add(r.clone(), MAX_CARDINALITY, Literal::new_typed_literal("0", NON_NEGATIVE_INTEGER.into_owned()));
         } else if kind == Kind::Object {
             self.add(r.clone(), owl::SOME_VALUES_FROM, nn(&term_iri(self.knowrob, value)));
         } else {
@@ -258,7 +266,7 @@ impl Builder {
             members.push(self.restriction(p, v, *kind));
         }
         let c = self.blank();
-        self.add(c.clone(), rdf::TYPE, nn(owl::CLASS));
+        self.add(c.clone(), rdf::TYPE, owl::CLASS.into_owned());
         let list = self.list(members);
         self.add(c.clone(), owl::INTERSECTION_OF, list);
         c.into()
@@ -306,7 +314,7 @@ pub fn cluster_class(model: &NamedNode, k: usize) -> NamedNode {
 
 /// A trajectory as a typed literal (datatype `howmodels:Trajectory`, [`format_trajectory`]).
 pub fn trajectory_literal(points: &[Point]) -> Literal {
-    Literal::new_typed_literal(format_trajectory(points), nn(TRAJECTORY))
+    Literal::new_typed_literal(format_trajectory(points), TRAJECTORY.into_owned())
 }
 
 fn build(
@@ -323,7 +331,7 @@ fn build(
         Target::Store(n) => n.clone(),
     };
     let mut classes: BTreeSet<String> =
-        BTreeSet::from([action.as_str().to_string(), actionmodel::ACTION_MODEL.to_string()]);
+        BTreeSet::from([action.as_str().to_string(), actionmodel::ACTION_MODEL.as_str().to_string()]);
     // The spec's observables, and any other that the model's rules use.
     let mut observables: Vec<&String> = spec.observables.iter().collect();
     for o in model.rules.iter().flat_map(|r| r.conditions.iter().map(|(o, _)| o)) {
@@ -345,8 +353,8 @@ fn build(
     let predictable = nn(&term_iri(howmodels::NS, &spec.predictable));
 
     // The model individual.
-    b.add(model_node.clone(), rdf::TYPE, nn(actionmodel::ACTION_MODEL));
-    b.add(model_node.clone(), rdf::TYPE, nn(owl::NAMED_INDIVIDUAL));
+    b.add(model_node.clone(), rdf::TYPE, actionmodel::ACTION_MODEL.into_owned());
+    b.add(model_node.clone(), rdf::TYPE, owl::NAMED_INDIVIDUAL.into_owned());
     b.add(model_node.clone(), rdfs::LABEL, Literal::new_simple_literal(&spec.name));
     if let Target::File = target {
         b.add(model_node.clone(), actionmodel::FOR_ACTION, action.clone());
@@ -366,15 +374,15 @@ fn build(
         classes.insert(class.as_str().to_string());
         b.add(class.clone(), rdfs::SUB_CLASS_OF, action.clone());
         if let Target::Store(_) = target {
-            b.add(class.clone(), rdfs::SUB_CLASS_OF, nn(howmodels::TRAJECTORY_CLUSTER));
+            b.add(class.clone(), rdfs::SUB_CLASS_OF, howmodels::TRAJECTORY_CLUSTER.into_owned());
         }
         b.add(class.clone(), rdfs::LABEL, Literal::new_simple_literal(format!("{} cluster {k}", spec.name)));
-        b.add(class.clone(), CLUSTER_ID, Literal::new_typed_literal(k.to_string(), nn(xsd::INTEGER)));
+        b.add(class.clone(), CLUSTER_ID, Literal::new_typed_literal(k.to_string(), xsd::INTEGER.into_owned()));
         b.add(class.clone(), OF_MODEL, model_node.clone());
         b.add(
             class.clone(),
-            predictable.as_str(),
-            Literal::new_typed_literal(format_trajectory(&leaf.centroid_points), nn(TRAJECTORY)),
+            predictable.as_ref(),
+            Literal::new_typed_literal(format_trajectory(&leaf.centroid_points), TRAJECTORY.into_owned()),
         );
         let rules: Vec<&Rule> = model.rules.iter().filter(|r| r.cluster == k).collect();
         let exprs: Vec<Term> = rules.iter().map(|r| b.rule_expression(&action, r, &props)).collect();
@@ -383,7 +391,7 @@ fn build(
             1 => b.add(class.clone(), owl::EQUIVALENT_CLASS, exprs.into_iter().next().expect("one")),
             _ => {
                 let u = b.blank();
-                b.add(u.clone(), rdf::TYPE, nn(owl::CLASS));
+                b.add(u.clone(), rdf::TYPE, owl::CLASS.into_owned());
                 let list = b.list(exprs);
                 b.add(u.clone(), owl::UNION_OF, list);
                 b.add(class.clone(), owl::EQUIVALENT_CLASS, u);
@@ -400,8 +408,12 @@ fn build(
             };
             b.add(rc.clone(), rdfs::LABEL, Literal::new_simple_literal(format!("{text} -> cluster {k}")));
             b.add(rc.clone(), OF_MODEL, model_node.clone());
-            b.add(rc.clone(), SUPPORT, Literal::new_typed_literal(r.support.to_string(), nn(xsd::INTEGER)));
-            b.add(rc.clone(), CONFIDENCE, Literal::new_typed_literal(format!("{}", r.confidence), nn(xsd::DOUBLE)));
+            b.add(rc.clone(), SUPPORT, Literal::new_typed_literal(r.support.to_string(), xsd::INTEGER.into_owned()));
+            b.add(
+                rc.clone(),
+                CONFIDENCE,
+                Literal::new_typed_literal(format!("{}", r.confidence), xsd::DOUBLE.into_owned()),
+            );
             if !r.conditions.is_empty() {
                 let e = b.rule_expression(&action, r, &props);
                 b.add(rc.clone(), owl::EQUIVALENT_CLASS, e);
@@ -412,7 +424,7 @@ fn build(
     // Header and declarations first.
     let body = std::mem::take(&mut b.out);
     let ont = nn(&ontology_iri(&spec.name));
-    b.add(ont.clone(), rdf::TYPE, nn(owl::ONTOLOGY));
+    b.add(ont.clone(), rdf::TYPE, owl::ONTOLOGY.into_owned());
     b.add(
         ont,
         rdfs::COMMENT,
@@ -422,24 +434,24 @@ fn build(
         )),
     );
     for c in &classes {
-        b.add(nn(c), rdf::TYPE, nn(owl::CLASS));
+        b.add(nn(c), rdf::TYPE, owl::CLASS.into_owned());
     }
     for (_, p, kind) in &props {
         b.add(
             p.clone(),
             rdf::TYPE,
-            nn(if *kind == Kind::Object { owl::OBJECT_PROPERTY } else { owl::DATATYPE_PROPERTY }),
+            (if *kind == Kind::Object { owl::OBJECT_PROPERTY } else { owl::DATATYPE_PROPERTY }).into_owned(),
         );
     }
     for p in [actionmodel::FOR_ACTION, actionmodel::OBSERVABLE, actionmodel::PREDICTABLE] {
-        b.add(nn(p), rdf::TYPE, nn(owl::OBJECT_PROPERTY));
+        b.add(p.into_owned(), rdf::TYPE, owl::OBJECT_PROPERTY.into_owned());
     }
-    for p in [CLUSTER_ID, OF_MODEL, HAS_CLUSTER, SUPPORT, CONFIDENCE, predictable.as_str()] {
-        b.add(nn(p), rdf::TYPE, nn(owl::ANNOTATION_PROPERTY));
+    for p in [CLUSTER_ID, OF_MODEL, HAS_CLUSTER, SUPPORT, CONFIDENCE, predictable.as_ref()] {
+        b.add(p.into_owned(), rdf::TYPE, owl::ANNOTATION_PROPERTY.into_owned());
     }
-    b.add(nn(TRAJECTORY), rdf::TYPE, nn(RDFS_DATATYPE));
+    b.add(TRAJECTORY.into_owned(), rdf::TYPE, RDFS_DATATYPE.into_owned());
     b.add(
-        nn(TRAJECTORY),
+        TRAJECTORY.into_owned(),
         rdfs::COMMENT,
         Literal::new_simple_literal(
             "A trajectory: points separated by commas, the x y z coordinates of a point by white space",

@@ -42,7 +42,7 @@
 
 use std::collections::BTreeMap;
 
-use oxigraph::model::{BlankNode, Literal, NamedNode, NamedOrBlankNode, Term, Triple};
+use oxigraph::model::{BlankNode, Literal, NamedNode, NamedNodeRef, NamedOrBlankNode, Term, Triple};
 
 use super::model::graph_name;
 use super::owl::cluster_class as cluster_iri;
@@ -87,11 +87,12 @@ pub fn prediction_graph(p: &NamedOrBlankNode) -> NamedNode {
 }
 
 /// The answer properties (what a recomputation replaces).
-const ANSWERS: [&str; 4] = [am::TO_ACTION, am::TO_SITUATION, am::WITH_PROBABILITY, howmodels::PREDICTION_ERROR];
+const ANSWERS: [NamedNodeRef<'static>; 4] =
+    [am::TO_ACTION, am::TO_SITUATION, am::WITH_PROBABILITY, howmodels::PREDICTION_ERROR];
 
 /// The answer of a prediction that has none: why.
 pub fn error_answer(p: &NamedOrBlankNode, why: &str) -> Vec<Triple> {
-    vec![Triple::new(p.clone(), nn(howmodels::PREDICTION_ERROR), Literal::new_simple_literal(why))]
+    vec![Triple::new(p.clone(), howmodels::PREDICTION_ERROR.into_owned(), Literal::new_simple_literal(why))]
 }
 
 /// The named situation node of a named prediction (`<P>_situation`).
@@ -110,12 +111,12 @@ enum Question {
 
 impl Kb {
     fn is_prediction(&self, s: &NamedOrBlankNode) -> Result<bool> {
-        Ok(!self.triples(Some(s), Some(&nn(rdf::TYPE)), Some(&nn(am::PREDICTION).into()))?.is_empty())
+        Ok(!self.triples(Some(s), Some(&rdf::TYPE.into_owned()), Some(&am::PREDICTION.into_owned().into()))?.is_empty())
     }
 
     /// Every individual typed `am:Prediction`.
     pub fn predictions(&self) -> Result<Vec<NamedOrBlankNode>> {
-        let mut v = self.subjects(rdf::TYPE, &nn(am::PREDICTION).into())?;
+        let mut v = self.subjects(rdf::TYPE, &am::PREDICTION.into_owned().into())?;
         v.sort_by_key(node_text);
         v.dedup();
         Ok(v)
@@ -145,7 +146,7 @@ impl Kb {
     pub(crate) fn touched_predictions(&self, t: &Triple) -> Result<Vec<NamedOrBlankNode>> {
         let s = &t.subject;
         let mut out = Vec::new();
-        if t.predicate.as_str() == rdf::TYPE && t.object == Term::from(nn(am::PREDICTION)) {
+        if t.predicate.as_str() == rdf::TYPE && t.object == Term::from(am::PREDICTION.into_owned()) {
             out.push(s.clone());
         }
         for p in self.predictions()? {
@@ -182,7 +183,7 @@ impl Kb {
             .collect();
         models.sort();
         let Some(m) = models.into_iter().next() else { return Ok(Err("no am:byActionmodel".into())) };
-        let first = |prop: &str| -> Result<Option<NamedOrBlankNode>> {
+        let first = |prop: NamedNodeRef<'_>| -> Result<Option<NamedOrBlankNode>> {
             let mut v: Vec<NamedOrBlankNode> = self.objects(p, prop)?.iter().filter_map(as_node).collect();
             v.sort_by_key(node_text);
             Ok(v.into_iter().next())
@@ -219,14 +220,14 @@ impl Kb {
                 let Some(k) = sel.cluster else {
                     return Err(Error::model(&ms.spec.name, format!("no rule covers the context {context:?}")));
                 };
-                out.push(Triple::new(p.clone(), nn(am::TO_ACTION), cluster_iri(m, k)));
-                out.push(Triple::new(p.clone(), nn(am::WITH_PROBABILITY), prob(sel.confidence)));
+                out.push(Triple::new(p.clone(), am::TO_ACTION.into_owned(), cluster_iri(m, k)));
+                out.push(Triple::new(p.clone(), am::WITH_PROBABILITY.into_owned(), prob(sel.confidence)));
             }
             Question::Trajectory(x) => {
                 let seg =
                     self.segment_of(&x, None)?.ok_or_else(|| Error::model(node_text(&x), "no howmodels:trajectory"))?;
                 let k = clusters.classify(&seg)?;
-                out.push(Triple::new(p.clone(), nn(am::TO_ACTION), cluster_iri(m, k)));
+                out.push(Triple::new(p.clone(), am::TO_ACTION.into_owned(), cluster_iri(m, k)));
                 // The most probable whole context among the cluster's training instances.
                 let total: usize = learned.table.iter().map(|r| r.counts.get(&k).copied().unwrap_or(0)).sum();
                 let mut best: Option<(&howmodels_core::gram::TableRow, usize)> = None;
@@ -243,7 +244,7 @@ impl Kb {
                     Some(n) => n.into(),
                     None => BlankNode::default().into(),
                 };
-                out.push(Triple::new(p.clone(), nn(am::TO_SITUATION), as_term(&sit)));
+                out.push(Triple::new(p.clone(), am::TO_SITUATION.into_owned(), as_term(&sit)));
                 let kr = self.names().knowrob();
                 for (name, v) in &row.values {
                     if v == UNKNOWN {
@@ -257,7 +258,7 @@ impl Kb {
                     };
                     out.push(Triple::new(sit.clone(), ms.observables[i].clone(), value));
                 }
-                out.push(Triple::new(p.clone(), nn(am::WITH_PROBABILITY), prob(count as f64 / total as f64)));
+                out.push(Triple::new(p.clone(), am::WITH_PROBABILITY.into_owned(), prob(count as f64 / total as f64)));
             }
         }
         Ok(out)
@@ -269,7 +270,7 @@ impl Kb {
     pub(crate) fn old_answers(&self, p: &NamedOrBlankNode) -> Result<Vec<Triple>> {
         let mut v = Vec::new();
         for a in ANSWERS {
-            v.extend(self.triples(Some(p), Some(&nn(a)), None)?);
+            v.extend(self.triples(Some(p), Some(&a.into_owned()), None)?);
         }
         if let Some(s) = situation_iri(p) {
             v.extend(self.triples(Some(&s.into()), None, None)?);

@@ -19,7 +19,7 @@
 
 use std::collections::{BTreeSet, VecDeque};
 
-use oxigraph::model::{NamedNode, NamedOrBlankNode, Term, Triple};
+use oxigraph::model::{NamedNode, NamedNodeRef, NamedOrBlankNode, Term, Triple};
 
 use super::actions::value_of;
 use super::names::local_name;
@@ -90,13 +90,13 @@ fn fnv(h: &mut u64, bytes: &[u8]) {
 
 impl Kb {
     pub(crate) fn is_model(&self, s: &NamedOrBlankNode) -> Result<bool> {
-        self.contains(&Triple::new(s.clone(), nn(rdf::TYPE), nn(am::ACTION_MODEL)))
+        self.contains(&Triple::new(s.clone(), rdf::TYPE.into_owned(), am::ACTION_MODEL.into_owned()))
     }
 
     /// Every individual typed `am:ActionModel`.
     pub fn models(&self) -> Result<Vec<NamedNode>> {
         let mut v: Vec<NamedNode> = self
-            .subjects(rdf::TYPE, &nn(am::ACTION_MODEL).into())?
+            .subjects(rdf::TYPE, &am::ACTION_MODEL.into_owned().into())?
             .into_iter()
             .filter_map(|s| if let NamedOrBlankNode::NamedNode(n) = s { Some(n) } else { None })
             .collect();
@@ -126,7 +126,11 @@ impl Kb {
                     None => missing.push("forAction (a class or restriction, not a literal)".into()),
                     Some(fs) => {
                         let is_restriction = !self
-                            .triples(Some(&fs), Some(&nn(rdf::TYPE)), Some(&nn(owl::RESTRICTION).into()))?
+                            .triples(
+                                Some(&fs),
+                                Some(&rdf::TYPE.into_owned()),
+                                Some(&owl::RESTRICTION.into_owned().into()),
+                            )?
                             .is_empty();
                         let on = first_named(self.objects(&fs, owl::ON_PROPERTY)?);
                         let val = self.objects(&fs, owl::HAS_VALUE)?.into_iter().min_by_key(|t| t.to_string());
@@ -215,7 +219,7 @@ impl Kb {
             TrainingSet::HasValue(p, v) => {
                 for p in variants(p) {
                     for v in term_variants(v) {
-                        out.extend(self.subjects(p.as_str(), &v)?);
+                        out.extend(self.subjects(p.as_ref(), &v)?);
                     }
                 }
                 match (p.as_str() == rdf::TYPE, v) {
@@ -235,12 +239,12 @@ impl Kb {
     /// The segment stored for an action individual (its trajectory, shoulders and the spec's
     /// observable values), or `None` when it has no trajectory literal.
     pub fn segment_of(&self, x: &NamedOrBlankNode, ms: Option<&ModelSpec>) -> Result<Option<Segment>> {
-        let lit = |p: &str| -> Result<Option<Vec<Point>>> {
+        let lit = |p: NamedNodeRef<'_>| -> Result<Option<Vec<Point>>> {
             for o in self.objects(x, p)? {
                 if let Term::Literal(l) = o {
                     return parse_trajectory(l.value())
                         .map(Some)
-                        .map_err(|e| Error::name(format!("{x}: {}: {e}", local_name(p))));
+                        .map_err(|e| Error::name(format!("{x}: {}: {e}", local_name(p.as_str()))));
                 }
             }
             Ok(None)
@@ -273,7 +277,7 @@ impl Kb {
         for (name, p) in ms.spec.observables.iter().zip(&ms.observables) {
             let mut vals = Vec::new();
             for p in variants(p) {
-                for o in self.objects(x, p.as_str())? {
+                for o in self.objects(x, p.as_ref())? {
                     vals.push(value_of(self, &o)?);
                 }
             }

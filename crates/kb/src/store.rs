@@ -34,7 +34,7 @@ use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::{Arc, Mutex, RwLock, RwLockReadGuard};
 
 use oxigraph::io::{RdfFormat, RdfParser};
-use oxigraph::model::{GraphNameRef, NamedNode, NamedOrBlankNode, Quad, Term, Triple};
+use oxigraph::model::{GraphNameRef, NamedNode, NamedNodeRef, NamedOrBlankNode, Quad, Term, Triple};
 use oxigraph::sparql::{QueryResults, SparqlEvaluator};
 use oxigraph::store::Store;
 
@@ -399,13 +399,13 @@ impl Kb {
     }
 
     /// Objects of `(s, p, ?)`.
-    pub fn objects(&self, s: &NamedOrBlankNode, p: &str) -> Result<Vec<Term>> {
-        Ok(self.triples(Some(s), Some(&NamedNode::new_unchecked(p)), None)?.into_iter().map(|t| t.object).collect())
+    pub fn objects(&self, s: &NamedOrBlankNode, p: NamedNodeRef<'_>) -> Result<Vec<Term>> {
+        Ok(self.triples(Some(s), Some(&p.into_owned()), None)?.into_iter().map(|t| t.object).collect())
     }
 
     /// Subjects of `(?, p, o)`.
-    pub fn subjects(&self, p: &str, o: &Term) -> Result<Vec<NamedOrBlankNode>> {
-        Ok(self.triples(None, Some(&NamedNode::new_unchecked(p)), Some(o))?.into_iter().map(|t| t.subject).collect())
+    pub fn subjects(&self, p: NamedNodeRef<'_>, o: &Term) -> Result<Vec<NamedOrBlankNode>> {
+        Ok(self.triples(None, Some(&p.into_owned()), Some(o))?.into_iter().map(|t| t.subject).collect())
     }
 
     /// Number of triples in the default graph.

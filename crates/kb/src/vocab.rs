@@ -1,72 +1,111 @@
-//! Vocabularies as const modules: the namespaces and the terms this project uses.
+//! Vocabularies as const modules: the namespaces (as `&str`, to build IRIs from) and the terms
+//! this project uses as typed constants ([`oxigraph::model::NamedNodeRef`], as oxrdf's own
+//! `vocab` has them): an IRI is written and checked once, here; a use is `rdf::TYPE` where a
+//! term is wanted, `.into_owned()` for an owned `NamedNode`, `.as_str()` for the text.
 
 /// `http://www.w3.org/1999/02/22-rdf-syntax-ns#`
 pub mod rdf {
+    use oxigraph::model::NamedNodeRef;
+
     pub const NS: &str = "http://www.w3.org/1999/02/22-rdf-syntax-ns#";
-    pub const TYPE: &str = "http://www.w3.org/1999/02/22-rdf-syntax-ns#type";
-    pub const FIRST: &str = "http://www.w3.org/1999/02/22-rdf-syntax-ns#first";
-    pub const REST: &str = "http://www.w3.org/1999/02/22-rdf-syntax-ns#rest";
-    pub const NIL: &str = "http://www.w3.org/1999/02/22-rdf-syntax-ns#nil";
-    pub const PROPERTY: &str = "http://www.w3.org/1999/02/22-rdf-syntax-ns#Property";
+    pub const TYPE: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://www.w3.org/1999/02/22-rdf-syntax-ns#type");
+    pub const FIRST: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://www.w3.org/1999/02/22-rdf-syntax-ns#first");
+    pub const REST: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://www.w3.org/1999/02/22-rdf-syntax-ns#rest");
+    pub const NIL: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://www.w3.org/1999/02/22-rdf-syntax-ns#nil");
+    pub const PROPERTY: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://www.w3.org/1999/02/22-rdf-syntax-ns#Property");
 }
 
 /// `http://www.w3.org/2000/01/rdf-schema#`
 pub mod rdfs {
+    use oxigraph::model::NamedNodeRef;
+
     pub const NS: &str = "http://www.w3.org/2000/01/rdf-schema#";
-    pub const SUB_CLASS_OF: &str = "http://www.w3.org/2000/01/rdf-schema#subClassOf";
-    pub const LABEL: &str = "http://www.w3.org/2000/01/rdf-schema#label";
-    pub const COMMENT: &str = "http://www.w3.org/2000/01/rdf-schema#comment";
-    pub const DOMAIN: &str = "http://www.w3.org/2000/01/rdf-schema#domain";
-    pub const RANGE: &str = "http://www.w3.org/2000/01/rdf-schema#range";
-    pub const SUB_PROPERTY_OF: &str = "http://www.w3.org/2000/01/rdf-schema#subPropertyOf";
-    pub const CLASS: &str = "http://www.w3.org/2000/01/rdf-schema#Class";
+    pub const SUB_CLASS_OF: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://www.w3.org/2000/01/rdf-schema#subClassOf");
+    pub const LABEL: NamedNodeRef<'static> = NamedNodeRef::new_unchecked("http://www.w3.org/2000/01/rdf-schema#label");
+    pub const COMMENT: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://www.w3.org/2000/01/rdf-schema#comment");
+    pub const DOMAIN: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://www.w3.org/2000/01/rdf-schema#domain");
+    pub const RANGE: NamedNodeRef<'static> = NamedNodeRef::new_unchecked("http://www.w3.org/2000/01/rdf-schema#range");
+    pub const SUB_PROPERTY_OF: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://www.w3.org/2000/01/rdf-schema#subPropertyOf");
+    pub const CLASS: NamedNodeRef<'static> = NamedNodeRef::new_unchecked("http://www.w3.org/2000/01/rdf-schema#Class");
 }
 
 /// `http://www.w3.org/2002/07/owl#`
 pub mod owl {
+    use oxigraph::model::NamedNodeRef;
+
     pub const NS: &str = "http://www.w3.org/2002/07/owl#";
-    pub const CLASS: &str = "http://www.w3.org/2002/07/owl#Class";
-    pub const RESTRICTION: &str = "http://www.w3.org/2002/07/owl#Restriction";
-    pub const ON_PROPERTY: &str = "http://www.w3.org/2002/07/owl#onProperty";
-    pub const HAS_VALUE: &str = "http://www.w3.org/2002/07/owl#hasValue";
-    pub const SOME_VALUES_FROM: &str = "http://www.w3.org/2002/07/owl#someValuesFrom";
-    pub const EQUIVALENT_CLASS: &str = "http://www.w3.org/2002/07/owl#equivalentClass";
-    pub const INTERSECTION_OF: &str = "http://www.w3.org/2002/07/owl#intersectionOf";
-    pub const UNION_OF: &str = "http://www.w3.org/2002/07/owl#unionOf";
-    pub const OBJECT_PROPERTY: &str = "http://www.w3.org/2002/07/owl#ObjectProperty";
-    pub const DATATYPE_PROPERTY: &str = "http://www.w3.org/2002/07/owl#DatatypeProperty";
-    pub const ANNOTATION_PROPERTY: &str = "http://www.w3.org/2002/07/owl#AnnotationProperty";
-    pub const NAMED_INDIVIDUAL: &str = "http://www.w3.org/2002/07/owl#NamedIndividual";
-    pub const ONTOLOGY: &str = "http://www.w3.org/2002/07/owl#Ontology";
-    pub const IMPORTS: &str = "http://www.w3.org/2002/07/owl#imports";
-    pub const THING: &str = "http://www.w3.org/2002/07/owl#Thing";
-    pub const ALL_VALUES_FROM: &str = "http://www.w3.org/2002/07/owl#allValuesFrom";
-    pub const SAME_AS: &str = "http://www.w3.org/2002/07/owl#sameAs";
+    pub const CLASS: NamedNodeRef<'static> = NamedNodeRef::new_unchecked("http://www.w3.org/2002/07/owl#Class");
+    pub const RESTRICTION: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://www.w3.org/2002/07/owl#Restriction");
+    pub const ON_PROPERTY: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://www.w3.org/2002/07/owl#onProperty");
+    pub const HAS_VALUE: NamedNodeRef<'static> = NamedNodeRef::new_unchecked("http://www.w3.org/2002/07/owl#hasValue");
+    pub const SOME_VALUES_FROM: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://www.w3.org/2002/07/owl#someValuesFrom");
+    pub const EQUIVALENT_CLASS: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://www.w3.org/2002/07/owl#equivalentClass");
+    pub const INTERSECTION_OF: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://www.w3.org/2002/07/owl#intersectionOf");
+    pub const UNION_OF: NamedNodeRef<'static> = NamedNodeRef::new_unchecked("http://www.w3.org/2002/07/owl#unionOf");
+    pub const OBJECT_PROPERTY: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://www.w3.org/2002/07/owl#ObjectProperty");
+    pub const DATATYPE_PROPERTY: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://www.w3.org/2002/07/owl#DatatypeProperty");
+    pub const ANNOTATION_PROPERTY: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://www.w3.org/2002/07/owl#AnnotationProperty");
+    pub const NAMED_INDIVIDUAL: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://www.w3.org/2002/07/owl#NamedIndividual");
+    pub const ONTOLOGY: NamedNodeRef<'static> = NamedNodeRef::new_unchecked("http://www.w3.org/2002/07/owl#Ontology");
+    pub const IMPORTS: NamedNodeRef<'static> = NamedNodeRef::new_unchecked("http://www.w3.org/2002/07/owl#imports");
+    pub const THING: NamedNodeRef<'static> = NamedNodeRef::new_unchecked("http://www.w3.org/2002/07/owl#Thing");
+    pub const ALL_VALUES_FROM: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://www.w3.org/2002/07/owl#allValuesFrom");
+    pub const SAME_AS: NamedNodeRef<'static> = NamedNodeRef::new_unchecked("http://www.w3.org/2002/07/owl#sameAs");
 }
 
 /// `http://www.w3.org/2001/XMLSchema#`
 pub mod xsd {
+    use oxigraph::model::NamedNodeRef;
+
     pub const NS: &str = "http://www.w3.org/2001/XMLSchema#";
-    pub const STRING: &str = "http://www.w3.org/2001/XMLSchema#string";
-    pub const INTEGER: &str = "http://www.w3.org/2001/XMLSchema#integer";
-    pub const DOUBLE: &str = "http://www.w3.org/2001/XMLSchema#double";
-    pub const DECIMAL: &str = "http://www.w3.org/2001/XMLSchema#decimal";
-    pub const BOOLEAN: &str = "http://www.w3.org/2001/XMLSchema#boolean";
-    pub const FLOAT: &str = "http://www.w3.org/2001/XMLSchema#float";
-    pub const INT: &str = "http://www.w3.org/2001/XMLSchema#int";
-    pub const LONG: &str = "http://www.w3.org/2001/XMLSchema#long";
-    pub const NON_NEGATIVE_INTEGER: &str = "http://www.w3.org/2001/XMLSchema#nonNegativeInteger";
+    pub const STRING: NamedNodeRef<'static> = NamedNodeRef::new_unchecked("http://www.w3.org/2001/XMLSchema#string");
+    pub const INTEGER: NamedNodeRef<'static> = NamedNodeRef::new_unchecked("http://www.w3.org/2001/XMLSchema#integer");
+    pub const DOUBLE: NamedNodeRef<'static> = NamedNodeRef::new_unchecked("http://www.w3.org/2001/XMLSchema#double");
+    pub const DECIMAL: NamedNodeRef<'static> = NamedNodeRef::new_unchecked("http://www.w3.org/2001/XMLSchema#decimal");
+    pub const BOOLEAN: NamedNodeRef<'static> = NamedNodeRef::new_unchecked("http://www.w3.org/2001/XMLSchema#boolean");
+    pub const FLOAT: NamedNodeRef<'static> = NamedNodeRef::new_unchecked("http://www.w3.org/2001/XMLSchema#float");
+    pub const INT: NamedNodeRef<'static> = NamedNodeRef::new_unchecked("http://www.w3.org/2001/XMLSchema#int");
+    pub const LONG: NamedNodeRef<'static> = NamedNodeRef::new_unchecked("http://www.w3.org/2001/XMLSchema#long");
+    pub const NON_NEGATIVE_INTEGER: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://www.w3.org/2001/XMLSchema#nonNegativeInteger");
 }
 
 /// KnowRob, in the namespace of the paper's era (`http://ias.cs.tum.edu/kb/knowrob.owl#`).
 pub mod knowrob {
+    use oxigraph::model::NamedNodeRef;
+
     pub const NS: &str = "http://ias.cs.tum.edu/kb/knowrob.owl#";
-    pub const REACHING: &str = "http://ias.cs.tum.edu/kb/knowrob.owl#Reaching";
-    pub const OBJECT_ACTED_ON: &str = "http://ias.cs.tum.edu/kb/knowrob.owl#objectActedOn";
-    pub const BODY_PARTS_USED: &str = "http://ias.cs.tum.edu/kb/knowrob.owl#bodyPartsUsed";
-    pub const START_TIME: &str = "http://ias.cs.tum.edu/kb/knowrob.owl#startTime";
-    pub const END_TIME: &str = "http://ias.cs.tum.edu/kb/knowrob.owl#endTime";
-    pub const TIME_POINT: &str = "http://ias.cs.tum.edu/kb/knowrob.owl#TimePoint";
+    pub const REACHING: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://ias.cs.tum.edu/kb/knowrob.owl#Reaching");
+    pub const OBJECT_ACTED_ON: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://ias.cs.tum.edu/kb/knowrob.owl#objectActedOn");
+    pub const BODY_PARTS_USED: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://ias.cs.tum.edu/kb/knowrob.owl#bodyPartsUsed");
+    pub const START_TIME: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://ias.cs.tum.edu/kb/knowrob.owl#startTime");
+    pub const END_TIME: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://ias.cs.tum.edu/kb/knowrob.owl#endTime");
+    pub const TIME_POINT: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://ias.cs.tum.edu/kb/knowrob.owl#TimePoint");
     /// Local names of the KnowRob terms the short-name table resolves into this namespace, or
     /// into [`super::knowrob_org`]'s when the knowledge base is set to it (see
     /// [`crate::names`]); other KnowRob terms need `knowrob:Name` or the full IRI.
@@ -154,24 +193,37 @@ pub fn knowrob_variants(iri: &str) -> Vec<String> {
 
 /// The GrAM / AM-EvA action-model vocabulary (`http://ias.cs.tum.edu/kb/actionmodel.owl#`).
 pub mod actionmodel {
+    use oxigraph::model::NamedNodeRef;
+
     pub const NS: &str = "http://ias.cs.tum.edu/kb/actionmodel.owl#";
-    pub const ACTION_MODEL: &str = "http://ias.cs.tum.edu/kb/actionmodel.owl#ActionModel";
-    pub const PREDICTION: &str = "http://ias.cs.tum.edu/kb/actionmodel.owl#Prediction";
-    pub const FEATURE: &str = "http://ias.cs.tum.edu/kb/actionmodel.owl#Feature";
-    pub const OBSERVABLE: &str = "http://ias.cs.tum.edu/kb/actionmodel.owl#observable";
-    pub const PREDICTABLE: &str = "http://ias.cs.tum.edu/kb/actionmodel.owl#predictable";
-    pub const FOR_ACTION: &str = "http://ias.cs.tum.edu/kb/actionmodel.owl#forAction";
+    pub const ACTION_MODEL: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://ias.cs.tum.edu/kb/actionmodel.owl#ActionModel");
+    pub const PREDICTION: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://ias.cs.tum.edu/kb/actionmodel.owl#Prediction");
+    pub const FEATURE: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://ias.cs.tum.edu/kb/actionmodel.owl#Feature");
+    pub const OBSERVABLE: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://ias.cs.tum.edu/kb/actionmodel.owl#observable");
+    pub const PREDICTABLE: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://ias.cs.tum.edu/kb/actionmodel.owl#predictable");
+    pub const FOR_ACTION: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://ias.cs.tum.edu/kb/actionmodel.owl#forAction");
     /// AM-EvA: the model a `Prediction` asks (Prediction -> ActionModel).
-    pub const BY_ACTIONMODEL: &str = "http://ias.cs.tum.edu/kb/actionmodel.owl#byActionmodel";
+    pub const BY_ACTIONMODEL: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://ias.cs.tum.edu/kb/actionmodel.owl#byActionmodel");
     /// AM-EvA: the situation of a `Prediction` given by its observable values (a node carrying
     /// them, see [`crate::prediction`]).
-    pub const FOR_SITUATION: &str = "http://ias.cs.tum.edu/kb/actionmodel.owl#forSituation";
+    pub const FOR_SITUATION: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://ias.cs.tum.edu/kb/actionmodel.owl#forSituation");
     /// AM-EvA: the predicted action class of a `Prediction` (a learned cluster class).
-    pub const TO_ACTION: &str = "http://ias.cs.tum.edu/kb/actionmodel.owl#toAction";
+    pub const TO_ACTION: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://ias.cs.tum.edu/kb/actionmodel.owl#toAction");
     /// AM-EvA: the predicted situation of a `Prediction` (a node carrying the most probable values).
-    pub const TO_SITUATION: &str = "http://ias.cs.tum.edu/kb/actionmodel.owl#toSituation";
+    pub const TO_SITUATION: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://ias.cs.tum.edu/kb/actionmodel.owl#toSituation");
     /// AM-EvA: the probability of a `Prediction`'s answer (`xsd:double`).
-    pub const WITH_PROBABILITY: &str = "http://ias.cs.tum.edu/kb/actionmodel.owl#withProbability";
+    pub const WITH_PROBABILITY: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://ias.cs.tum.edu/kb/actionmodel.owl#withProbability");
     /// Local names of this namespace's terms (all resolve as short names).
     pub const SHORT_NAMES: &[&str] = &[
         "ActionModel",
@@ -191,39 +243,57 @@ pub mod actionmodel {
 /// This project's ontology (TBox in `owl/howmodels.owl`): cluster classes, trajectory literals,
 /// rule statistics.
 pub mod howmodels {
+    use oxigraph::model::NamedNodeRef;
+
     pub const NS: &str = "http://howmodels.org/ontology/howmodels.owl#";
     /// Datatype of the compact trajectory literal.
-    pub const TRAJECTORY: &str = "http://howmodels.org/ontology/howmodels.owl#trajectory";
+    pub const TRAJECTORY: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://howmodels.org/ontology/howmodels.owl#trajectory");
     /// The predictable of the paper's listing: the mean (centroid) of a trajectory cluster.
-    pub const TRAJECTORY_MEAN: &str = "http://howmodels.org/ontology/howmodels.owl#trajectory-Mean";
+    pub const TRAJECTORY_MEAN: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://howmodels.org/ontology/howmodels.owl#trajectory-Mean");
     /// Left shoulder (SBL) positions of a segment, a trajectory literal.
-    pub const LEFT_SHOULDER: &str = "http://howmodels.org/ontology/howmodels.owl#leftShoulderTrajectory";
+    pub const LEFT_SHOULDER: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://howmodels.org/ontology/howmodels.owl#leftShoulderTrajectory");
     /// Right shoulder (SBR) positions of a segment, a trajectory literal.
-    pub const RIGHT_SHOULDER: &str = "http://howmodels.org/ontology/howmodels.owl#rightShoulderTrajectory";
+    pub const RIGHT_SHOULDER: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://howmodels.org/ontology/howmodels.owl#rightShoulderTrajectory");
     /// The id of the segment an action individual was loaded from (xsd:string).
-    pub const SEGMENT_ID: &str = "http://howmodels.org/ontology/howmodels.owl#segmentId";
+    pub const SEGMENT_ID: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://howmodels.org/ontology/howmodels.owl#segmentId");
     /// Episode of a time point (xsd:string).
-    pub const EPISODE: &str = "http://howmodels.org/ontology/howmodels.owl#episode";
+    pub const EPISODE: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://howmodels.org/ontology/howmodels.owl#episode");
     /// Hand of a segment as labelled (`lefthand` / `righthand`, xsd:string).
-    pub const HAND: &str = "http://howmodels.org/ontology/howmodels.owl#hand";
+    pub const HAND: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://howmodels.org/ontology/howmodels.owl#hand");
     /// Frame (`instance` number) of a time point (xsd:integer).
-    pub const FRAME: &str = "http://howmodels.org/ontology/howmodels.owl#frame";
+    pub const FRAME: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://howmodels.org/ontology/howmodels.owl#frame");
     /// The parent class of every learned trajectory cluster class.
-    pub const TRAJECTORY_CLUSTER: &str = "http://howmodels.org/ontology/howmodels.owl#TrajectoryCluster";
+    pub const TRAJECTORY_CLUSTER: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://howmodels.org/ontology/howmodels.owl#TrajectoryCluster");
     /// A cluster class's numeric id (xsd:integer).
-    pub const CLUSTER_ID: &str = "http://howmodels.org/ontology/howmodels.owl#clusterId";
+    pub const CLUSTER_ID: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://howmodels.org/ontology/howmodels.owl#clusterId");
     /// A learned model's cluster tree, JSON (`ClusterModel::to_json`), xsd:string.
-    pub const CLUSTER_MODEL_JSON: &str = "http://howmodels.org/ontology/howmodels.owl#clusterModelJson";
+    pub const CLUSTER_MODEL_JSON: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://howmodels.org/ontology/howmodels.owl#clusterModelJson");
     /// A learned model's rules, JSON (the extensional action model), xsd:string.
-    pub const ACTION_MODEL_JSON: &str = "http://howmodels.org/ontology/howmodels.owl#actionModelJson";
+    pub const ACTION_MODEL_JSON: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://howmodels.org/ontology/howmodels.owl#actionModelJson");
     /// Fingerprint of the training set a model was learned from, xsd:string.
-    pub const TRAINING_FINGERPRINT: &str = "http://howmodels.org/ontology/howmodels.owl#trainingFingerprint";
+    pub const TRAINING_FINGERPRINT: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://howmodels.org/ontology/howmodels.owl#trainingFingerprint");
     /// Number of training instances of a learned model (xsd:integer).
-    pub const TRAINING_SIZE: &str = "http://howmodels.org/ontology/howmodels.owl#trainingSize";
+    pub const TRAINING_SIZE: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://howmodels.org/ontology/howmodels.owl#trainingSize");
     /// A learned model's cluster classes (object property, model -> cluster class).
-    pub const HAS_CLUSTER: &str = "http://howmodels.org/ontology/howmodels.owl#hasCluster";
+    pub const HAS_CLUSTER: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://howmodels.org/ontology/howmodels.owl#hasCluster");
     /// Why a `Prediction` has no answer (xsd:string), see [`crate::prediction`].
-    pub const PREDICTION_ERROR: &str = "http://howmodels.org/ontology/howmodels.owl#predictionError";
+    pub const PREDICTION_ERROR: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://howmodels.org/ontology/howmodels.owl#predictionError");
     /// Local names of this namespace's terms (all resolve as short names).
     pub const SHORT_NAMES: &[&str] = &[
         "predictionError",

@@ -93,16 +93,16 @@ fn model() -> NamedNode {
 
 #[test]
 fn names_resolve_by_table_prefix_iri_and_instance_namespace() {
-    assert_eq!(resolve_name("type").unwrap().to_string(), format!("<{}>", rdf::TYPE));
-    assert_eq!(resolve_name("ActionModel").unwrap().to_string(), format!("<{}>", actionmodel::ACTION_MODEL));
-    assert_eq!(resolve_name("Reaching").unwrap().to_string(), format!("<{}>", knowrob::REACHING));
+    assert_eq!(resolve_name("type").unwrap().to_string(), rdf::TYPE.to_string());
+    assert_eq!(resolve_name("ActionModel").unwrap().to_string(), actionmodel::ACTION_MODEL.to_string());
+    assert_eq!(resolve_name("Reaching").unwrap().to_string(), knowrob::REACHING.to_string());
     assert_eq!(resolve_name("knowrob:Mug").unwrap().to_string(), format!("<{}Mug>", knowrob::NS));
-    assert_eq!(resolve_name("trajectory-Mean").unwrap().to_string(), format!("<{}>", hm::TRAJECTORY_MEAN));
+    assert_eq!(resolve_name("trajectory-Mean").unwrap().to_string(), hm::TRAJECTORY_MEAN.to_string());
     assert_eq!(resolve_name("reachTraj").unwrap().to_string(), format!("<{}reachTraj>", instance::NS));
     assert_eq!(resolve_name("http://ex.org/a#b").unwrap().to_string(), "<http://ex.org/a#b>");
-    assert_eq!(resolve_name("Restriction").unwrap().to_string(), format!("<{}>", owl::RESTRICTION));
+    assert_eq!(resolve_name("Restriction").unwrap().to_string(), owl::RESTRICTION.to_string());
     // the inverse
-    assert_eq!(short(rdf::TYPE), Short::Name("type".into()));
+    assert_eq!(short(rdf::TYPE.as_str()), Short::Name("type".into()));
     assert_eq!(short(&format!("{}reachTraj", instance::NS)), Short::Name("reachTraj".into()));
     assert_eq!(short(&format!("{}Mug", knowrob::NS)), Short::Prefixed("knowrob", "Mug".into()));
     assert_eq!(short("http://ex.org/x y"), Short::Iri("http://ex.org/x y".into()));
@@ -151,7 +151,7 @@ fn segments_become_knowrob_individuals() {
     assert_eq!(me.as_str(), format!("{}Reaching_0", instance::NS));
     let s = me.clone().into();
     let types = kb.objects(&s, rdf::TYPE).unwrap();
-    assert_eq!(types, vec![Term::from(NamedNode::new(knowrob::REACHING).unwrap())]);
+    assert_eq!(types, vec![Term::from(knowrob::REACHING.into_owned())]);
     let objs = kb.objects(&s, knowrob::OBJECT_ACTED_ON).unwrap();
     assert_eq!(objs.len(), 1);
     assert_eq!(howmodels_kb::actions::value_of(&kb, &objs[0]).unwrap(), "Cup");
@@ -193,7 +193,7 @@ fn paper_listing_learns_and_answers() {
     assert_eq!(cluster_classes.len(), clusters);
     let rows = kb
         .sparql_select(&format!(
-            "SELECT ?c WHERE {{ ?c <http://www.w3.org/2000/01/rdf-schema#subClassOf> <{}> }}",
+            "SELECT ?c WHERE {{ ?c <http://www.w3.org/2000/01/rdf-schema#subClassOf> {} }}",
             hm::TRAJECTORY_CLUSTER
         ))
         .unwrap();
@@ -335,7 +335,7 @@ fn threads_assert_and_query_while_a_model_learns() {
             std::thread::spawn(move || {
                 for i in 0..50 {
                     kb.assert_triple(&triple(a(&format!("cup_{w}_{i}")), a("type"), a("Cup"))).unwrap();
-                    assert!(!kb.triples(None, Some(&NamedNode::new(rdf::TYPE).unwrap()), None).unwrap().is_empty());
+                    assert!(!kb.triples(None, Some(&rdf::TYPE.into_owned()), None).unwrap().is_empty());
                 }
             })
         })
@@ -414,7 +414,7 @@ fn training_sets_include_subclasses_by_class_or_restriction() {
     }
     let by_class = NamedNode::new(format!("{}byClass", instance::NS)).unwrap();
     let Ok(Ok(ms)) = kb.model_spec(&by_class) else { panic!("spec") };
-    assert_eq!(ms.training, howmodels_kb::TrainingSet::Class(NamedNode::new(knowrob::REACHING).unwrap()));
+    assert_eq!(ms.training, howmodels_kb::TrainingSet::Class(knowrob::REACHING.into_owned()));
     assert_eq!(kb.training_individuals(&ms).unwrap().len(), 12);
     assert!(matches!(kb.status(&by_class).unwrap(), Status::Learned { instances: 12, .. }));
     // The paper's restriction.

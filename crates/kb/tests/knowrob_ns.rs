@@ -11,7 +11,7 @@ use howmodels_kb::options::OptValue;
 use howmodels_kb::vocab::{self, actionmodel as am, howmodels as hm, instance, knowrob, knowrob_org, rdf};
 use howmodels_kb::{Arg, Kb};
 use howmodels_synth::SynthParams;
-use oxigraph::model::{NamedNode, NamedOrBlankNode, Term, Triple};
+use oxigraph::model::{NamedNode, NamedNodeRef, NamedOrBlankNode, Term, Triple};
 
 /// The simulator's Reaching (and other) segments of a small data set, read back from its TUM
 /// layout files as the loader reads any recording.
@@ -77,7 +77,7 @@ struct Outcome {
     owl: BTreeSet<String>,
 }
 
-fn literal(kb: &Kb, p: &str) -> String {
+fn literal(kb: &Kb, p: NamedNodeRef<'_>) -> String {
     match kb.objects(&model().into(), p).unwrap().first() {
         Some(Term::Literal(l)) => l.value().to_string(),
         other => panic!("{p}: {other:?}"),
@@ -205,8 +205,8 @@ fn short_names_and_answers_follow_the_namespace() {
     assert_eq!(r("Reaching"), format!("<{}Reaching>", knowrob_org::NS));
     assert_eq!(r("knowrob:Cup"), format!("<{}Cup>", knowrob_org::NS));
     assert_eq!(r("objectActedOn"), format!("<{}objectActedOn>", knowrob_org::NS));
-    assert_eq!(r("type"), format!("<{}>", rdf::TYPE));
-    assert_eq!(r("toAction"), format!("<{}>", am::TO_ACTION));
+    assert_eq!(r("type"), rdf::TYPE.to_string());
+    assert_eq!(r("toAction"), am::TO_ACTION.to_string());
     assert_eq!(n.short(&format!("{}Reaching", knowrob_org::NS)), howmodels_kb::Short::Name("Reaching".into()));
     // The other namespace has no short form here, so resolve(short(x)) == x still holds.
     let paper_reaching = format!("{}Reaching", knowrob::NS);
@@ -237,7 +237,7 @@ fn nn(s: &str) -> NamedNode {
     NamedNode::new(s).unwrap()
 }
 
-fn one(kb: &Kb, s: &NamedOrBlankNode, p: &str) -> Option<Term> {
+fn one(kb: &Kb, s: &NamedOrBlankNode, p: NamedNodeRef<'_>) -> Option<Term> {
     let v = kb.objects(s, p).unwrap();
     assert!(v.len() <= 1, "{s} {p}: {v:?}");
     v.into_iter().next()
@@ -281,7 +281,7 @@ fn predictions_are_answered_and_follow_a_relearn() {
     assert3(&kb, "pred_2", "type", "Prediction");
     assert3(&kb, "pred_2", "byActionmodel", "reachTrajModel");
     let NamedOrBlankNode::NamedNode(xn) = &x else { panic!() };
-    kb.assert_triple(&Triple::new(p2.clone(), nn(am::FOR_ACTION), xn.clone())).unwrap();
+    kb.assert_triple(&Triple::new(p2.clone(), am::FOR_ACTION.into_owned(), xn.clone())).unwrap();
     assert_eq!(one(&kb, &p2, am::TO_ACTION), Some(class.clone().into()));
     let Some(Term::NamedNode(sit)) = one(&kb, &p2, am::TO_SITUATION) else { panic!("no toSituation") };
     let sit: NamedOrBlankNode = sit.into();
@@ -319,7 +319,7 @@ fn predictions_are_answered_and_follow_a_relearn() {
     if let Some(v2) = other {
         let s1: NamedOrBlankNode = nn(&format!("{}sit_1", instance::NS)).into();
         let prop = n.resolve_iri(&a(&o)).unwrap();
-        for old in kb.objects(&s1, prop.as_str()).unwrap() {
+        for old in kb.objects(&s1, prop.as_ref()).unwrap() {
             kb.retract_triple(&Triple::new(s1.clone(), prop.clone(), old)).unwrap();
         }
         kb.assert_triple(&Triple::new(s1.clone(), prop, n.resolve_object(&a(&v2)).unwrap())).unwrap();

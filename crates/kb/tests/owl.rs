@@ -51,10 +51,10 @@ fn one<'a>(g: &'a Graph, s: TermRef<'a>, p: &'a str) -> Option<TermRef<'a>> {
 
 fn list<'a>(g: &'a Graph, mut head: TermRef<'a>) -> Vec<TermRef<'a>> {
     let mut out = Vec::new();
-    while head != TermRef::from(nn(rdf::NIL)) {
+    while head != TermRef::from(nn(rdf::NIL.as_str())) {
         assert!(matches!(head, TermRef::BlankNode(_)), "list cells are blank nodes");
-        out.push(one(g, head, rdf::FIRST).expect("rdf:first"));
-        head = one(g, head, rdf::REST).expect("rdf:rest");
+        out.push(one(g, head, rdf::FIRST.as_str()).expect("rdf:first"));
+        head = one(g, head, rdf::REST.as_str()).expect("rdf:rest");
     }
     out
 }
@@ -73,21 +73,24 @@ fn holds(g: &Graph, e: TermRef<'_>, ind: &Individual) -> bool {
     match e {
         TermRef::NamedNode(n) => n.as_str() == ind.action,
         TermRef::BlankNode(_) => {
-            if let Some(l) = one(g, e, owl::INTERSECTION_OF) {
+            if let Some(l) = one(g, e, owl::INTERSECTION_OF.as_str()) {
                 return list(g, l).into_iter().all(|x| holds(g, x, ind));
             }
-            if let Some(l) = one(g, e, owl::UNION_OF) {
+            if let Some(l) = one(g, e, owl::UNION_OF.as_str()) {
                 return list(g, l).into_iter().any(|x| holds(g, x, ind));
             }
-            assert!(objects(g, e, rdf::TYPE).contains(&nn(owl::RESTRICTION).into()), "unexpected expression {e}");
-            let Some(TermRef::NamedNode(p)) = one(g, e, owl::ON_PROPERTY) else {
+            assert!(
+                objects(g, e, rdf::TYPE.as_str()).contains(&nn(owl::RESTRICTION.as_str()).into()),
+                "unexpected expression {e}"
+            );
+            let Some(TermRef::NamedNode(p)) = one(g, e, owl::ON_PROPERTY.as_str()) else {
                 panic!("restriction without property")
             };
             let p = p.as_str();
-            if let Some(TermRef::NamedNode(c)) = one(g, e, owl::SOME_VALUES_FROM) {
+            if let Some(TermRef::NamedNode(c)) = one(g, e, owl::SOME_VALUES_FROM.as_str()) {
                 return ind.objects.get(p).map(String::as_str) == Some(c.as_str());
             }
-            if let Some(TermRef::Literal(v)) = one(g, e, owl::HAS_VALUE) {
+            if let Some(TermRef::Literal(v)) = one(g, e, owl::HAS_VALUE.as_str()) {
                 return ind.literals.get(p).map(String::as_str) == Some(v.value());
             }
             let max = "http://www.w3.org/2002/07/owl#maxCardinality";
@@ -110,8 +113,8 @@ fn individual(g: &Graph, action: &str, values: &[(String, String)]) -> Individua
         let p = hmowl::term_iri(knowrob::NS, o);
         if g.contains(&Triple::new(
             nn(&p).into_owned(),
-            nn(rdf::TYPE).into_owned(),
-            nn(owl::OBJECT_PROPERTY).into_owned(),
+            nn(rdf::TYPE.as_str()).into_owned(),
+            nn(owl::OBJECT_PROPERTY.as_str()).into_owned(),
         )) {
             ind.objects.insert(p, hmowl::term_iri(knowrob::NS, v));
         } else {
@@ -126,7 +129,7 @@ fn owl_clusters(g: &Graph, name: &str, n: usize, ind: &Individual) -> BTreeSet<u
     (1..=n)
         .filter(|&k| {
             let c = hmowl::cluster_class_iri(name, k);
-            one(g, nn(&c).into(), owl::EQUIVALENT_CLASS).is_some_and(|e| holds(g, e, ind))
+            one(g, nn(&c).into(), owl::EQUIVALENT_CLASS.as_str()).is_some_and(|e| holds(g, e, ind))
         })
         .collect()
 }
@@ -166,55 +169,65 @@ fn table_i_as_owl() {
     let model = gram::learn(&table_i(), &spec(), &LearnParams::default()).unwrap();
     let cm = clusters(5);
     let g = check_model(&spec(), &model, &cm);
-    let ty =
-        |s: &str, c: &str| g.contains(&Triple::new(nn(s).into_owned(), nn(rdf::TYPE).into_owned(), nn(c).into_owned()));
+    let ty = |s: &str, c: &str| {
+        g.contains(&Triple::new(nn(s).into_owned(), nn(rdf::TYPE.as_str()).into_owned(), nn(c).into_owned()))
+    };
     let name = "reachTrajModel";
     // Header, model individual, declarations.
-    assert!(ty(&hmowl::ontology_iri(name), owl::ONTOLOGY));
+    assert!(ty(&hmowl::ontology_iri(name), owl::ONTOLOGY.as_str()));
     let m = hmowl::model_iri(name);
     assert_eq!(m, format!("{}reachTrajModel", hm::NS));
-    assert!(ty(&m, actionmodel::ACTION_MODEL));
-    assert!(ty(knowrob::OBJECT_ACTED_ON, owl::OBJECT_PROPERTY) && ty(knowrob::BODY_PARTS_USED, owl::OBJECT_PROPERTY));
+    assert!(ty(&m, actionmodel::ACTION_MODEL.as_str()));
+    assert!(
+        ty(knowrob::OBJECT_ACTED_ON.as_str(), owl::OBJECT_PROPERTY.as_str())
+            && ty(knowrob::BODY_PARTS_USED.as_str(), owl::OBJECT_PROPERTY.as_str())
+    );
     for c in [
-        knowrob::REACHING,
-        actionmodel::ACTION_MODEL,
+        knowrob::REACHING.as_str(),
+        actionmodel::ACTION_MODEL.as_str(),
         &format!("{}Cup", knowrob::NS),
         &format!("{}SilverwarePiece", knowrob::NS),
     ] {
-        assert!(ty(c, owl::CLASS), "{c} declared");
+        assert!(ty(c, owl::CLASS.as_str()), "{c} declared");
     }
-    for p in [hmowl::CLUSTER_ID, hmowl::OF_MODEL, hmowl::HAS_CLUSTER, hmowl::SUPPORT, hmowl::CONFIDENCE] {
-        assert!(ty(p, owl::ANNOTATION_PROPERTY), "{p}");
+    for p in [
+        hmowl::CLUSTER_ID.as_str(),
+        hmowl::OF_MODEL.as_str(),
+        hmowl::HAS_CLUSTER.as_str(),
+        hmowl::SUPPORT.as_str(),
+        hmowl::CONFIDENCE.as_str(),
+    ] {
+        assert!(ty(p, owl::ANNOTATION_PROPERTY.as_str()), "{p}");
     }
     let mean = format!("{}trajectory-Mean", hm::NS);
-    assert!(ty(&mean, owl::ANNOTATION_PROPERTY));
+    assert!(ty(&mean, owl::ANNOTATION_PROPERTY.as_str()));
     // Every class used in a restriction or as a superclass is declared.
     for t in g.iter() {
-        if [owl::SOME_VALUES_FROM, rdfs::SUB_CLASS_OF].contains(&t.predicate.as_str()) {
+        if [owl::SOME_VALUES_FROM.as_str(), rdfs::SUB_CLASS_OF.as_str()].contains(&t.predicate.as_str()) {
             if let TermRef::NamedNode(c) = t.object {
-                assert!(ty(c.as_str(), owl::CLASS), "{c} undeclared");
+                assert!(ty(c.as_str(), owl::CLASS.as_str()), "{c} undeclared");
             }
         }
     }
-    let has_cluster: Vec<TermRef<'_>> = objects(&g, nn(&m).into(), hmowl::HAS_CLUSTER);
+    let has_cluster: Vec<TermRef<'_>> = objects(&g, nn(&m).into(), hmowl::HAS_CLUSTER.as_str());
     assert_eq!(has_cluster.len(), 5);
     for k in 1..=5 {
         let c = hmowl::cluster_class_iri(name, k);
         assert_eq!(c, format!("{}reachTrajModel_Cluster{k}", hm::NS));
         let cr: TermRef<'_> = nn(&c).into();
-        assert!(ty(&c, owl::CLASS));
+        assert!(ty(&c, owl::CLASS.as_str()));
         assert!(has_cluster.contains(&cr));
-        assert_eq!(one(&g, cr, rdfs::SUB_CLASS_OF), Some(nn(knowrob::REACHING).into()));
-        let Some(TermRef::Literal(id)) = one(&g, cr, hmowl::CLUSTER_ID) else { panic!("cluster id") };
+        assert_eq!(one(&g, cr, rdfs::SUB_CLASS_OF.as_str()), Some(nn(knowrob::REACHING.as_str()).into()));
+        let Some(TermRef::Literal(id)) = one(&g, cr, hmowl::CLUSTER_ID.as_str()) else { panic!("cluster id") };
         assert_eq!(id.value(), k.to_string());
-        assert_eq!(one(&g, cr, hmowl::OF_MODEL), Some(nn(&m).into()));
+        assert_eq!(one(&g, cr, hmowl::OF_MODEL.as_str()), Some(nn(&m).into()));
         let Some(TermRef::Literal(traj)) = one(&g, cr, &mean) else { panic!("mean trajectory") };
-        assert_eq!(traj.datatype().as_str(), hmowl::TRAJECTORY);
+        assert_eq!(traj.datatype().as_str(), hmowl::TRAJECTORY.as_str());
         assert_eq!(hmowl::parse_trajectory(traj.value()).unwrap(), cm.leaf(k).unwrap().centroid_points);
         // The union has one member per rule of the cluster.
         let rules: Vec<_> = model.rules.iter().filter(|r| r.cluster == k).collect();
-        let e = one(&g, cr, owl::EQUIVALENT_CLASS).unwrap();
-        let members = match one(&g, e, owl::UNION_OF) {
+        let e = one(&g, cr, owl::EQUIVALENT_CLASS.as_str()).unwrap();
+        let members = match one(&g, e, owl::UNION_OF.as_str()) {
             Some(l) => list(&g, l),
             None => vec![e],
         };
@@ -222,19 +235,19 @@ fn table_i_as_owl() {
         for (j, r) in rules.iter().enumerate() {
             let rc = hmowl::rule_class_iri(name, k, j + 1);
             let rr: TermRef<'_> = nn(&rc).into();
-            assert_eq!(one(&g, rr, rdfs::SUB_CLASS_OF), Some(cr));
-            let Some(TermRef::Literal(s)) = one(&g, rr, hmowl::SUPPORT) else { panic!("support") };
+            assert_eq!(one(&g, rr, rdfs::SUB_CLASS_OF.as_str()), Some(cr));
+            let Some(TermRef::Literal(s)) = one(&g, rr, hmowl::SUPPORT.as_str()) else { panic!("support") };
             assert_eq!(s.value(), r.support.to_string());
-            let Some(TermRef::Literal(c)) = one(&g, rr, hmowl::CONFIDENCE) else { panic!("confidence") };
+            let Some(TermRef::Literal(c)) = one(&g, rr, hmowl::CONFIDENCE.as_str()) else { panic!("confidence") };
             assert_eq!(c.value().parse::<f64>().unwrap(), r.confidence);
         }
     }
     // Cup is one restriction on objectActedOn, for either hand.
     let cup = format!("{}Cup", knowrob::NS);
-    let cup_restrictions = g.subjects_for_predicate_object(nn(owl::SOME_VALUES_FROM), nn(&cup)).count();
+    let cup_restrictions = g.subjects_for_predicate_object(nn(owl::SOME_VALUES_FROM.as_str()), nn(&cup)).count();
     assert_eq!(cup_restrictions, 2, "once in the cluster class, once in the rule class");
     // An unseen hand for the cup is still cluster 4 in OWL, as in select.
-    let ind = individual(&g, knowrob::REACHING, &[(OBJ.into(), "Cup".into()), (HAND.into(), "Foot".into())]);
+    let ind = individual(&g, knowrob::REACHING.as_str(), &[(OBJ.into(), "Cup".into()), (HAND.into(), "Foot".into())]);
     assert_eq!(owl_clusters(&g, name, 5, &ind), BTreeSet::from([4]));
     // An individual of another action class is in no cluster.
     let ind = individual(&g, &format!("{}Walking", knowrob::NS), &[(OBJ.into(), "Cup".into())]);
@@ -252,9 +265,13 @@ fn unknown_and_literal_values() {
     let model = gram::learn(&data, &s, &LearnParams::default()).unwrap();
     let g = check_model(&s, &model, &clusters(3));
     let height = format!("{}graspHeight", knowrob::NS);
-    let dp = Triple::new(nn(&height).into_owned(), nn(rdf::TYPE).into_owned(), nn(owl::DATATYPE_PROPERTY).into_owned());
+    let dp = Triple::new(
+        nn(&height).into_owned(),
+        nn(rdf::TYPE.as_str()).into_owned(),
+        nn(owl::DATATYPE_PROPERTY.as_str()).into_owned(),
+    );
     assert!(g.contains(&dp));
-    assert!(g.triples_for_predicate(nn(owl::HAS_VALUE)).count() > 0);
+    assert!(g.triples_for_predicate(nn(owl::HAS_VALUE.as_str())).count() > 0);
     assert!(g.triples_for_predicate(nn("http://www.w3.org/2002/07/owl#maxCardinality")).count() > 0);
 }
 
@@ -266,7 +283,7 @@ fn a_single_cluster_is_the_action_class() {
     let model = gram::learn(&data, &spec(), &LearnParams::default()).unwrap();
     let g = check_model(&spec(), &model, &clusters(1));
     let c = hmowl::cluster_class_iri("reachTrajModel", 1);
-    assert_eq!(one(&g, nn(&c).into(), owl::EQUIVALENT_CLASS), Some(nn(knowrob::REACHING).into()));
+    assert_eq!(one(&g, nn(&c).into(), owl::EQUIVALENT_CLASS.as_str()), Some(nn(knowrob::REACHING.as_str()).into()));
 }
 
 #[test]
@@ -337,7 +354,12 @@ fn model_terms_use_the_vocabularies() {
     let m: Term = nn(&hmowl::model_iri("reachTrajModel")).into_owned().into();
     let about_model: Vec<&Triple> = triples.iter().filter(|t| Term::from(t.subject.clone()) == m).collect();
     let preds: BTreeSet<&str> = about_model.iter().map(|t| t.predicate.as_str()).collect();
-    for p in [actionmodel::FOR_ACTION, actionmodel::OBSERVABLE, actionmodel::PREDICTABLE, hmowl::HAS_CLUSTER] {
+    for p in [
+        actionmodel::FOR_ACTION.as_str(),
+        actionmodel::OBSERVABLE.as_str(),
+        actionmodel::PREDICTABLE.as_str(),
+        hmowl::HAS_CLUSTER.as_str(),
+    ] {
         assert!(preds.contains(p), "{p}");
     }
 }
