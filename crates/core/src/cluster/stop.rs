@@ -196,9 +196,7 @@ pub fn separation(set: &StepSet, a: &[usize], b: &[usize], metric: Metric) -> f6
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Splitter<'a> {
     pub dims: &'a [usize],
-    pub metric: Metric,
-    pub precluster_fraction: f64,
-    pub iterations: usize,
+    pub two_means: TwoMeansParams,
 }
 
 /// The separation test of a node whose 2-means split is `left` / `right` (see the module
@@ -221,21 +219,14 @@ pub(crate) fn test_split(
     let (a, b): (Vec<usize>, Vec<usize>) = pick.iter().partition(|&&k| k < left.len());
     let (a, b): (Vec<usize>, Vec<usize>) =
         (a.iter().map(|&k| members[k]).collect(), b.iter().map(|&k| members[k]).collect());
-    let s = separation(set, &a, &b, split.metric);
+    let s = separation(set, &a, &b, split.two_means.metric());
     let sample_members: Vec<usize> = pick.iter().map(|&k| members[k]).collect();
     let refs: Vec<f64> = (0..p.references as u64)
         .map(|r| {
             let reference = gaussian_reference(set, &sample_members, mix(seed, 10 + r));
             let all: Vec<usize> = (0..reference.len()).collect();
-            match two_means_checked(
-                &reference,
-                &all,
-                split.dims,
-                &TwoMeansParams::new(split.metric, split.precluster_fraction, split.iterations)
-                    .expect("checked clustering parameters"),
-                mix(seed, 1000 + r),
-            ) {
-                Some(t) => separation(&reference, &t.left, &t.right, split.metric),
+            match two_means_checked(&reference, &all, split.dims, &split.two_means, mix(seed, 1000 + r)) {
+                Some(t) => separation(&reference, &t.left, &t.right, split.two_means.metric()),
                 None => 0.0,
             }
         })

@@ -241,12 +241,7 @@ impl Builder<'_> {
             return leaf(node);
         };
         if p.stop == super::StopRule::Separation {
-            let splitter = super::stop::Splitter {
-                dims: &dims,
-                metric,
-                precluster_fraction: p.precluster_fraction,
-                iterations: p.kmeans_iterations,
-            };
+            let splitter = super::stop::Splitter { dims: &dims, two_means: TwoMeansParams::of(p) };
             let t = super::stop::test_split(self.set, &split.left, &split.right, splitter, &p.separation, mix(seed, 6));
             node.split_test = Some(t);
             if !t.accepted {
