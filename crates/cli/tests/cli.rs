@@ -190,7 +190,7 @@ fn experiment_end_to_end() {
     assert_eq!(code, 0, "{err}");
     assert!(out.starts_with("Simulated 20 episodes"), "{out}");
     for (action, name, min_ari) in
-        [("Reaching", "reachTrajModel", 0.9), ("LoweringAnObject", "lowerTrajModel", LOWERING_MIN_ARI)]
+        [("Reaching", "reachTrajModel", 0.95), ("LoweringAnObject", "lowerTrajModel", LOWERING_MIN_ARI)]
     {
         let head = format!("== {action} ({name}): ");
         let line = out.lines().find(|l| l.starts_with(&head)).unwrap_or_else(|| panic!("no `{head}` line:\n{out}"));
@@ -252,5 +252,5 @@ fn experiment_end_to_end() {
 
 /// The lowest LoweringAnObject ARI accepted on the simulated kitchen (README: the experiment
 /// prints it against the simulator's families; the synthetic families of lowering overlap
-/// more than those of reaching).
-const LOWERING_MIN_ARI: f64 = 0.3;
+/// more than those of reaching; measured 0.505).
+const LOWERING_MIN_ARI: f64 = 0.45;

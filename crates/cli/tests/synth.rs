@@ -274,9 +274,10 @@ fn both_hands_handedness_glitches_and_world_rotation() {
 }
 
 /// Other seeds: the families stay recoverable at the defaults, not just for seed 0 (Reaching
-/// ARI >= 0.9 for seeds 0-7, as the README says; measured 1.000 for every seed but seed 5,
-/// 0.935, where two silverware reaches join, so issue 11's 0.95 is not reached); LoweringAnObject
-/// bounded below too; prints the table (`-- --nocapture`).
+/// ARI >= 0.95 for seeds 0-7, as the README says; measured 1.000 for every seed since the
+/// relative rule's floor is 0.12, `stop.rs`; with the paper's 0.15 as the floor seed 5 joined
+/// its cupboard and left-hand silverware reaches, 0.935); LoweringAnObject bounded below too
+/// (measured 0.478-0.702); prints the table (`-- --nocapture`).
 #[test]
 fn reaching_families_are_recovered_for_other_seeds() {
     let mut worst = f64::INFINITY;
@@ -287,7 +288,7 @@ fn reaching_families_are_recovered_for_other_seeds() {
         let (lari, lreport) = cluster_report(&ds, HandLabel::LoweringAnObject);
         let leaves = report.split("leaves=").nth(1).and_then(|s| s.split_whitespace().next()).unwrap_or("?");
         println!("{seed:<6}{ari:<14.3}{lari:<14.3}{leaves}");
-        assert!(ari >= 0.9, "seed {seed}: {report}");
+        assert!(ari >= 0.95, "seed {seed}: {report}");
         assert!(lari >= LOWERING_MIN_ARI, "seed {seed}: {lreport}");
         worst = worst.min(ari);
     }
@@ -295,8 +296,9 @@ fn reaching_families_are_recovered_for_other_seeds() {
 }
 
 /// The lowest LoweringAnObject ARI accepted on the simulated kitchen (tests/cli.rs has the same
-/// bound for `howmodels experiment`).
-const LOWERING_MIN_ARI: f64 = 0.3;
+/// bound for `howmodels experiment`): its three families overlap (measured 0.478-0.702 for
+/// seeds 0-7).
+const LOWERING_MIN_ARI: f64 = 0.45;
 
 #[test]
 fn invalid_parameters_are_errors_naming_the_parameter() {

@@ -25,8 +25,11 @@ pub struct ClusterParams {
     /// Which rule ends the recursion (`stop.rs`): the separation test (default) or the paper's.
     pub(crate) stop: StopRule,
     /// With [`StopRule::Relative`] (the default), a node whose cohesion is below this share of
-    /// the root's cohesion (or below `threshold`) becomes a leaf (see `stop.rs` for why and how it was chosen).
+    /// the root's cohesion (or below `relative_floor`) becomes a leaf (see `stop.rs` for why and how it was chosen).
     pub(crate) relative_threshold: f64,
+    /// With [`StopRule::Relative`]: the cohesion below which a node is a leaf whatever the root's
+    /// (0.12: between the cohesion of one movement family and of two merged ones, `stop.rs`).
+    pub(crate) relative_floor: f64,
     /// Parameters of [`StopRule::Separation`].
     pub(crate) separation: SeparationParams,
     /// `thr`: with [`StopRule::Paper`], a node whose cohesion (eq. 11) is below this becomes a
@@ -70,6 +73,7 @@ impl Default for ClusterParams {
         ClusterParams {
             stop: StopRule::default(),
             relative_threshold: 0.4,
+            relative_floor: 0.12,
             separation: SeparationParams::default(),
             threshold: 0.15,
             dims: 5,
@@ -99,6 +103,9 @@ impl ClusterParams {
         }
         if !(self.relative_threshold.is_finite() && (0.0..=1.0).contains(&self.relative_threshold)) {
             return Err(Error::param("relative_threshold", format!("{} must be in [0, 1]", self.relative_threshold)));
+        }
+        if !(self.relative_floor.is_finite() && self.relative_floor >= 0.0) {
+            return Err(Error::param("relative_floor", format!("{} must be a finite number >= 0", self.relative_floor)));
         }
         if self.dims == 0 {
             return Err(Error::param("dims", "at least one component is needed"));
@@ -153,6 +160,12 @@ impl ClusterParams {
     /// With [`StopRule::Relative`]: the share of the root's cohesion below which a node is a leaf.
     pub fn relative_threshold(&self) -> f64 {
         self.relative_threshold
+    }
+
+    /// With [`StopRule::Relative`]: the cohesion below which a node is a leaf whatever the
+    /// root's cohesion.
+    pub fn relative_floor(&self) -> f64 {
+        self.relative_floor
     }
 
     /// Parameters of [`StopRule::Separation`].
@@ -265,6 +278,12 @@ impl ClusterParamsBuilder {
     /// Sets [`ClusterParams::relative_threshold`].
     pub fn relative_threshold(mut self, relative_threshold: f64) -> Self {
         self.0.relative_threshold = relative_threshold;
+        self
+    }
+
+    /// Sets [`ClusterParams::relative_floor`].
+    pub fn relative_floor(mut self, relative_floor: f64) -> Self {
+        self.0.relative_floor = relative_floor;
         self
     }
 

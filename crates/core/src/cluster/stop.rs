@@ -12,21 +12,29 @@
 //! vectors are high whenever people differ at all, so that stop never fires.
 //!
 //! **The default** ([`StopRule::Relative`]): Fig. 5 with the threshold in the units of the data,
-//! `relative_threshold` (0.4) times the cohesion of the root, and never below the paper's 0.15
-//! (two similar families have a small root cohesion, and the ratio alone would then split one
-//! family's noise: `tests/clustering.rs`, pairs of families). Why this is right: the cohesion of
-//! one movement class and of the whole set grow together with everything that spreads the
-//! recordings (more people, other marker sets, tracking noise), so their ratio, not an absolute
-//! angle, says whether a node is still a mixture of movements. 0.4 is the paper's own rule
-//! expressed in its data's units (the simulator's Reaching root has cohesion 0.355, so 0.4 of
-//! it is 0.142, about the paper's 0.15), it reproduces the paper's tree on the simulator
-//! (Reaching ARI 1.000 for seeds 0-7 but seed 5, 0.935), and on UE-ADL it holds out better than
-//! choosing 0.3 / 0.4 / 0.5 on each fold's training people (the folds chose 0.3 three times and
-//! 0.5 once; README, "Real motion capture"). On four people the
-//! absolute and the relative threshold are close (root cohesion 0.385, so 0.4 of it is 0.154);
-//! they part where the recordings spread more, as the twelve people of issue 11 do. The root's
-//! cohesion is stored in the model (the root node),
-//! so the threshold used can be read back.
+//! `relative_threshold` (0.4) times the cohesion of the root, and never below `relative_floor`
+//! (0.12). Why this is right: the cohesion of one movement class and of the whole set grow
+//! together with everything that spreads the recordings (more people, other marker sets,
+//! tracking noise), so their ratio, not an absolute angle, says whether a node is still a
+//! mixture of movements. 0.4 is the paper's own rule expressed in its data's units (the
+//! simulator's Reaching root has cohesion 0.355, so 0.4 of it is 0.142, about the paper's 0.15),
+//! and on UE-ADL it holds out better than choosing 0.3 / 0.4 / 0.5 on each fold's training
+//! people (the folds chose 0.3 three times and 0.5 once; README, "Real motion capture"). On four
+//! people the relative threshold is about the paper's (root cohesion 0.385, so 0.4 of it is
+//! 0.154); they part where the recordings spread more, as the twelve people of issue 11 do.
+//!
+//! The floor is there because two similar families have a small root cohesion, and the ratio
+//! alone would then split one family's noise (`tests/clustering.rs`, pairs of families: a floor
+//! of 0.08 or less splits them). It is not the paper's 0.15 because that is too close to what
+//! two merged families give: on every simulated set of the tests (the kitchen's Reaching for
+//! seeds 0-7, the four synthetic families for seeds 1-5, the pairs for seeds 2-5) the leaves of
+//! the recovered trees have a cohesion of at most 0.098 (one family) and the nodes split into
+//! them at least 0.144 (two families: the kitchen's seed 5 joins its cupboard and left-hand
+//! silverware reaches there, ARI 0.935, with a floor of 0.15). 0.12 is the middle of that gap.
+//! Measured with floors 0.15 / 0.12 / 0.10 / 0.08: Reaching ARI 1.000 for all eight seeds from
+//! 0.12 down; the pairs fail at 0.08; the UE-ADL folds are the same at every floor (their
+//! thresholds are above it). The root's cohesion is stored in the model (the root node), so the
+//! threshold used can be read back.
 //!
 //! **The split test** ([`StopRule::Separation`], an option): the paper's rule, and a split only
 //! where the two halves 2-means finds differ beyond what a group *without* structure but with
@@ -131,12 +139,12 @@ impl SeparationParams {
 }
 
 /// The cohesion below which a node is a leaf, given the root's cohesion: the paper's absolute
-/// `threshold`, or with [`StopRule::Relative`] `max(relative_threshold * root_cohesion, threshold)`.
+/// `threshold`, or with [`StopRule::Relative`] `max(relative_threshold * root_cohesion, relative_floor)`.
 pub(crate) fn cohesion_threshold(p: &super::ClusterParams, root_cohesion: f64) -> f64 {
     match p.stop {
-        // Never below the paper's threshold: with few, similar groups (a small root cohesion)
-        // the ratio alone would split one group's noise.
-        StopRule::Relative => (p.relative_threshold * root_cohesion).max(p.threshold),
+        // Never below the floor: with few, similar groups (a small root cohesion) the ratio
+        // alone would split one group's noise.
+        StopRule::Relative => (p.relative_threshold * root_cohesion).max(p.relative_floor),
         StopRule::Paper | StopRule::Separation => p.threshold,
     }
 }

@@ -41,6 +41,10 @@ pub struct Args {
     /// is a leaf.
     #[arg(long, default_value_t = ClusterParams::default().relative_threshold())]
     relative_threshold: f64,
+    /// With --stop relative: a node whose cohesion is below this is a leaf whatever the root's
+    /// cohesion (between one movement family's cohesion and two merged families').
+    #[arg(long, default_value_t = ClusterParams::default().relative_floor())]
+    relative_floor: f64,
     /// Separation test: the relative margin over the reference's mean separation.
     #[arg(long, default_value_t = ClusterParams::default().separation().min_gain)]
     min_gain: f64,
@@ -100,6 +104,7 @@ impl Args {
         ClusterParams::builder()
             .stop(self.stop)
             .relative_threshold(self.relative_threshold)
+            .relative_floor(self.relative_floor)
             .threshold(self.threshold)
             .dims(self.dims)
             .split_components(self.split_components)
