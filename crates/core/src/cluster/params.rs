@@ -105,7 +105,10 @@ impl ClusterParams {
             return Err(Error::param("relative_threshold", format!("{} must be in [0, 1]", self.relative_threshold)));
         }
         if !(self.relative_floor.is_finite() && self.relative_floor >= 0.0) {
-            return Err(Error::param("relative_floor", format!("{} must be a finite number >= 0", self.relative_floor)));
+            return Err(Error::param(
+                "relative_floor",
+                format!("{} must be a finite number >= 0", self.relative_floor),
+            ));
         }
         if self.dims == 0 {
             return Err(Error::param("dims", "at least one component is needed"));
