@@ -475,7 +475,9 @@ statistic(compactions(N), KB) :-
 %   these are the defaults, which the Rust crates define once: ClusterParams, Preprocess and
 %   LearnParams of howmodels-core): paper_stop(Bool) (the paper's cohesion-threshold stop rule
 %   instead of the default one), separation_min_gain(Float), separation_sigmas(Float),
-%   cluster_threshold(Float) (the paper's cohesion threshold), cluster_dims(Int) (components
+%   relative_threshold(Float) and relative_floor(Float) (the default rule's leaf threshold: this
+%   share of the root's cohesion, at least the floor), cluster_threshold(Float) (the paper's
+%   cohesion threshold), cluster_dims(Int) (components
 %   per split), hopkins_min(Float), remove_outliers(Bool), outlier_sigma(Float),
 %   min_split_size(Int), cluster_seed(Int), trim_start(Float), trim_end(Float), resample(Int or
 %   none), shoulder_frame(Bool), align_end(Bool), min_support(Int) and confidence_factor(Float)

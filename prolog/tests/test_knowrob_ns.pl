@@ -227,7 +227,7 @@ test(answers_follow_a_relearn) :-
     owl_has(pred_n, toAction, C0),
     select_trajectory(reachTrajModel, [objectActedOn='Napkin'], C0, _),
     % one cluster only: every answer is now that cluster
-    kb_set_option(cluster_threshold(10.0)),
+    kb_set_option(relative_floor(10.0)),
     action_model_learn(reachTrajModel),
     aggregate_all(count, action_model_cluster(reachTrajModel, _, _), 1),
     action_model_cluster(reachTrajModel, Only, _),
@@ -236,8 +236,8 @@ test(answers_follow_a_relearn) :-
     findall(P, owl_has(pred_n, withProbability, P), [_]),
     kb_sparql("SELECT (COUNT(?c) AS ?n) WHERE { ?p am:toAction ?c }", row(N^^_)),
     aggregate_all(count, owl_has(_, type, 'Prediction'), N),
-    % back to the paper's threshold: the answers come back
-    kb_set_option(cluster_threshold(0.15)),
+    % back to the default floor: the answers come back
+    kb_set_option(relative_floor(0.12)),
     action_model_learn(reachTrajModel),
     owl_has(pred_n, toAction, C2),
     select_trajectory(reachTrajModel, [objectActedOn='Napkin'], C2, _),

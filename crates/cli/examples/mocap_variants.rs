@@ -23,8 +23,9 @@ fn params(spec: &str) -> Result<ClusterParams, String> {
             "split" => b.split_components(v.parse()?),
             "d" => b.dims(v.parse().map_err(|e| format!("d: {e}"))?),
             "rel" => b.relative_threshold(num(v)?),
+            "floor" => b.relative_floor(num(v)?),
             "thr" => b.threshold(num(v)?),
-            _ => return Err(format!("unknown key `{k}` (stop, split, d, rel, thr)")),
+            _ => return Err(format!("unknown key `{k}` (stop, split, d, rel, floor, thr)")),
         };
     }
     b.build().map_err(|e| e.to_string())

@@ -5,6 +5,8 @@
 //! | `paper_stop` | boolean | `true`: the paper's stop rule (cohesion threshold); `false`: the default rule of `ClusterParams` (`cluster/stop.rs`) |
 //! | `separation_min_gain` | float | the separation test's effect size (default in `SeparationParams`) |
 //! | `separation_sigmas` | float | the separation test's reference standard deviations |
+//! | `relative_threshold` | float | the default rule's leaf threshold as a share of the root's cohesion (0.4) |
+//! | `relative_floor` | float | the default rule's leaf threshold at least (0.12) |
 //! | `cluster_threshold` | float | cohesion threshold of CLUSTERTRAJ with the paper's rule (paper: 0.15) |
 //! | `cluster_dims` | integer | components d clustered at each node (Fig. 5) |
 //! | `hopkins_min` | float | stop when every Hopkins index is below (paper: 0.5) |
@@ -51,6 +53,8 @@ pub const NAMES: &[&str] = &[
     "paper_stop",
     "separation_min_gain",
     "separation_sigmas",
+    "relative_threshold",
+    "relative_floor",
     "cluster_threshold",
     "cluster_dims",
     "hopkins_min",
@@ -74,6 +78,8 @@ fn get(c: &KbConfig, name: &str) -> OptValue {
         "paper_stop" => Bool(c.cluster.stop() == howmodels_core::cluster::StopRule::Paper),
         "separation_min_gain" => Float(c.cluster.separation().min_gain),
         "separation_sigmas" => Float(c.cluster.separation().sigmas),
+        "relative_threshold" => Float(c.cluster.relative_threshold()),
+        "relative_floor" => Float(c.cluster.relative_floor()),
         "cluster_threshold" => Float(c.cluster.threshold()),
         "cluster_dims" => Int(c.cluster.dims() as i64),
         "hopkins_min" => Float(c.cluster.hopkins_min()),
@@ -123,6 +129,8 @@ fn set(c: &mut KbConfig, name: &str, v: &OptValue) -> Result<()> {
         "separation_sigmas" => {
             c.cluster = cluster(b.separation(SeparationParams { sigmas: float()?, ..separation() }))?
         }
+        "relative_threshold" => c.cluster = cluster(b.relative_threshold(float()?))?,
+        "relative_floor" => c.cluster = cluster(b.relative_floor(float()?))?,
         "cluster_threshold" => c.cluster = cluster(b.threshold(float()?))?,
         "cluster_dims" => c.cluster = cluster(b.dims(count()?))?,
         "hopkins_min" => c.cluster = cluster(b.hopkins_min(float()?))?,

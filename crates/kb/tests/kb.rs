@@ -382,7 +382,7 @@ fn relearning_is_one_transaction_and_a_failure_keeps_the_old_state() {
     // A relearn into one cluster replaces every old learned triple.
     let mut cfg = kb.config();
     cfg.preprocess.resample = Some(100);
-    cfg.cluster = cfg.cluster.to_builder().threshold(10.0).build().unwrap(); // every cohesion is below: the root is a leaf
+    cfg.cluster = cfg.cluster.to_builder().relative_floor(10.0).build().unwrap(); // every cohesion is below: the root is a leaf
     kb.set_config(cfg).unwrap();
     kb.learn(&m).unwrap();
     let after = classes(&kb);

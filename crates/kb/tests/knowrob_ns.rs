@@ -330,7 +330,7 @@ fn predictions_are_answered_and_follow_a_relearn() {
 
     // Relearning with other parameters rewrites the answers in the same transaction.
     let before_json = literal(&kb, hm::CLUSTER_MODEL_JSON);
-    kb.set_option("cluster_threshold", &OptValue::Float(0.5)).unwrap();
+    kb.set_option("relative_floor", &OptValue::Float(0.5)).unwrap();
     kb.learn(&m).unwrap();
     assert_ne!(literal(&kb, hm::CLUSTER_MODEL_JSON), before_json, "the relearned model is the same");
     let (_, class2) = kb.classify(&m, &seg).unwrap();

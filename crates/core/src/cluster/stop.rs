@@ -315,4 +315,23 @@ mod tests {
         assert!(SeparationParams { references: 1, ..SeparationParams::default() }.validate().is_err());
         assert!(SeparationParams { min_gain: f64::NAN, ..SeparationParams::default() }.validate().is_err());
     }
+
+    /// The leaf threshold of each rule: the relative rule's share of the root's cohesion, never
+    /// below its floor (and not the paper's 0.15); the paper's rule its absolute threshold.
+    #[test]
+    fn cohesion_threshold_is_a_share_of_the_root_above_the_floor() {
+        let p = crate::ClusterParams::default();
+        assert_eq!((p.relative_threshold(), p.relative_floor(), p.threshold()), (0.4, 0.12, 0.15));
+        assert!((cohesion_threshold(&p, 0.5) - 0.2).abs() < 1e-12);
+        assert!((cohesion_threshold(&p, 0.35) - 0.14).abs() < 1e-12);
+        assert_eq!(cohesion_threshold(&p, 0.2), 0.12);
+        let lower = p.to_builder().relative_floor(0.05).build().unwrap();
+        assert!((cohesion_threshold(&lower, 0.2) - 0.08).abs() < 1e-12);
+        let paper = crate::ClusterParams::paper();
+        assert_eq!(cohesion_threshold(&paper, 0.5), 0.15);
+        for bad in [-0.1, f64::NAN, f64::INFINITY] {
+            let e = p.to_builder().relative_floor(bad).build().unwrap_err().to_string();
+            assert!(e.contains("relative_floor"), "{e}");
+        }
+    }
 }
