@@ -100,15 +100,27 @@ impl Metric {
         simd::sum(self, a, b) / c as f32
     }
 
-    /// Eq. 5 / 6 restricted to the components `dims` (CLUSTERTRAJ steps 6-8, CLASSIFYTRAJ).
+    /// Eq. 5 / 6 restricted to the components `dims` (CLUSTERTRAJ steps 6-8, CLASSIFYTRAJ),
+    /// in any order (`split_components` gives them ascending). Each run of consecutive
+    /// components is summed by the vector kernel of [`Metric::distance`], so all components give
+    /// exactly `distance` and a subset the same summands (the polynomial arc cosine); the
+    /// components chosen by their Hopkins index come in long runs (at the root often all of
+    /// them), and 2-means evaluates this for every member in every iteration.
     #[inline]
     pub fn distance_on(self, dims: &[usize], a: Steps<'_>, b: Steps<'_>) -> f32 {
         if dims.is_empty() {
             return 0.0;
         }
         let mut sum = 0.0f32;
-        for &k in dims {
-            sum += self.component([a.x[k], a.y[k], a.z[k]], a.len[k], [b.x[k], b.y[k], b.z[k]], b.len[k]);
+        let mut start = 0;
+        while start < dims.len() {
+            let mut end = start + 1;
+            while end < dims.len() && dims[end] == dims[end - 1] + 1 {
+                end += 1;
+            }
+            let run = dims[start]..dims[end - 1] + 1;
+            sum += simd::sum(self, a.range(run.clone()), b.range(run));
+            start = end;
         }
         sum / dims.len() as f32
     }
@@ -255,7 +267,19 @@ mod tests {
             let fast = m.distance(s.view(0), s.view(1));
             assert!((slow - fast).abs() < 5e-5, "{m:?}: {slow} vs {fast}");
             let all: Vec<usize> = (0..19).collect();
-            assert!((m.distance_on(&all, s.view(0), s.view(1)) - slow).abs() < 1e-6);
+            assert_eq!(m.distance_on(&all, s.view(0), s.view(1)), fast, "{m:?}: all components are `distance`");
+            // Runs of consecutive components and single ones, ascending or not: the mean of
+            // those components' summands.
+            for dims in [vec![0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 12, 13, 18], vec![17], vec![9, 3, 4, 5], vec![2, 3, 11]] {
+                let exact: f32 = dims
+                    .iter()
+                    .map(|&k| m.component(s.unit(0, k), s.norm(0, k), s.unit(1, k), s.norm(1, k)))
+                    .sum::<f32>()
+                    / dims.len() as f32;
+                let got = m.distance_on(&dims, s.view(0), s.view(1));
+                assert!((got - exact).abs() < 5e-5, "{m:?} on {dims:?}: {got} vs {exact}");
+            }
+            assert_eq!(m.distance_on(&[], s.view(0), s.view(1)), 0.0);
         }
     }
 

@@ -129,6 +129,11 @@ impl<'a> Steps<'a> {
         let c = c.min(self.len.len());
         Steps { x: &self.x[..c], y: &self.y[..c], z: &self.z[..c], len: &self.len[..c] }
     }
+
+    /// The components `range` (panics where it is out of bounds, as slicing does).
+    pub fn range(self, range: std::ops::Range<usize>) -> Steps<'a> {
+        Steps { x: &self.x[range.clone()], y: &self.y[range.clone()], z: &self.z[range.clone()], len: &self.len[range] }
+    }
 }
 
 /// Owned [`Steps`] (e.g. a centroid).
