@@ -165,6 +165,39 @@ pub fn learned_graph(model: &NamedNode) -> NamedNode {
     graph_name(vocab::LEARNED_GRAPH_PREFIX, model.as_str())
 }
 
+/// Whether the model trigger has anything to look at ([`Kb::trigger_idle`]): `epoch` counts
+/// the writes that added triples it may read (every write but removals and an `insert_raw` of a
+/// triple [`is_trigger_target`] says it ignores), noted after each such write; `idle_at` is
+/// the epoch at which the store was last found to hold no model, prediction or `forAction`.
+#[derive(Debug)]
+pub(crate) struct TriggerCache {
+    epoch: AtomicU64,
+    idle_at: AtomicU64,
+}
+
+impl Default for TriggerCache {
+    fn default() -> Self {
+        TriggerCache { epoch: AtomicU64::new(0), idle_at: AtomicU64::new(u64::MAX) }
+    }
+}
+
+impl TriggerCache {
+    /// A write added triples the trigger may read.
+    pub(crate) fn note_additions(&self) {
+        self.epoch.fetch_add(1, Ordering::SeqCst);
+    }
+}
+
+/// Whether a store holding `t` may give the trigger something to do: `t` types an
+/// `am:ActionModel` or an `am:Prediction`, or is an `am:forAction` (what
+/// [`Kb::trigger_idle`] looks for).
+pub(crate) fn is_trigger_target(t: &Triple) -> bool {
+    let p = t.predicate.as_ref();
+    p == am::FOR_ACTION
+        || (p == rdf::TYPE
+            && matches!(&t.object, Term::NamedNode(o) if o.as_ref() == am::ACTION_MODEL || o.as_ref() == am::PREDICTION))
+}
+
 impl Kb {
     /// Learning parameters (a copy).
     pub fn config(&self) -> KbConfig {
@@ -202,6 +235,9 @@ impl Kb {
     /// every model they touch (`owl_assert_all/1`).
     pub fn assert_all(&self, ts: &[Triple]) -> Result<()> {
         self.insert_all(ts)?;
+        if self.trigger_idle()? {
+            return Ok(());
+        }
         let mut touched = BTreeSet::new();
         let mut predictions = Vec::new();
         for t in ts {
@@ -216,10 +252,42 @@ impl Kb {
     }
 
     fn after_change(&self, t: &Triple) -> Result<()> {
+        if self.trigger_idle()? {
+            return Ok(());
+        }
         let mut touched: BTreeSet<NamedNode> = BTreeSet::new();
         self.touched(t, &mut touched)?;
         let predictions = self.touched_predictions(t)?;
         self.learn_touched(touched, predictions)
+    }
+
+    /// True when the store holds nothing the trigger reads (no `am:ActionModel`, no
+    /// `am:forAction`, no `am:Prediction`), so that no change can touch a model or a
+    /// prediction: asserting data into a store without models then costs one insert, not the
+    /// trigger's three lookups per triple. Known from [`TriggerCache`] without a lookup while
+    /// no write has added triples since the last check that found none; always false on a
+    /// SPARQL server (other processes write there).
+    pub(crate) fn trigger_idle(&self) -> Result<bool> {
+        if self.remote().is_some() {
+            return Ok(false);
+        }
+        let epoch = self.trigger.epoch.load(Ordering::SeqCst);
+        if self.trigger.idle_at.load(Ordering::SeqCst) == epoch {
+            return Ok(true);
+        }
+        let any = |p: NamedNodeRef<'_>, o: Option<Term>| -> Result<bool> {
+            Ok(self.pattern(None, Some(&p.into_owned()), o.as_ref()).next().transpose()?.is_some())
+        };
+        let idle = !any(rdf::TYPE, Some(am::ACTION_MODEL.into_owned().into()))?
+            && !any(rdf::TYPE, Some(am::PREDICTION.into_owned().into()))?
+            && !any(am::FOR_ACTION, None)?;
+        if idle {
+            // `epoch` was read before the lookups: a write that added triples meanwhile has
+            // moved it on (writers note their additions after writing), so this vouches only
+            // for the store the lookups read.
+            self.trigger.idle_at.store(epoch, Ordering::SeqCst);
+        }
+        Ok(idle)
     }
 
     /// The models whose spec a change of `t` may change: its subject if that is a model, and
@@ -411,7 +479,7 @@ impl Kb {
                 }
             }
             tx.commit().map_err(|e| store_err("commit", e))?;
-            Ok(((), Changes { added, removed }))
+            Ok(((), Changes { added, removed, inert: false }))
         })
     }
 
@@ -594,5 +662,59 @@ impl Kb {
         let lm = self.ensure_learned(m)?;
         let c = lm.clusters.classify(seg)?;
         Ok(lm.learned.predict(c))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn nn(s: &str) -> NamedNode {
+        NamedNode::new(format!("http://example.org/t#{s}")).unwrap()
+    }
+
+    fn t(s: &str, p: NamedNodeRef<'_>, o: impl Into<Term>) -> Triple {
+        Triple::new(nn(s), p.into_owned(), o.into())
+    }
+
+    /// The trigger's cache: idle on data alone, busy as soon as a model, a prediction or a
+    /// `forAction` is in the store (whichever write put it there), idle again once they are gone.
+    #[test]
+    fn the_trigger_is_idle_exactly_while_no_model_prediction_or_for_action_is_stored() {
+        let kb = Kb::memory().unwrap();
+        assert!(kb.trigger_idle().unwrap(), "an empty store");
+        for i in 0..10 {
+            kb.assert_triple(&t(&format!("x{i}"), rdf::TYPE, nn("Thing"))).unwrap();
+        }
+        assert!(kb.trigger_idle().unwrap(), "data only");
+        let targets = [
+            t("m", rdf::TYPE, am::ACTION_MODEL.into_owned()),
+            t("p", rdf::TYPE, am::PREDICTION.into_owned()),
+            t("m", am::FOR_ACTION, nn("Reaching")),
+        ];
+        for target in &targets {
+            assert!(is_trigger_target(target));
+            // one at a time, by a single assert and by a batch
+            kb.assert_triple(target).unwrap();
+            assert!(!kb.trigger_idle().unwrap(), "after asserting {target}");
+            kb.retract_triple(target).unwrap();
+            assert!(kb.trigger_idle().unwrap(), "after retracting {target}");
+            kb.assert_all(&[t("y", rdf::TYPE, nn("Thing")), target.clone()]).unwrap();
+            assert!(!kb.trigger_idle().unwrap(), "after owl_assert_all of {target}");
+            kb.retract_triple(target).unwrap();
+            assert!(kb.trigger_idle().unwrap());
+        }
+        assert!(!is_trigger_target(&t("m", rdf::TYPE, nn("Thing"))));
+        assert!(!is_trigger_target(&t("m", am::PREDICTABLE, nn("Thing"))));
+        // A load adds triples the cache has not seen: it looks again.
+        let dir = tempfile::tempdir().unwrap();
+        let f = dir.path().join("m.nt");
+        std::fs::write(
+            &f,
+            format!("<{}> <{}> <{}> .\n", nn("m2").as_str(), rdf::TYPE.as_str(), am::ACTION_MODEL.as_str()),
+        )
+        .unwrap();
+        kb.load(&f).unwrap();
+        assert!(!kb.trigger_idle().unwrap(), "after a load that adds a model");
     }
 }

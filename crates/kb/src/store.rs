@@ -76,6 +76,8 @@ pub struct Kb {
     pub(crate) models: Mutex<BTreeMap<String, ModelEntry>>,
     /// Serialises learning (never held while taking `models` in the other order).
     pub(crate) learn_lock: Mutex<()>,
+    /// Whether the trigger has anything to look at (see [`super::model::TriggerCache`]).
+    pub(crate) trigger: super::model::TriggerCache,
     pub(crate) config: Mutex<KbConfig>,
     /// Open cursors and answers decoded (see [`super::cursor`]).
     reads: Arc<Reads>,
@@ -128,6 +130,8 @@ impl Drop for Running<'_> {
 pub(crate) struct Changes {
     pub added: u64,
     pub removed: u64,
+    /// The triples added are none the model trigger reads (an `insert_raw` of such a triple).
+    pub inert: bool,
 }
 
 /// What a compaction did.
@@ -149,6 +153,7 @@ impl Kb {
             generation: AtomicU64::new(0),
             models: Mutex::new(BTreeMap::new()),
             learn_lock: Mutex::new(()),
+            trigger: super::model::TriggerCache::default(),
             config: Mutex::new(KbConfig::default()),
             reads: Arc::default(),
             remote: None,
@@ -239,6 +244,11 @@ impl Kb {
             f(&st)?
         };
         self.bump();
+        // After the write: a check of the trigger's state that began before it sees the epoch
+        // move and does not vouch for a store it may have read without this write's triples.
+        if ch.added > 0 && !ch.inert {
+            self.trigger.note_additions();
+        }
         self.note(ch);
         Ok(out)
     }
@@ -316,7 +326,7 @@ impl Kb {
         self.write(|st| {
             let new = !st.contains(q).map_err(|e| store_err("insert", e))?;
             st.insert(q).map_err(|e| store_err("insert", e))?;
-            Ok((new, Changes { added: new as u64, removed: 0 }))
+            Ok((new, Changes { added: new as u64, removed: 0, inert: !super::model::is_trigger_target(t) }))
         })
     }
 
@@ -333,7 +343,7 @@ impl Kb {
                 tx.insert(t.as_ref().in_graph(GraphNameRef::DefaultGraph));
             }
             tx.commit().map_err(|e| store_err("commit", e))?;
-            Ok(((), Changes { added: triples.len() as u64, removed: 0 }))
+            Ok(((), Changes { added: triples.len() as u64, removed: 0, inert: false }))
         })
     }
 
@@ -348,7 +358,7 @@ impl Kb {
         self.write(|st| {
             let had = st.contains(q).map_err(|e| store_err("remove", e))?;
             st.remove(q).map_err(|e| store_err("remove", e))?;
-            Ok((had, Changes { added: 0, removed: had as u64 }))
+            Ok((had, Changes { added: 0, removed: had as u64, inert: true }))
         })
     }
 
@@ -463,7 +473,7 @@ impl Kb {
                 n += 1;
             }
             tx.commit().map_err(|e| store_err("commit", e))?;
-            Ok((n, Changes { added: n as u64, removed: 0 }))
+            Ok((n, Changes { added: n as u64, removed: 0, inert: false }))
         })
     }
 
