@@ -33,7 +33,7 @@
 use std::collections::HashMap;
 use std::sync::OnceLock;
 
-use oxigraph::model::{BlankNode, Literal, NamedNode, NamedOrBlankNode, Term};
+use oxigraph::model::{BlankNode, Literal, NamedNode, NamedNodeRef, NamedOrBlankNode, Term};
 
 use super::vocab::{self, actionmodel, howmodels, knowrob, knowrob_org, owl, rdf, rdfs, xsd};
 use crate::error::{Error, Result};
@@ -328,8 +328,24 @@ pub fn sanitize_local(s: &str) -> String {
     out
 }
 
+/// A full IRI, checked. One in a namespace of [`PREFIXES`] (or KnowRob's other one) whose
+/// rest is a valid local name is an IRI for the reason [`in_ns`] gives, so it is not parsed
+/// (the common case: every `owl_assert/3` and `owl_has/3` of full IRIs resolves three);
+/// anything else is parsed as RFC 3987 says, without a copy.
 fn iri(s: String) -> Result<NamedNode> {
-    NamedNode::new(s.clone()).map_err(|e| Error::name(format!("invalid IRI <{s}>: {e}")))
+    let known = PREFIXES.iter().map(|p| p.1).chain([knowrob_org::NS]);
+    for ns in known {
+        if let Some(local) = s.strip_prefix(ns) {
+            if valid_local(local) {
+                debug_assert!(NamedNode::new(s.as_str()).is_ok(), "{s}");
+                return Ok(NamedNode::new_unchecked(s));
+            }
+        }
+    }
+    match NamedNodeRef::new(&s) {
+        Ok(_) => Ok(NamedNode::new_unchecked(s)),
+        Err(e) => Err(Error::name(format!("invalid IRI <{s}>: {e}"))),
+    }
 }
 
 /// `ns` + `local` after checking `local`.
@@ -398,5 +414,41 @@ pub fn term_local(t: &Term) -> String {
         Term::Literal(l) => l.value().to_string(),
         #[allow(unreachable_patterns)]
         _ => t.to_string(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Full IRIs: the namespace shortcut gives what the RFC 3987 parse gives, and what is not an
+    /// IRI is an error whether it starts with a known namespace or not.
+    #[test]
+    fn full_iris_in_known_namespaces_and_elsewhere() {
+        let ok = [
+            format!("{}e123", vocab::instance::NS),
+            format!("{}Reaching", knowrob::NS),
+            format!("{}Cup", knowrob_org::NS),
+            format!("{}type", rdf::NS),
+            format!("{}a-b.c_d", howmodels::NS),
+            format!("{}", vocab::instance::NS),        // the namespace itself: parsed
+            format!("{}x/y?z=1", vocab::instance::NS), // not a local name: parsed
+            "http://example.org/any/path#frag".to_string(),
+            "urn:isbn:0451450523".to_string(),
+        ];
+        for s in ok {
+            let n = iri(s.clone()).unwrap_or_else(|e| panic!("{s}: {e}"));
+            assert_eq!(n.as_str(), s);
+            assert_eq!(NamedNode::new(s.as_str()).unwrap(), n);
+        }
+        for s in [
+            format!("{}a b", vocab::instance::NS),
+            format!("{}x<y>", knowrob::NS),
+            "http://example.org/a b".to_string(),
+            "http://[bad-host/x".to_string(),
+        ] {
+            let e = iri(s.clone()).unwrap_err().to_string();
+            assert!(e.contains("invalid IRI") && e.contains(&s), "{s}: {e}");
+        }
     }
 }
