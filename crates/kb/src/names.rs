@@ -431,7 +431,7 @@ mod tests {
             format!("{}Cup", knowrob_org::NS),
             format!("{}type", rdf::NS),
             format!("{}a-b.c_d", howmodels::NS),
-            format!("{}", vocab::instance::NS),        // the namespace itself: parsed
+            vocab::instance::NS.to_string(),           // the namespace itself: parsed
             format!("{}x/y?z=1", vocab::instance::NS), // not a local name: parsed
             "http://example.org/any/path#frag".to_string(),
             "urn:isbn:0451450523".to_string(),
