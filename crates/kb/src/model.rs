@@ -205,7 +205,7 @@ impl Kb {
         let mut touched = BTreeSet::new();
         let mut predictions = Vec::new();
         for t in ts {
-            self.touched(t, &mut touched)?;
+            self.touched(t, ts, &mut touched)?;
             for p in self.touched_predictions(t)? {
                 if !predictions.contains(&p) {
                     predictions.push(p);
@@ -217,14 +217,16 @@ impl Kb {
 
     fn after_change(&self, t: &Triple) -> Result<()> {
         let mut touched: BTreeSet<NamedNode> = BTreeSet::new();
-        self.touched(t, &mut touched)?;
+        self.touched(t, std::slice::from_ref(t), &mut touched)?;
         let predictions = self.touched_predictions(t)?;
         self.learn_touched(touched, predictions)
     }
 
-    /// The models whose spec a change of `t` may change: its subject if that is a model, and
-    /// the models whose `forAction` it is.
-    fn touched(&self, t: &Triple, touched: &mut BTreeSet<NamedNode>) -> Result<()> {
+    /// The models whose spec a change of `t` (one of the triples `batch` written together) may
+    /// change: its subject if that is a model, and the models whose `forAction` it is. On a
+    /// SPARQL server a blank subject is a node of `batch`'s request only (a blank node cannot
+    /// be named in a later request, see [`super::remote`]): its models are found in `batch`.
+    fn touched(&self, t: &Triple, batch: &[Triple], touched: &mut BTreeSet<NamedNode>) -> Result<()> {
         let s = &t.subject;
         if let NamedOrBlankNode::NamedNode(n) = s {
             if (t.predicate.as_str() == rdf::TYPE && t.object == Term::from(am::ACTION_MODEL.into_owned()))
@@ -237,6 +239,16 @@ impl Kb {
             NamedOrBlankNode::NamedNode(n) => n.clone().into(),
             NamedOrBlankNode::BlankNode(b) => b.clone().into(),
         };
+        if self.remote().is_some() && matches!(s, NamedOrBlankNode::BlankNode(_)) {
+            for m in batch {
+                if m.predicate == am::FOR_ACTION && m.object == as_obj {
+                    if let NamedOrBlankNode::NamedNode(n) = &m.subject {
+                        touched.insert(n.clone());
+                    }
+                }
+            }
+            return Ok(());
+        }
         for m in self.pattern(None, Some(&am::FOR_ACTION.into_owned()), Some(&as_obj)) {
             if let NamedOrBlankNode::NamedNode(n) = m?.subject {
                 touched.insert(n);

@@ -180,11 +180,16 @@ impl Remote {
         self.ask(&format!("ASK {{ GRAPH {} {{ {s} {} {o} }} }}", self.graph, t.predicate))
     }
 
-    /// Adds `t`; true when it was not there (an `ASK`, then one `INSERT DATA`).
+    /// Adds `t`; true when it was not there (an `ASK`, then one `INSERT DATA`). A triple with
+    /// a blank node is refused before anything is written, as [`Remote::contains`] and
+    /// [`Remote::remove`] refuse it: the server would make the node a fresh one, which no
+    /// later request could name (`owl_has/3` and `owl_retract/3` of the same name would
+    /// refuse it). Blank nodes written together in one request (`owl_assert_all/1`, a file)
+    /// are [`Remote::insert_all`]'s.
     pub fn insert(&self, t: &Triple) -> Result<bool> {
-        let new = matches!(t.object, Term::BlankNode(_))
-            || matches!(t.subject, NamedOrBlankNode::BlankNode(_))
-            || !self.contains(t)?;
+        ground(&subject_term(&t.subject), "assert")?;
+        ground(&t.object, "assert")?;
+        let new = !self.contains(t)?;
         self.insert_all(std::slice::from_ref(t))?;
         Ok(new)
     }
