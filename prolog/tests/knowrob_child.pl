@@ -1,5 +1,7 @@
 /*  KnowRob's own code as a client of the learned models: run in a fresh swipl by
-    test_knowrob.pl (swipl -g "knowrob_child:main('<shared dir>')" knowrob_child.pl).
+    test_knowrob.pl (swipl -g "knowrob_child:main('<shared dir>', '<kb_open options>')"
+    knowrob_child.pl; the options put the knowledge base on the test backend, see
+    sparql_servers:test_kb_options/1).
 
     Loads KnowRob's hydro-era owl_parser.pl, owl.pl and rdfs_computable.pl (from
     ../shared/clients/knowrob-hydro/prolog, unchanged) into `user`, next to library how_models,
@@ -12,7 +14,7 @@
     (`except([owl_has/3 as kb_owl_has])`, the knowledge base's owl_has/3 then being
     kb_owl_has/3 there), so that KnowRob's owl_has/3 is `user`'s, as KnowRob code expects.
 */
-:- module(knowrob_child, [main/1]).
+:- module(knowrob_child, [main/2]).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(semweb/rdf_db)).
@@ -30,8 +32,9 @@ say(T) :-
     format("~q.~n", [T]),
     flush_output.
 
-main(Shared) :-
-    catch(run(Shared), E,
+main(Shared, OptionsText) :-
+    term_to_atom(Options, OptionsText),
+    catch(run(Shared, Options), E,
           ( message_to_codes(E, Text), say(error(Text)), halt(1) )),
     halt(0).
 
@@ -89,7 +92,7 @@ package_dir(Shared, Pkg) :-
 :- dynamic user:rospack_package_path/2.
 :- multifile user:rospack_package_path/2.
 
-run(Shared) :-
+run(Shared, Options) :-
     load_knowrob(Shared),
     package_dir(Shared, Pkg),
     assertz(user:rospack_package_path(knowrob_common, Pkg)),
@@ -104,7 +107,7 @@ run(Shared) :-
     kr('Reaching', Reaching), kr('Action', Action),
     ( owl_subclass_of(Reaching, Action) -> say(ontology(ok)) ; say(ontology(no_reaching_action)) ),
     % The model: the paper's listing on data in the knowrob.org namespace.
-    kb_open([knowrob_namespace('http://knowrob.org/kb/knowrob.owl#')]),
+    kb_open([knowrob_namespace('http://knowrob.org/kb/knowrob.owl#')|Options]),
     tmp_file_stream(text, Seg, S0), close(S0),
     write_reaching_segments(Seg, 15),
     mislabelled(Seg, 5),

@@ -26,13 +26,65 @@
                 hm_tests(test_sparql)
               ], [if(not_loaded)]).
 
-%   Every suite; with HOWMODELS_TEST_BACKEND=oxigraph|virtuoso only those that open their
-%   knowledge base with sparql_servers:test_kb_open/1 (they run on a fresh graph of that
-%   server, started by the tests).
+%   The units that also run on a SPARQL server (HOWMODELS_TEST_BACKEND=oxigraph|virtuoso): they
+%   open their knowledge bases with sparql_servers:test_kb_open/1,2 (or test_kb_options/1), on
+%   a fresh graph of that server, started by the tests.
+server_unit(names).
+server_unit(paper_listing).
+server_unit(paper_listing_lines).
+server_unit(files).
+server_unit(errors).
+server_unit(concurrency).
+server_unit(assert_all).
+server_unit(handles).
+server_unit(bad_input_files).
+server_unit(bad_terms).
+server_unit(mocap).
+server_unit(panics).
+server_unit(stress).
+server_unit(big_terms).
+server_unit(knowrob_namespaces).
+server_unit(predictions).
+server_unit(knowrob_client).
+
+%   Units of server_unit/1 left out on one server, and why: what that server does differently
+%   that the knowledge base cannot undo (the unit's other tests run there in no other unit).
+not_on_server(names,  virtuoso, "Virtuoso 7 cuts an IRI of 100,000 characters to 1879 (hostile_names)").
+not_on_server(errors, virtuoso, "Virtuoso 7 answers the 19-digit xsd:integer 2^63-1 as an xsd:decimal (integers_within_64_bits_round_trip)").
+
+%   The units that run on the embedded store only, and why.
+memory_unit(persistence,       "RocksDB directories of the embedded store, killed and reopened").
+memory_unit(pack,              "installs the pack and runs the listing in a fresh swipl, embedded").
+memory_unit(resources,         "resident memory of the process and the compaction of the in-memory store").
+memory_unit(streaming,         "decoding of the embedded store's cursors over a million triples (kb_statistics/1)").
+memory_unit(streaming_writers, "snapshots and compactions of the embedded store while a reader iterates").
+memory_unit(knowrob_alignment, "rdf_db only: the alignment file against the two ontologies, no knowledge base").
+memory_unit(sparql_listing,    "starts both servers itself, in the memory run").
+memory_unit(sparql_two_writers, "starts both servers itself, in the memory run").
+memory_unit(sparql_faults,     "starts, stops and restarts both servers itself, in the memory run").
+memory_unit(sparql_cut_learn,  "starts both servers itself, in the memory run").
+
+%   Every loaded unit is one or the other: a new suite is not left out of the server runs
+%   unseen.
+unclassified(Units) :-
+    findall(U, ( plunit:current_unit(U, _, _, _),
+                 \+ server_unit(U), \+ memory_unit(U, _) ), Units).
+
+%   Every suite; with HOWMODELS_TEST_BACKEND=oxigraph|virtuoso the server units.
 run_suites :-
+    unclassified(Unclassified),
+    (   Unclassified == []
+    ->  true
+    ;   format("run_all.pl: units neither in server_unit/1 nor in memory_unit/2: ~w~n", [Unclassified]),
+        fail
+    ),
     (   getenv('HOWMODELS_TEST_BACKEND', B), B \== memory, B \== ''
-    ->  format("plunit suites on the ~w server: test_paper~n", [B]),
-        run_tests([paper_listing, paper_listing_lines])
+    ->  atom_string(Kind, B),
+        findall(U, ( server_unit(U), \+ not_on_server(U, Kind, _) ), Units),
+        format("plunit units on the ~w server: ~w~n", [B, Units]),
+        forall(not_on_server(U, Kind, Why), format("  not on ~w: ~w: ~s~n", [Kind, U, Why])),
+        forall(memory_unit(U, Why), format("  memory only: ~w: ~s~n", [U, Why])),
+        run_tests(Units)
     ;   run_tests
     ).
 

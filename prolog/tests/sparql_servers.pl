@@ -5,7 +5,10 @@
             fresh_graph/1,              % -IRI
             restart_server/1,           % +Kind
             stop_server/1,              % +Kind
-            test_kb_open/1              % +Options
+            test_backend/1,             % -Kind
+            test_kb_options/1,          % -Options
+            test_kb_open/1,             % +Options
+            test_kb_open/2              % +Options, -KB
           ]).
 :- use_module(library(process)).
 :- use_module(library(readutil)).
@@ -119,15 +122,40 @@ stop_all :-
 
 :- at_halt(stop_all).
 
-%!  test_kb_open(+Options) is det.
-test_kb_open(Options) :-
+%!  test_backend(-Kind) is det.
+%
+%   The backend `HOWMODELS_TEST_BACKEND` names: `memory` (the default), `oxigraph` or
+%   `virtuoso`.
+test_backend(Kind) :-
     (   getenv('HOWMODELS_TEST_BACKEND', B),
         B \== memory, B \== ''
-    ->  atom_string(Kind, B),
-        (   server_options(Kind, Server)
-        ->  append(Options, Server, All),
-            kb_open(All)
-        ;   throw(error(existence_error(sparql_server, Kind), _))
-        )
-    ;   kb_open(Options)
+    ->  atom_string(Kind, B)
+    ;   Kind = memory
     ).
+
+%!  test_kb_options(-Options) is det.
+%
+%   The kb_open/1 options that put a knowledge base on the test backend: `[]` for memory, the
+%   server's options on a fresh graph otherwise (the server started if need be).
+test_kb_options(Options) :-
+    test_backend(Kind),
+    (   Kind == memory
+    ->  Options = []
+    ;   server_options(Kind, Options)
+    ->  true
+    ;   throw(error(existence_error(sparql_server, Kind), _))
+    ).
+
+%!  test_kb_open(+Options) is det.
+%!  test_kb_open(+Options, -KB) is det.
+%
+%   kb_open/1,2 with Options on the test backend (test_kb_options/1 appended).
+test_kb_open(Options) :-
+    test_kb_options(Server),
+    append(Options, Server, All),
+    kb_open(All).
+
+test_kb_open(Options, KB) :-
+    test_kb_options(Server),
+    append(Options, Server, All),
+    kb_open(All, KB).

@@ -4,6 +4,7 @@
 :- use_module(library(apply)).
 :- use_module(library(lists)).
 :- use_module('../how_models').
+:- use_module(sparql_servers).
 :- use_module(gen_segments).
 
 /** <module> The bad-input corpus and bad terms: specific errors, nothing changed
@@ -51,7 +52,7 @@ message_of(error(_, context(_, Msg)), S) :-
     ).
 
 learned :-
-    kb_open([]),
+    test_kb_open([]),
     tmp_file_stream(text, File, S), close(S),
     write_reaching_segments(File, 6),
     kb_load_segments(File),

@@ -2,6 +2,7 @@
 :- use_module(library(plunit)).
 :- use_module(library(thread)).
 :- use_module('../how_models').
+:- use_module(sparql_servers).
 :- use_module(gen_segments).
 
 /** <module> Several Prolog threads assert and query while a model learns */
@@ -17,7 +18,7 @@ writer(W) :-
 :- begin_tests(concurrency, [cleanup(kb_close)]).
 
 test(threads_while_learning) :-
-    kb_open([]),
+    test_kb_open([]),
     tmp_file_stream(text, File, S), close(S),
     write_reaching_segments(File, 10),
     kb_load_segments(File),

@@ -1,10 +1,11 @@
 :- module(test_errors, []).
 :- use_module(library(plunit)).
 :- use_module('../how_models').
+:- use_module(sparql_servers).
 
 /** <module> Bad terms and bad input raise exceptions; the process keeps running */
 
-:- begin_tests(errors, [setup(kb_open([])), cleanup(kb_close)]).
+:- begin_tests(errors, [setup(test_kb_open([])), cleanup(kb_close)]).
 
 test(unbound_triple, [throws(error(instantiation_error, context(owl_assert/3, _)))]) :-
     owl_assert(_, type, 'Cup').
@@ -50,10 +51,12 @@ test(bad_segments_file, [throws(error(howmodels_error(parse), context(_, Msg)))]
 test(persistent_without_feature, [nondet, condition(\+ kb_feature(rocksdb))]) :-
     tmp_file_stream(text, D, S), close(S), delete_file(D),
     owl_assert(kept, type, 'Cup'),
+    kb_location(Where),
     catch(kb_open([directory(D)]), error(howmodels_error(kb), context(_, Msg)), true),
     sub_string(Msg, _, _, _, "rocksdb"),
     owl_has(kept, type, _),                 % the open knowledge base is still there
-    kb_location(memory).
+    kb_location(Still),
+    Still == Where.
 
 test(unknown_option, [throws(error(domain_error(kb_option, no_such_option(1)), context(kb_set_option/1, _)))]) :-
     kb_set_option(no_such_option(1)).

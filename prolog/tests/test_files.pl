@@ -8,6 +8,7 @@
 :- use_module(library(semweb/rdf_compare)).
 :- use_module(library(semweb/rdfs), [rdfs_individual_of/2]).
 :- use_module('../how_models').
+:- use_module(sparql_servers).
 :- use_module(gen_segments).
 :- use_module(prereq).
 
@@ -49,7 +50,7 @@ same_triples(TA, TB) :-
     rdf_equal_graphs(TA, TB, _).
 
 learned_kb :-
-    kb_open([]),
+    test_kb_open([]),
     tmp_file_stream(text, File, S), close(S),
     write_reaching_segments(File, 8),
     kb_load_segments(File),
@@ -65,7 +66,7 @@ test(save_load_round_trip, [forall(member(Ext, [ttl, nt, rdf]))]) :-
     kb_save(Before),
     tmp_with_ext(Ext, F),
     kb_save(F),
-    kb_open([]),
+    test_kb_open([]),
     kb_load(F),
     kb_size(N),
     tmp_with_ext(nt, After),
@@ -98,7 +99,7 @@ test(reads_rdf_save_output, [nondet]) :-
     rdf_retractall(_, _, _, swi_written),
     read_file_to_string(F, Text, []),
     sub_string(Text, _, _, _, "<!ENTITY"),
-    kb_open([]),
+    test_kb_open([]),
     kb_load(F),
     owl_has(knowrob:cup_3, type, 'Cup'),
     owl_has(knowrob:cup_3, label, L),
@@ -148,7 +149,7 @@ tbox_beside_knowrob(KnowRob) :-
             'http://www.w3.org/2002/07/owl#Class'),
     rdf_has('http://ias.cs.tum.edu/kb/knowrob.owl#Reaching',
             'http://www.w3.org/2000/01/rdf-schema#subClassOf', _),
-    kb_open([]),
+    test_kb_open([]),
     kb_load(TBox),
     kb_load(KnowRob),
     owl_has('Reaching', subClassOf, _),

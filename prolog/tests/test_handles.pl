@@ -1,18 +1,20 @@
 :- module(test_handles, []).
 :- use_module(library(plunit)).
 :- use_module('../how_models').
+:- use_module(sparql_servers).
 
 /** <module> Several knowledge bases in one process, as handles (kb_open/2)
 
 Handles are independent of each other and of the default knowledge base; a closed handle is an
 existence error; closing a handle while a query iterates over it is a permission error (the
-query goes on), and closing it afterwards works.
+query goes on), and closing it afterwards works. The default knowledge base and the handles
+other than the one opened with `[memory]` are on the test backend (sparql_servers.pl).
 */
 
-:- begin_tests(handles, [setup(kb_open([])), cleanup(kb_close)]).
+:- begin_tests(handles, [setup(test_kb_open([])), cleanup(kb_close)]).
 
 test(two_handles_and_the_default_are_independent) :-
-    kb_open([], A),
+    test_kb_open([], A),
     kb_open([memory], B),
     owl_assert(A, x, type, 'Cup'),
     owl_assert_all(B, [t(y, type, 'Cup'), t(z, type, 'Cup')]),
@@ -33,7 +35,7 @@ test(two_handles_and_the_default_are_independent) :-
     kb_close(B).
 
 test(a_closed_handle_is_an_existence_error) :-
-    kb_open([], A),
+    test_kb_open([], A),
     kb_close(A),
     catch(owl_has(A, _, _, _), E1, true),
     assertion(subsumes_term(error(existence_error(kb, A), _), E1)),
@@ -43,7 +45,7 @@ test(a_closed_handle_is_an_existence_error) :-
     assertion(subsumes_term(error(existence_error(kb, A), _), E3)).
 
 test(closing_while_a_query_iterates_is_a_permission_error) :-
-    kb_open([], A),
+    test_kb_open([], A),
     owl_assert_all(A, [t(x, type, 'Cup'), t(y, type, 'Cup'), t(z, type, 'Cup')]),
     findall(S-E,
             ( owl_has(A, S, type, 'Cup'),
@@ -60,7 +62,7 @@ test(closing_while_a_query_iterates_is_a_permission_error) :-
     assertion(subsumes_term(error(existence_error(kb, A), _), E4)).
 
 test(an_open_sparql_query_also_blocks_the_close) :-
-    kb_open([], A),
+    test_kb_open([], A),
     owl_assert_all(A, [t(x, type, 'Cup'), t(y, type, 'Cup')]),
     once(( kb_sparql(A, "SELECT ?s WHERE { ?s ?p ?o }", _),
            catch(kb_close(A), E, true) )),

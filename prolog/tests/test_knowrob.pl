@@ -3,11 +3,13 @@
 :- use_module(library(lists)).
 :- use_module(library(readutil)).
 :- use_module(library(process)).
+:- use_module(sparql_servers).
 
 /** <module> KnowRob's own code (hydro era) as a client of the learned models
 
 Runs knowrob_child.pl in a fresh swipl (KnowRob's owl_parser.pl, owl.pl and rdfs_computable.pl
-next to library how_models; see there) and checks what KnowRob's predicates answer:
+next to library how_models; see there), its knowledge base on the test backend (a fresh graph
+of the test's server, sparql_servers.pl), and checks what KnowRob's predicates answer:
 
   - owl_subclass_of/2 sees every learned cluster class under knowrob:Reaching;
   - owl_individual_of(A, Cluster) finds the training actions of each cluster class (its
@@ -54,11 +56,13 @@ runnable :-
     ).
 
 child_terms(Shared, Terms) :-
+    test_kb_options(Options),
+    format(atom(OptionsText), "~q", [Options]),
     current_prolog_flag(executable, Exe),
     module_property(test_knowrob, file(F)),
     file_directory_name(F, Tests),
     atom_concat(Tests, '/knowrob_child.pl', Child),
-    format(atom(Goal), "knowrob_child:main(~q)", [Shared]),
+    format(atom(Goal), "knowrob_child:main(~q, ~q)", [Shared, OptionsText]),
     process_create(Exe, ['-q', '-g', Goal, '-t', 'halt(1)', Child],
                    [stdout(pipe(Out)), process(Pid)]),
     read_string(Out, _, Text),

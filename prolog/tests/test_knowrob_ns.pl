@@ -3,6 +3,7 @@
 :- use_module(library(lists)).
 :- use_module(library(semweb/rdf_db), [rdf_has/3, rdf_load/2, rdf/4, rdf_unload_graph/1]).
 :- use_module('../how_models').
+:- use_module(sparql_servers).
 :- use_module(gen_segments).
 
 /** <module> The knowrob.org namespace, the alignment file, and AM-EvA's Prediction queries
@@ -26,7 +27,7 @@ ns_term(org, NS) :- org_ns(NS).
 %   The generated data set saved as Turtle, written under namespace Which.
 data_file(Which, Batch, File) :-
     ns_term(Which, NS),
-    kb_open([knowrob_namespace(NS)]),
+    test_kb_open([knowrob_namespace(NS)]),
     tmp_file_stream(text, Seg, S), close(S),
     write_reaching_segments(Seg, 10, Batch),
     kb_load_segments(Seg),
@@ -38,7 +39,7 @@ data_file(Which, Batch, File) :-
 %   The listing on Files in a knowledge base set to Which; Rules sorted.
 listing_on(Which, Files, Rules, Choices) :-
     ns_term(Which, NS),
-    kb_open([knowrob_namespace(NS)]),
+    test_kb_open([knowrob_namespace(NS)]),
     maplist(kb_load, Files),
     paper_listing,
     action_model_status(reachTrajModel, learned),
@@ -74,7 +75,7 @@ test(same_model_under_either_namespace_and_a_mix) :-
 
 test(data_in_the_other_namespace_and_contexts_as_iris) :-
     data_file(org, 0, O0),
-    kb_open([]),                                      % the paper's namespace
+    test_kb_open([]),                                 % the paper's namespace
     kb_option(knowrob_namespace(NS)), paper_ns(NS),
     kb_load(O0),
     paper_listing,
@@ -93,7 +94,7 @@ test(bad_namespace, [throws(error(howmodels_error(kb), _))]) :-
     kb_set_option(knowrob_namespace('http://example.org/kb#')).
 
 test(bad_namespace_leaves_the_open_store) :-
-    kb_open([]),
+    test_kb_open([]),
     owl_assert(kept_1, type, 'Cup'),
     catch(kb_open([knowrob_namespace('http://example.org/kb#')]), E, true),
     assertion(E = error(domain_error(_, 'http://example.org/kb#'), _)),
@@ -162,7 +163,7 @@ test(every_shared_term_is_aligned) :-
 am(L, I) :- atom_concat('http://ias.cs.tum.edu/kb/actionmodel.owl#', L, I).
 
 setup_predictions :-
-    kb_open([]),
+    test_kb_open([]),
     tmp_file_stream(text, File, S), close(S),
     write_reaching_segments(File, 12),
     kb_load_segments(File),

@@ -2,6 +2,7 @@
 :- use_module(library(plunit)).
 :- use_module(library(lists)).
 :- use_module('../how_models').
+:- use_module(sparql_servers).
 
 /** <module> kb_load_mocap/1,2 on the shared real recordings
 
@@ -39,7 +40,7 @@ test(shared_data_present, [condition(\+ ((\+ exists_directory_ue), \+ getenv('CI
     present.
 
 test(paper_listing_on_real_movements, [condition(exists_directory_ue), true(N-Status-Len == 160-learned-100)]) :-
-    kb_open([]),
+    test_kb_open([]),
     ue_adl(D),
     kb_load_mocap(D),
     findall(A, owl_has(A, type, 'Reaching'), As),
@@ -58,7 +59,7 @@ test(paper_listing_on_real_movements, [condition(exists_directory_ue), true(N-St
     kb_close.
 
 test(options_change_the_load, [condition(exists_directory_ue), true(N == 40)]) :-
-    kb_open([]),
+    test_kb_open([]),
     ue_adl(D),
     atomic_list_concat([D, '/ADL001'], D1),
     kb_load_mocap(D1, [markers('right_hand=RFTP,left_hand=LFTP'), speed_share(0.1)]),

@@ -1,6 +1,7 @@
 :- module(test_names, []).
 :- use_module(library(plunit)).
 :- use_module('../how_models').
+:- use_module(sparql_servers).
 
 /** <module> Name resolution, literals and injection attempts */
 
@@ -9,7 +10,7 @@ kr(L, I)   :- atom_concat('http://ias.cs.tum.edu/kb/knowrob.owl#', L, I).
 inst(L, I) :- atom_concat('http://howmodels.org/kb/instance#', L, I).
 xsd(L, I)  :- atom_concat('http://www.w3.org/2001/XMLSchema#', L, I).
 
-:- begin_tests(names, [setup(kb_open([])), cleanup(kb_close)]).
+:- begin_tests(names, [setup(test_kb_open([])), cleanup(kb_close)]).
 
 test(short_names_resolve) :-
     owl_assert(cup_1, type, 'Cup'),
@@ -171,6 +172,21 @@ test(hostile_language_tags, [forall(hostile(H))]) :-
     ;   assertion(subsumes_term(error(howmodels_error(kb), _), R))
     ),
     kb_size(N0).
+
+%   Blank nodes written together in one owl_assert_all/1 are one node (on a SPARQL server too:
+%   one request); a single owl_assert/3 of a blank node on a server is refused, see
+%   hostile_names ('_:b0').
+test(blank_nodes_written_in_one_batch, [nondet]) :-
+    kb_size(N0),
+    owl_assert_all([t('_:x', type, 'Cup'), t('_:x', label, "in a batch"), t(batch_probe, near, '_:x')]),
+    kb_size(N1),
+    assertion(N1 =:= N0 + 3),
+    owl_has(batch_probe, near, X),
+    assertion(sub_atom(X, 0, _, _, '_:')),
+    owl_has(B, label, "in a batch"),
+    assertion(sub_atom(B, 0, _, _, '_:')),
+    findall(C, owl_has(C, type, 'Cup'), Cups),
+    assertion(memberchk(B, Cups)).
 
 %   File names are used as given: nothing in them is run by a shell.
 test(file_names_are_not_commands) :-

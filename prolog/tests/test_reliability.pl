@@ -5,6 +5,7 @@
 :- use_module(library(apply)).
 :- use_module(library(lists)).
 :- use_module('../how_models').
+:- use_module(sparql_servers).
 :- use_module(gen_segments).
 
 /** <module> Faults and load: panics, many threads, many calls
@@ -20,7 +21,7 @@
     removed triples would hold (the in-memory store is compacted).
 */
 
-:- begin_tests(panics, [setup(kb_open([])), cleanup(kb_close)]).
+:- begin_tests(panics, [setup(test_kb_open([])), cleanup(kb_close)]).
 
 test(thousand_panics_in_a_row) :-
     owl_assert(before_panics, type, 'Cup'),
@@ -102,7 +103,7 @@ collect(Q, K, [W-R|Rs]) :-
 :- begin_tests(stress, [cleanup(kb_close)]).
 
 test(threads_assert_query_learn) :-
-    kb_open([]),
+    test_kb_open([]),
     tmp_file_stream(text, File, S), close(S),
     write_reaching_segments(File, 6),
     kb_load_segments(File),
@@ -147,7 +148,7 @@ long_trajectory(N, Pts) :-
 :- begin_tests(big_terms, [cleanup(kb_close)]).
 
 test(long_lists_are_read) :-
-    kb_open([]),
+    test_kb_open([]),
     tmp_file_stream(text, File, S), close(S),
     write_reaching_segments(File, 6),
     kb_load_segments(File),

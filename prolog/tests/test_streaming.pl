@@ -3,6 +3,7 @@
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module('../how_models').
+:- use_module(sparql_servers).
 :- use_module(gen_segments).
 
 /** <module> owl_has/3 and kb_sparql/2 answer one at a time from a cursor
@@ -168,8 +169,13 @@ test(a_writer_and_a_compaction_go_on_while_a_reader_iterates) :-
     cursors(C),
     assertion(C =:= 0).
 
+:- end_tests(streaming_writers).
+
+%   owl_assert_all/1 as the knowledge base's API, on every test backend (sparql_servers.pl).
+:- begin_tests(assert_all, [cleanup(kb_close)]).
+
 test(owl_assert_all_learns_the_listing_in_one_batch) :-
-    kb_open([]),
+    test_kb_open([]),
     tmp_file_stream(text, File, S), close(S),
     write_reaching_segments(File, 6),
     kb_load_segments(File),
@@ -187,9 +193,9 @@ test(owl_assert_all_learns_the_listing_in_one_batch) :-
     delete_file(File).
 
 test(owl_assert_all_is_all_or_nothing) :-
-    kb_open([]),
+    test_kb_open([]),
     catch(owl_assert_all([t(a, type, 'Cup'), t(b, type, f(x))]), error(type_error(rdf_term, f(x)), _), true),
     kb_size(N),
     assertion(N =:= 0).
 
-:- end_tests(streaming_writers).
+:- end_tests(assert_all).
