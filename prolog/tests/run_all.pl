@@ -47,10 +47,23 @@ server_unit(knowrob_namespaces).
 server_unit(predictions).
 server_unit(knowrob_client).
 
-%   Units of server_unit/1 left out on one server, and why: what that server does differently
-%   that the knowledge base cannot undo (the unit's other tests run there in no other unit).
-not_on_server(names,  virtuoso, "Virtuoso 7 cuts an IRI of 100,000 characters to 1879 (hostile_names)").
-not_on_server(errors, virtuoso, "Virtuoso 7 answers the 19-digit xsd:integer 2^63-1 as an xsd:decimal (integers_within_64_bits_round_trip)").
+%   Tests of server_unit/1 left out on one server, and why: what that server does differently
+%   and the knowledge base cannot undo (the unit's other tests run there).
+not_on_server(names:hostile_names, virtuoso,
+              "Virtuoso 7 cuts an IRI to 1879 characters (a name of 100,000 is kept shorter, silently)").
+not_on_server(errors:integers_within_64_bits_round_trip, virtuoso,
+              "Virtuoso 7 answers the 19-digit xsd:integer 2^63-1 as an xsd:decimal").
+
+%   What runs on server Kind: each server unit, whole or as Unit:Tests, its tests but those
+%   not_on_server/3 names (in one run of the unit: its setup and cleanup once).
+server_spec(Kind, Spec) :-
+    server_unit(U),
+    (   \+ not_on_server(U:_, Kind, _)
+    ->  Spec = U
+    ;   findall(T, ( plunit:current_test(U, T, _, _, _), \+ not_on_server(U:T, Kind, _) ), Ts0),
+        list_to_set(Ts0, Ts),
+        Spec = U:Ts
+    ).
 
 %   The units that run on the embedded store only, and why.
 memory_unit(persistence,       "RocksDB directories of the embedded store, killed and reopened").
@@ -80,11 +93,12 @@ run_suites :-
     ),
     (   getenv('HOWMODELS_TEST_BACKEND', B), B \== memory, B \== ''
     ->  atom_string(Kind, B),
-        findall(U, ( server_unit(U), \+ not_on_server(U, Kind, _) ), Units),
+        findall(U, server_unit(U), Units),
         format("plunit units on the ~w server: ~w~n", [B, Units]),
-        forall(not_on_server(U, Kind, Why), format("  not on ~w: ~w: ~s~n", [Kind, U, Why])),
+        forall(not_on_server(T, Kind, Why), format("  not on ~w: ~w: ~s~n", [Kind, T, Why])),
         forall(memory_unit(U, Why), format("  memory only: ~w: ~s~n", [U, Why])),
-        run_tests(Units)
+        findall(S, server_spec(Kind, S), Specs),
+        run_tests(Specs)
     ;   run_tests
     ).
 
