@@ -11,7 +11,8 @@
     owl_assert_all/1) and into library(semweb/rdf_db) (rdf_assert/3), and queried in both;
     then N-Triples of the same triples are loaded by kb_load/1 and rdf_load/2 into empty
     stores. The triples are built (in chunks of 100,000) before they are timed. The table gives
-    user CPU times of the process (seconds, milliseconds or microseconds per call) and the memory per triple of each store
+    user CPU times of the process (seconds, milliseconds or microseconds per call; the query
+    rows the best of three runs) and the memory per triple of each store
     (growth of the process's resident set while asserting, so each store counts what it
     allocates: a store freed by an earlier size stays in the allocator, so `make bench-kb` runs
     one process per size for this figure). Prints one Markdown table per size.
@@ -156,17 +157,24 @@ bench(N) :-
 %   query_times(+Store, +M, -Times): the query rows of the table on Store (kb: howmodels, db:
 %   rdf_db) holding the triples of 5*M: 5,000 subject-bound first answers, the first answer of
 %   the open pattern (microseconds per call), 100 first answers and 10 x all answers of the
-%   2,000 of type Reaching. Every query runs once before it is timed (rdf_db builds some
-%   indexes on first use).
+%   2,000 of type Reaching. Every query, the subject-bound lookups included, runs once before
+%   it is timed (rdf_db builds and resizes some indexes on first use), and each row is the
+%   best of three runs (single runs move by 10-40% on a loaded machine).
 query_times(Store, M, [TL, UF, TR, TP]) :-
     forall(member(G, [any(_, _, _), any(_, type, _), any(_, _, reaching)]),
            aggregate_all(count, limit(3000, q(Store, G)), _)),
     findall(S, (between(1, 5000, I), K is (I * 7919) mod M, subject(K, S)), Subjects),
-    cpu_time(forall(member(S, Subjects), once(q(Store, any(S, _, _)))), TL),
-    cpu_time(repeat_n(1000, once(q(Store, any(_, _, _)))), TF),
+    forall(member(S, Subjects), once(q(Store, any(S, _, _)))),
+    best_time(forall(member(S, Subjects), once(q(Store, any(S, _, _)))), TL),
+    best_time(repeat_n(1000, once(q(Store, any(_, _, _)))), TF),
     UF is TF / 1000 * 1e6,
-    cpu_time(repeat_n(100, once(q(Store, any(_, type, reaching)))), TR),
-    cpu_time(repeat_n(10, aggregate_all(count, q(Store, any(_, type, reaching)), 2000)), TP).
+    best_time(repeat_n(100, once(q(Store, any(_, type, reaching)))), TR),
+    best_time(repeat_n(10, aggregate_all(count, q(Store, any(_, type, reaching)), 2000)), TP).
+
+%   best_time(:Goal, -T): the least CPU time of three runs of Goal.
+best_time(G, T) :-
+    findall(T1, (between(1, 3, _), cpu_time(G, T1)), Ts),
+    min_list(Ts, T).
 
 %   The same query on either store: `type` and `reaching` as each store names them.
 q(kb, any(S, P0, O0)) :- kb_name(P0, P), kb_name(O0, O), owl_has(S, P, O).
