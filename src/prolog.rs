@@ -15,6 +15,7 @@
 //! SWI-Prolog calls `install_howmodels` (or `install_libhowmodels` / `install`, by file name)
 //! when it loads the library.
 
+mod atoms;
 mod handle;
 mod mocap;
 mod preds;

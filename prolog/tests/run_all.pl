@@ -15,6 +15,7 @@
                 hm_tests(test_errors),
                 hm_tests(test_concurrency),
                 hm_tests(test_streaming),
+                hm_tests(test_answers),
                 hm_tests(test_handles),
                 hm_tests(test_persistence),
                 hm_tests(test_bad_inputs),
@@ -46,6 +47,7 @@ server_unit(big_terms).
 server_unit(knowrob_namespaces).
 server_unit(predictions).
 server_unit(knowrob_client).
+server_unit(answers).
 
 %   Tests of server_unit/1 left out on one server, and why: what that server does differently
 %   and the knowledge base cannot undo (the unit's other tests run there).
@@ -70,6 +72,7 @@ memory_unit(persistence,       "RocksDB directories of the embedded store, kille
 memory_unit(pack,              "installs the pack and runs the listing in a fresh swipl, embedded").
 memory_unit(resources,         "resident memory of the process and the compaction of the in-memory store").
 memory_unit(streaming,         "decoding of the embedded store's cursors over a million triples (kb_statistics/1)").
+memory_unit(answer_atoms,      "40,000 distinct IRIs through the atom cache of the foreign library, the same for every backend").
 memory_unit(streaming_writers, "snapshots and compactions of the embedded store while a reader iterates").
 memory_unit(knowrob_alignment, "rdf_db only: the alignment file against the two ontologies, no knowledge base").
 memory_unit(sparql_listing,    "starts both servers itself, in the memory run").

@@ -11,6 +11,7 @@
 use oxigraph::model::{NamedOrBlankNode, Term as Rdf, Triple};
 use swipl::prelude::*;
 
+use super::atoms;
 use super::handle::which;
 use super::preds::{iri, object, subject, text, R};
 use super::term::{atom, compound, contains_var, is_dash_var, put, rdf11, read, unify_rdf11, Pl};
@@ -42,10 +43,20 @@ fn bound(p: &Pl) -> bool {
     is_dash_var(p) || !contains_var(p)
 }
 
-fn has_setup(kb: &Kb, s: &Pl, p: &Pl, o: &Pl) -> R<Option<Has>> {
+/// True when no two of `terms` are the same variable (`owl_has(X, X, _)` has two).
+fn distinct(terms: [&Term; 3]) -> bool {
+    // SAFETY: the terms are the arguments of the foreign call being run; PL_compare only reads.
+    let same = |a: &Term, b: &Term| unsafe { swipl::fli::PL_compare(a.term_ptr(), b.term_ptr()) } == 0;
+    !(same(terms[0], terms[1]) || same(terms[0], terms[2]) || same(terms[1], terms[2]))
+}
+
+/// `distinct`: no two of the arguments are the same variable (see [`distinct`]).
+fn has_setup(kb: &Kb, s: &Pl, p: &Pl, o: &Pl, distinct: bool) -> R<Option<Has>> {
     let unify = [!bound(s), !bound(p), !bound(o)];
-    let fresh = [s, p, o].iter().zip(unify).filter(|(x, u)| *u && **x == &Pl::Var).count();
-    let undo = unify.iter().filter(|u| **u).count() > fresh.min(1);
+    // The answer's unifications cannot fail when every argument that takes it is a variable of
+    // its own: then no frame is needed to undo them.
+    let fresh = [s, p, o].iter().zip(unify).all(|(x, u)| !u || *x == &Pl::Var);
+    let undo = !(fresh && distinct);
     let s = if unify[0] { None } else { Some(subject(s)?) };
     let p = if unify[1] { None } else { Some(iri(p)?) };
     let o = if unify[2] { None } else { Some(object(o)?) };
@@ -95,12 +106,12 @@ fn unify_triple<C: QueryableContextType>(
 ) -> PrologResult<()> {
     if unify[0] {
         match &t.subject {
-            NamedOrBlankNode::NamedNode(n) => args[0].unify(atomable(n.as_str()))?,
+            NamedOrBlankNode::NamedNode(n) => atoms::unify_iri(args[0], n.as_str())?,
             NamedOrBlankNode::BlankNode(b) => args[0].unify(atomable(format!("_:{}", b.as_str()).as_str()))?,
         }
     }
     if unify[1] {
-        args[1].unify(atomable(t.predicate.as_str()))?;
+        atoms::unify_iri(args[1], t.predicate.as_str())?;
     }
     if unify[2] {
         unify_rdf11(ctx, args[2], &t.object)?;
@@ -128,7 +139,8 @@ predicates! {
     nondet fn hm_has<Has>(context, kb, s, p, o) {
         setup => {
             let (sp, pp, op) = (read(context, s)?, read(context, p)?, read(context, o)?);
-            match which(kb).and_then(|kb| has_setup(&kb, &sp, &pp, &op)) {
+            let d = distinct([s, p, o]);
+            match which(kb).and_then(|kb| has_setup(&kb, &sp, &pp, &op, d)) {
                 Ok(Some(st)) => Ok(Some(st)),
                 Ok(None) => Err(PrologError::Failure),
                 Err(e) => raise(context, "owl_has", 3, e).map(|()| None),

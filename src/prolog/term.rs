@@ -62,7 +62,7 @@ fn read_at<C: QueryableContextType>(ctx: &Context<'_, C>, t: &Term, depth: usize
     if depth > MAX_DEPTH {
         return Ok(Pl::Compound(TOO_DEEP.into(), vec![]));
     }
-    Ok(match t.term_type() {
+    Ok(match kind(t) {
         TermType::Variable => Pl::Var,
         TermType::Atom => Pl::Atom(atom_text(t)?),
         TermType::Nil => Pl::List(vec![]),
@@ -101,6 +101,28 @@ fn read_at<C: QueryableContextType>(ctx: &Context<'_, C>, t: &Term, depth: usize
         }
         _ => Pl::Compound("$unsupported".into(), vec![]),
     })
+}
+
+/// The type of `t`, as swipl-rs's `Term::term_type` gives it without asking SWI-Prolog which
+/// engine is current first (the caller reads a term of its own foreign call): reading the
+/// arguments of `owl_has/3` is on the path of every call.
+fn kind(t: &Term) -> TermType {
+    use swipl::fli::*;
+    // SAFETY: `t` is a term reference of the foreign call being run (every caller of `read`).
+    match unsafe { PL_term_type(t.term_ptr()) } as u32 {
+        PL_VARIABLE => TermType::Variable,
+        PL_ATOM => TermType::Atom,
+        PL_INTEGER => TermType::Integer,
+        PL_RATIONAL => TermType::Rational,
+        PL_FLOAT => TermType::Float,
+        PL_STRING => TermType::String,
+        PL_TERM => TermType::CompoundTerm,
+        PL_NIL => TermType::Nil,
+        PL_BLOB => TermType::Blob,
+        PL_LIST_PAIR => TermType::ListPair,
+        PL_DICT => TermType::Dict,
+        _ => TermType::Unknown,
+    }
 }
 
 /// The text of an atom. An ASCII atom's text is read in place (`PL_atom_nchars`); others are
@@ -297,7 +319,7 @@ pub fn rdf11(t: &Rdf) -> Pl {
 }
 
 /// The Prolog value of a typed literal in the rdf11 form `Value^^Type`.
-enum Value<'a> {
+pub(super) enum Value<'a> {
     Int(i64),
     Float(f64),
     Atom(&'a str),
@@ -305,7 +327,7 @@ enum Value<'a> {
 }
 
 /// Numbers and booleans as Prolog numbers / atoms, everything else as a string.
-fn value_of(l: &oxigraph::model::Literal) -> Value<'_> {
+pub(super) fn value_of(l: &oxigraph::model::Literal) -> Value<'_> {
     let v = l.value();
     match l.datatype() {
         xsd::INTEGER | xsd::INT | xsd::LONG | xsd::NON_NEGATIVE_INTEGER => {
@@ -318,34 +340,11 @@ fn value_of(l: &oxigraph::model::Literal) -> Value<'_> {
 }
 
 /// Unifies `t` with [`rdf11`]`(r)`, building the term directly (no [`Pl`] in between: this is
-/// the per-answer path of `owl_has/3`).
+/// the per-answer path of `owl_has/3`, see [`super::atoms`]).
 pub fn unify_rdf11<C: QueryableContextType>(ctx: &Context<'_, C>, t: &Term, r: &Rdf) -> PrologResult<()> {
     match r {
-        Rdf::NamedNode(n) => t.unify(atomable(n.as_str())),
-        Rdf::Literal(l) => {
-            let [v, ty] = ctx.new_term_refs();
-            match l.language() {
-                Some(lang) => {
-                    v.unify(l.value())?;
-                    ty.unify(atomable(lang))?;
-                }
-                None => {
-                    match value_of(l) {
-                        Value::Int(i) => v.unify(i)?,
-                        Value::Float(f) => v.unify(f)?,
-                        Value::Atom(a) => v.unify(atomable(a))?,
-                        Value::Str(s) => v.unify(s)?,
-                    }
-                    ty.unify(atomable(l.datatype().as_str()))?;
-                }
-            }
-            let f = if l.language().is_some() { "@" } else { "^^" };
-            let c = ctx.new_term_ref();
-            c.unify(Functor::new(atomable(f), 2))?;
-            c.unify_arg(1, &v)?;
-            c.unify_arg(2, &ty)?;
-            t.unify(&c)
-        }
+        Rdf::NamedNode(n) => super::atoms::unify_iri(t, n.as_str()),
+        Rdf::Literal(l) => super::atoms::unify_literal(t, l),
         other => t.unify(&put(ctx, &rdf11(other))?),
     }
 }
