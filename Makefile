@@ -5,7 +5,8 @@
 #                tests and the plunit suites, one summary
 #   make build   release build of everything (CLI + SWI-Prolog foreign library, with RocksDB)
 #   make bench   criterion benchmarks (speed); see README
-#   make bench-kb the knowledge base against SWI-Prolog's rdf_db (bench/kb/bench.pl), 50k/500k/5M
+#   make bench-kb the knowledge base against SWI-Prolog's rdf_db (bench/kb/bench.pl), 50k/500k/5M,
+#                 then oxigraph's in-memory store alone on the same triples (the floor under it)
 #
 # The cargo target directory is kept outside the clone so that the long RocksDB build is done
 # once per machine; override with HOWMODELS_TARGET_DIR or CARGO_TARGET_DIR. `make build` links
@@ -98,6 +99,7 @@ bench: setup
 KB_BENCH_SIZES ?= 50000 500000 5000000
 bench-kb: build-demo
 	@for n in $(KB_BENCH_SIZES); do HOWMODELS_FOREIGN=$(abspath $(LIB)) swipl bench/kb/bench.pl $$n || exit 1; done
+	$(CARGO) run --release -p howmodels-kb --example oxigraph_floor -- $(KB_BENCH_SIZES)
 
 # The installed library without debug info (the build keeps line tables for backtraces).
 install:
