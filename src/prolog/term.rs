@@ -334,13 +334,16 @@ pub(super) fn value_of(l: &oxigraph::model::Literal) -> Value<'_> {
             v.trim().parse::<i64>().map(Value::Int).unwrap_or(Value::Str(v))
         }
         xsd::DOUBLE | xsd::FLOAT | xsd::DECIMAL => v.trim().parse::<f64>().map(Value::Float).unwrap_or(Value::Str(v)),
-        xsd::BOOLEAN if v == "true" || v == "false" => Value::Atom(v),
+        // "1" and "0" are lexical forms of xsd:boolean too (Virtuoso answers them for true and
+        // false); rdf11 gives the canonical atom, as library(semweb/rdf11) reads them.
+        xsd::BOOLEAN if v == "true" || v == "1" => Value::Atom("true"),
+        xsd::BOOLEAN if v == "false" || v == "0" => Value::Atom("false"),
         _ => Value::Str(v),
     }
 }
 
 /// Unifies `t` with [`rdf11`]`(r)`, building the term directly (no [`Pl`] in between: this is
-/// the per-answer path of `owl_has/3`, see [`super::atoms`]).
+/// the per-answer path of `owl_has/3`, see `src/prolog/atoms.rs`).
 pub fn unify_rdf11<C: QueryableContextType>(ctx: &Context<'_, C>, t: &Term, r: &Rdf) -> PrologResult<()> {
     match r {
         Rdf::NamedNode(n) => super::atoms::unify_iri(t, n.as_str()),
