@@ -84,6 +84,48 @@ fn triple(s: &Pl, p: &Pl, o: &Pl) -> R<Triple> {
     Ok(Triple::new(subject(s)?, iri(p)?, object(o)?))
 }
 
+/// The triples of `owl_assert_all/1`'s list, each element read and converted as the walk
+/// reaches it, so that a batch of 100,000 holds its triples and not also the whole list as
+/// [`Pl`] (which cost more in fresh pages than the conversion itself). `None` when the term is
+/// not a proper list; the first bad element's error otherwise.
+fn list_triples<C: QueryableContextType>(ctx: &Context<'_, C>, list: &Term) -> PrologResult<Option<R<Vec<Triple>>>> {
+    use swipl::fli::{PL_get_list, PL_get_nil};
+    if super::term::is_cyclic_list(list) {
+        return Ok(None);
+    }
+    let head = ctx.new_term_ref();
+    let tail = ctx.new_term_ref();
+    tail.unify(list)?;
+    let mut out = Vec::new();
+    let mut first_bad = None;
+    loop {
+        // SAFETY: `head` and `tail` are term references of this foreign call; PL_get_list puts
+        // the list cell's head and tail into them (the tail into the reference it reads).
+        if unsafe { PL_get_list(tail.term_ptr(), head.term_ptr(), tail.term_ptr()) } != 0 {
+            if first_bad.is_none() {
+                let it = read(ctx, &head)?;
+                match list_triple(&it) {
+                    Ok(t) => out.push(t),
+                    Err(e) => first_bad = Some(e),
+                }
+            }
+        } else if unsafe { PL_get_nil(tail.term_ptr()) } != 0 {
+            return Ok(Some(first_bad.map_or(Ok(out), Err)));
+        } else {
+            return Ok(None);
+        }
+    }
+}
+
+/// One element of `owl_assert_all/1`'s list: `t(S, P, O)` or `rdf(S, P, O)`.
+fn list_triple(it: &Pl) -> R<Triple> {
+    match it {
+        Pl::Compound(n, a) if (n == "t" || n == "rdf") && a.len() == 3 => triple(&a[0], &a[1], &a[2]),
+        Pl::Var => Err(Fail::Unbound("an element of the list is unbound".into())),
+        _ => Err(bad("triple", it, format!("{} is not t(S, P, O)", show(it)))),
+    }
+}
+
 fn node_pl(s: &NamedOrBlankNode) -> Pl {
     match s {
         NamedOrBlankNode::NamedNode(n) => atom(n.as_str()),
@@ -303,23 +345,23 @@ predicates! {
     }
 
     semidet fn hm_assert_all(context, kb, list) {
-        let l = read(context, list)?;
+        // A proper list is converted one element at a time (see `list_triples`); anything else
+        // is read whole for the error that names it.
+        let walked = list_triples(context, list)?;
+        let l = if walked.is_none() { read(context, list)? } else { Pl::Var };
         run(context, "owl_assert_all", 1, || {
-            let Pl::List(items) = &l else {
-                return Err(match &l {
-                    Pl::Var => Fail::Unbound("the list of triples is unbound".into()),
-                    Pl::Compound(n, _) if n == super::term::PARTIAL_LIST => Fail::Unbound(format!("{} is a partial list", show(&l))),
-                    _ => bad("list", &l, format!("{} is not a list of t(S, P, O)", show(&l))),
-                });
+            let ts = match walked {
+                Some(ts) => ts?,
+                None => {
+                    return Err(match &l {
+                        Pl::Var => Fail::Unbound("the list of triples is unbound".into()),
+                        Pl::Compound(n, _) if n == super::term::PARTIAL_LIST => {
+                            Fail::Unbound(format!("{} is a partial list", show(&l)))
+                        }
+                        _ => bad("list", &l, format!("{} is not a list of t(S, P, O)", show(&l))),
+                    })
+                }
             };
-            let ts = items
-                .iter()
-                .map(|it| match it {
-                    Pl::Compound(n, a) if (n == "t" || n == "rdf") && a.len() == 3 => triple(&a[0], &a[1], &a[2]),
-                    Pl::Var => Err(Fail::Unbound("an element of the list is unbound".into())),
-                    _ => Err(bad("triple", it, format!("{} is not t(S, P, O)", show(it)))),
-                })
-                .collect::<R<Vec<Triple>>>()?;
             which(kb)?.assert_all(&ts)?;
             Ok(Some(vec![]))
         })
