@@ -167,6 +167,18 @@ test(deep_terms_are_refused) :-
     catch(classify_trajectory(reachTrajModel, [T], _), error(type_error(trajectory, _), _), true),
     kb_size(N).
 
+test(cyclic_lists_are_refused) :-
+    kb_size(N),
+    L = [t(a, type, 'Cup')|L],
+    catch(owl_assert_all(L), error(type_error(list, _), context(owl_assert_all/1, Msg)), true),
+    once(sub_string(Msg, _, _, _, "a cyclic list")),
+    M = [[1, 2, 3]|M],
+    catch(classify_trajectory(reachTrajModel, M, _), error(type_error(_, _), context(_, Msg2)), true),
+    once(sub_string(Msg2, _, _, _, "a cyclic list")),
+    catch(owl_assert(a, label, M), error(type_error(rdf_term, _), context(owl_assert/3, Msg3)), true),
+    once(sub_string(Msg3, _, _, _, "a cyclic list")),
+    kb_size(N).
+
 test(long_atoms_and_strings) :-
     length(Cs, 1000000), maplist(=(0'a), Cs),
     string_codes(Str, Cs),

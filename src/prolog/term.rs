@@ -52,8 +52,22 @@ pub const MAX_DEPTH: usize = 1000;
 /// culprit shown as `a term nested deeper than 1000 levels`.
 pub const TOO_DEEP: &str = "$too_deep";
 
-/// Reads a term (deeply). Lists are walked iteratively (any length); compounds and nested lists
-/// deeper than [`MAX_DEPTH`] become [`TOO_DEEP`].
+/// What [`read`] gives for a cyclic list (`L = [a|L]`), which has no end to walk to: callers
+/// reject it as a culprit shown as `a cyclic list`. (A cyclic compound is deeper than
+/// [`MAX_DEPTH`].)
+pub const CYCLIC: &str = "$cyclic_list";
+
+/// True when the list starting at `t` is cyclic (`PL_skip_list`, which stops on a cycle).
+pub fn is_cyclic_list(t: &Term) -> bool {
+    let mut len = 0usize;
+    // SAFETY: `t` is a term reference of the foreign call being run; a zero tail reference
+    // asks for no tail.
+    let kind = unsafe { swipl::fli::PL_skip_list(t.term_ptr(), 0, &mut len) };
+    kind as u32 == swipl::fli::PL_CYCLIC_TERM
+}
+
+/// Reads a term (deeply). Lists are walked iteratively (any length; a cyclic one becomes
+/// [`CYCLIC`]); compounds and nested lists deeper than [`MAX_DEPTH`] become [`TOO_DEEP`].
 pub fn read<C: QueryableContextType>(ctx: &Context<'_, C>, t: &Term) -> PrologResult<Pl> {
     read_at(ctx, t, 0)
 }
@@ -72,6 +86,7 @@ fn read_at<C: QueryableContextType>(ctx: &Context<'_, C>, t: &Term, depth: usize
             Err(_) => Pl::Compound("$bigint".into(), vec![]),
         },
         TermType::Float => Pl::Float(t.get::<f64>()?),
+        TermType::ListPair if is_cyclic_list(t) => Pl::Compound(CYCLIC.into(), vec![]),
         TermType::ListPair => {
             let mut items = Vec::new();
             let mut cur = t.clone();
@@ -285,6 +300,7 @@ pub fn show(p: &Pl) -> String {
         Pl::Int(i) => i.to_string(),
         Pl::Float(f) => format!("{f:?}"),
         Pl::Compound(n, _) if n == TOO_DEEP => format!("a term nested deeper than {MAX_DEPTH} levels"),
+        Pl::Compound(n, _) if n == CYCLIC => "a cyclic list".into(),
         Pl::Compound(n, a) if n == PARTIAL_LIST && !a.is_empty() => {
             let items: Vec<String> = a[..a.len() - 1].iter().map(show).collect();
             format!("[{}|{}]", items.join(","), show(&a[a.len() - 1]))
