@@ -71,6 +71,39 @@ test(a_variable_shared_by_subject_and_object) :-
     findall(X-Y, owl_has(X, _, Y), All),
     length(All, 2).
 
+test(sparql_rows_in_rdf11_forms_with_null_for_unbound) :-
+    test_kb_open([]),
+    owl_assert(s, p_int, 42),
+    owl_assert(s, p_lang, "Hallo"@de),
+    owl_assert(s, p_iri, 'http://example.org/thing#one'),
+    owl_assert(s, p_bool, "1"^^'http://www.w3.org/2001/XMLSchema#boolean'),
+    kb_short(S, s), kb_short(PInt, p_int), kb_short(PLang, p_lang), kb_short(PIri, p_iri),
+    kb_short(PBool, p_bool),
+    format(atom(Q), "SELECT ?p ?o ?none WHERE { <~w> ?p ?o OPTIONAL { ?o <http://example.org/no> ?none } } ORDER BY ?p", [S]),
+    findall(R, kb_sparql(Q, R), Rows),
+    xsd(integer, Int), xsd(boolean, Bool),
+    assertion(Rows == [ row(PBool, true^^Bool, '$null$'),
+                        row(PInt, 42^^Int, '$null$'),
+                        row(PIri, 'http://example.org/thing#one', '$null$'),
+                        row(PLang, "Hallo"@de, '$null$') ]).
+
+test(sparql_row_partly_bound_skips_what_does_not_unify) :-
+    test_kb_open([]),
+    owl_assert(a, near, b),
+    owl_assert(c, near, d),
+    kb_short(D, d),
+    findall(X, kb_sparql("SELECT ?s ?o WHERE { ?s ?p ?o }", row(X, D)), Xs),
+    kb_short(C, c),
+    assertion(Xs == [C]).
+
+test(sparql_ask_and_a_row_without_variables) :-
+    test_kb_open([]),
+    owl_assert(a, near, b),
+    kb_sparql("ASK { ?s ?p ?o }", R1),
+    assertion(R1 == row(true^^'http://www.w3.org/2001/XMLSchema#boolean')),
+    findall(R, kb_sparql("SELECT * WHERE { ?s ?p ?o } LIMIT 0", R), Rs),
+    assertion(Rs == []).
+
 :- end_tests(answers).
 
 :- begin_tests(answer_atoms, [cleanup(kb_close)]).

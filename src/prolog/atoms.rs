@@ -16,11 +16,12 @@
 use std::hash::{BuildHasher, Hasher};
 use std::sync::{Mutex, OnceLock};
 
-use oxigraph::model::Literal;
+use oxigraph::model::{Literal, Term as Rdf};
 use rustc_hash::FxBuildHasher;
 use swipl::fli::{
-    atom_t, functor_t, term_t, PL_exception, PL_new_functor_sz, PL_unify_atom, PL_unify_term, PL_ATOM, PL_FLOAT,
-    PL_FUNCTOR, PL_INT64, PL_NUTF8_CHARS, PL_NUTF8_STRING,
+    atom_t, functor_t, term_t, PL_cons_functor_v, PL_exception, PL_functor_arity_sz, PL_new_functor_sz,
+    PL_new_term_ref, PL_new_term_refs, PL_put_atom, PL_put_chars, PL_put_float, PL_put_int64, PL_unify, PL_unify_atom,
+    PL_ATOM, PL_STRING, REP_UTF8,
 };
 use swipl::prelude::*;
 
@@ -89,70 +90,124 @@ pub fn unify_iri(t: &Term, text: &str) -> PrologResult<()> {
     outcome(with_atom(text, |a| unsafe { PL_unify_atom(t, a) }))
 }
 
-/// `^^/2` and `@/2`, made once: SWI-Prolog never frees a functor.
-fn functor(cell: &OnceLock<functor_t>, name: &str) -> functor_t {
+/// An atom made once and kept (`^^`, `@`, `row`, `$null$`).
+fn fixed(cell: &OnceLock<atom_t>, name: &str) -> atom_t {
     *cell.get_or_init(|| {
         let a = Atom::new(name);
-        // SAFETY: `a` is a valid atom; the functor keeps its own reference to it.
-        unsafe { PL_new_functor_sz(a.atom_ptr(), 2) }
+        let raw = a.atom_ptr();
+        // The reference Atom::new counted is kept for the process's life.
+        std::mem::forget(a);
+        raw
     })
 }
 
-/// Unifies `t` with a literal as `library(semweb/rdf11)` writes it: `Value^^Type` (numbers and
-/// booleans as Prolog numbers / atoms, everything else as a string) or `"text"@lang`; built in
-/// one `PL_unify_term` call, the datatype IRI from the atom cache.
-pub fn unify_literal(t: &Term, l: &Literal) -> PrologResult<()> {
+/// `^^/2` and `@/2`, made once: SWI-Prolog never frees a functor.
+fn functor(cell: &OnceLock<functor_t>, name: &str) -> functor_t {
+    *cell.get_or_init(|| {
+        static NAMES: [OnceLock<atom_t>; 2] = [const { OnceLock::new() }; 2];
+        let a = fixed(&NAMES[(name == "@") as usize], name);
+        // SAFETY: `a` is a valid atom, kept for ever.
+        unsafe { PL_new_functor_sz(a, 2) }
+    })
+}
+
+/// Puts text into the fresh term reference `r` as an atom or a string (`kind`).
+fn put_text(r: term_t, kind: u32, s: &str) -> bool {
+    // SAFETY: `r` is a term reference of the foreign call being answered; PL_put_chars copies
+    // the `s.len()` bytes of UTF-8 before it returns.
+    unsafe { PL_put_chars(r, (kind | REP_UTF8) as i32, s.len(), s.as_ptr() as *const _) != 0 }
+}
+
+/// Puts a literal as `library(semweb/rdf11)` writes it into the fresh term reference `c`:
+/// `Value^^Type` (numbers and booleans as Prolog numbers / atoms, everything else as a string)
+/// or `"text"@lang`. The two arguments are put into new term references and the compound made
+/// from them (`PL_unify_term` does the same through a varargs interpreter, at about three
+/// times the cost); the datatype IRI comes from the atom cache.
+fn put_literal(c: term_t, l: &Literal) -> bool {
     static TYPED: OnceLock<functor_t> = OnceLock::new();
     static LANG: OnceLock<functor_t> = OnceLock::new();
-    let t: term_t = t.term_ptr();
-    let v = l.value();
-    // SAFETY (all calls): `t` as in `unify_iri`; PL_unify_term reads its arguments as the type
-    // codes before them say (a functor_t; PL_NUTF8_STRING / PL_NUTF8_CHARS a size_t length and
-    // a pointer to that many bytes of UTF-8; PL_INT64 an int64_t; PL_FLOAT a double; PL_ATOM an
-    // atom_t), all of which live until it returns.
-    let ok = if let Some(lang) = l.language() {
-        let f = functor(&LANG, "@");
-        unsafe {
-            PL_unify_term(
-                t,
-                PL_FUNCTOR as i32,
-                f,
-                PL_NUTF8_STRING as i32,
-                v.len(),
-                v.as_ptr(),
-                PL_NUTF8_CHARS as i32,
-                lang.len(),
-                lang.as_ptr(),
-            )
+    // SAFETY (all calls): PL_new_term_refs(2) gives two consecutive fresh references of this
+    // foreign call (`a`, `a + 1`), which the PL_put_* calls fill and PL_cons_functor_v reads
+    // as the arguments of a 2-ary functor; `c` is a term reference of the same call.
+    let a = unsafe { PL_new_term_refs(2) };
+    if a == 0 {
+        return false;
+    }
+    let (f, ok) = match l.language() {
+        Some(lang) => (functor(&LANG, "@"), put_text(a, PL_STRING, l.value()) && put_text(a + 1, PL_ATOM, lang)),
+        None => {
+            let ok = match value_of(l) {
+                Value::Int(i) => unsafe { PL_put_int64(a, i) != 0 },
+                Value::Float(x) => unsafe { PL_put_float(a, x) != 0 },
+                Value::Atom(s) => put_text(a, PL_ATOM, s),
+                Value::Str(s) => put_text(a, PL_STRING, s),
+            };
+            let ty = ok && with_atom(l.datatype().as_str(), |ty| unsafe { PL_put_atom(a + 1, ty) }) != 0;
+            (functor(&TYPED, "^^"), ty)
         }
-    } else {
-        let f = functor(&TYPED, "^^");
-        with_atom(l.datatype().as_str(), |ty| unsafe {
-            match value_of(l) {
-                Value::Int(i) => PL_unify_term(t, PL_FUNCTOR as i32, f, PL_INT64 as i32, i, PL_ATOM as i32, ty),
-                Value::Float(x) => PL_unify_term(t, PL_FUNCTOR as i32, f, PL_FLOAT as i32, x, PL_ATOM as i32, ty),
-                Value::Atom(a) => PL_unify_term(
-                    t,
-                    PL_FUNCTOR as i32,
-                    f,
-                    PL_NUTF8_CHARS as i32,
-                    a.len(),
-                    a.as_ptr(),
-                    PL_ATOM as i32,
-                    ty,
-                ),
-                Value::Str(s) => PL_unify_term(
-                    t,
-                    PL_FUNCTOR as i32,
-                    f,
-                    PL_NUTF8_STRING as i32,
-                    s.len(),
-                    s.as_ptr(),
-                    PL_ATOM as i32,
-                    ty,
-                ),
-            }
-        })
     };
-    outcome(ok)
+    ok && unsafe { PL_cons_functor_v(c, f, a) } != 0
+}
+
+/// Puts an RDF term in its rdf11 form (see [`super::term::rdf11`]) into the fresh term
+/// reference `c`: IRIs from the atom cache, blank nodes as `_:id` atoms (not cached: most are
+/// seen once), literals by [`put_literal`].
+fn put_rdf(c: term_t, r: &Rdf) -> bool {
+    match r {
+        Rdf::NamedNode(n) => with_atom(n.as_str(), |a| unsafe { PL_put_atom(c, a) }) != 0,
+        Rdf::BlankNode(b) => put_text(c, PL_ATOM, &format!("_:{}", b.as_str())),
+        Rdf::Literal(l) => put_literal(c, l),
+        #[allow(unreachable_patterns)]
+        other => put_text(c, PL_STRING, &other.to_string()),
+    }
+}
+
+/// A fresh term reference of the foreign call being answered.
+fn fresh() -> term_t {
+    // SAFETY: called only inside a foreign call (every caller is an answer's unification).
+    unsafe { PL_new_term_ref() }
+}
+
+/// Unifies `t` with a literal in its rdf11 form (see [`put_literal`]).
+pub fn unify_literal(t: &Term, l: &Literal) -> PrologResult<()> {
+    let c = fresh();
+    // SAFETY: `t` and `c` are term references of the foreign call being answered.
+    outcome((c != 0 && put_literal(c, l) && unsafe { PL_unify(t.term_ptr(), c) } != 0) as i32)
+}
+
+/// The functor `row/N` of `kb_sparql/2`'s rows, for a query of N variables.
+pub fn row_functor(n: usize) -> functor_t {
+    static ROW: OnceLock<atom_t> = OnceLock::new();
+    // SAFETY: the atom is valid and kept for ever; SWI-Prolog keeps a functor for ever.
+    unsafe { PL_new_functor_sz(fixed(&ROW, "row"), n) }
+}
+
+/// Unifies `row` with `row(V1, ..., Vn)` of a SPARQL solution, each value in its rdf11 form and
+/// `'$null$'` for an unbound variable (as `library(semweb/rdf11)`'s SPARQL client writes
+/// them); `f` is [`row_functor`]`(values.len())`.
+pub fn unify_row(row: &Term, f: functor_t, values: &[Option<Rdf>]) -> PrologResult<()> {
+    static NULL: OnceLock<atom_t> = OnceLock::new();
+    let n = values.len();
+    // SAFETY: `f` is a valid functor. A row of another length than the query's variables (a
+    // server's answer) gets its own functor: PL_cons_functor_v reads as many references as
+    // the functor's arity.
+    let f = if unsafe { PL_functor_arity_sz(f) } == n { f } else { row_functor(n) };
+    // SAFETY (all calls): `row` is a term reference of the foreign call being answered;
+    // PL_new_term_refs(n) gives n consecutive fresh ones (none for n = 0: a row of no
+    // variables is the atom `row`, which PL_cons_functor_v makes of a 0-ary functor).
+    let a = if n == 0 { 0 } else { unsafe { PL_new_term_refs(n as i32) } };
+    if n > 0 && a == 0 {
+        return outcome(0);
+    }
+    for (i, v) in values.iter().enumerate() {
+        let ok = match v {
+            Some(r) => put_rdf(a + i, r),
+            None => unsafe { PL_put_atom(a + i, fixed(&NULL, "$null$")) != 0 },
+        };
+        if !ok {
+            return outcome(0);
+        }
+    }
+    let c = fresh();
+    outcome((c != 0 && unsafe { PL_cons_functor_v(c, f, a) != 0 && PL_unify(row.term_ptr(), c) != 0 }) as i32)
 }

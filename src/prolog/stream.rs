@@ -14,7 +14,7 @@ use swipl::prelude::*;
 use super::atoms;
 use super::handle::which;
 use super::preds::{iri, object, subject, text, R};
-use super::term::{atom, compound, contains_var, is_dash_var, put, rdf11, read, unify_rdf11, Pl};
+use super::term::{contains_var, is_dash_var, read, unify_rdf11, Pl};
 use super::{raise, Fail};
 use howmodels_kb::{Kb, Solutions, Triples};
 
@@ -35,6 +35,8 @@ pub struct Sparql {
     next: Option<howmodels_kb::Result<Vec<Option<Rdf>>>>,
     /// The row argument is a fresh variable: unifying it cannot fail.
     fresh: bool,
+    /// `row/N`, N the query's variables.
+    functor: swipl::fli::functor_t,
 }
 
 /// True when an `owl_has/3` argument is a name used in the pattern; false when it takes the
@@ -43,20 +45,13 @@ fn bound(p: &Pl) -> bool {
     is_dash_var(p) || !contains_var(p)
 }
 
-/// True when no two of `terms` are the same variable (`owl_has(X, X, _)` has two).
-fn distinct(terms: [&Term; 3]) -> bool {
-    // SAFETY: the terms are the arguments of the foreign call being run; PL_compare only reads.
-    let same = |a: &Term, b: &Term| unsafe { swipl::fli::PL_compare(a.term_ptr(), b.term_ptr()) } == 0;
-    !(same(terms[0], terms[1]) || same(terms[0], terms[2]) || same(terms[1], terms[2]))
-}
-
-/// `distinct`: no two of the arguments are the same variable (see [`distinct`]).
-fn has_setup(kb: &Kb, s: &Pl, p: &Pl, o: &Pl, distinct: bool) -> R<Option<Has>> {
+fn has_setup(kb: &Kb, s: &Pl, p: &Pl, o: &Pl) -> R<Option<Has>> {
     let unify = [!bound(s), !bound(p), !bound(o)];
-    // The answer's unifications cannot fail when every argument that takes it is a variable of
-    // its own: then no frame is needed to undo them.
-    let fresh = [s, p, o].iter().zip(unify).all(|(x, u)| !u || *x == &Pl::Var);
-    let undo = !(fresh && distinct);
+    // One fresh variable taking the answer cannot fail to unify: no frame is needed to undo it.
+    // (With more, telling whether two are the same variable, `owl_has(X, X, _)`, costs more
+    // PL_compare calls than the frame.)
+    let fresh = [s, p, o].iter().zip(unify).filter(|(x, u)| *u && **x == &Pl::Var).count();
+    let undo = unify.iter().filter(|u| **u).count() > fresh.min(1);
     let s = if unify[0] { None } else { Some(subject(s)?) };
     let p = if unify[1] { None } else { Some(iri(p)?) };
     let o = if unify[2] { None } else { Some(object(o)?) };
@@ -119,10 +114,14 @@ fn unify_triple<C: QueryableContextType>(
     Ok(())
 }
 
-/// Unifies `kb_sparql/2`'s row with `row(V1, ...)`.
-fn unify_row<C: QueryableContextType>(ctx: &Context<'_, C>, row: &Term, values: &[Option<Rdf>]) -> PrologResult<()> {
-    let args = values.iter().map(|v| v.as_ref().map(rdf11).unwrap_or_else(|| atom("$null$"))).collect();
-    row.unify(&put(ctx, &compound("row", args))?)
+/// Unifies `kb_sparql/2`'s row with `row(V1, ...)` (see [`atoms::unify_row`]).
+fn unify_row<C: QueryableContextType>(
+    _ctx: &Context<'_, C>,
+    row: &Term,
+    f: swipl::fli::functor_t,
+    values: &[Option<Rdf>],
+) -> PrologResult<()> {
+    atoms::unify_row(row, f, values)
 }
 
 /// Takes the answer read ahead and reads the next one; `None` when there is none.
@@ -139,8 +138,7 @@ predicates! {
     nondet fn hm_has<Has>(context, kb, s, p, o) {
         setup => {
             let (sp, pp, op) = (read(context, s)?, read(context, p)?, read(context, o)?);
-            let d = distinct([s, p, o]);
-            match which(kb).and_then(|kb| has_setup(&kb, &sp, &pp, &op, d)) {
+            match which(kb).and_then(|kb| has_setup(&kb, &sp, &pp, &op)) {
                 Ok(Some(st)) => Ok(Some(st)),
                 Ok(None) => Err(PrologError::Failure),
                 Err(e) => raise(context, "owl_has", 3, e).map(|()| None),
@@ -169,7 +167,8 @@ predicates! {
                     return Err(Fail::Unbound("the query is unbound".into()));
                 }
                 let mut rows = which(kb)?.sparql(&text(&q, "text")?)?;
-                Ok(rows.next().map(|first| Sparql { next: Some(first), rows, fresh: r0 == Pl::Var }))
+                let functor = atoms::row_functor(rows.variables().len());
+                Ok(rows.next().map(|first| Sparql { next: Some(first), rows, fresh: r0 == Pl::Var, functor }))
             })();
             match r {
                 Ok(Some(st)) => Ok(Some(st)),
@@ -184,7 +183,7 @@ predicates! {
                     Some(Ok(v)) => v,
                     Some(Err(e)) => return raise(context, "kb_sparql", 2, e.into()).map(|()| false),
                 };
-                let ok = attempt!(context, !st.fresh, unify_row(row, &values))?;
+                let ok = attempt!(context, !st.fresh, unify_row(row, st.functor, &values))?;
                 if ok {
                     return Ok(st.next.is_some());
                 }
