@@ -109,7 +109,7 @@ test(sparql_ask_and_a_row_without_variables) :-
 :- begin_tests(answer_atoms, [cleanup(kb_close)]).
 
 %   40,000 distinct subjects and objects: more IRIs than the atom cache's 16,384 slots, so
-%   most answers evict another IRI's atom.
+%   most answers evict another IRI's atom; then four threads at once.
 test(more_iris_than_the_atom_cache_holds) :-
     kb_open([]),
     numlist(1, 20000, Is),
@@ -126,6 +126,13 @@ test(more_iris_than_the_atom_cache_holds) :-
     findall(S-O, owl_has(S, Near, O), L2),
     msort(L2, Sorted2),
     assertion(Sorted2 == Expected),
-    forall(member(S-_, Sorted2), assertion(sub_atom(S, 0, _, _, 'http://'))).
+    forall(member(S-_, Sorted2), assertion(sub_atom(S, 0, _, _, 'http://'))),
+    % four threads at once, each evicting the others' IRIs from the shared cache
+    length(Threads, 4),
+    maplist([Id]>>thread_create(( findall(S-O, owl_has(S, Near, O), L),
+                                  msort(L, Sorted),
+                                  Sorted == Expected ), Id, []),
+            Threads),
+    maplist([Id]>>(thread_join(Id, Status), assertion(Status == true)), Threads).
 
 :- end_tests(answer_atoms).
