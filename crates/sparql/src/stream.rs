@@ -30,8 +30,7 @@ pub enum Answer {
 pub struct Solutions {
     endpoint: String,
     variables: Arc<[Variable]>,
-    parser: ReaderSolutionsParser<Body>,
-    failed: bool,
+    parser: UntilError<ReaderSolutionsParser<Body>>,
 }
 
 impl Solutions {
@@ -45,36 +44,48 @@ impl Iterator for Solutions {
     type Item = Result<QuerySolution, Error>;
 
     fn next(&mut self) -> Option<Self::Item> {
-        if self.failed {
-            return None;
-        }
-        let item = self.parser.next()?;
-        if item.is_err() {
-            self.failed = true;
-        }
-        Some(item.map_err(|e| results_error(&self.endpoint, e)))
+        let endpoint = &self.endpoint;
+        self.parser.next_with(|item| item.map_err(|e| results_error(endpoint, e)))
     }
 }
 
 /// Triples parsed one at a time from an RDF answer as it arrives.
 pub struct Triples {
     endpoint: String,
-    parser: ReaderQuadParser<Body>,
-    failed: bool,
+    parser: UntilError<ReaderQuadParser<Body>>,
 }
 
 impl Iterator for Triples {
     type Item = Result<Triple, Error>;
 
     fn next(&mut self) -> Option<Self::Item> {
+        let endpoint = &self.endpoint;
+        self.parser.next_with(|item| item.map(Triple::from).map_err(|e| rdf_error(endpoint, e)))
+    }
+}
+
+/// A parser's items up to and including its first error: after a syntax error in the middle of
+/// an answer the rest of the stream cannot be read soundly.
+struct UntilError<I> {
+    inner: I,
+    failed: bool,
+}
+
+impl<I> UntilError<I> {
+    fn new(inner: I) -> UntilError<I> {
+        UntilError { inner, failed: false }
+    }
+}
+
+impl<T, E, I: Iterator<Item = Result<T, E>>> UntilError<I> {
+    /// The next item, converted by `f`; `None` after the first error.
+    fn next_with<U>(&mut self, f: impl FnOnce(Result<T, E>) -> Result<U, Error>) -> Option<Result<U, Error>> {
         if self.failed {
             return None;
         }
-        let item = self.parser.next()?;
-        if item.is_err() {
-            self.failed = true;
-        }
-        Some(item.map(Triple::from).map_err(|e| rdf_error(&self.endpoint, e)))
+        let item = self.inner.next()?;
+        self.failed = item.is_err();
+        Some(f(item))
     }
 }
 
@@ -100,8 +111,7 @@ pub(crate) fn results(endpoint: &str, content_type: &str, body: Body) -> Result<
         Ok(ReaderQueryResultsParserOutput::Solutions(parser)) => Ok(Answer::Solutions(Solutions {
             endpoint: endpoint.to_owned(),
             variables: parser.variables().into(),
-            parser,
-            failed: false,
+            parser: UntilError::new(parser),
         })),
         Err(e) => Err(results_error(endpoint, e)),
     }
@@ -115,7 +125,7 @@ pub(crate) fn triples(endpoint: &str, content_type: &str, body: Body) -> Result<
         cause: format!("the media type {content_type:?} is not an RDF syntax"),
     })?;
     let parser = RdfParser::from_format(format).for_reader(body);
-    Ok(Triples { endpoint: endpoint.to_owned(), parser, failed: false })
+    Ok(Triples { endpoint: endpoint.to_owned(), parser: UntilError::new(parser) })
 }
 
 /// Virtuoso names the blank nodes of its results `nodeID://b10003`, which is no blank node
