@@ -16,7 +16,7 @@
 use std::hash::{BuildHasher, Hasher};
 use std::sync::{Mutex, OnceLock};
 
-use oxigraph::model::{Literal, Term as Rdf};
+use oxigraph::model::{Literal, NamedNode, NamedOrBlankNode, Term as Rdf};
 use rustc_hash::FxBuildHasher;
 use swipl::fli::{
     atom_t, functor_t, term_t, PL_cons_functor_v, PL_exception, PL_functor_arity_sz, PL_new_functor_sz,
@@ -82,8 +82,7 @@ fn outcome(ok: i32) -> PrologResult<()> {
 }
 
 /// Unifies `t` with the atom whose text is `text` (an IRI).
-pub fn unify_iri(t: &Term, text: &str) -> PrologResult<()> {
-    let t: term_t = t.term_ptr();
+fn unify_iri(t: term_t, text: &str) -> PrologResult<()> {
     // SAFETY: `t` is a term reference of the foreign call being answered (the only callers are
     // its unifications); the atom is registered while `with_atom` runs, and once unified the
     // term references it.
@@ -104,10 +103,12 @@ fn fixed(cell: &OnceLock<atom_t>, name: &str) -> atom_t {
 /// `^^/2` and `@/2`, made once: SWI-Prolog never frees a functor.
 fn functor(cell: &OnceLock<functor_t>, name: &str) -> functor_t {
     *cell.get_or_init(|| {
-        static NAMES: [OnceLock<atom_t>; 2] = [const { OnceLock::new() }; 2];
-        let a = fixed(&NAMES[(name == "@") as usize], name);
-        // SAFETY: `a` is a valid atom, kept for ever.
-        unsafe { PL_new_functor_sz(a, 2) }
+        let name = Atom::new(name);
+        // SAFETY: `name` is a valid atom; its reference is kept for the process's life, with
+        // the functor.
+        let f = unsafe { PL_new_functor_sz(name.atom_ptr(), 2) };
+        std::mem::forget(name);
+        f
     })
 }
 
@@ -168,11 +169,36 @@ fn fresh() -> term_t {
     unsafe { PL_new_term_ref() }
 }
 
-/// Unifies `t` with a literal in its rdf11 form (see [`put_literal`]).
-pub fn unify_literal(t: &Term, l: &Literal) -> PrologResult<()> {
+/// Unifies `t` with an RDF term in its rdf11 form (see [`super::term::rdf11`]): an IRI with
+/// its cached atom, anything else put by [`put_rdf`] and unified.
+pub fn unify_term(t: &Term, r: &Rdf) -> PrologResult<()> {
+    if let Rdf::NamedNode(n) = r {
+        return unify_iri(t.term_ptr(), n.as_str());
+    }
     let c = fresh();
     // SAFETY: `t` and `c` are term references of the foreign call being answered.
-    outcome((c != 0 && put_literal(c, l) && unsafe { PL_unify(t.term_ptr(), c) } != 0) as i32)
+    outcome((c != 0 && put_rdf(c, r) && unsafe { PL_unify(t.term_ptr(), c) } != 0) as i32)
+}
+
+/// Unifies `t` with a triple's subject: an IRI's atom, or a blank node as the `_:id` atom.
+pub fn unify_node(t: &Term, n: &NamedOrBlankNode) -> PrologResult<()> {
+    match n {
+        NamedOrBlankNode::NamedNode(n) => unify_iri(t.term_ptr(), n.as_str()),
+        NamedOrBlankNode::BlankNode(b) => {
+            let c = fresh();
+            // SAFETY: as in `unify_term`.
+            outcome(
+                (c != 0
+                    && put_text(c, PL_ATOM, &format!("_:{}", b.as_str()))
+                    && unsafe { PL_unify(t.term_ptr(), c) } != 0) as i32,
+            )
+        }
+    }
+}
+
+/// Unifies `t` with a predicate's IRI.
+pub fn unify_predicate(t: &Term, p: &NamedNode) -> PrologResult<()> {
+    unify_iri(t.term_ptr(), p.as_str())
 }
 
 /// The functor `row/N` of `kb_sparql/2`'s rows, for a query of N variables.

@@ -89,32 +89,24 @@ fn triple(s: &Pl, p: &Pl, o: &Pl) -> R<Triple> {
 /// [`Pl`] (which cost more in fresh pages than the conversion itself). `None` when the term is
 /// not a proper list; the first bad element's error otherwise.
 fn list_triples<C: QueryableContextType>(ctx: &Context<'_, C>, list: &Term) -> PrologResult<Option<R<Vec<Triple>>>> {
-    use swipl::fli::{PL_get_list, PL_get_nil};
-    if super::term::is_cyclic_list(list) {
+    use swipl::fli::{PL_get_list, PL_LIST};
+    if super::term::list_kind(list) != PL_LIST {
         return Ok(None);
     }
     let head = ctx.new_term_ref();
     let tail = ctx.new_term_ref();
     tail.unify(list)?;
     let mut out = Vec::new();
-    let mut first_bad = None;
-    loop {
-        // SAFETY: `head` and `tail` are term references of this foreign call; PL_get_list puts
-        // the list cell's head and tail into them (the tail into the reference it reads).
-        if unsafe { PL_get_list(tail.term_ptr(), head.term_ptr(), tail.term_ptr()) } != 0 {
-            if first_bad.is_none() {
-                let it = read(ctx, &head)?;
-                match list_triple(&it) {
-                    Ok(t) => out.push(t),
-                    Err(e) => first_bad = Some(e),
-                }
-            }
-        } else if unsafe { PL_get_nil(tail.term_ptr()) } != 0 {
-            return Ok(Some(first_bad.map_or(Ok(out), Err)));
-        } else {
-            return Ok(None);
+    // SAFETY: `head` and `tail` are term references of this foreign call; PL_get_list puts
+    // the list cell's head and tail into them (the tail into the reference it reads), and
+    // fails at the end of the list, which is `[]` (PL_skip_list said so).
+    while unsafe { PL_get_list(tail.term_ptr(), head.term_ptr(), tail.term_ptr()) } != 0 {
+        match list_triple(&read(ctx, &head)?) {
+            Ok(t) => out.push(t),
+            Err(e) => return Ok(Some(Err(e))),
         }
     }
+    Ok(Some(Ok(out)))
 }
 
 /// One element of `owl_assert_all/1`'s list: `t(S, P, O)` or `rdf(S, P, O)`.

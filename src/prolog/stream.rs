@@ -8,13 +8,13 @@
 //! drops the state on `PL_PRUNED`); no lock is held between answers, so a writer never waits
 //! for a query that is being backtracked into.
 
-use oxigraph::model::{NamedOrBlankNode, Term as Rdf, Triple};
+use oxigraph::model::{Term as Rdf, Triple};
 use swipl::prelude::*;
 
 use super::atoms;
 use super::handle::which;
 use super::preds::{iri, object, subject, text, R};
-use super::term::{contains_var, is_dash_var, read, unify_rdf11, Pl};
+use super::term::{contains_var, is_dash_var, read, Pl};
 use super::{raise, Fail};
 use howmodels_kb::{Kb, Solutions, Triples};
 
@@ -78,50 +78,32 @@ fn settle(frame: Context<'_, Frame>, r: PrologResult<()>) -> PrologResult<bool> 
     }
 }
 
-/// `$unify(ctx)` in a frame when `undo` (see [`settle`]); without, the caller knows that the
+/// `$unify` in a frame when `undo` (see [`settle`]); without, the caller knows that the
 /// unifications cannot fail (one fresh variable takes the answer), and no frame is needed.
 macro_rules! attempt {
-    ($ctx:expr, $undo:expr, $unify:ident($($arg:expr),*)) => {
+    ($ctx:expr, $undo:expr, $unify:expr) => {
         if $undo {
             let frame = $ctx.open_frame();
-            let r = $unify(&frame, $($arg),*);
+            let r = $unify;
             settle(frame, r)
         } else {
-            $unify($ctx, $($arg),*).map(|()| true)
+            $unify.map(|()| true)
         }
     };
 }
 
 /// Unifies the arguments of `owl_has/3` that take the answer with triple `t`.
-fn unify_triple<C: QueryableContextType>(
-    ctx: &Context<'_, C>,
-    args: [&Term; 3],
-    unify: [bool; 3],
-    t: &Triple,
-) -> PrologResult<()> {
+fn unify_triple(args: [&Term; 3], unify: [bool; 3], t: &Triple) -> PrologResult<()> {
     if unify[0] {
-        match &t.subject {
-            NamedOrBlankNode::NamedNode(n) => atoms::unify_iri(args[0], n.as_str())?,
-            NamedOrBlankNode::BlankNode(b) => args[0].unify(atomable(format!("_:{}", b.as_str()).as_str()))?,
-        }
+        atoms::unify_node(args[0], &t.subject)?;
     }
     if unify[1] {
-        atoms::unify_iri(args[1], t.predicate.as_str())?;
+        atoms::unify_predicate(args[1], &t.predicate)?;
     }
     if unify[2] {
-        unify_rdf11(ctx, args[2], &t.object)?;
+        atoms::unify_term(args[2], &t.object)?;
     }
     Ok(())
-}
-
-/// Unifies `kb_sparql/2`'s row with `row(V1, ...)` (see [`atoms::unify_row`]).
-fn unify_row<C: QueryableContextType>(
-    _ctx: &Context<'_, C>,
-    row: &Term,
-    f: swipl::fli::functor_t,
-    values: &[Option<Rdf>],
-) -> PrologResult<()> {
-    atoms::unify_row(row, f, values)
 }
 
 /// Takes the answer read ahead and reads the next one; `None` when there is none.
@@ -183,7 +165,7 @@ predicates! {
                     Some(Ok(v)) => v,
                     Some(Err(e)) => return raise(context, "kb_sparql", 2, e.into()).map(|()| false),
                 };
-                let ok = attempt!(context, !st.fresh, unify_row(row, st.functor, &values))?;
+                let ok = attempt!(context, !st.fresh, atoms::unify_row(row, st.functor, &values))?;
                 if ok {
                     return Ok(st.next.is_some());
                 }

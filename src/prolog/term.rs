@@ -57,13 +57,13 @@ pub const TOO_DEEP: &str = "$too_deep";
 /// [`MAX_DEPTH`].)
 pub const CYCLIC: &str = "$cyclic_list";
 
-/// True when the list starting at `t` is cyclic (`PL_skip_list`, which stops on a cycle).
-pub fn is_cyclic_list(t: &Term) -> bool {
+/// What the list starting at `t` is, by `PL_skip_list` (which stops on a cycle):
+/// `PL_LIST`, `PL_PARTIAL_LIST`, `PL_CYCLIC_TERM` or `PL_NOT_A_LIST`.
+pub fn list_kind(t: &Term) -> u32 {
     let mut len = 0usize;
     // SAFETY: `t` is a term reference of the foreign call being run; a zero tail reference
     // asks for no tail.
-    let kind = unsafe { swipl::fli::PL_skip_list(t.term_ptr(), 0, &mut len) };
-    kind as u32 == swipl::fli::PL_CYCLIC_TERM
+    unsafe { swipl::fli::PL_skip_list(t.term_ptr(), 0, &mut len) as u32 }
 }
 
 /// Reads a term (deeply). Lists are walked iteratively (any length; a cyclic one becomes
@@ -86,7 +86,7 @@ fn read_at<C: QueryableContextType>(ctx: &Context<'_, C>, t: &Term, depth: usize
             Err(_) => Pl::Compound("$bigint".into(), vec![]),
         },
         TermType::Float => Pl::Float(t.get::<f64>()?),
-        TermType::ListPair if is_cyclic_list(t) => Pl::Compound(CYCLIC.into(), vec![]),
+        TermType::ListPair if list_kind(t) == swipl::fli::PL_CYCLIC_TERM => Pl::Compound(CYCLIC.into(), vec![]),
         TermType::ListPair => {
             let mut items = Vec::new();
             let mut cur = t.clone();
@@ -355,16 +355,6 @@ pub(super) fn value_of(l: &oxigraph::model::Literal) -> Value<'_> {
         xsd::BOOLEAN if v == "true" || v == "1" => Value::Atom("true"),
         xsd::BOOLEAN if v == "false" || v == "0" => Value::Atom("false"),
         _ => Value::Str(v),
-    }
-}
-
-/// Unifies `t` with [`rdf11`]`(r)`, building the term directly (no [`Pl`] in between: this is
-/// the per-answer path of `owl_has/3`, see `src/prolog/atoms.rs`).
-pub fn unify_rdf11<C: QueryableContextType>(ctx: &Context<'_, C>, t: &Term, r: &Rdf) -> PrologResult<()> {
-    match r {
-        Rdf::NamedNode(n) => super::atoms::unify_iri(t, n.as_str()),
-        Rdf::Literal(l) => super::atoms::unify_literal(t, l),
-        other => t.unify(&put(ctx, &rdf11(other))?),
     }
 }
 
