@@ -166,8 +166,8 @@ pub fn learned_graph(model: &NamedNode) -> NamedNode {
 }
 
 /// Whether the model trigger has anything to look at ([`Kb::trigger_idle`]): `epoch` counts
-/// the writes that added triples it may read (every write but removals and an `insert_raw` of a
-/// triple [`is_trigger_target`] says it ignores), noted after each such write; `idle_at` is
+/// the writes that added triples it may read (every write but removals and inserts in which no
+/// triple passes [`is_trigger_target`]), noted after each such write; `idle_at` is
 /// the epoch at which the store was last found to hold no model, prediction or `forAction`.
 #[derive(Debug)]
 pub(crate) struct TriggerCache {
@@ -491,7 +491,7 @@ impl Kb {
                 }
             }
             tx.commit().map_err(|e| store_err("commit", e))?;
-            Ok(((), Changes { added, removed, inert: false }))
+            Ok(((), Changes { added, removed, ..Changes::default() }))
         })
     }
 
@@ -699,6 +699,12 @@ mod tests {
             kb.assert_triple(&t(&format!("x{i}"), rdf::TYPE, nn("Thing"))).unwrap();
         }
         assert!(kb.trigger_idle().unwrap(), "data only");
+        // Data only, one at a time or in a batch, does not move the epoch: no lookups after it.
+        let epoch = kb.trigger.epoch.load(Ordering::SeqCst);
+        kb.assert_all(&[t("b1", rdf::TYPE, nn("Thing")), t("b2", am::PREDICTABLE, nn("Thing"))]).unwrap();
+        kb.assert_triple(&t("x0", rdf::TYPE, nn("Other"))).unwrap();
+        assert_eq!(kb.trigger.epoch.load(Ordering::SeqCst), epoch, "data only, single and batch");
+        assert!(kb.trigger_idle().unwrap());
         let targets = [
             t("m", rdf::TYPE, am::ACTION_MODEL.into_owned()),
             t("p", rdf::TYPE, am::PREDICTION.into_owned()),

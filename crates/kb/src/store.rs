@@ -130,7 +130,8 @@ impl Drop for Running<'_> {
 pub(crate) struct Changes {
     pub added: u64,
     pub removed: u64,
-    /// The triples added are none the model trigger reads (an `insert_raw` of such a triple).
+    /// The triples added are none the model trigger reads (see
+    /// [`super::model::is_trigger_target`]).
     pub inert: bool,
 }
 
@@ -326,7 +327,7 @@ impl Kb {
         self.write(|st| {
             let new = !st.contains(q).map_err(|e| store_err("insert", e))?;
             st.insert(q).map_err(|e| store_err("insert", e))?;
-            Ok((new, Changes { added: new as u64, removed: 0, inert: !super::model::is_trigger_target(t) }))
+            Ok((new, Changes { added: new as u64, inert: !super::model::is_trigger_target(t), ..Changes::default() }))
         })
     }
 
@@ -343,7 +344,10 @@ impl Kb {
                 tx.insert(t.as_ref().in_graph(GraphNameRef::DefaultGraph));
             }
             tx.commit().map_err(|e| store_err("commit", e))?;
-            Ok(((), Changes { added: triples.len() as u64, removed: 0, inert: false }))
+            // A batch of data only (no model, prediction or forAction) leaves the trigger idle, as
+            // a single insert of such a triple does.
+            let inert = !triples.iter().any(super::model::is_trigger_target);
+            Ok(((), Changes { added: triples.len() as u64, inert, ..Changes::default() }))
         })
     }
 
@@ -358,7 +362,7 @@ impl Kb {
         self.write(|st| {
             let had = st.contains(q).map_err(|e| store_err("remove", e))?;
             st.remove(q).map_err(|e| store_err("remove", e))?;
-            Ok((had, Changes { added: 0, removed: had as u64, inert: true }))
+            Ok((had, Changes { removed: had as u64, ..Changes::default() }))
         })
     }
 
@@ -473,7 +477,7 @@ impl Kb {
                 n += 1;
             }
             tx.commit().map_err(|e| store_err("commit", e))?;
-            Ok((n, Changes { added: n as u64, removed: 0, inert: false }))
+            Ok((n, Changes { added: n as u64, ..Changes::default() }))
         })
     }
 
