@@ -601,7 +601,8 @@ kb_save(File) :-
 %
 %   Row is a row(V1, ...) term for each solution of the SPARQL SELECT Query (values in
 %   projection order, rdf11-style; `'$null$'` when unbound). ASK gives one row(true^^...)
-%   or row(false^^...). The prefixes rdf, rdfs, owl, xsd, knowrob, actionmodel / am,
+%   or row(false^^...); a SELECT of no variables gives the atom `row` for each solution (what
+%   `Row =.. [row|Values]` makes, as library(semweb/sparql_client) builds its rows). The prefixes rdf, rdfs, owl, xsd, knowrob, actionmodel / am,
 %   howmodels / hm and inst are predeclared. Query is passed to the SPARQL parser as it is:
 %   build it from names with care (or use owl_has/3, which cannot be injected into).
 %   Solutions are computed one at a time, as owl_has/3's answers are.
