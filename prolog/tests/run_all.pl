@@ -55,6 +55,8 @@ not_on_server(names:hostile_names, virtuoso,
               "Virtuoso 7 cuts an IRI to 1879 characters (a name of 100,000 is kept shorter, silently)").
 not_on_server(errors:integers_within_64_bits_round_trip, virtuoso,
               "Virtuoso 7 answers the 19-digit xsd:integer 2^63-1 as an xsd:decimal").
+not_on_server(answers:sparql_a_row_without_variables, virtuoso,
+              "Virtuoso answers SELECT * of no variables with a column of its own (1^^xsd:integer)").
 
 %   What runs on server Kind: each server unit, whole or as Unit:Tests, its tests but those
 %   not_on_server/3 names (in one run of the unit: its setup and cleanup once).

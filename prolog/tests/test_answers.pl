@@ -96,17 +96,21 @@ test(sparql_row_partly_bound_skips_what_does_not_unify) :-
     kb_short(C, c),
     assertion(Xs == [C]).
 
-test(sparql_ask_and_a_row_without_variables) :-
+test(sparql_ask_and_no_rows) :-
     test_kb_open([]),
     owl_assert(a, near, b),
     kb_sparql("ASK { ?s ?p ?o }", R1),
     assertion(R1 == row(true^^'http://www.w3.org/2001/XMLSchema#boolean')),
+    findall(R, kb_sparql("SELECT * WHERE { ?s ?p ?o } LIMIT 0", R), None),
+    assertion(None == []).
+
+test(sparql_a_row_without_variables) :-
+    test_kb_open([]),
+    owl_assert(a, near, b),
     kb_short(A, a), kb_short(Near, near), kb_short(B, b),
     format(atom(Q), "SELECT * WHERE { <~w> <~w> <~w> }", [A, Near, B]),
     findall(R, kb_sparql(Q, R), Rs),
-    assertion(Rs == [row]),
-    findall(R, kb_sparql("SELECT * WHERE { ?s ?p ?o } LIMIT 0", R), None),
-    assertion(None == []).
+    assertion(Rs == [row]).
 
 :- end_tests(answers).
 
