@@ -75,6 +75,7 @@ lint:
 	$(CARGO) fmt --all --check
 	$(CARGO) clippy --release --workspace --all-targets --features $(FEATURES) -- -D warnings
 	RUSTDOCFLAGS="-D warnings" $(CARGO) doc --release --workspace --no-deps --features $(FEATURES)
+	python3 scripts/check_doc_paths.py
 
 test-rust:
 	$(CARGO) test --release --features $(FEATURES)

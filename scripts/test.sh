@@ -38,6 +38,11 @@ if ! RUSTDOCFLAGS="-D warnings" $cargo doc --release --workspace --no-deps --fea
     grep -E '^(error|warning)|^ *--> ' "$work/doc" | head -40
 fi
 
+# Every path and module that README.md and docs/ name exists (scripts/check_doc_paths.py).
+docs_failed=0
+python3 scripts/check_doc_paths.py > "$work/docs" 2>&1 || docs_failed=1
+cat "$work/docs"
+
 $cargo test --release --no-fail-fast --features "$features" 2>&1 | tee "$work/rust"
 rust_status=${PIPESTATUS[0]}
 prolog/run_tests.sh "$lib" 2>&1 | tee "$work/prolog"
@@ -73,6 +78,7 @@ echo "prolog (prolog/run_tests.sh): $pp passed, $pf failed"
 sed 's/^/  /' "$work/backends"
 if [ "$lint_failed" -eq 0 ]; then echo "lint (cargo fmt --check, clippy and doc -D warnings): passed"; else echo "  FAILED: lint ($lint_failed of cargo fmt --check, clippy, doc -D warnings)"; fi
 [ "$setup_failed" -eq 0 ] || echo "  FAILED: scripts/setup-test.sh"
+if [ "$docs_failed" -eq 0 ]; then echo "docs (scripts/check_doc_paths.py): passed"; else echo "  FAILED: docs: a path or module named in README.md or docs/ does not exist"; fi
 skips="$(sort -u "$HOWMODELS_SKIP_LOG")"
 if [ -n "$skips" ]; then
     echo "skipped ($(printf '%s\n' "$skips" | wc -l)):"
@@ -82,6 +88,6 @@ else
 fi
 [ "${CI:-}" = true ] && echo "CI=true: a missing prerequisite is a failure, not a skip"
 passed=$((rp + pp + sp))
-failed=$((rf + pf + sf + setup_failed + lint_failed))
+failed=$((rf + pf + sf + setup_failed + lint_failed + docs_failed))
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
