@@ -82,15 +82,26 @@ parse_env(Out, Env) :-
 %!  server_options(+Kind, -Options) is semidet.
 %!  server_options(+Kind, +Graph, -Options) is semidet.
 %
-%   kb_open/1 options for the running server of Kind, on a fresh graph or on Graph.
+%   kb_open/1 options for the running server of Kind, on a fresh graph or on Graph. Fails
+%   only where sparql_server/2 does (a server that cannot be started: a logged skip, or an
+%   error in CI); a started server whose start line lacks an endpoint raises an error naming
+%   it, so that no test passes without its server.
 server_options(Kind, Options) :-
     fresh_graph(G),
     server_options(Kind, G, Options).
 server_options(Kind, Graph, [sparql(Q), update(U), store(S), graph(Graph)]) :-
     sparql_server(Kind, Env),
-    memberchk(query=Q, Env),
-    memberchk(update=U, Env),
-    memberchk(store=S, Env).
+    env_value(Kind, Env, query, Q),
+    env_value(Kind, Env, update, U),
+    env_value(Kind, Env, store, S).
+
+env_value(Kind, Env, Key, Value) :-
+    (   memberchk(Key=Value, Env)
+    ->  true
+    ;   format(string(Msg), "the ~w server's start line (scripts/sparql-servers.sh) has no ~w endpoint: ~q",
+               [Kind, Key, Env]),
+        throw(error(existence_error(sparql_endpoint, Key), context(server_options/2, Msg)))
+    ).
 
 %!  fresh_graph(-IRI) is det.
 fresh_graph(IRI) :-

@@ -1,9 +1,18 @@
 :- module(test_errors, []).
 :- use_module(library(plunit)).
+:- use_module(prereq).
 :- use_module('../how_models').
 :- use_module(sparql_servers).
 
 /** <module> Bad terms and bad input raise exceptions; the process keeps running */
+
+%   The test of the build without RocksDB applies to that build only (a logged skip in the
+%   build with it, which test_persistence.pl covers).
+built_without_rocksdb :-
+    (   kb_feature(rocksdb)
+    ->  not_applicable("this library is built with rocksdb; the error of a build without it is not reachable")
+    ;   true
+    ).
 
 :- begin_tests(errors, [setup(test_kb_open([])), cleanup(kb_close)]).
 
@@ -48,7 +57,7 @@ test(bad_segments_file, [throws(error(howmodels_error(parse), context(_, Msg)))]
     setup_call_cleanup(open(F, write, S), format(S, "{\"id\": 3}~n", []), close(S)),
     catch(kb_load_segments(F), E, (E = error(_, context(_, Msg)), string(Msg), throw(E))).
 
-test(persistent_without_feature, [nondet, condition(\+ kb_feature(rocksdb))]) :-
+test(persistent_without_feature, [nondet, condition(built_without_rocksdb)]) :-
     tmp_file_stream(text, D, S), close(S), delete_file(D),
     owl_assert(kept, type, 'Cup'),
     kb_location(Where),

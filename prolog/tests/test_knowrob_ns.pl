@@ -1,5 +1,6 @@
 :- module(test_knowrob_ns, []).
 :- use_module(library(plunit)).
+:- use_module(prereq).
 :- use_module(library(lists)).
 :- use_module(library(semweb/rdf_db), [rdf_has/3, rdf_load/2, rdf/4, rdf_unload_graph/1]).
 :- use_module('../how_models').
@@ -97,7 +98,7 @@ test(bad_namespace_leaves_the_open_store) :-
     test_kb_open([]),
     owl_assert(kept_1, type, 'Cup'),
     catch(kb_open([knowrob_namespace('http://example.org/kb#')]), E, true),
-    assertion(E = error(domain_error(_, 'http://example.org/kb#'), _)),
+    assertion(subsumes_term(error(domain_error(_, 'http://example.org/kb#'), _), E)),
     owl_has(kept_1, type, 'Cup').
 
 :- end_tests(knowrob_namespaces).
@@ -113,10 +114,8 @@ alignment_runnable :-
     shared_file('knowrob.owl', A), shared_file('knowrob-hydro.owl', B),
     (   exists_file(A), exists_file(B)
     ->  true
-    ;   getenv('CI', true)
-    ->  true
-    ;   format(user_error, "NOTE: the alignment test is skipped: ~w or ~w missing~n", [A, B]),
-        fail
+    ;   format(string(What), "test_knowrob_ns: the KnowRob ontologies ~w and ~w", [A, B]),
+        missing_prerequisite(What)
     ).
 
 declared(G, NS, Type, L) :-

@@ -3,14 +3,16 @@
 :- use_module(library(lists)).
 :- use_module('../how_models').
 :- use_module(sparql_servers).
+:- use_module(prereq).
 
 /** <module> kb_load_mocap/1,2 on the shared real recordings
 
 The paper's owl_assert listing on the 160 UE_ADL movements (../shared/data/ue_adl from the
 repository root), with the observable `knowrob:task` in place of `objectActedOn` (these
 recordings name the task, not an object; the loader asserts file-name observables as KnowRob
-properties, and a bare `task` is not a name the knowledge base knows). Without the shared data the tests are skipped with a message, and
-fail under CI=true.
+properties, and a bare `task` is not a name the knowledge base knows), and the options of
+kb_load_mocap/2 taking effect. Without the shared data the tests are a logged skip, and fail
+in CI (prereq.pl).
 */
 
 :- prolog_load_context(directory, Dir),
@@ -20,24 +22,30 @@ fail under CI=true.
    assertz(ue_adl(D)).
 :- dynamic ue_adl/1.
 
-present :-
+%   The shared recordings; a missing directory is a logged skip, a failure in CI (prereq.pl).
+exists_directory_ue :-
     ue_adl(D),
     (   exists_directory(D)
     ->  true
-    ;   getenv('CI', true)
-    ->  format(user_error, "the shared UE_ADL recordings are not at ~w~n", [D]), fail
-    ;   format(user_error, "skipped: the shared UE_ADL recordings are not at ~w~n", [D]), fail
+    ;   format(string(What), "test_mocap: the shared UE_ADL recordings are not at ~w", [D]),
+        missing_prerequisite(What)
     ).
 
-:- (   ue_adl(D), \+ exists_directory(D), \+ getenv('CI', true)
-   ->  format(user_error, "test_mocap: skipped: the shared UE_ADL recordings are not at ~w~n", [D])
-   ;   true
-   ).
+%   Per recording of Dir loaded with Options into a fresh knowledge base: its file id, the
+%   first and last frame of its movement and the hand trajectory literal, sorted.
+load_summary(Dir, Options, Summary) :-
+    test_kb_open([]),
+    kb_load_mocap(Dir, Options),
+    findall(Episode-Start-End-Traj,
+            ( owl_has(A, type, 'Reaching'),
+              owl_has(A, startTime, TS), owl_has(TS, hm:episode, Episode^^_), owl_has(TS, hm:frame, Start^^_),
+              owl_has(A, endTime, TE), owl_has(TE, hm:frame, End^^_),
+              owl_has(A, hm:trajectory, Traj^^_) ),
+            Summary0),
+    msort(Summary0, Summary),
+    kb_close.
 
 :- begin_tests(mocap, [cleanup(kb_close)]).
-
-test(shared_data_present, [condition(\+ ((\+ exists_directory_ue), \+ getenv('CI', true)))]) :-
-    present.
 
 test(paper_listing_on_real_movements, [condition(exists_directory_ue), true(N-Status-Len == 160-learned-100)]) :-
     test_kb_open([]),
@@ -58,14 +66,29 @@ test(paper_listing_on_real_movements, [condition(exists_directory_ue), true(N-St
     length(Traj, Len),
     kb_close.
 
-test(options_change_the_load, [condition(exists_directory_ue), true(N == 40)]) :-
-    test_kb_open([]),
+%   Each option of kb_load_mocap/2 changes what is loaded, against the defaults on the same
+%   ten recordings of one person: other markers for the hand give another trajectory for every
+%   movement; a higher speed share (10% of the peak instead of 5%) starts every movement no
+%   earlier and ends it no later, and at least one strictly so.
+test(options_change_the_load, [condition(exists_directory_ue)]) :-
     ue_adl(D),
     atomic_list_concat([D, '/ADL001'], D1),
-    kb_load_mocap(D1, [markers('right_hand=RFTP,left_hand=LFTP'), speed_share(0.1)]),
-    findall(A, owl_has(A, type, 'Reaching'), As),
-    length(As, N),
-    kb_close.
+    load_summary(D1, [], Default),
+    length(Default, N),
+    assertion(N == 40),
+    load_summary(D1, [markers('right_hand=RFTP,left_hand=LFTP')], Markers),
+    length(Markers, NM),
+    assertion(NM == 40),
+    findall(T, member(_-_-_-T, Default), DT),
+    findall(T, ( member(_-_-_-T, Markers), memberchk(T, DT) ), Same),
+    assertion(Same == []),
+    load_summary(D1, [speed_share(0.1)], Speed),
+    findall(E, member(E-_-_-_, Default), Es),
+    findall(E, member(E-_-_-_, Speed), Es2),
+    assertion(Es2 == Es),
+    forall(( member(E-S0-E0-_, Default), member(E-S1-E1-_, Speed) ),
+           assertion((S1 >= S0, E1 =< E0))),
+    assertion(( member(E-S0-E0-_, Default), member(E-S1-E1-_, Speed), (S1 > S0 ; E1 < E0) )).
 
 test(bad_option, [condition(exists_directory_ue),
                   throws(error(type_error(mocap_option, speed(1)), context(kb_load_mocap/2, _)))]) :-
@@ -73,7 +96,3 @@ test(bad_option, [condition(exists_directory_ue),
     kb_load_mocap(D, [speed(1)]).
 
 :- end_tests(mocap).
-
-exists_directory_ue :-
-    ue_adl(D),
-    exists_directory(D).

@@ -1,5 +1,6 @@
 :- module(test_reliability, []).
 :- use_module(library(plunit)).
+:- use_module(prereq).
 :- use_module(library(thread)).
 :- use_module(library(readutil)).
 :- use_module(library(apply)).
@@ -164,7 +165,9 @@ test(deep_terms_are_refused) :-
     kb_size(N),
     catch(owl_assert(T, type, 'Cup'), error(type_error(rdf_term, _), context(owl_assert/3, Msg)), true),
     once(sub_string(Msg, _, _, _, "nested deeper than 1000 levels")),
-    catch(classify_trajectory(reachTrajModel, [T], _), error(type_error(trajectory, _), _), true),
+    catch(( classify_trajectory(reachTrajModel, [T], _), Raised = false ),
+          error(type_error(trajectory, _), _), Raised = true),
+    assertion(Raised == true),
     kb_size(N).
 
 test(cyclic_lists_are_refused) :-
@@ -222,9 +225,16 @@ settle :-
     garbage_collect_atoms,
     garbage_collect_clauses.
 
+%   The resident set size is read from /proc/self/status (Linux).
+proc_status :-
+    (   exists_file('/proc/self/status')
+    ->  true
+    ;   missing_prerequisite("test_reliability: /proc/self/status (Linux) to read the resident set size")
+    ).
+
 :- begin_tests(resources, [setup(kb_open([])), cleanup(kb_close)]).
 
-test(no_growth_over_100000_calls, [condition(exists_file('/proc/self/status'))]) :-
+test(no_growth_over_100000_calls, [condition(proc_status)]) :-
     owl_assert(leak_probe, type, 'Cup'),
     calls(20000),                            % warm-up: allocator pools, atom table, caches
     settle,
@@ -251,7 +261,7 @@ churn(From, To) :-
            ;   owl_assert(leak_probe, label, I), owl_retract(leak_probe, label, I)   % distinct
            )).
 
-test(assert_retract_churn_is_freed, [condition(exists_file('/proc/self/status'))]) :-
+test(assert_retract_churn_is_freed, [condition(proc_status)]) :-
     owl_assert(leak_probe, type, 'Cup'),
     churn(1, 20000),                         % warm-up
     settle, rss_kb(Before),

@@ -39,32 +39,26 @@ error_names(E, URL) :-
 
 :- begin_tests(sparql_listing, [cleanup(kb_close)]).
 
-test(the_listing_learns_on_the_server_as_in_memory, [forall(kind(K))]) :-
+test(the_listing_learns_on_the_server_as_in_memory, [forall(kind(K)), condition(server_options(K, Options))]) :-
     listing_on([], Memory),
-    (   server_options(K, Options)
-    ->  listing_on(Options, Server),
-        assertion(Server == Memory),
-        kb_location(sparql(_, _)),
-        % The training data and the learned classes are on the server.
-        aggregate_all(count, owl_has(_, type, 'Reaching'), 36),
-        aggregate_all(count, owl_has(_, subClassOf, 'TrajectoryCluster'), N),
-        assertion(N >= 3)
-    ;   true
-    ).
+    listing_on(Options, Server),
+    assertion(Server == Memory),
+    kb_location(sparql(_, _)),
+    % The training data and the learned classes are on the server.
+    aggregate_all(count, owl_has(_, type, 'Reaching'), 36),
+    aggregate_all(count, owl_has(_, subClassOf, 'TrajectoryCluster'), N),
+    assertion(N >= 3).
 
-test(a_second_process_answers_from_the_stored_model, [forall(kind(K))]) :-
-    (   server_options(K, Options)
-    ->  listing_on(Options, Selected),
-        kb_size(Before),
-        child(Options, Terms),
-        assertion(memberchk(status_at_open(learned), Terms)),
-        findall(F-C, member(selected(F, C), Terms), ChildSelected),
-        assertion(ChildSelected == Selected),
-        assertion(memberchk(status_after(learned), Terms)),
-        kb_size(After),
-        assertion(After == Before)            % the child wrote nothing (it did not relearn)
-    ;   true
-    ).
+test(a_second_process_answers_from_the_stored_model, [forall(kind(K)), condition(server_options(K, Options))]) :-
+    listing_on(Options, Selected),
+    kb_size(Before),
+    child(Options, Terms),
+    assertion(memberchk(status_at_open(learned), Terms)),
+    findall(F-C, member(selected(F, C), Terms), ChildSelected),
+    assertion(ChildSelected == Selected),
+    assertion(memberchk(status_after(learned), Terms)),
+    kb_size(After),
+    assertion(After == Before).           % the child wrote nothing (it did not relearn)
 
 :- end_tests(sparql_listing).
 
@@ -74,34 +68,31 @@ test(a_second_process_answers_from_the_stored_model, [forall(kind(K))]) :-
 %   learns at its eighth line). Asserting is idempotent, so the spec is there once; each learn
 %   is one replacement request, applied one after the other, so the model is the one of the
 %   last request, whole: as many cluster classes as one learn gives, one stored model JSON.
-test(two_processes_asserting_the_same_spec_leave_one_whole_model, [forall(kind(K))]) :-
-    (   server_options(K, Options)
-    ->  listing_on([], _),
-        learned_count(OneLearn),
-        kb_open(Options),
-        tmp_file_stream(text, File, S), close(S),
-        write_reaching_segments(File, 12),
-        kb_load_segments(File),
-        delete_file(File),
-        child_start(listing_main, Options, O1, P1),
-        child_start(listing_main, Options, O2, P2),
-        child_end(O1, P1, T1),
-        child_end(O2, P2, T2),
-        assertion(T1 == [done]),
-        assertion(T2 == [done]),
-        aggregate_all(count, owl_has(reachTrajModel, observable, _), Observables),
-        assertion(Observables == 2),
-        aggregate_all(count, owl_has(reachTrajModel, type, 'ActionModel'), Types),
-        assertion(Types == 1),
-        learned_count(Classes),
-        assertion(Classes == OneLearn),
-        aggregate_all(count,
-                      kb_sparql("SELECT ?j WHERE { <http://howmodels.org/kb/instance#reachTrajModel> <http://howmodels.org/ontology/howmodels.owl#clusterModelJson> ?j }", _),
-                      Jsons),
-        assertion(Jsons == 1),
-        action_model_status(reachTrajModel, learned)
-    ;   true
-    ).
+test(two_processes_asserting_the_same_spec_leave_one_whole_model, [forall(kind(K)), condition(server_options(K, Options))]) :-
+    listing_on([], _),
+    learned_count(OneLearn),
+    kb_open(Options),
+    tmp_file_stream(text, File, S), close(S),
+    write_reaching_segments(File, 12),
+    kb_load_segments(File),
+    delete_file(File),
+    child_start(listing_main, Options, O1, P1),
+    child_start(listing_main, Options, O2, P2),
+    child_end(O1, P1, T1),
+    child_end(O2, P2, T2),
+    assertion(T1 == [done]),
+    assertion(T2 == [done]),
+    aggregate_all(count, owl_has(reachTrajModel, observable, _), Observables),
+    assertion(Observables == 2),
+    aggregate_all(count, owl_has(reachTrajModel, type, 'ActionModel'), Types),
+    assertion(Types == 1),
+    learned_count(Classes),
+    assertion(Classes == OneLearn),
+    aggregate_all(count,
+                  kb_sparql("SELECT ?j WHERE { <http://howmodels.org/kb/instance#reachTrajModel> <http://howmodels.org/ontology/howmodels.owl#clusterModelJson> ?j }", _),
+                  Jsons),
+    assertion(Jsons == 1),
+    action_model_status(reachTrajModel, learned).
 
 :- end_tests(sparql_two_writers).
 
@@ -115,7 +106,10 @@ child_start(Main, Options, Out, Pid) :-
     atom_concat(Tests, '/sparql_child.pl', Child),
     current_prolog_flag(executable, Exe),
     format(atom(OptText), "~q", [Options]),
-    format(atom(Goal), "sparql_child:~w(~q)", [Main, OptText]),
+    (   Main = reader_main(StopFile)
+    ->  format(atom(Goal), "sparql_child:reader_main(~q, ~q)", [OptText, StopFile])
+    ;   format(atom(Goal), "sparql_child:~w(~q)", [Main, OptText])
+    ),
     process_create(Exe, ['-q', '-g', Goal, '-t', 'halt(1)', Child],
                    [stdout(pipe(Out)), process(Pid)]).
 
@@ -130,6 +124,47 @@ child_end(Out, Pid, Terms) :-
     ;   format(user_error, "sparql_child: ~w~n~s~n", [Exit, Text]),
         Terms = [child_failed(Exit)|Terms0]
     ).
+
+:- begin_tests(sparql_reader, [cleanup(kb_close)]).
+
+%   Another process reads the model while this one relearns it (a stale model, a query): every
+%   read answers one model whole, the old or the new (its JSON and its number of cluster
+%   classes), never a mix or none; the reads after the learn returned answer the new one.
+test(a_reader_during_a_learn_sees_the_old_model_or_the_new_whole, [forall(kind(K)), condition(server_options(K, Options))]) :-
+    listing_on(Options, _),
+    model_now(Old),
+    tmp_file_stream(text, File, S), close(S),
+    write_reaching_segments(File, 6, 1),
+    kb_load_segments(File),
+    delete_file(File),
+    action_model_status(reachTrajModel, stale),
+    tmp_file(stop, StopFile),
+    child_start(reader_main(StopFile), Options, Out, Pid),
+    read_term(Out, First, []),
+    assertion(First == reading),
+    action_model_learn(reachTrajModel),
+    model_now(New),
+    sleep(0.5),                          % reads after the learn returned
+    setup_call_cleanup(open(StopFile, write, SS), true, close(SS)),
+    child_end(Out, Pid, Terms),
+    delete_file(StopFile),
+    assertion(\+ memberchk(child_failed(_), Terms)),
+    findall(R, member(read(R), Terms), Reads),
+    length(Reads, NReads),
+    format(user_error, "~w: ~d reads during and after the learn~n", [K, NReads]),
+    assertion(NReads >= 2),
+    assertion(Old \== New),
+    forall(member(R, Reads), assertion(( R = [One], memberchk(One, [Old, New]) ))),
+    last(Reads, Last),
+    assertion(Last == [New]).
+
+:- end_tests(sparql_reader).
+
+%   The model as a reader sees it: hash(JSON)-Count of its cluster classes.
+model_now(H-N) :-
+    kb_sparql("SELECT ?j (COUNT(DISTINCT ?c) AS ?n) WHERE { <http://howmodels.org/kb/instance#reachTrajModel> <http://howmodels.org/ontology/howmodels.owl#clusterModelJson> ?j . ?c <http://www.w3.org/2000/01/rdf-schema#subClassOf> <http://howmodels.org/ontology/howmodels.owl#TrajectoryCluster> } GROUP BY ?j",
+              row(J^^_, N^^_)),
+    term_hash(J, H).
 
 :- begin_tests(sparql_faults, [cleanup(kb_close)]).
 
@@ -159,37 +194,45 @@ test(a_server_that_never_answers_times_out, [setup(listening(S, Port)), cleanup(
 test(bad_options_are_refused_before_anything_opens, [error(domain_error(positive_number, 0))]) :-
     kb_open([sparql('http://127.0.0.1:1/query'), timeout(0)]).
 
-test(refused_credentials_name_the_endpoint_and_the_status) :-
-    (   sparql_server(virtuoso, Env)
-    ->  memberchk(auth_query=URL, Env),
-        memberchk(user=U, Env),
-        catch(kb_open([sparql(URL), user(U), password('not the password')]), E, true),
-        assertion(error_names(E, URL)),
-        E = error(_, context(_, Msg)),
-        assertion(sub_string(Msg, _, _, _, "401")),
-        memberchk(password=P, Env),
-        fresh_graph(G),
-        kb_open([sparql(URL), user(U), password(P), graph(G)]),
-        owl_assert(with_password, type, 'Cup'),
-        assertion(owl_has(with_password, type, 'Cup'))
-    ;   true
-    ).
+%   The authenticated endpoints of both servers: Virtuoso's take HTTP digest, Oxigraph
+%   server's nginx front HTTP basic (scripts/sparql-servers.sh). A wrong password is refused
+%   naming the endpoint and the 401; the right one opens the knowledge base, and an assert, a
+%   load (Graph Store) and a query go through it.
+test(refused_credentials_name_the_endpoint_and_the_status, [forall(kind(K)), condition(sparql_server(K, Env))]) :-
+    memberchk(auth_query=URL, Env),
+    memberchk(auth_update=UU, Env),
+    memberchk(auth_store=SU, Env),
+    memberchk(user=U, Env),
+    catch(kb_open([sparql(URL), update(UU), store(SU), user(U), password('not the password')]), E, true),
+    assertion(error_names(E, URL)),
+    E = error(_, context(_, Msg)),
+    assertion(sub_string(Msg, _, _, _, "401")),
+    memberchk(password=P, Env),
+    fresh_graph(G),
+    kb_open([sparql(URL), update(UU), store(SU), user(U), password(P), graph(G)]),
+    owl_assert(with_password, type, 'Cup'),
+    assertion(owl_has(with_password, type, 'Cup')),
+    tmp_file_stream(text, F0, S0), close(S0),
+    atom_concat(F0, '.nt', F),
+    setup_call_cleanup(open(F, write, S),
+                       format(S, "<http://howmodels.org/kb/instance#loaded_with_password> <http://www.w3.org/2000/01/rdf-schema#label> \"through the front\" .~n", []),
+                       close(S)),
+    kb_load(F),
+    delete_file(F), delete_file(F0),
+    assertion(owl_has(loaded_with_password, label, "through the front")).
 
-test(a_server_gone_raises_naming_it_and_the_handle_works_once_it_is_back, [forall(kind(K))]) :-
-    (   server_options(K, Options)
-    ->  kb_open(Options, KB),
-        owl_assert(KB, before, type, 'Cup'),
-        memberchk(sparql(URL), Options),
-        stop_server(K),
-        catch(owl_has(KB, before, type, 'Cup'), E, true),
-        assertion(error_names(E, URL)),
-        restart_server(K),
-        assertion(owl_has(KB, before, type, 'Cup')),
-        owl_assert(KB, after, type, 'Cup'),
-        assertion(owl_has(KB, after, type, 'Cup')),
-        kb_close(KB)
-    ;   true
-    ).
+test(a_server_gone_raises_naming_it_and_the_handle_works_once_it_is_back, [forall(kind(K)), condition(server_options(K, Options))]) :-
+    kb_open(Options, KB),
+    owl_assert(KB, before, type, 'Cup'),
+    memberchk(sparql(URL), Options),
+    stop_server(K),
+    catch(owl_has(KB, before, type, 'Cup'), E, true),
+    assertion(error_names(E, URL)),
+    restart_server(K),
+    assertion(owl_has(KB, before, type, 'Cup')),
+    owl_assert(KB, after, type, 'Cup'),
+    assertion(owl_has(KB, after, type, 'Cup')),
+    kb_close(KB).
 
 :- end_tests(sparql_faults).
 
@@ -281,35 +324,32 @@ learned_count(N) :-
 %   classes, the same triples), not the old model's DELETE applied; a relearn on the server
 %   itself then succeeds. (Learning runs on the default knowledge base, so that is reopened on
 %   the same graph through the proxy, then directly.)
-test(a_learn_cut_mid_request_leaves_the_old_model_whole, [forall(kind(K))]) :-
-    (   server_options(K, Options)
-    ->  listing_on(Options, _),
-        tmp_file_stream(text, File, S), close(S),
-        write_reaching_segments(File, 4, 1),
-        kb_load_segments(File),
-        delete_file(File),
-        action_model_status(reachTrajModel, stale),
-        learned_count(Before),
-        kb_size(SizeBefore),
-        memberchk(update(U), Options),
-        port_of(U, UPort),
-        atom_codes('CLEAR%20SILENT%20GRAPH', Marker),
-        cutting_proxy(UPort, Marker, Port, Listener),
-        via(Port, U, UCut),
-        selectchk(update(U), Options, Rest),
-        kb_open([update(UCut)|Rest]),
-        catch(action_model_learn(reachTrajModel), E, true),
-        tcp_close_socket(Listener),
-        assertion(error_names(E, UCut)),
-        kb_open(Options),
-        kb_size(SizeAfter),
-        assertion(SizeAfter == SizeBefore),
-        learned_count(After),
-        assertion(After == Before),
-        action_model_status(reachTrajModel, stale),
-        action_model_learn(reachTrajModel),
-        action_model_status(reachTrajModel, learned)
-    ;   true
-    ).
+test(a_learn_cut_mid_request_leaves_the_old_model_whole, [forall(kind(K)), condition(server_options(K, Options))]) :-
+    listing_on(Options, _),
+    tmp_file_stream(text, File, S), close(S),
+    write_reaching_segments(File, 4, 1),
+    kb_load_segments(File),
+    delete_file(File),
+    action_model_status(reachTrajModel, stale),
+    learned_count(Before),
+    kb_size(SizeBefore),
+    memberchk(update(U), Options),
+    port_of(U, UPort),
+    atom_codes('CLEAR%20SILENT%20GRAPH', Marker),
+    cutting_proxy(UPort, Marker, Port, Listener),
+    via(Port, U, UCut),
+    selectchk(update(U), Options, Rest),
+    kb_open([update(UCut)|Rest]),
+    catch(action_model_learn(reachTrajModel), E, true),
+    tcp_close_socket(Listener),
+    assertion(error_names(E, UCut)),
+    kb_open(Options),
+    kb_size(SizeAfter),
+    assertion(SizeAfter == SizeBefore),
+    learned_count(After),
+    assertion(After == Before),
+    action_model_status(reachTrajModel, stale),
+    action_model_learn(reachTrajModel),
+    action_model_status(reachTrajModel, learned).
 
 :- end_tests(sparql_cut_learn).

@@ -1,6 +1,6 @@
 //! The servers of the integration tests: started by `scripts/sparql-servers.sh` on loopback in
 //! a temporary directory, stopped when dropped. A server that cannot be installed or started
-//! skips the test with a message, except under `CI=true`, where it fails it.
+//! is a missing prerequisite (`tests/common/prereq.rs`): a logged skip, a failure in CI.
 
 #![allow(dead_code)]
 
@@ -9,6 +9,9 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use howmodels_sparql::{Client, Credentials, Endpoint};
+
+#[path = "../../../../tests/common/prereq.rs"]
+mod prereq;
 
 pub const SCRIPT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scripts/sparql-servers.sh");
 
@@ -43,18 +46,10 @@ impl Server {
         match run_start(kind, &dir, extra) {
             Ok(env) => Some(Server { kind, env, dir, _tmp: Some(tmp) }),
             Err(why) => {
-                let msg = format!("{} server could not be started ({why})", kind.name());
-                if std::env::var("CI").as_deref() == Ok("true") {
-                    panic!("{msg}: CI needs it (bash scripts/sparql-servers.sh install)");
-                }
-                eprintln!("SKIP: {msg}");
-                // Collected into `make test`'s summary (scripts/test.sh).
-                if let Ok(log) = std::env::var("HOWMODELS_SKIP_LOG") {
-                    use std::io::Write;
-                    if let Ok(mut f) = std::fs::OpenOptions::new().append(true).create(true).open(log) {
-                        let _ = writeln!(f, "SKIP: howmodels-sparql: {msg}");
-                    }
-                }
+                prereq::missing_prerequisite(&format!(
+                    "the {} server could not be started ({why}; bash scripts/sparql-servers.sh install)",
+                    kind.name()
+                ));
                 None
             }
         }
