@@ -141,6 +141,9 @@ mislabelled(File, N) :-
                         [Id, Points]) )),
         close(Out)).
 
+literal_text(V^^_, T) :- !, atom_string(T0, V), T = T0.
+literal_text(V, T) :- atom_string(T, V).
+
 %   Asks KnowRob's predicates about the learned model now in rdf_db.
 ask(How) :-
     kr('Reaching', Reaching),
@@ -153,16 +156,27 @@ ask(How) :-
     % cluster class (CLASSIFYTRAJ's), from its context through the class definitions.
     findall(A, kb_owl_has(A, 'http://www.w3.org/1999/02/22-rdf-syntax-ns#type', Reaching), As),
     length(As, N),
-    findall(K-Of,
+    findall(A-K-Of,
             ( member(A, As),
               classify_trajectory(reachTrajModel, A, K),
               include([C]>>once(owl_individual_of(A, C)), Clusters, Of) ),
             Answers),
-    aggregate_all(count, ( member(K-Of, Answers), memberchk(K, Of) ), Found),
-    aggregate_all(count, ( member(K-Of, Answers), Of \== [], \+ memberchk(K, Of) ), Elsewhere),
-    aggregate_all(count, ( member(_-Of, Answers), \+ length(Of, 1) ), NotOne),
+    aggregate_all(count, ( member(_-K-Of, Answers), memberchk(K, Of) ), Found),
+    aggregate_all(count, ( member(_-K-Of, Answers), Of \== [], \+ memberchk(K, Of) ), Elsewhere),
+    aggregate_all(count, ( member(_-_-Of, Answers), \+ length(Of, 1) ), NotOne),
     say(share(How, Found, N, Elsewhere)),
     say(not_in_exactly_one(How, NotOne)),
+    % The actions found elsewhere: their segment ids and the classes they are found in, with
+    % the class the rules give their context (family 2's: Napkin, LeftHand).
+    findall(Id-Of,
+            ( member(A-K-Of, Answers), \+ memberchk(K, Of),
+              kb_owl_has(A, 'http://howmodels.org/ontology/howmodels.owl#segmentId', Id0),
+              literal_text(Id0, Id) ),
+            Else0),
+    msort(Else0, Else),
+    family_context(2, Ctx2),
+    select_trajectory(reachTrajModel, Ctx2, Family2, _),
+    say(elsewhere(How, Else, Family2)),
     % A new action with only its context is an individual of the class select_trajectory/4 gives.
     forall(family_context(F, Ctx),
            new_action(How, F, Ctx, Clusters)).

@@ -1,6 +1,10 @@
 :- module(test_knowrob, []).
 :- use_module(library(plunit)).
+:- use_module(prereq).
 :- use_module(library(lists)).
+:- use_module(library(pairs)).
+:- use_module(library(apply)).
+:- use_module(library(yall)).
 :- use_module(library(readutil)).
 :- use_module(library(process)).
 :- use_module(sparql_servers).
@@ -13,11 +17,12 @@ of the test's server, sparql_servers.pl), and checks what KnowRob's predicates a
 
   - owl_subclass_of/2 sees every learned cluster class under knowrob:Reaching;
   - owl_individual_of(A, Cluster) finds the training actions of each cluster class (its
-    CLASSIFYTRAJ cluster), at least 80% of them overall, with the model saved by kb_save/1
-    and owl_parsed, and copied by kb_to_rdf_db/0; the share is printed. The data: 45
-    generated actions of three families with distinct contexts, and 5 whose trajectory is one
-    family's and context another's (the rules cannot place those in their own cluster: the
-    expected share is 45 of 50), each action an individual of exactly one cluster class;
+    CLASSIFYTRAJ cluster): 45 of the 50, with the model saved by kb_save/1 and owl_parsed,
+    and copied by kb_to_rdf_db/0; the share is printed. The data: 45 generated actions of
+    three families with distinct contexts, and 5 (ids 901-905) whose trajectory is family 0's
+    and context family 2's: the rules cannot place those in their own cluster, and each of
+    the 5 is found in exactly one other class, the one the rules give family 2's context;
+    every action is an individual of exactly one cluster class;
   - a new action individual with only its context (asserted into rdf_db) is an individual of
     the cluster class select_trajectory/4 gives, and of no other.
 
@@ -42,17 +47,15 @@ prerequisites_missing(Shared, Missing) :-
               \+ exists_file(P) ),
             Missing).
 
-%   True when the test can run; locally a missing prerequisite skips it with a note, under
-%   CI=true the test runs and fails naming it.
+%   True when the test can run; a missing prerequisite is a logged skip, a failure in CI
+%   (prereq.pl).
 runnable :-
     shared_dir(Shared),
     prerequisites_missing(Shared, Missing),
     (   Missing == []
     ->  true
-    ;   getenv('CI', true)
-    ->  true
-    ;   format(user_error, "NOTE: test_knowrob skipped, missing: ~w~n", [Missing]),
-        fail
+    ;   format(string(What), "test_knowrob: KnowRob's hydro code and ontology: missing ~w", [Missing]),
+        missing_prerequisite(What)
     ).
 
 child_terms(Shared, Terms) :-
@@ -80,12 +83,6 @@ child_terms(Shared, Terms) :-
 
 test(knowrob_hydro_reads_the_learned_model) :-
     shared_dir(Shared),
-    prerequisites_missing(Shared, Missing),
-    (   Missing == []
-    ->  true
-    ;   format(user_error, "test_knowrob: missing prerequisites (CI=true): ~w~n", [Missing]),
-        fail
-    ),
     child_terms(Shared, Terms),
     assertion(\+ memberchk(child_failed(_), Terms)),
     assertion(\+ memberchk(error(_), Terms)),
@@ -97,9 +94,17 @@ test(knowrob_hydro_reads_the_learned_model) :-
              Share is 100*Found/N,
              format(user_error, "KnowRob owl_individual_of/2 (~w): ~d of ~d training actions found in their cluster class (~1f%), ~d in another one only~n",
                     [How, Found, N, Share, Elsewhere]),
-             assertion(N >= 45),
-             assertion(Share >= 80),
+             % 45 of the 50 in their own cluster class; the 5 mislabelled ones (ids 901-905)
+             % in exactly one other: the class the rules give their (family 2's) context
+             assertion(N == 50),
+             assertion(Found == 45),
+             assertion(Elsewhere == 5),
+             assertion(Share >= 90),
              assertion(memberchk(not_in_exactly_one(How, 0), Terms)),   % one class each
+             memberchk(elsewhere(How, Else, Family2), Terms),
+             assertion(forall(member(_-Of, Else), Of == [Family2])),
+             pairs_keys(Else, ElseIds),
+             assertion(ElseIds == ['901', '902', '903', '904', '905']),
              forall(member(F, [0, 1, 2]),
                     ( memberchk(new_action(How, F, Selected, Of), Terms),
                       assertion(Of == [Selected]) )) )).

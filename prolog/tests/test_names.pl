@@ -98,59 +98,108 @@ test(sparql_is_read_only, [nondet]) :-
 
 
 %   Hostile texts: syntax of N-Triples, Turtle and SPARQL, control characters, unicode, length.
-hostile('a> <b').
-hostile('"x" .').
-hostile('}').
-hostile('a\nb').
-hostile('a\rb').
-hostile('a\tb').
-hostile('x\u0000y').
-hostile('ünïcödé').
-hostile('名前').
-hostile('a;b').
-hostile('a#b').
-hostile('<http://x>').
-hostile('_:b0').
-hostile('?s').
-hostile('a\\u003eb').
-hostile('\' .').
-hostile('') .
-hostile(' ').
-hostile(Long) :- length(L, 100000), maplist(=(0'a), L), atom_codes(Long, L).
-hostile(LongEvil) :- length(L, 5000), maplist(=(0'>), L), atom_codes(LongEvil, L).
+%   hostile(Key, Text).
+hostile(Key, H) :- hostile_text(Key, H).
+
+hostile_text(ntriples, 'a> <b').
+hostile_text(quoted, '"x" .').
+hostile_text(brace, '}').
+hostile_text(newline, 'a\nb').
+hostile_text(return, 'a\rb').
+hostile_text(tab, 'a\tb').
+hostile_text(nul, 'x\u0000y').
+hostile_text(latin, 'ünïcödé').
+hostile_text(cjk, '名前').
+hostile_text(semicolon, 'a;b').
+hostile_text(hash, 'a#b').
+hostile_text(iri, '<http://x>').
+hostile_text(blank, '_:b0').
+hostile_text(variable, '?s').
+hostile_text(escape, 'a\\u003eb').
+hostile_text(quote_dot, '\' .').
+hostile_text(empty, '').
+hostile_text(space, ' ').
+hostile_text(long, Long) :- length(L, 100000), maplist(=(0'a), L), atom_codes(Long, L).
+hostile_text(long_evil, LongEvil) :- length(L, 5000), maplist(=(0'>), L), atom_codes(LongEvil, L).
+
+hostile(H) :- hostile(_, H).
+
+%   What each hostile text is, as a subject name, as the tail of an IRI and as the local part
+%   of a prefixed name: accepted (one new triple) or refused with name_refusal/1 and a message
+%   holding Text. Accepted: what is a valid IRI or local name (unicode letters, a long name);
+%   as a subject, `_:b0` is a blank node in the embedded store and refused on a SPARQL server
+%   before anything is written (a label there names a fresh node no later request can name).
+expect(name, Key, E) :-
+    (   memberchk(Key, [latin, cjk, long]) -> E = accepted
+    ;   Key == blank -> E = blank
+    ;   Key == iri -> E = refused("invalid IRI")
+    ;   Key == empty -> E = refused("empty name")
+    ;   E = refused("invalid local name")
+    ).
+expect(iri, Key, E) :-
+    (   memberchk(Key, [latin, cjk, long, semicolon, hash, blank, variable, empty]) -> E = accepted
+    ;   E = refused("invalid IRI")
+    ).
+expect(prefixed, Key, E) :-
+    (   memberchk(Key, [latin, cjk, long]) -> E = accepted
+    ;   E = refused("invalid local name")
+    ).
+
+%   The error a bad name raises.
+name_refusal(howmodels_error(kb)).
 
 dump_all(D) :- findall(t(S, P, O), owl_has(S, P, O), L), msort(L, D).
 
-%   As a name: refused with howmodels_error(kb) and nothing changed, or accepted as exactly
-%   one new triple whose subject is the name's resolution.
-test(hostile_names, [forall(hostile(H))]) :-
+%   Asserting Triple (built from the hostile text) raised or not as Expect says; nothing
+%   changed when refused, exactly one new triple when accepted.
+check_hostile(Expect, Assert, Retract) :-
     dump_all(Before),
     length(Before, N0),
-    catch(( owl_assert(H, type, 'Cup'), R = ok ), E, R = E),
+    catch(( call(Assert), R = ok ), E, R = E),
     dump_all(After),
-    (   R == ok
-    ->  kb_short(I, H),
-        atom(I),
-        owl_has(I, _, _),
-        length(After, N1), N1 =:= N0 + 1,
-        subtract(After, Before, [t(S, _, _)]), S == I,
-        owl_retract(H, type, 'Cup')
-    ;   assertion(subsumes_term(error(howmodels_error(kb), _), R)),
+    (   Expect = refused(Text)
+    ->  name_refusal(Formal),
+        assertion(subsumes_term(error(Formal, context(_, _)), R)),
+        R = error(_, context(_, Msg)),
+        assertion(sub_string(Msg, _, _, _, Text)),
         assertion(After == Before)
+    ;   assertion(R == ok),
+        length(After, N1),
+        assertion(N1 =:= N0 + 1),
+        call(Retract)
     ).
 
-%   As an IRI's tail or a prefixed name's local part: the same.
-test(hostile_iris, [forall((hostile(H), member(Make, [iri, prefixed])))]) :-
-    (   Make == iri -> atom_concat('http://example.org/', H, X) ; X = knowrob:H ),
-    dump_all(Before),
-    catch(( owl_assert(probe, seeAlso, X), R = ok ), E, R = E),
-    dump_all(After),
-    (   R == ok
-    ->  length(Before, N0), length(After, N1), N1 =:= N0 + 1,
-        owl_retract(probe, seeAlso, X)
-    ;   assertion(subsumes_term(error(howmodels_error(kb), _), R)),
-        assertion(After == Before)
+%   As a subject name.
+test(hostile_names, [forall(hostile(Key, H))]) :-
+    expect(name, Key, Expect0),
+    test_backend(Kind),
+    (   Expect0 == blank
+    ->  (   Kind == memory
+        ->  Expect = accepted
+        ;   Expect = refused("cannot be named in a request")
+        )
+    ;   Expect = Expect0
+    ),
+    check_hostile(Expect, owl_assert(H, type, 'Cup'), owl_retract(H, type, 'Cup')),
+    (   Expect == accepted, Expect0 \== blank
+    ->  kb_short(I, H),                 % the subject of the triple is the name's resolution
+        assertion(atom(I)),
+        assertion(\+ owl_has(I, type, 'Cup'))
+    ;   true
     ).
+
+%   As an IRI's tail or a prefixed name's local part.
+test(hostile_iris, [forall((hostile(Key, H), member(Make, [iri, prefixed])))]) :-
+    (   Make == iri -> atom_concat('http://example.org/', H, X) ; X = knowrob:H ),
+    expect(Make, Key, Expect),
+    check_hostile(Expect, owl_assert(probe, seeAlso, X), owl_retract(probe, seeAlso, X)).
+
+%   An accepted name resolves to the subject of the one triple it adds.
+test(accepted_names_are_their_subjects, [forall(( hostile(Key, H), expect(name, Key, accepted) ))]) :-
+    owl_assert(H, type, 'Cup'),
+    kb_short(I, H),
+    assertion(owl_has(I, type, 'Cup')),
+    owl_retract(H, type, 'Cup').
 
 %   As literal text (and language-tagged text): always kept, byte for byte, as one triple.
 test(hostile_literals, [forall(hostile(H))]) :-
@@ -187,6 +236,31 @@ test(blank_nodes_written_in_one_batch, [nondet]) :-
     assertion(sub_atom(B, 0, _, _, '_:')),
     findall(C, owl_has(C, type, 'Cup'), Cups),
     assertion(memberchk(B, Cups)).
+
+%   A blank node read back names its node again in the embedded store; on a SPARQL server it
+%   cannot (a label in a request is a fresh node there): a pattern or a retraction naming it
+%   raises an error that says so, and nothing changes.
+test(blank_nodes_read_back, [nondet]) :-
+    owl_assert_all([t('_:rb', label, "read back"), t('_:rb', type, 'Cup')]),
+    owl_has(B, label, "read back"),
+    assertion(sub_atom(B, 0, _, _, '_:')),
+    kb_size(N0),
+    test_backend(Kind),
+    (   Kind == memory
+    ->  assertion(owl_has(B, type, 'Cup')),
+        owl_retract(B, type, 'Cup'),
+        kb_size(N1),
+        assertion(N1 =:= N0 - 1)
+    ;   catch(( owl_has(B, type, 'Cup'), R1 = answered ), E1, R1 = E1),
+        assertion(blank_node_refused(R1)),
+        catch(( owl_retract(B, type, 'Cup'), R2 = retracted ), E2, R2 = E2),
+        assertion(blank_node_refused(R2)),
+        kb_size(N1),
+        assertion(N1 =:= N0)
+    ).
+
+blank_node_refused(error(_, context(_, Msg))) :-
+    sub_string(Msg, _, _, _, "of a knowledge base on a SPARQL server cannot be named in a request").
 
 %   File names are used as given: nothing in them is run by a shell.
 test(file_names_are_not_commands) :-

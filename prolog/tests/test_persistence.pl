@@ -1,5 +1,6 @@
 :- module(test_persistence, []).
 :- use_module(library(plunit)).
+:- use_module(prereq).
 :- use_module(library(process)).
 :- use_module(library(readutil)).
 :- use_module(library(random)).
@@ -21,9 +22,12 @@
     that every acknowledged assert is there, that each file is there whole or not at all, that
     the model is exactly as a clean learn of the old or of the new training set makes it (its
     learned graph, training size and fingerprint), and that the store works on (a query
-    relearns, an assert sticks). The child processes are in crash_child.pl. Every kill is
-    asserted to land inside the work: after the child's start line and before its done line
-    (the parent kills at a random point of the first half of the work's measured duration).
+    relearns, an assert sticks). The child processes are in crash_child.pl. Twelve kills
+    are asserted to land inside the work: after the child's start line and before its done
+    line. The parent kills at a random point of the first half of the work's measured
+    duration; a kill that lands after the work (the machine ran it faster than when it was
+    measured) is checked too, not counted, and retried with half the delay, at most 24
+    attempts in all.
     The model is compared by its triples (up to blank node names) with the clean learn's.
 
 Without the cargo feature `rocksdb` the unit does not run: run_all.pl counts that as a failure
@@ -44,7 +48,14 @@ child(Goal, Line, Pid) :-
     read_line_to_string(Out, Line),
     close(Out).
 
-:- begin_tests(persistence, [condition(kb_feature(rocksdb))]).
+%   The suite needs the library built with the cargo feature rocksdb (make build does).
+rocksdb_built :-
+    (   kb_feature(rocksdb)
+    ->  true
+    ;   missing_prerequisite("test_persistence: the library was built without the cargo feature rocksdb")
+    ).
+
+:- begin_tests(persistence, [condition(rocksdb_built)]).
 
 test(survives_kill) :-
     tmp_file_stream(text, Base, S), close(S), delete_file(Base),
@@ -77,7 +88,8 @@ test(kills_inside_loads_and_learns) :-
 		 *     KILLS INSIDE WORK        *
 		 *******************************/
 
-kill_points(12).                % odd points kill inside a learn, even ones inside a load
+kill_points(12).                % kills that must land inside the work
+max_attempts(24).               % attempts at most: odd ones kill inside a learn, even ones a load
 big_subjects(10000).            % 2 triples each: a big RDF file is 20,000 triples
 big_segments(2000).             % a big segments file (not reaching: no training data)
 base_per_family(50).            % the first training batch: 150 reaching segments
@@ -162,7 +174,7 @@ references(Data, Base, Refs) :-
     kb_open([]),
     kb_load_segments(Base),
     paper_listing,
-    kill_points(N),
+    max_attempts(N),
     findall(P, (between(1, N, P), point_kind(P, learn)), Ps),
     ref_state(R0),
     ref_batches(Ps, Data, Rs),
@@ -221,13 +233,13 @@ kill_test(Summary) :-
                          catch(delete_directory_and_contents(Dir), _, true) )).
 
 kill_test(Dir, Data, Summary) :-
-    kill_points(N),
+    max_attempts(M),
     base_per_family(PB), batch_per_family(PF),
     format(atom(Seg0), '~w/batch_0.jsonl', [Data]),
     write_reaching_segments(Seg0, PB, 0),
     write_big(Data, 0),
     write_grasps(Data, 0),
-    forall(between(1, N, P),
+    forall(between(1, M, P),
            (   point_kind(P, learn) -> batch_file(Data, P, F), write_reaching_segments(F, PF, P)
            ;   point_kind(P, load) -> write_big(Data, P)
            ;   write_grasps(Data, P)
@@ -241,13 +253,41 @@ kill_test(Dir, Data, Summary) :-
     ensure(subtract([learn, load, segments], Ks, []), 0, durations(Took)),
     ensure(( memberchk(done(load, 0), Setup), memberchk(done(segments, 0), Setup) ), 0, setup(Setup)),
     set_random(seed(2024)),
-    numlist(1, N, Points),
-    foldl(kill_point(Dir, Data, Refs, Took), Points, Outcomes, k([], [load-0, segments-0]), _),
+    kill_loop(1, 0, Dir, Data, Refs, Took, [learn-1.0, load-1.0, segments-1.0],
+              k([], [load-0, segments-0]), Outcomes),
+    kill_points(N),
     aggregate_all(count, member(o(_, _, true, _), Outcomes), Inside),
-    ensure(Inside * 4 >= N * 3, 0, too_few_kills_inside_the_work(Inside, N)),
+    ensure(Inside =:= N, 0, too_few_kills_inside_the_work(Inside, N, Outcomes)),
     summary(Outcomes, Took, Summary).
 
-kill_point(Dir, Data, Refs, Took, P, o(P, Kind, Inside, Result), k(Acked0, Loaded0), k(Acked, Loaded)) :-
+%   kill_loop(+P, +Inside, ..., +Factors, +State, -Outcomes): kill points P, P+1, ... until
+%   kill_points/1 of them have landed inside the work (or max_attempts/1 were made). A kill
+%   aims at a random point of the first half of the work's duration measured at set-up, scaled
+%   by its kind's factor; one that lands after the work (a machine running the work faster than
+%   when it was measured) is checked too (the work must then be there whole), is not counted
+%   as inside, and halves the factor of its kind, so that the next kills of that kind come
+%   sooner.
+kill_loop(P, Inside, _, _, _, _, _, _, []) :-
+    (   kill_points(Inside)
+    ->  true
+    ;   max_attempts(M), P > M
+    ),
+    !.
+kill_loop(P, Inside0, Dir, Data, Refs, Took, Factors0, State0, [O|Os]) :-
+    point_kind(P, Kind),
+    memberchk(Kind-F, Factors0),
+    kill_point(Dir, Data, Refs, Took, F, P, O, State0, State),
+    O = o(P, Kind, In, _),
+    (   In == true
+    ->  Inside is Inside0 + 1, Factors = Factors0
+    ;   Inside = Inside0,
+        F1 is F / 2,
+        selectchk(Kind-F, Factors0, Kind-F1, Factors)
+    ),
+    P1 is P + 1,
+    kill_loop(P1, Inside, Dir, Data, Refs, Took, Factors, State, Os).
+
+kill_point(Dir, Data, Refs, Took, Factor, P, o(P, Kind, Inside, Result), k(Acked0, Loaded0), k(Acked, Loaded)) :-
     point_kind(P, Kind),
     (   Kind == load -> big_file(Data, P, File)
     ;   Kind == segments -> seg_file(Data, P, File)
@@ -255,7 +295,7 @@ kill_point(Dir, Data, Refs, Took, P, o(P, Kind, Inside, Result), k(Acked0, Loade
     ),
     memberchk(Kind-D, Took),
     random(R),
-    Delay is (0.05 + 0.45*R) * D,       % in the first half: the work takes about D
+    Delay is (0.05 + 0.45*R) * D * Factor,   % in the first half: the work takes about D
     crash_child(work(Dir, P, Kind, File), Pid, Out),
     read_until(Out, start(Kind, P), Before),
     ensure(memberchk(start(Kind, P), Before), P, no_start_line(Before)),
@@ -270,17 +310,15 @@ kill_point(Dir, Data, Refs, Took, P, o(P, Kind, Inside, Result), k(Acked0, Loade
     ( MaxJ0 == -inf -> MaxJ = 0 ; MaxJ = MaxJ0 ),
     Acked = [P-MaxJ|Acked0],
     (   memberchk(done(Kind, P), Reports) -> Inside = false ; Inside = true ),
-    % The delay is drawn in the first half of the work's measured duration, but a loaded
-    % machine can run the work faster than when it was measured: a kill after the done line
-    % is checked as well (the work must then be there whole), and kill_test/3 requires most
-    % kills to land inside.
+    % A kill after the done line is checked as well (the work must then be there whole);
+    % kill_loop/9 retries with a shorter delay.
     (   Inside == false
-    ->  format(user_error, "kill point ~w: the kill landed after the work (~w, delay ~3f s of ~3f s measured)~n",
+    ->  format(user_error, "kill point ~w: the kill landed after the work (~w, delay ~3f s of ~3f s measured); retried sooner~n",
                [P, Kind, Delay, D])
     ;   true
     ),
     (   Kind \== learn, Inside == false -> Loaded1 = [Kind-P|Loaded0] ; Loaded1 = Loaded0 ),
-    kill_points(N),
+    max_attempts(N),
     run_child(check_kb(Dir, N), Check),
     check(P, Kind, Inside, Check, Refs, Acked, Loaded1, Result),
     (   Result == all -> Loaded = [Kind-P|Loaded0] ; Loaded = Loaded0 ).   % whole from now on
@@ -339,7 +377,8 @@ whole(load, W) :- big_subjects(N), W is 2*N.
 whole(segments, W) :- big_segments(W).
 
 summary(Os, Took, Summary) :-
-    length(Os, N),
+    aggregate_all(count, member(o(_, _, true, _), Os), N),
+    length(Os, Attempts),
     findall(Part,
             ( member(K-What, [load-'an RDF load', segments-'a segments load', learn-'a relearn']),
               memberchk(K-D, Took),
@@ -348,4 +387,4 @@ summary(Os, Took, Summary) :-
               format(atom(Part), "~d inside ~w of ~3f s: ~w", [I, What, D, Rs]) ),
             Parts),
     atomic_list_concat(Parts, '; ', Ps),
-    format(atom(Summary), "kill points survived: ~d (~w)", [N, Ps]).
+    format(atom(Summary), "kills inside the work survived: ~d of ~d attempts (~w)", [N, Attempts, Ps]).

@@ -53,14 +53,57 @@ fn real_recordings_cluster_into_task_and_arm_and_transfer_to_a_new_person() {
     assert_eq!(again.all.clustering.assignments, e.all.clustering.assignments);
 }
 
-/// The paper's rule stays available and gives a different tree where its absolute threshold
-/// differs from the default's relative one.
+/// The paper's rule stays available, and the tree it builds follows it node for node (Fig. 5
+/// with thr = 0.15 and d = 5): every inner node has a cohesion of at least 0.15, some Hopkins
+/// index of at least 0.5 and enough trajectories, and splits on exactly its five
+/// highest-Hopkins components; every leaf has a cohesion below 0.15, or no Hopkins index of
+/// 0.5, or too few trajectories (no split of these movements leaves a side empty, the fourth
+/// way a node becomes a leaf). That tree differs from the default's (relative) tree, node for
+/// node.
 #[test]
-fn the_paper_stop_rule_is_an_option() {
+fn the_paper_stop_rule_builds_its_own_tree_node_for_node() {
+    use howmodels_core::cluster::{SplitComponents, StopRule};
     let Some(dir) = common::ue_adl() else { return };
     let paper = mx::run(&dir, &MocapOptions::default(), &ClusterParams::paper(), false).unwrap();
-    assert_eq!(paper.all.clustering.model.params.stop(), howmodels_core::cluster::StopRule::Paper);
-    assert_eq!(paper.all.clustering.model.params.dims(), 5);
-    assert_eq!(paper.all.clustering.model.params.split_components(), howmodels_core::cluster::SplitComponents::Top);
-    assert!(paper.all.clustering.model.n_clusters >= 2);
+    let default = mx::run(&dir, &MocapOptions::default(), &ClusterParams::default(), false).unwrap();
+    let pm = &paper.all.clustering.model;
+    let p = &pm.params;
+    assert_eq!(p.stop(), StopRule::Paper);
+    assert_eq!((p.dims(), p.split_components(), p.threshold()), (5, SplitComponents::Top, 0.15));
+    let mut inner = 0;
+    for n in pm.root.walk() {
+        let clustered = n.hopkins.iter().any(|&h| h >= p.hopkins_min());
+        match &n.children {
+            Some(ch) => {
+                inner += 1;
+                assert!(n.cohesion >= p.threshold(), "inner node of {} split at cohesion {}", n.size, n.cohesion);
+                assert!(clustered && n.size >= p.min_split_size(), "inner node of {}: {:?}", n.size, n.hopkins);
+                let mut top: Vec<usize> = (0..n.hopkins.len()).collect();
+                top.sort_by(|&a, &b| n.hopkins[b].total_cmp(&n.hopkins[a]).then(a.cmp(&b)));
+                let mut top5 = top[..5].to_vec();
+                top5.sort_unstable();
+                let mut dims = n.dims.clone();
+                dims.sort_unstable();
+                assert_eq!(dims, top5, "node of {}: split on {:?}, highest Hopkins {:?}", n.size, n.dims, top5);
+                assert!(ch[0].size + ch[1].size <= n.size);
+            }
+            None => {
+                let small = n.size < p.min_split_size();
+                assert!(
+                    n.cohesion < p.threshold() || !clustered || small,
+                    "leaf {:?} of {}: cohesion {}, clustered {clustered}",
+                    n.cluster_id,
+                    n.size,
+                    n.cohesion
+                );
+                assert!(n.dims.is_empty());
+            }
+        }
+    }
+    assert!(inner >= 1 && pm.n_clusters >= 2, "the paper's rule split nothing");
+    // Node for node, the two trees differ (sizes, split components or shape).
+    let shape = |m: &howmodels_core::ClusterModel| {
+        m.root.walk().iter().map(|n| (n.size, n.dims.clone(), n.is_leaf())).collect::<Vec<_>>()
+    };
+    assert_ne!(shape(pm), shape(&default.all.clustering.model));
 }
