@@ -17,7 +17,10 @@
 #
 # Oxigraph: `oxigraph serve --location DIR --bind 127.0.0.1:PORT`; endpoints /query, /update,
 # /store; no authentication (`--read-only` runs `oxigraph serve-read-only`, whose /update
-# answers an error).
+# answers an error). In front of it, as Oxigraph server is deployed where it needs users, an
+# nginx (Debian package nginx-light) on a second free port with HTTP basic authentication
+# (`auth_basic`, the user `howmodels` with a random password, stored hashed in DIR/htpasswd)
+# proxying every request to it: auth_query, auth_update and auth_store of the start line.
 #
 # Virtuoso: `virtuoso-t +foreground +configfile DIR/virtuoso.ini`, the ini written here from the
 # package's template with DIR's files and two free ports (SQL and HTTP). Its anonymous endpoint
@@ -50,6 +53,86 @@ install_oxigraph() {
     python3 -m venv "$venv"
     "$venv/bin/pip" install --quiet oxigraph
   fi
+}
+
+install_nginx() {
+  if ! command -v nginx >/dev/null 2>&1 && [ ! -x /usr/sbin/nginx ]; then
+    echo "sparql-servers: installing nginx-light" >&2
+    SUDO=""
+    [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+    # The package would start its system service on port 80: a policy-rc.d forbids that during
+    # the install (only if none is there already), this script runs its own instances.
+    local policy=/usr/sbin/policy-rc.d made=0
+    if [ ! -e "$policy" ]; then
+      printf '#!/bin/sh\nexit 101\n' | $SUDO tee "$policy" >/dev/null && $SUDO chmod 755 "$policy" && made=1
+    fi
+    export DEBIAN_FRONTEND=noninteractive
+    $SUDO apt-get install -y -qq nginx-light >/dev/null 2>&1 ||
+      { $SUDO apt-get update -qq && $SUDO apt-get install -y -qq nginx-light >/dev/null; }
+    [ "$made" = 1 ] && $SUDO rm -f "$policy"
+  fi
+}
+
+nginx_bin() { command -v nginx 2>/dev/null || echo /usr/sbin/nginx; }
+
+# start_basic_front DIR BACKEND_PORT: nginx with HTTP basic authentication on DIR's port
+# "basic", proxying to 127.0.0.1:BACKEND_PORT; sets front_pid, front_base and front_password.
+start_basic_front() {
+  local dir="$1" backend="$2" port
+  install_nginx
+  port="$(port_of "$dir" basic)"
+  if [ ! -s "$dir/basic-password" ]; then
+    (umask 077 && random_secret >"$dir/basic-password")
+  fi
+  front_password="$(cat "$dir/basic-password")"
+  (umask 077 && printf 'howmodels:%s\n' "$(openssl passwd -5 "$front_password")" >"$dir/htpasswd")
+  mkdir -p "$dir/nginx-tmp"
+  # Started as root, nginx's workers would run as nobody, who cannot read DIR (mode 700) and
+  # the password file (600): they run as the user who starts it.
+  local user_line=""
+  [ "$(id -u)" -eq 0 ] && user_line="user $(id -un) $(id -gn);"
+  cat >"$dir/nginx.conf" <<CONF
+daemon off;
+$user_line
+worker_processes 1;
+pid $dir/nginx.pid;
+error_log $dir/nginx-error.log warn;
+events { worker_connections 256; }
+http {
+  access_log off;
+  client_body_temp_path $dir/nginx-tmp/body;
+  proxy_temp_path $dir/nginx-tmp/proxy;
+  fastcgi_temp_path $dir/nginx-tmp/fastcgi;
+  uwsgi_temp_path $dir/nginx-tmp/uwsgi;
+  scgi_temp_path $dir/nginx-tmp/scgi;
+  client_max_body_size 0;
+  server {
+    listen 127.0.0.1:$port;
+    auth_basic "howmodels";
+    auth_basic_user_file $dir/htpasswd;
+    location / {
+      proxy_pass http://127.0.0.1:$backend;
+      proxy_http_version 1.1;
+      proxy_request_buffering off;
+      proxy_buffering off;
+      proxy_read_timeout 3600s;
+      proxy_send_timeout 3600s;
+    }
+  }
+}
+CONF
+  detach "$dir" "$dir/nginx.log" "$(nginx_bin)" -p "$dir" -c "$dir/nginx.conf" -e "$dir/nginx-error.log"
+  front_pid=$!
+  front_base="http://127.0.0.1:$port"
+  local i
+  for i in $(seq 1 100); do
+    [ "$(curl -s -o /dev/null -w '%{http_code}' --max-time 2 "$front_base/query")" = 401 ] && return 0
+    kill -0 "$front_pid" 2>/dev/null || break
+    sleep 0.1
+  done
+  cat "$dir/nginx.log" "$dir/nginx-error.log" >&2 2>/dev/null
+  kill "$front_pid" 2>/dev/null || true
+  return 1
 }
 
 install_virtuoso() {
@@ -136,7 +219,9 @@ start_oxigraph() {
   local base="http://127.0.0.1:$port"
   wait_ready "$base/query" "$pid" ||
     { cat "$dir/server.log" >&2; kill "$pid" 2>/dev/null || true; die "oxigraph did not start on $base"; }
-  write_env "$dir" "kind=oxigraph pid=$pid query=$base/query update=$base/update store=$base/store"
+  start_basic_front "$dir" "$port" ||
+    { kill "$pid" 2>/dev/null || true; die "nginx (basic authentication in front of oxigraph) did not start"; }
+  write_env "$dir" "kind=oxigraph pid=$pid front_pid=$front_pid query=$base/query update=$base/update store=$base/store user=howmodels password=$front_password auth_query=$front_base/query auth_update=$front_base/update auth_store=$front_base/store"
 }
 
 start_virtuoso() {
@@ -194,12 +279,18 @@ write_env() {
 }
 
 stop_server() {
-  local dir="$1" pid
+  local dir="$1" pid front
   [ -f "$dir/server.env" ] || die "no server.env in $dir"
-  pid="$(sed -n 's/.*pid=\([0-9]*\).*/\1/p' "$dir/server.env")"
+  pid="$(sed -n 's/.* pid=\([0-9]*\).*/\1/p' "$dir/server.env")"
   [ -n "$pid" ] || die "no pid in $dir/server.env"
+  front="$(sed -n 's/.*front_pid=\([0-9]*\).*/\1/p' "$dir/server.env")"
+  [ -n "$front" ] && stop_pid "$front"
+  stop_pid "$pid"
+}
+
+stop_pid() {
+  local pid="$1" i
   kill "$pid" 2>/dev/null || return 0
-  local i
   for i in $(seq 1 100); do kill -0 "$pid" 2>/dev/null || return 0; sleep 0.1; done
   kill -9 "$pid" 2>/dev/null || true
 }
@@ -207,9 +298,9 @@ stop_server() {
 case "${1:-}" in
   install)
     case "${2:-all}" in
-      oxigraph) install_oxigraph ;;
+      oxigraph) install_oxigraph; install_nginx ;;
       virtuoso) install_virtuoso ;;
-      all) install_oxigraph; install_virtuoso ;;
+      all) install_oxigraph; install_nginx; install_virtuoso ;;
       *) die "install oxigraph|virtuoso|all" ;;
     esac ;;
   start)

@@ -6,7 +6,7 @@ mod common;
 
 use common::{both, Kind, Server};
 use howmodels_sparql::oxrdf::{Literal, NamedNode, Term, Triple};
-use howmodels_sparql::{Answer, Client, Error, GraphTarget};
+use howmodels_sparql::{Answer, Client, Endpoint, Error, GraphTarget};
 
 fn iri(s: &str) -> NamedNode {
     NamedNode::new(s).unwrap()
@@ -163,6 +163,38 @@ fn virtuosos_digest_endpoint_takes_the_right_password_and_refuses_a_wrong_one() 
         matches!(&e, Error::Status { status: 401, endpoint, .. } if *endpoint == server.url("auth_query")),
         "{e:?}"
     );
+}
+
+/// HTTP basic authentication end to end: Oxigraph server behind nginx's `auth_basic` (as
+/// `scripts/sparql-servers.sh` starts it): the client answers the basic challenge for a query,
+/// an update and the Graph Store with the right password, and a wrong one is refused with the
+/// 401 naming the endpoint.
+#[test]
+fn oxigraph_behind_basic_authentication_takes_the_right_password_and_refuses_a_wrong_one() {
+    let Some(server) = Server::start(Kind::Oxigraph, &[]) else {
+        return;
+    };
+    let good = Client::new(server.auth_endpoint(&server.url("password"))).unwrap();
+    for i in 0..3 {
+        // The later requests send the credentials at once (the challenge is remembered).
+        good.update(&format!("INSERT DATA {{ GRAPH <{G}> {{ <http://ex/basic> <http://ex/n> {i} }} }}")).unwrap();
+    }
+    let n = good
+        .select(&format!("SELECT ?n WHERE {{ GRAPH <{G}> {{ <http://ex/basic> <http://ex/n> ?n }} }}"))
+        .unwrap()
+        .count();
+    assert_eq!(n, 3);
+    let graph = GraphTarget::Named(iri(G));
+    assert_eq!(good.get_graph(&graph).unwrap().count(), 3);
+    let bad = Client::new(server.auth_endpoint("not the password")).unwrap();
+    let e = bad.ask("ASK {}").err().unwrap();
+    assert!(
+        matches!(&e, Error::Status { status: 401, endpoint, .. } if *endpoint == server.url("auth_query")),
+        "{e:?}"
+    );
+    // Without credentials the front refuses too: the server is not reachable around it.
+    let none = Client::new(Endpoint::new(server.url("auth_query"))).unwrap();
+    assert!(matches!(none.ask("ASK {}"), Err(Error::Status { status: 401, .. })));
 }
 
 #[test]
