@@ -46,7 +46,11 @@ fn one_family_is_not_split() {
         } else {
             // The root stopped before a split was tried (tight or not clustered): also one leaf,
             // by the rules every stop rule shares.
-            assert!(root.cohesion < 0.15 || root.hopkins.iter().all(|&h| h < 0.5), "{fam:?}: cohesion {}", root.cohesion);
+            assert!(
+                root.cohesion < 0.15 || root.hopkins.iter().all(|&h| h < 0.5),
+                "{fam:?}: cohesion {}",
+                root.cohesion
+            );
         }
     }
 }
