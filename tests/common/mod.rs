@@ -73,6 +73,7 @@ pub fn clusters(n: usize) -> ClusterModel {
         components: 2,
         n_clusters: n,
         root,
+        promps: Vec::new(),
     }
 }
 

@@ -281,6 +281,7 @@ mod tests {
             components: 2,
             n_clusters: 2,
             root,
+            promps: Vec::new(),
         }
     }
 

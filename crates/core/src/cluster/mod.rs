@@ -10,6 +10,7 @@ mod model;
 mod outliers;
 mod params;
 mod prepared;
+mod primitives;
 mod stop;
 mod tree;
 mod two_means;

@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::ClusterParams;
 use crate::error::{Error, Result};
+use crate::promp::Promp;
 use crate::trajectory::{Point, Preprocess};
 
 /// Version of the model's JSON layout.
@@ -27,6 +28,11 @@ pub struct ClusterModel {
     pub n_clusters: usize,
     /// The tree.
     pub root: Node,
+    /// The probabilistic movement primitive of every cluster (`promps[k - 1]` is cluster k's),
+    /// learned from the leaf's members (those its centroid is the mean of; [`crate::promp`]).
+    /// Empty in a model learned without them (`promp_basis` 0, or a model file older than them).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub promps: Vec<Promp>,
 }
 
 impl ClusterModel {
@@ -39,7 +45,29 @@ impl ClusterModel {
             });
         }
         self.preprocess.validate()?;
-        self.check()
+        self.check()?;
+        self.check_promps()
+    }
+
+    /// The primitive of cluster `k`, if the model has primitives.
+    pub fn promp(&self, k: usize) -> Option<&Promp> {
+        k.checked_sub(1).and_then(|i| self.promps.get(i))
+    }
+
+    /// The primitives, if any, are one per cluster, each valid ([`Promp::validate`]).
+    pub fn check_promps(&self) -> Result<()> {
+        if self.promps.is_empty() {
+            return Ok(());
+        }
+        if self.promps.len() != self.n_clusters {
+            return Err(Error::InvalidModel {
+                message: format!("{} primitives for {} clusters", self.promps.len(), self.n_clusters),
+            });
+        }
+        for (i, p) in self.promps.iter().enumerate() {
+            p.validate(&format!("the primitive of cluster {}", i + 1))?;
+        }
+        Ok(())
     }
 
     /// Structural checks of a loaded model: every inner node has dims inside the component

@@ -17,6 +17,7 @@ use super::ClassifyRule;
 use crate::error::{Error, Result};
 use crate::hopkins::HopkinsParams;
 use crate::metric::Metric;
+use crate::promp::PrompParams;
 
 /// Parameters of [`cluster_traj`](super::cluster_traj) (Fig. 5), checked (see the module doc).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -66,6 +67,8 @@ pub struct ClusterParams {
     pub(crate) classify: ClassifyRule,
     /// Seed of every random step; the same seed gives the same tree.
     pub(crate) seed: u64,
+    /// The probabilistic movement primitive learned for every leaf (`promp`; beyond the paper).
+    pub(crate) promp: PrompParams,
 }
 
 impl Default for ClusterParams {
@@ -90,6 +93,7 @@ impl Default for ClusterParams {
             kmeans_iterations: 50,
             classify: ClassifyRule::default(),
             seed: 0,
+            promp: PrompParams::default(),
         }
     }
 }
@@ -129,6 +133,7 @@ impl ClusterParams {
             return Err(Error::param("kmeans_iterations", "must be at least 1"));
         }
         self.separation.validate()?;
+        self.promp.validate()?;
         self.hopkins.validate()
     }
 
@@ -250,6 +255,11 @@ impl ClusterParams {
     /// Seed of every random step.
     pub fn seed(&self) -> u64 {
         self.seed
+    }
+
+    /// The primitive learned for every leaf (`promp`).
+    pub fn promp(&self) -> &PrompParams {
+        &self.promp
     }
 }
 
@@ -383,6 +393,12 @@ impl ClusterParamsBuilder {
     /// Sets [`ClusterParams::seed`].
     pub fn seed(mut self, seed: u64) -> Self {
         self.0.seed = seed;
+        self
+    }
+
+    /// Sets [`ClusterParams::promp`].
+    pub fn promp(mut self, promp: PrompParams) -> Self {
+        self.0.promp = promp;
         self
     }
 }

@@ -95,6 +95,11 @@ pub fn cluster_steps_with_progress(
         .par_iter()
         .map(|&(i, leaf, outlier)| (i, if outlier { router.route(set, i, None).index } else { leaf }, outlier))
         .collect();
+    let promps = if params.promp.basis > 0 {
+        super::primitives::leaf_promps(set, last, &placed, next_id, &params.promp)?
+    } else {
+        Vec::new()
+    };
     for (i, leaf, outlier) in placed {
         assignments[i] = Some(Assignment { id: ids[i].clone(), cluster: leaf + 1, outlier });
     }
@@ -113,6 +118,7 @@ pub fn cluster_steps_with_progress(
         components: set.components(),
         n_clusters: next_id,
         root,
+        promps,
     };
     Ok(Clustering {
         model,

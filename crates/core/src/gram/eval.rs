@@ -9,6 +9,7 @@ use rand::seq::SliceRandom;
 use rand::SeedableRng;
 use serde::{Deserialize, Serialize};
 
+use super::predict::{predict_with, ClusterPosterior, PredictMethod};
 use super::{ActionModel, UNKNOWN};
 use crate::cluster::ClusterModel;
 use crate::error::{Error, Result};
@@ -21,8 +22,12 @@ pub struct HumanPrediction {
     pub cluster: usize,
     /// Step components that were taken into account (`None`: all).
     pub known: Option<usize>,
-    /// Observable -> value -> P(value | cluster), from the training instances of the cluster.
+    /// Observable -> value -> P(value | cluster), from the training instances of the cluster
+    /// (with [`PredictMethod::Promp`]: mixed over the clusters by `posterior`).
     pub distribution: BTreeMap<String, BTreeMap<String, f64>>,
+    /// With [`PredictMethod::Promp`]: every cluster's posterior probability (empty otherwise).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub posterior: Vec<ClusterPosterior>,
 }
 
 /// The number of step components that a share `fraction` in (0, 1] of a trajectory covers:
@@ -43,7 +48,7 @@ pub fn classify_and_predict(
     known: Option<usize>,
 ) -> Result<HumanPrediction> {
     let c = clusters.classify_detailed(seg, known)?;
-    Ok(HumanPrediction { cluster: c.cluster, known, distribution: model.predict(c.cluster) })
+    Ok(HumanPrediction { cluster: c.cluster, known, distribution: model.predict(c.cluster), posterior: Vec::new() })
 }
 
 /// Accuracy on held-out segments when only a share of each trajectory is observed.
@@ -70,6 +75,18 @@ pub fn accuracy_by_fraction(
     held_out: &[Segment],
     fractions: &[f64],
 ) -> Result<Vec<FractionAccuracy>> {
+    accuracy_by_fraction_with(model, clusters, held_out, fractions, PredictMethod::Classify)
+}
+
+/// [`accuracy_by_fraction`] predicting by `method` ([`predict_with`]). The cluster accuracy
+/// compares with CLASSIFYTRAJ of the whole trajectory whatever the method.
+pub fn accuracy_by_fraction_with(
+    model: &ActionModel,
+    clusters: &ClusterModel,
+    held_out: &[Segment],
+    fractions: &[f64],
+    method: PredictMethod,
+) -> Result<Vec<FractionAccuracy>> {
     if held_out.is_empty() {
         return Err(Error::Empty { what: "held-out segments to evaluate on" });
     }
@@ -80,7 +97,7 @@ pub fn accuracy_by_fraction(
         let mut same = 0;
         let mut right: BTreeMap<String, usize> = model.spec.observables.iter().map(|o| (o.clone(), 0)).collect();
         for (seg, &c_full) in held_out.iter().zip(&full) {
-            let p = classify_and_predict(model, clusters, seg, Some(known))?;
+            let p = predict_with(model, clusters, seg, Some(known), method)?;
             same += usize::from(p.cluster == c_full);
             for o in &model.spec.observables {
                 let truth = seg.observables.get(o).filter(|v| !v.is_empty()).map_or(UNKNOWN, String::as_str);

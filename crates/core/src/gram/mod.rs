@@ -9,10 +9,12 @@
 //!   off it (module `rules`).
 //! - [`ActionModel::select`] is the robot's use (context -> cluster), [`anchor_trajectory`]
 //!   maps the cluster's mean trajectory into a robot's world coordinates
-//!   ([`select_trajectory`] does both).
+//!   ([`select_trajectory`] does both); [`select_path`] conditions the cluster's movement
+//!   primitive on the robot's start, goal and via-points instead (module `path`).
 //! - [`ActionModel::predict`] and [`classify_and_predict`] are the human's (trajectory -> cluster
 //!   -> distribution over observable values); [`accuracy_by_fraction`] evaluates them on partly
-//!   observed trajectories.
+//!   observed trajectories; [`predict_with`] also predicts by the clusters' primitives
+//!   ([`PredictMethod::Promp`], module `predict`).
 //!
 //! CONTRACT (agreed between the GrAM and knowledge-base work; keep these names and shapes):
 //! - [`Spec`], [`Instance`], [`UNKNOWN`], [`Rule`], [`TableRow`], [`LearnParams`]
@@ -30,6 +32,8 @@
 mod c45;
 mod eval;
 mod model;
+mod path;
+mod predict;
 mod report;
 mod rules;
 mod select;
@@ -39,10 +43,13 @@ use std::collections::BTreeMap;
 use serde::{Deserialize, Serialize};
 
 pub use eval::{
-    accuracy_by_fraction, classify_and_predict, holdout_split, known_components, FractionAccuracy, HumanPrediction,
+    accuracy_by_fraction, accuracy_by_fraction_with, classify_and_predict, holdout_split, known_components,
+    FractionAccuracy, HumanPrediction,
 };
 pub use model::{learn, ActionModel, LearnParams, ACTION_MODEL_VERSION};
-pub use select::{anchor_trajectory, mean_trajectory, select_trajectory, Anchor, Selection};
+pub use path::{conditioned_path, select_path, PathRequest};
+pub use predict::{predict_with, promp_posterior, ClusterPosterior, PredictMethod};
+pub use select::{anchor_trajectory, mean_trajectory, select_trajectory, Anchor, Selection, WorldFrame};
 
 use crate::cluster::Assignment;
 use crate::error::{Error, Result};

@@ -186,39 +186,94 @@ pub fn anchor_trajectory(
     target: Point,
     shoulders: Option<(Point, Point)>,
 ) -> Result<Vec<Point>> {
-    let finite = |p: &Point| p.iter().all(|v| v.is_finite());
-    if !finite(&target) {
-        return Err(Error::param("target", format!("non-finite position {target:?}")));
-    }
+    check_finite("target", &target)?;
     let Some(&last) = traj.last() else {
         return Err(Error::Empty { what: "points in the trajectory" });
     };
-    let (ux, uy) = match shoulders {
-        None => (1.0, 0.0),
-        Some(_) if !preprocess.shoulder_frame => {
-            return Err(Error::param("shoulders", "the cluster model was not learned in the shoulder frame"));
-        }
-        Some((l, r)) => {
-            if !finite(&l) || !finite(&r) {
-                return Err(Error::param("shoulders", format!("non-finite position {l:?} / {r:?}")));
+    let frame = WorldFrame::new(preprocess, shoulders, target)?;
+    Ok(traj.iter().map(|p| frame.to_world([p[0] - last[0], p[1] - last[1], p[2] - last[2]])).collect())
+}
+
+/// Refuses a non-finite position, naming it.
+pub(crate) fn check_finite(name: &'static str, p: &Point) -> Result<()> {
+    if p.iter().all(|v| v.is_finite()) {
+        Ok(())
+    } else {
+        Err(Error::param(name, format!("non-finite position {p:?}")))
+    }
+}
+
+/// The map between a cluster model's frame and a robot's world: `world = R model + origin`, `R` the
+/// turn about z of the person-intrinsic frame of `shoulders` (x from the left to the right
+/// shoulder in the horizontal plane, y forward, z unchanged; the identity without shoulders: the
+/// robot's x, y, z are then taken to be the intrinsic right, forward, up).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WorldFrame {
+    /// `(cos, sin)` of the turn: the world direction of the model's x axis.
+    pub axis: (f64, f64),
+    /// The world position of the model's origin.
+    pub origin: Point,
+}
+
+impl WorldFrame {
+    /// The frame with its origin at `origin`, turned by `shoulders` (left, right) when given.
+    /// Errors: non-finite shoulders, or shoulders for a model not learned in the shoulder frame.
+    pub fn new(preprocess: &Preprocess, shoulders: Option<(Point, Point)>, origin: Point) -> Result<Self> {
+        let axis = match shoulders {
+            None => (1.0, 0.0),
+            Some(_) if !preprocess.shoulder_frame => {
+                return Err(Error::param("shoulders", "the cluster model was not learned in the shoulder frame"));
             }
-            let (dx, dy) = (r[0] - l[0], r[1] - l[1]);
-            let len = (dx * dx + dy * dy).sqrt();
-            if len > 0.0 {
-                (dx / len, dy / len)
-            } else {
-                (1.0, 0.0)
+            Some((l, r)) => {
+                if !l.iter().chain(&r).all(|v| v.is_finite()) {
+                    return Err(Error::param("shoulders", format!("non-finite position {l:?} / {r:?}")));
+                }
+                let (dx, dy) = (r[0] - l[0], r[1] - l[1]);
+                let len = (dx * dx + dy * dy).sqrt();
+                if len > 0.0 {
+                    (dx / len, dy / len)
+                } else {
+                    (1.0, 0.0)
+                }
+            }
+        };
+        Ok(WorldFrame { axis, origin })
+    }
+
+    /// A model point in the world.
+    pub fn to_world(&self, p: Point) -> Point {
+        let (ux, uy) = self.axis;
+        // Inverse of the shoulder frame's x' = x ux + y uy, y' = -x uy + y ux.
+        [p[0] * ux - p[1] * uy + self.origin[0], p[0] * uy + p[1] * ux + self.origin[1], p[2] + self.origin[2]]
+    }
+
+    /// A world point in the model's frame.
+    pub fn to_model(&self, q: Point) -> Point {
+        let (ux, uy) = self.axis;
+        let (x, y, z) = (q[0] - self.origin[0], q[1] - self.origin[1], q[2] - self.origin[2]);
+        [x * ux + y * uy, -x * uy + y * ux, z]
+    }
+
+    /// A covariance of the model's frame in the world's: `R C R^T`.
+    pub fn cov_to_world(&self, c: &crate::promp::Cov3) -> crate::promp::Cov3 {
+        self.turn_cov(c, self.axis)
+    }
+
+    /// A covariance of the world in the model's frame: `R^T C R`.
+    pub fn cov_to_model(&self, c: &crate::promp::Cov3) -> crate::promp::Cov3 {
+        self.turn_cov(c, (self.axis.0, -self.axis.1))
+    }
+
+    fn turn_cov(&self, c: &crate::promp::Cov3, (ux, uy): (f64, f64)) -> crate::promp::Cov3 {
+        let r = [[ux, -uy, 0.0], [uy, ux, 0.0], [0.0, 0.0, 1.0]];
+        let mut out = [[0.0; 3]; 3];
+        for (i, row) in out.iter_mut().enumerate() {
+            for (j, v) in row.iter_mut().enumerate() {
+                *v = (0..3).flat_map(|a| (0..3).map(move |b| (a, b))).map(|(a, b)| r[i][a] * c[a][b] * r[j][b]).sum();
             }
         }
-    };
-    Ok(traj
-        .iter()
-        .map(|p| {
-            let (x, y, z) = (p[0] - last[0], p[1] - last[1], p[2] - last[2]);
-            // Inverse of x' = x ux + y uy, y' = -x uy + y ux.
-            [x * ux - y * uy + target[0], x * uy + y * ux + target[1], z + target[2]]
-        })
-        .collect())
+        out
+    }
 }
 
 #[cfg(test)]
