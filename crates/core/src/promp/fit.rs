@@ -10,11 +10,13 @@ use crate::error::{Error, Result};
 use crate::trajectory::Point;
 
 /// The default number of basis functions per coordinate. Chosen on the simulator's movement
-/// families alone (`howmodels families`, the data of `make demo`): the preprocessing's smoothing
-/// spline has 10 knots, so a trajectory has about 12 degrees of freedom per coordinate, and 15
-/// normalised Gaussians fit every family with a residual below 0.5% of the path length (12 left
-/// 1-2% at the curved families' turn; 20 and 25 change nothing visible and cost 1.8x / 2.8x the
-/// numbers per cluster). `docs/promp.md` gives the measurement.
+/// families alone (`howmodels families`, the data of `make demo`; `cargo run --release -p
+/// howmodels-core --example promp_basis` prints the measurement, `docs/promp.md` has it): the
+/// preprocessing's smoothing spline has 10 knots, about 12 degrees of freedom per coordinate,
+/// and 15 normalised Gaussians fit every trajectory with an RMS residual of 0.06% of its path
+/// length (the worst point 0.5-0.75%, at the ends, where conditioning on the start and the goal
+/// takes over). 12 leave the worst point at 0.7-1.0%; 20 gain 0.02% RMS for 1.8 times the
+/// numbers per cluster.
 pub const DEFAULT_BASIS: usize = 15;
 
 /// The most basis functions per coordinate a primitive may have (its covariance has
