@@ -554,6 +554,8 @@ def main() -> int:
     p.add_argument("--only", default="", help="peers to run, comma-separated (default all): " + ", ".join(PEERS))
     p.add_argument("--results", type=Path, default=None, help="also write the Markdown here (e.g. bench/peers/RESULTS.md)")
     p.add_argument("--mocap", type=Path, default=None, help="real-data mode: a directory of UE-ADL recordings (e.g. ../shared/data/ue_adl), leaving one participant out")
+    p.add_argument("--paths", type=Path, default=None, help="path mode (paths.py): the how-model's primitive against movement-primitives' ProMP on a directory of UE-ADL recordings, leaving one participant out")
+    p.add_argument("--promp-basis", type=int, default=15, help="with --paths: basis functions per coordinate of both ProMPs")
     args = p.parse_args()
     args.sizes = [int(s) for s in args.sizes.split(",") if s.strip()]
     args.hopkins_sizes = [int(s) for s in args.hopkins_sizes.split(",") if s.strip()]
@@ -568,6 +570,14 @@ def main() -> int:
     args.work = args.work or hm.parent.parent / "peers-work"
     args.work.mkdir(parents=True, exist_ok=True)
     py = sys.executable
+    if args.paths:
+        from paths import path_rows
+
+        md = path_rows(hm, args.paths, args.work, args.seed, args.promp_basis)
+        print(md)
+        if args.results:
+            args.results.write_text(md)
+        return 0
     if args.mocap:
         md = real_rows(hm, args.mocap, args)
         print(md)

@@ -22,9 +22,13 @@ fn main() -> howmodels_core::Result<()> {
                 let mut f = PrompFitter::new(t.len(), &PrompParams { basis: j })?;
                 f.push(t)?;
                 let back = f.finish()?.mean_trajectory(t.len());
-                let len: f64 = t.windows(2).map(|w| (0..3).map(|d| (w[1][d] - w[0][d]).powi(2)).sum::<f64>().sqrt()).sum();
-                let e: Vec<f64> =
-                    back.iter().zip(t).map(|(a, b)| (0..3).map(|d| (a[d] - b[d]).powi(2)).sum::<f64>().sqrt()).collect();
+                let len: f64 =
+                    t.windows(2).map(|w| (0..3).map(|d| (w[1][d] - w[0][d]).powi(2)).sum::<f64>().sqrt()).sum();
+                let e: Vec<f64> = back
+                    .iter()
+                    .zip(t)
+                    .map(|(a, b)| (0..3).map(|d| (a[d] - b[d]).powi(2)).sum::<f64>().sqrt())
+                    .collect();
                 rms += (e.iter().map(|v| v * v).sum::<f64>() / e.len() as f64).sqrt() / len;
                 worst = worst.max(e.iter().copied().fold(0.0, f64::max) / len);
                 n += 1;

@@ -91,6 +91,10 @@ pub struct Args {
     /// Seed of every random step.
     #[arg(long, default_value_t = ClusterParams::default().seed())]
     seed: u64,
+    /// Basis functions per coordinate of every cluster's movement primitive (docs/promp.md);
+    /// 0 learns none.
+    #[arg(long, default_value_t = ClusterParams::default().promp().basis)]
+    promp_basis: usize,
     #[command(flatten)]
     mocap: crate::mocap::MocapArgs,
 }
@@ -114,6 +118,7 @@ impl Args {
             .separation(separation)
             .hopkins(hopkins)
             .remove_outliers(!self.keep_outliers)
+            .promp(howmodels_core::promp::PrompParams { basis: self.promp_basis })
             .build()
     }
     pub fn preprocess(&self) -> Preprocess {

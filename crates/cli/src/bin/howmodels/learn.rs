@@ -40,6 +40,10 @@ pub struct Args {
     /// Seed of every random step (clustering).
     #[arg(long, default_value_t = 0)]
     seed: u64,
+    /// Basis functions per coordinate of every cluster's movement primitive (docs/promp.md);
+    /// 0 learns none.
+    #[arg(long, default_value_t = ClusterParams::default().promp().basis)]
+    promp_basis: usize,
     /// Fewest instances in two branches of a split (C4.5's minimum support).
     #[arg(long, default_value_t = LearnParams::default().min_support)]
     min_support: usize,
@@ -97,7 +101,10 @@ pub fn run(a: Args) -> howmodels_cli::Result<()> {
     let pb = common::progress(segments.len() as u64, "clustering");
     let clustering = howmodels_core::cluster::cluster_traj_with_progress(
         &segments,
-        &ClusterParams::builder().seed(a.seed).build()?,
+        &ClusterParams::builder()
+            .seed(a.seed)
+            .promp(howmodels_core::promp::PrompParams { basis: a.promp_basis })
+            .build()?,
         &Preprocess::default(),
         &|n| pb.inc(n),
     )?;

@@ -1,4 +1,4 @@
-//! `howmodels predict DIR INPUT [--fraction 0.33]`.
+//! `howmodels predict DIR INPUT [--fraction 0.33] [--method classify|promp]`.
 
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -12,7 +12,11 @@ use crate::select::load;
 /// first --fraction) is classified (CLASSIFYTRAJ) and the distribution of the observables in
 /// its cluster printed as CSV `id,cluster,observable,value,probability`. With --evaluate,
 /// instead prints how the cluster and the most probable values agree with the whole
-/// trajectory's cluster and the segments' own observables as the observed share grows.
+/// trajectory's cluster and the segments' own observables as the observed share grows. With
+/// --method promp the clusters' movement primitives predict instead (the posterior of every
+/// cluster given the observed beginning, its phase and position unknown; the distribution mixed
+/// over the clusters by it; docs/promp.md), and --posterior prints that posterior as
+/// `id,cluster,log_likelihood,probability`.
 #[derive(clap::Args)]
 pub struct Args {
     /// Directory written by `howmodels learn`.
@@ -27,6 +31,13 @@ pub struct Args {
     /// held-out data with observables).
     #[arg(long)]
     evaluate: bool,
+    /// How the trajectory predicts: classify (CLASSIFYTRAJ, the paper's) or promp (the
+    /// clusters' movement primitives).
+    #[arg(long, default_value = "classify")]
+    method: gram::PredictMethod,
+    /// With --method promp: print every cluster's posterior instead of the distribution.
+    #[arg(long, conflicts_with = "evaluate")]
+    posterior: bool,
     #[command(flatten)]
     mocap: crate::mocap::MocapArgs,
 }
@@ -41,7 +52,7 @@ pub fn run(a: Args) -> howmodels_cli::Result<()> {
     };
     if a.evaluate {
         let fractions: Vec<f64> = (1..=10).map(|i| f64::from(i) / 10.0).collect();
-        let rows = gram::accuracy_by_fraction(&model, &clusters, &segments, &fractions)?;
+        let rows = gram::accuracy_by_fraction_with(&model, &clusters, &segments, &fractions, a.method)?;
         let obs = &model.spec.observables;
         let _ = writeln!(
             buf,
@@ -55,9 +66,21 @@ pub fn run(a: Args) -> howmodels_cli::Result<()> {
         return emit(&buf);
     }
     let known = a.fraction.map(|f| gram::known_components(&clusters, f)).transpose()?;
+    if a.posterior {
+        if a.method != gram::PredictMethod::Promp {
+            return Err(howmodels_cli::Error::param("posterior", "--posterior needs --method promp"));
+        }
+        let _ = writeln!(buf, "id,cluster,log_likelihood,probability");
+        for seg in &segments {
+            for c in gram::predict_with(&model, &clusters, seg, known, a.method)?.posterior {
+                let _ = writeln!(buf, "{},{},{},{}", seg.id, c.cluster, c.log_likelihood, c.probability);
+            }
+        }
+        return emit(&buf);
+    }
     let _ = writeln!(buf, "id,cluster,observable,value,probability");
     for seg in &segments {
-        let p = gram::classify_and_predict(&model, &clusters, seg, known)?;
+        let p = gram::predict_with(&model, &clusters, seg, known, a.method)?;
         for (o, dist) in &p.distribution {
             for (v, q) in dist {
                 let _ = writeln!(buf, "{},{},{},{},{}", seg.id, p.cluster, o, v, q);
