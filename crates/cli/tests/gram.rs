@@ -438,6 +438,122 @@ fn cli_learn_select_predict() {
     assert!(stderr.contains("at least two"), "{stderr}");
 }
 
+/// `select --start/--via/--corridor` print the cluster's primitive conditioned on them (CSV with a
+/// standard deviation per coordinate), and `predict --method promp` predicts by the primitives.
+#[test]
+fn cli_select_conditions_the_primitive_and_predict_uses_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let input = dir.path().join("reach.jsonl");
+    howmodels_io::segments::write_segments(&input, &synth_segments(4, 12)).unwrap();
+    let exe = env!("CARGO_BIN_EXE_howmodels");
+    let run = |args: &[&str]| {
+        let o = std::process::Command::new(exe).args(args).output().unwrap();
+        (
+            o.status.code(),
+            String::from_utf8_lossy(&o.stdout).into_owned(),
+            String::from_utf8_lossy(&o.stderr).into_owned(),
+        )
+    };
+    let out = dir.path().join("model");
+    let d = out.to_str().unwrap();
+    let (code, _, stderr) =
+        run(&["learn", input.to_str().unwrap(), "--observables", "objectActedOn,bodyPartsUsed", "--out", d]);
+    assert_eq!(code, Some(0), "{stderr}");
+    let ctx = "objectActedOn=Cup,bodyPartsUsed=LeftHand";
+    let rows = |stdout: &str| -> Vec<Vec<f64>> {
+        stdout
+            .lines()
+            .skip_while(|l| l.starts_with('#'))
+            .skip(1)
+            .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+            .collect()
+    };
+    let (code, stdout, stderr) = run(&[
+        "select",
+        d,
+        "--context",
+        ctx,
+        "--target",
+        "1,2,-0.5",
+        "--start",
+        "0.9,1.2,-0.6",
+        "--via",
+        "0.5:1,1.6,0",
+    ]);
+    assert_eq!(code, Some(0), "{stderr}");
+    let header: Vec<&str> = stdout.lines().take(5).collect();
+    assert!(header[0].starts_with("# cluster ") && header[2].starts_with("# match exact"), "{stdout}");
+    assert!(header[3].starts_with("# primitive conditioned on start, goal, 1 via-point; 2 sd at most "), "{stdout}");
+    assert_eq!(header[4], "x,y,z,sd_x,sd_y,sd_z");
+    let r = rows(&stdout);
+    assert_eq!(r.len(), 100);
+    assert!(r.iter().all(|row| row.len() == 6 && row[3..].iter().all(|s| *s >= 0.0)));
+    let close = |a: &[f64], b: [f64; 3], tol: f64| (0..3).all(|c| (a[c] - b[c]).abs() < tol);
+    assert!(close(&r[0], [0.9, 1.2, -0.6], 1e-9), "{:?}", r[0]);
+    assert!(close(&r[99], [1.0, 2.0, -0.5], 1e-9), "{:?}", r[99]);
+    // Phase 0.5 is between points 49 and 50 of 100: the path passes close to the via-point.
+    assert!(close(&r[49], [1.0, 1.6, 0.0], 0.05) && close(&r[50], [1.0, 1.6, 0.0], 0.05), "{:?}", &r[49..51]);
+    // A goal with a standard deviation, the corridor alone, and shoulders.
+    let (code, stdout, stderr) = run(&[
+        "select",
+        d,
+        "--context",
+        ctx,
+        "--target",
+        "1,2,-0.5:0.01",
+        "--corridor",
+        "--left-shoulder",
+        "0,0,1.4",
+        "--right-shoulder",
+        "0,-1,1.4",
+    ]);
+    assert_eq!(code, Some(0), "{stderr}");
+    assert!(stdout.contains("# primitive conditioned on goal; "), "{stdout}");
+    let r = rows(&stdout);
+    assert!(close(&r[99], [1.0, 2.0, -0.5], 0.03) && r[99][3] < 0.02 && r[50][3] > r[99][3], "{:?} {:?}", r[50], r[99]);
+    // Today's output is unchanged without them.
+    let (_, stdout, _) = run(&["select", d, "--context", ctx, "--target", "1,2,-0.5"]);
+    assert!(stdout.lines().nth(3) == Some("x,y,z"), "{stdout}");
+    // Bad options name themselves.
+    for (args, says) in [
+        (vec!["--start", "0,0,0"], "need --target"),
+        (vec!["--target", "1,2,3", "--via", "2:0,0,0"], "phase 2 in `2:0,0,0` is outside [0, 1]"),
+        (vec!["--target", "1,2,3", "--via", "0,0,0"], "is not t:x,y,z"),
+        (vec!["--target", "1,2,3:-1", "--corridor"], "must be >= 0"),
+        (vec!["--target", "1,2,3:1"], "needs --start, --via or --corridor"),
+        (vec!["--target", "1,2,3", "--start", "0,0"], "not three finite numbers"),
+    ] {
+        let mut a = vec!["select", d, "--context", ctx];
+        a.extend(args);
+        let (code, _, stderr) = run(&a);
+        assert_eq!(code, Some(2), "{a:?}");
+        assert!(stderr.contains(says), "{a:?}: {stderr}");
+    }
+    // Prediction by the primitives.
+    let inp = input.to_str().unwrap();
+    let (code, stdout, stderr) = run(&["predict", d, inp, "--evaluate", "--method", "promp"]);
+    assert_eq!(code, Some(0), "{stderr}");
+    assert_eq!(stdout.lines().count(), 11);
+    let last = |s: &str| -> Vec<f64> { s.lines().last().unwrap().split(',').map(|v| v.parse().unwrap()).collect() };
+    let (_, classify, _) = run(&["predict", d, inp, "--evaluate"]);
+    // On the training set itself, the whole trajectory: as good as CLASSIFYTRAJ.
+    let (p, c) = (last(&stdout), last(&classify));
+    assert!(p[3] >= 0.95 && p[4] >= c[4] - 1e-9 && p[5] >= c[5] - 1e-9, "promp {stdout}\nclassify {classify}");
+    let (code, stdout, stderr) = run(&["predict", d, inp, "--fraction", "0.5", "--method", "promp", "--posterior"]);
+    assert_eq!(code, Some(0), "{stderr}");
+    assert!(stdout.starts_with("id,cluster,log_likelihood,probability\n"), "{stdout}");
+    let mut per_id: BTreeMap<String, f64> = BTreeMap::new();
+    for l in stdout.lines().skip(1) {
+        let f: Vec<&str> = l.split(',').collect();
+        *per_id.entry(f[0].to_string()).or_default() += f[3].parse::<f64>().unwrap();
+    }
+    assert_eq!(per_id.len(), 24);
+    assert!(per_id.values().all(|p| (p - 1.0).abs() < 1e-9), "{per_id:?}");
+    let (code, _, stderr) = run(&["predict", d, inp, "--posterior"]);
+    assert_eq!(code, Some(2));
+    assert!(stderr.contains("--method promp"), "{stderr}");
+}
+
 // ---------------------------------------------------------------------------------------------
 // Invariants on random tables.
 

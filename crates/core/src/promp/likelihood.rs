@@ -11,6 +11,13 @@ use crate::trajectory::Point;
 /// them is exact to well below a millimetre on a reach).
 const PATH_SAMPLES: usize = 201;
 
+/// How much longer or shorter than the primitive's mean path a person's path may be: the
+/// alignment is tried at path-length ratios from `1 / LENGTH_RATIO` to `LENGTH_RATIO` ...
+const LENGTH_RATIO: f64 = 1.5;
+
+/// ... at this many ratios, evenly on a log scale (steps of 7%).
+const RATIOS: usize = 13;
+
 impl Promp {
     /// `ln p(points | primitive)` for the beginning of a trajectory, `points` in the model's frame
     /// up to a translation (e.g. preprocessed with the model's rotation, but its end unknown).
@@ -24,9 +31,15 @@ impl Promp {
     ///   displacement shares the first point's noise).
     /// - **The phase**: how much of the movement the points cover is unknown, so they are aligned
     ///   by the share of the path travelled: the observed point that has travelled a distance `s`
-    ///   along its path is placed at the phase where the primitive's mean path has travelled `s`
-    ///   (at phase 1 beyond its end). The first point is the movement's start (phase 0).
-    ///
+    ///   along its path is placed at the phase where the primitive's mean path has travelled
+    ///   `s / rho` (at phase 1 beyond its end), `rho` the ratio of the person's path length to the
+    ///   mean's. `rho` is unknown too: the density is averaged over `rho` from `1 / 1.5` to `1.5`
+    ///   (13 values, uniform on a log scale). The first point is the movement's start
+    ///   (phase 0). The range was chosen on the simulator alone (`howmodels synth`, a model of
+    ///   seed 0 predicting the episodes of seed 1, `docs/promp.md`): with `rho = 1` only, the
+    ///   accuracy fell as more of the movement was seen (objectActedOn 0.63 at 40% observed, 0.45 at
+    ///   100%), because a reach longer or shorter than the cluster's mean is misaligned the more,
+    ///   the more of it is seen; with the ratios it stays at 0.62 from 40% on.
     /// The observed path is summarised by `min(points - 1, J)` points evenly spaced along its
     /// length: the weights have `J` degrees of freedom per coordinate, so more points carry only
     /// the basis-fit noise and would let `sigma_y`, not the spread of people, decide the density.
@@ -46,20 +59,44 @@ impl Promp {
         }
         let mean_path = self.mean_trajectory(PATH_SAMPLES);
         let mean_arc = cumulative_length(&mean_path);
-        let p = self.weights();
-        let psi0 = self.psi(0.0);
-        let mut dm = DMatrix::zeros(3 * n, p);
+        let lengths: Vec<f64> = (1..=n).map(|k| total * k as f64 / n as f64).collect();
         let mut d = DVector::zeros(3 * n);
-        for k in 0..n {
-            let s = total * (k + 1) as f64 / n as f64;
+        for (k, &s) in lengths.iter().enumerate() {
             let q = at_length(points, &arc, s);
-            let z = phase_at_length(&mean_arc, s);
-            dm.view_mut((3 * k, 0), (3, p)).copy_from(&(self.psi(z) - &psi0));
             for c in 0..3 {
                 d[3 * k + c] = q[c] - points[0][c];
             }
         }
-        let mut cov = &dm * self.cov_matrix() * dm.transpose();
+        let cov_w = self.cov_matrix();
+        let mu = self.mean_vector();
+        let psi0 = self.psi(0.0);
+        let mut logs = Vec::with_capacity(RATIOS);
+        for r in 0..RATIOS {
+            let ratio = LENGTH_RATIO.powf(2.0 * r as f64 / (RATIOS - 1) as f64 - 1.0);
+            let phases: Vec<f64> = lengths.iter().map(|&s| phase_at_length(&mean_arc, s / ratio)).collect();
+            logs.push(self.displacement_density(&d, &phases, &psi0, &mu, &cov_w)?);
+        }
+        // The ratio is unknown: the density averaged over the ratios (a uniform prior on them).
+        let top = logs.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        Ok(top + (logs.iter().map(|l| (l - top).exp()).sum::<f64>() / RATIOS as f64).ln())
+    }
+
+    /// `ln N(d; D mu_w, D Sigma_w D^T + sigma_y^2 (I + 1 1^T))` for displacements `d` at `phases`.
+    fn displacement_density(
+        &self,
+        d: &DVector<f64>,
+        phases: &[f64],
+        psi0: &DMatrix<f64>,
+        mu: &DVector<f64>,
+        cov_w: &DMatrix<f64>,
+    ) -> Result<f64> {
+        let n = phases.len();
+        let p = self.weights();
+        let mut dm = DMatrix::zeros(3 * n, p);
+        for (k, &z) in phases.iter().enumerate() {
+            dm.view_mut((3 * k, 0), (3, p)).copy_from(&(self.psi(z) - psi0));
+        }
+        let mut cov = &dm * cov_w * dm.transpose();
         for a in 0..n {
             for b in 0..n {
                 let v = self.noise * if a == b { 2.0 } else { 1.0 };
@@ -68,7 +105,7 @@ impl Promp {
                 }
             }
         }
-        let resid = &d - &dm * self.mean_vector();
+        let resid = d - &dm * mu;
         let chol = match cov.clone().cholesky() {
             Some(c) => c,
             None => {

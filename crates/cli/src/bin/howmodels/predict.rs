@@ -21,8 +21,9 @@ use crate::select::load;
 pub struct Args {
     /// Directory written by `howmodels learn`.
     dir: PathBuf,
-    /// Segments file (JSON Lines), or motion capture (a Vicon `.csv`, `.c3d` or `.bvh` file or
-    /// a directory of them).
+    /// Segments file (JSON Lines), a directory in the TUM Kitchen layout (the segments of the
+    /// model's action), or motion capture (a Vicon `.csv`, `.c3d` or `.bvh` file or a directory
+    /// of them).
     input: PathBuf,
     /// Observed share of each trajectory, in (0, 1] (default: all of it).
     #[arg(long)]
@@ -47,6 +48,9 @@ pub fn run(a: Args) -> howmodels_cli::Result<()> {
     let (clusters, model) = load(&a.dir)?;
     let segments = if a.mocap.applies(&a.input) {
         a.mocap.read(&a.input)?
+    } else if a.input.is_dir() {
+        // A TUM Kitchen directory: the segments of the model's action.
+        crate::common::read_input(&a.input, clusters.action.as_deref(), &a.mocap)?.0
     } else {
         howmodels_io::segments::read_segments(&a.input)?
     };
