@@ -14,6 +14,9 @@ coordinate within two standard deviations of the predicted mean), for
   training people's movements of the held-out movement's class (task x arm), conditioned on the
   same start and goal (`condition_position`, covariance 0); its corridor is `var_trajectory`
   plus its own learned noise variance, as ours includes ours;
+- howmodels' own estimator on the same class-level set (`howmodels cluster` of its step vectors
+  into one leaf, the leaf's primitive conditioned the same way): what the grouping by the
+  context's cluster adds, with the estimator held fixed;
 - a straight line from the start to the goal at constant speed (no corridor).
 
 FOLD is `howmodels learn DIR --skip '<calibration>|^<participant>' --observables
@@ -91,6 +94,55 @@ def _condition(promp, noise: float, start, goal, m: int):
     return c.mean_trajectory(t), np.sqrt(np.maximum(c.var_trajectory(t), 0.0) + noise)
 
 
+def _own_class_promp(hm: Path, steps, work: Path, tag: str) -> dict:
+    """howmodels' own primitive of the class-level training set: `howmodels cluster` on its step
+    vectors with one leaf (`--stop paper --threshold 1e9 --keep-outliers`), the leaf's
+    primitive read from the model JSON."""
+    import json
+
+    import numpy as np
+
+    npy = work / f"paths-class-{tag}.npy"
+    np.save(npy, steps.astype(np.float32))
+    model = work / f"paths-class-{tag}.json"
+    _run([str(hm), "cluster", str(npy), "--out", str(model), "--stop", "paper", "--threshold", "1e9", "--keep-outliers"])
+    m = json.loads(model.read_text())
+    if m["n_clusters"] != 1:
+        raise SystemExit(f"{model}: {m['n_clusters']} clusters, expected one")
+    return m["promps"][0]
+
+
+def _own_condition(pm: dict, start, goal, m: int):
+    """A primitive of the model JSON conditioned exactly on start and goal, as
+    `crates/core/src/promp/condition.rs` does (eq. 5-6 of Paraschos et al.): mean and sd."""
+    import numpy as np
+
+    j, width, noise = pm["basis"], pm["width"], pm["noise"]
+    p = 3 * j
+    mu = np.array(pm["mean"])
+    cov = np.zeros((p, p))
+    cov[np.tril_indices(p)] = pm["cov"]
+    cov = cov + np.tril(cov, -1).T
+
+    def psi(z):
+        e = -((z - np.arange(j) / (j - 1)) ** 2) / (2 * width * width)
+        b = np.exp(e - e.max())
+        out = np.zeros((3, p))
+        for d in range(3):
+            out[d, d * j:(d + 1) * j] = b / b.sum()
+        return out
+
+    big = np.vstack([psi(0.0), psi(1.0)])
+    gain = cov @ big.T @ np.linalg.inv(big @ cov @ big.T)
+    mu = mu + gain @ (np.concatenate([start, goal]) - big @ mu)
+    a = np.eye(p) - gain @ big
+    cov = a @ cov @ a.T
+    zs = np.linspace(0.0, 1.0, m)
+    mean = np.array([psi(z) @ mu for z in zs])
+    var = np.array([np.diag(psi(z) @ cov @ psi(z).T) for z in zs]) + noise
+    return mean, np.sqrt(np.maximum(var, 0.0))
+
+
 def _measure(pred, truth, sd=None) -> tuple[float, float | None]:
     import numpy as np
 
@@ -107,13 +159,14 @@ def path_rows(hm: Path, mocap: Path, work: Path, seed: int, basis: int) -> str:
     steps_csv = work / "paths-steps.csv"
     _run([str(hm), "steps", str(mocap), "--out", str(steps_csv)])
     ids, pts = _points(steps_csv)
+    steps = np.diff(pts, axis=1).reshape(len(ids), -1)
     name = re.compile(r"(ADL\d+)_?([FADC])([LR])\d+$")
     parsed = [name.search(i.split("/")[-1].split(":")[0]) for i in ids]
     if any(m is None for m in parsed):
         raise SystemExit(f"{steps_csv}: an id is not a UE-ADL name")
     part = np.array([m.group(1) for m in parsed])
     cls = np.array([m.group(2) + m.group(3) for m in parsed])
-    methods = ["mean", "hm", "mp", "line"]
+    methods = ["mean", "hm", "mp", "own", "line"]
     predicted: dict[tuple[str, str], list[list[float]]] = {}  # (method, fraction) -> per fold [n, cluster, task, arm]
     rows = []  # (participant, class, cluster, {method: (rms, coverage)})
     for p in sorted(set(part)):
@@ -134,11 +187,14 @@ def path_rows(hm: Path, mocap: Path, work: Path, seed: int, basis: int) -> str:
             k, mean, _ = _select(hm, fold, context)
             _, hm_mean, hm_sd = _select(hm, fold, context, start)
             if c not in class_models:
-                class_models[c] = _class_promp(pts[(part != p) & (cls == c)], basis)
-            mp_mean, mp_sd = _condition(*class_models[c], start, goal, len(truth))
+                train = (part != p) & (cls == c)
+                class_models[c] = (_class_promp(pts[train], basis), _own_class_promp(hm, steps[train], work, f"{p}-{c}"))
+            mp_mean, mp_sd = _condition(*class_models[c][0], start, goal, len(truth))
+            own_mean, own_sd = _own_condition(class_models[c][1], start, goal, len(truth))
             line = start + np.linspace(0.0, 1.0, len(truth))[:, None] * (goal - start)
             rows.append((p, c, k, {"mean": _measure(mean, truth), "hm": _measure(hm_mean, truth, hm_sd),
-                                   "mp": _measure(mp_mean, truth, mp_sd), "line": _measure(line, truth)}))
+                                   "mp": _measure(mp_mean, truth, mp_sd), "own": _measure(own_mean, truth, own_sd),
+                                   "line": _measure(line, truth)}))
 
     def agg(sel):
         out = {}
@@ -151,11 +207,11 @@ def path_rows(hm: Path, mocap: Path, work: Path, seed: int, basis: int) -> str:
     def cells(a):
         f = lambda v: "–" if v is None else f"{100 * v:.0f}%"
         return (f"{a['mean'][0]:.1f} | {a['hm'][0]:.1f} | {f(a['hm'][1])} | {a['mp'][0]:.1f} | {f(a['mp'][1])} | "
-                f"{a['line'][0]:.1f}")
+                f"{a['own'][0]:.1f} | {f(a['own'][1])} | {a['line'][0]:.1f}")
 
-    head = ("| {} | n | paper's mean RMS mm | how-model ProMP RMS mm | inside 2 sd | class ProMP RMS mm | inside 2 sd "
-            "| straight line RMS mm |")
-    rule = "|---|---:|---:|---:|---:|---:|---:|---:|"
+    head = ("| {} | n | paper's mean RMS mm | how-model ProMP RMS mm | inside 2 sd | class ProMP (movement-primitives) "
+            "RMS mm | inside 2 sd | class ProMP (howmodels' estimator) RMS mm | inside 2 sd | straight line RMS mm |")
+    rule = "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
     lines = ["# Paths on real people: the how-model's primitive against a class-level ProMP, leaving one participant out", "",
              f"Recordings: `{mocap}` ({len(ids)} movements), J = {basis} basis functions per coordinate for both ProMPs, "
              f"seed {seed}. RMS over the 100 points of each held-out movement, averaged over the movements; "
