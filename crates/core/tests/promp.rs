@@ -82,8 +82,8 @@ fn the_corridor_shrinks_to_the_observation_covariance_at_a_via_point() {
     // ... so at most R, and within 1% of it here.
     assert!((r - post).symmetric_eigenvalues().min() >= -1e-9 * r.norm());
     assert!((post - r).norm() < 0.01 * r.norm(), "{post} vs {r}");
-    for d in 0..3 {
-        assert!((mean[d] - via.position[d]).abs() < 3.0 * sd, "axis {d}: {} vs {}", mean[d], via.position[d]);
+    for (d, (m, v)) in mean.iter().zip(via.position).enumerate() {
+        assert!((m - v).abs() < 3.0 * sd, "axis {d}: {m} vs {v}");
     }
     // Far from the via-point the corridor stays wide.
     assert!(c.marginal(0.95).1[1][1] > 0.5 * pm.marginal(0.95).1[1][1] || pm.marginal(0.95).1[1][1] < 1.0);

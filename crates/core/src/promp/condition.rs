@@ -36,12 +36,9 @@ impl Observation {
             return bad("its covariance is not finite".into());
         }
         let scale = (0..3).map(|d| c[d][d].abs()).fold(0.0, f64::max);
-        for d in 0..3 {
-            for e in 0..d {
-                if (c[d][e] - c[e][d]).abs() > 1e-9 * scale.max(f64::MIN_POSITIVE) {
-                    return bad("its covariance is not symmetric".into());
-                }
-            }
+        let pairs = [(1, 0), (2, 0), (2, 1)];
+        if pairs.iter().any(|&(d, e)| (c[d][e] - c[e][d]).abs() > 1e-9 * scale.max(f64::MIN_POSITIVE)) {
+            return bad("its covariance is not symmetric".into());
         }
         let m = nalgebra::Matrix3::from_fn(|i, j| c[i][j]);
         if m.symmetric_eigenvalues().min() < -1e-9 * scale {

@@ -40,6 +40,7 @@ impl Promp {
     ///   accuracy fell as more of the movement was seen (objectActedOn 0.63 at 40% observed, 0.45 at
     ///   100%), because a reach longer or shorter than the cluster's mean is misaligned the more,
     ///   the more of it is seen; with the ratios it stays at 0.62 from 40% on.
+    ///
     /// The observed path is summarised by `min(points - 1, J)` points evenly spaced along its
     /// length: the weights have `J` degrees of freedom per coordinate, so more points carry only
     /// the basis-fit noise and would let `sigma_y`, not the spread of people, decide the density.
