@@ -101,6 +101,13 @@ impl ClusterModel {
         }
         Ok(())
     }
+
+    /// The cohesion below which the tree made a node a leaf (Fig. 5 step 5): the paper's
+    /// absolute threshold, or with [`StopRule::Relative`](super::StopRule) the share of the
+    /// root's cohesion (stored in the root node) above the floor, as the build computed it.
+    pub fn cohesion_threshold(&self) -> f64 {
+        super::stop::cohesion_threshold(&self.params, self.root.cohesion)
+    }
 }
 
 /// One node of the clustering tree.
