@@ -11,19 +11,30 @@ use std::path::Path;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::style::{cluster_colour, draw_err, equal_ranges, tick, View, FONT};
+use super::clusters::ClusterInfo;
+use super::legend::{self, Entry};
+use super::style::{cluster_colour, draw_err, equal_ranges, font, tick, View, TITLE_PX};
 use super::trajectories::{panel, Line, Spec};
-use super::{Figure, Member};
+use super::{Figure, Member, Scene};
 use crate::error::Result;
-use howmodels_core::cluster::{ClusterModel, Node};
+use howmodels_core::cluster::Node;
 use howmodels_core::trajectory::{step_vectors, Point};
 
 /// Largest number of members whose needles are drawn per cluster (the first ones in input order).
 pub const MAX_NEEDLE_MEMBERS: usize = 150;
 
 /// One fir-branch figure per leaf of the model.
-pub fn all(model: &ClusterModel, members: Option<&[Member]>, out: &Path) -> Result<Vec<Figure>> {
-    model.root.leaves().into_iter().map(|leaf| draw(leaf, members, model.preprocess.shoulder_frame, out)).collect()
+pub fn all(scene: &Scene, out: &Path) -> Result<Vec<Figure>> {
+    let model = scene.model;
+    model
+        .root
+        .leaves()
+        .into_iter()
+        .map(|leaf| {
+            let info = scene.infos.iter().find(|i| Some(i.id) == leaf.cluster_id);
+            draw(leaf, info, scene, out)
+        })
+        .collect()
 }
 
 /// The needles of a cluster: (from, to) for every member step at every centroid point.
@@ -73,7 +84,7 @@ fn branch_panel(
     let all = leaf.centroid_points.iter().chain(needles.iter().map(|n| &n.1));
     let ((x0, x1), (y0, y1)) = equal_ranges(all, view, (w as f64 - 90.0).max(50.0), (h as f64 - 90.0).max(50.0));
     let mut chart = ChartBuilder::on(area)
-        .caption(title, (FONT, 18))
+        .caption(title, font(TITLE_PX))
         .margin(10)
         .x_label_area_size(40)
         .y_label_area_size(60)
@@ -89,7 +100,8 @@ fn branch_panel(
         .x_label_formatter(&tick)
         .y_label_formatter(&tick)
         .light_line_style(WHITE.mix(0.0))
-        .label_style((FONT, 12))
+        .label_style(font(12.0))
+        .axis_desc_style(font(13.0))
         .draw()
         .map_err(&err)?;
     let style = colour.mix(0.35).stroke_width(1);
@@ -107,8 +119,11 @@ fn leaf_model_frame(members: Option<&[Member]>) -> bool {
     members.is_some_and(|m| !m.is_empty() && m.iter().all(|m| m.segment.left_shoulder.is_some()))
 }
 
-/// Fig. 2 for one leaf; `shoulder_frame` as in the model's preprocessing (for the axis labels).
-pub fn draw(leaf: &Node, members: Option<&[Member]>, shoulder_frame: bool, out: &Path) -> Result<Figure> {
+/// Fig. 2 for one leaf, described by `info` (its classes and rules), titled by the scene's
+/// subject; the scene's members give the trajectories and needles.
+pub fn draw(leaf: &Node, info: Option<&ClusterInfo>, scene: &Scene, out: &Path) -> Result<Figure> {
+    let members = scene.members;
+    let shoulder_frame = scene.model.preprocess.shoulder_frame;
     let id = leaf.cluster_id.unwrap_or(0);
     let file = format!("fig2_fir_cluster_{id}.svg");
     let path = out.join(&file);
@@ -117,48 +132,50 @@ pub fn draw(leaf: &Node, members: Option<&[Member]>, shoulder_frame: bool, out: 
     let mine: Vec<&Member> = members.unwrap_or(&[]).iter().filter(|m| m.cluster == id).collect();
     let needles = needles(leaf, &mine);
     let with_members = members.is_some();
-    let root = SVGBackend::new(&path, if with_members { (1200, 1100) } else { (1200, 560) }).into_drawing_area();
-    root.fill(&WHITE).map_err(&err)?;
-    let views = [(View::TOP, "top view"), (View::SIDE_YZ, "side view")];
+    let views = [(View::TOP, "top view (x-y)"), (View::SIDE_YZ, "side view (y-z)")];
     let unit = super::trajectories::preprocessed_unit(shoulder_frame && leaf_model_frame(members));
+    let title = format!(
+        "Fig. 2 · {}: cluster {id}, {}",
+        scene.subject,
+        if with_members { "its trajectories and its fir branch" } else { "its centroid" }
+    );
+    let subtitle = vec![format!(
+        "{} trajectories in the model, cohesion {:.3}{}.",
+        leaf.size,
+        leaf.cohesion,
+        if mine.len() > MAX_NEEDLE_MEMBERS {
+            format!("; needles of the first {MAX_NEEDLE_MEMBERS} members")
+        } else {
+            String::new()
+        }
+    )];
+    let entries: Vec<Entry> = info.map(|i| Entry { colour, width: 3, text: i.legend() }).into_iter().collect();
+    let body_h = if with_members { 1000 } else { 520 };
+    let (root, body) = legend::frame(&path, 1200, body_h, &title, &subtitle, &entries)?;
     if with_members {
-        let p = root.split_evenly((2, 2));
+        let p = body.split_evenly((2, 2));
         for (row, (view, vname)) in views.iter().enumerate() {
             let lines: Vec<Line> = mine.iter().map(|m| Line { points: &m.pre, colour, width: 1, alpha: 0.6 }).collect();
-            let legend = [(format!("cluster {id} (n={})", mine.len()), colour)];
-            let (t1, t2) =
-                (format!("cluster {id}: trajectories, {vname}"), format!("cluster {id}: fir branch, {vname}"));
-            panel(&p[2 * row], &path, Spec { title: &t1, view: *view, unit }, &lines, &[], &legend)?;
+            let (t1, t2) = (format!("trajectories, {vname}"), format!("fir branch, {vname}"));
+            panel(&p[2 * row], &path, Spec { title: &t1, view: *view, unit }, &lines, &[])?;
             branch_panel(&p[2 * row + 1], &path, Spec { title: &t2, view: *view, unit }, leaf, &needles, colour)?;
         }
     } else {
-        let p = root.split_evenly((1, 2));
+        let p = body.split_evenly((1, 2));
         for (col, (view, vname)) in views.iter().enumerate() {
-            let t = format!("cluster {id}: centroid, {vname}");
+            let t = format!("centroid, {vname}");
             branch_panel(&p[col], &path, Spec { title: &t, view: *view, unit }, leaf, &[], colour)?;
         }
     }
     root.present().map_err(&err)?;
     let caption = if with_members {
         format!(
-            "Fig. 2, cluster {id} ({} members in the input, {} in the model, cohesion {:.3}): left, the members' \
-             preprocessed trajectories; right, the fir branch: the centroid (bold) with the members' step vectors \
-             as needles of equal length{}. Top row x-y, bottom row y-z.",
-            mine.len(),
-            leaf.size,
-            leaf.cohesion,
-            if mine.len() > MAX_NEEDLE_MEMBERS {
-                format!(" (first {MAX_NEEDLE_MEMBERS} members)")
-            } else {
-                String::new()
-            }
+            "Fig. 2, cluster {id}: its {} trajectories as clustered (left) and its fir branch, the centroid with the \
+             members' step vectors as needles of equal length (right).",
+            mine.len()
         )
     } else {
-        format!(
-            "Fig. 2, cluster {id} ({} members, cohesion {:.3}): the centroid path only (no input segments given, so \
-             no needles); x-y (left), y-z (right).",
-            leaf.size, leaf.cohesion
-        )
+        format!("Fig. 2, cluster {id}: the centroid path only (no input segments, so no needles).")
     };
     Ok(Figure { file, caption })
 }

@@ -7,8 +7,9 @@ use std::path::Path;
 
 use plotters::prelude::*;
 
-use super::style::{draw_err, FONT};
-use super::{dims_label, node_names, Figure};
+use super::describe::components_label;
+use super::style::{draw_err, font};
+use super::{node_names, Figure};
 use crate::error::Result;
 use howmodels_core::cluster::ClusterModel;
 
@@ -35,10 +36,10 @@ pub fn draw(model: &ClusterModel, out: &Path) -> Result<Figure> {
         let title = if node.is_leaf() {
             format!("{name} (n={}, a leaf: no split)", node.size)
         } else {
-            format!("{name} (n={}): dims {}", node.size, dims_label(&node.dims))
+            format!("{name} (n={}): split on {}", node.size, components_label(&node.dims, model.components))
         };
         let mut chart = ChartBuilder::on(area)
-            .caption(title, (FONT, 16))
+            .caption(title, font(15.0))
             .margin(10)
             .x_label_area_size(40)
             .y_label_area_size(50)
@@ -52,7 +53,8 @@ pub fn draw(model: &ClusterModel, out: &Path) -> Result<Figure> {
             .y_labels(6)
             .x_label_formatter(&|v| format!("{v:.0}"))
             .light_line_style(WHITE.mix(0.0))
-            .label_style((FONT, 12))
+            .label_style(font(12.0))
+            .axis_desc_style(font(13.0))
             .draw()
             .map_err(&err)?;
         // the 0.5 line: no more cluster structure than random data
@@ -86,11 +88,14 @@ pub fn draw(model: &ClusterModel, out: &Path) -> Result<Figure> {
     Ok(Figure {
         file: file.into(),
         caption: format!(
-            "Fig. 4: Hopkins index per trajectory component (1-based) of {}; dashed: 0.5, the value of data \
-             without cluster structure; red: the {} components with the highest index, used for 2-means at that node.{}",
-            if total_inner == 0 { "the root (a leaf: the model has one cluster)".to_string() } else { format!("every inner node ({total_inner}), root first, named by the path from the root (L/R)") },
-            model.params.dims(),
-            if total_inner > shown { format!(" Only the first {shown} nodes are shown.") } else { String::new() }
+            "Fig. 4: the Hopkins index of every component (1-based) at {}; dashed: 0.5 (no cluster structure), red: \
+             the components the split used.{}",
+            if total_inner == 0 {
+                "the root (a leaf: one cluster)".to_string()
+            } else {
+                format!("each of the {total_inner} splits, named by the path from the root")
+            },
+            if total_inner > shown { format!(" The first {shown} are shown.") } else { String::new() }
         ),
     })
 }

@@ -32,6 +32,37 @@ pub fn cluster_colour(id: usize) -> RGBColor {
 /// Font family of every text.
 pub const FONT: &str = "sans-serif";
 
+/// plotters' SVG backend writes a font size of `size / 1.24` (plotters-svg 0.3); [`font`] undoes
+/// it, so that the figures' sizes are CSS pixels as the browser renders them at 100%.
+const PLOTTERS_FONT_SCALE: f64 = 1.24;
+
+/// The text style of `px` CSS pixels (the em size the SVG will carry).
+pub fn font(px: f64) -> plotters::style::FontDesc<'static> {
+    use plotters::style::IntoFont;
+    (FONT, px * PLOTTERS_FONT_SCALE).into_font()
+}
+
+/// The font size of the node and legend texts, in CSS pixels: readable at 100% (the report's
+/// browser test asserts at least 9 px as rendered).
+pub const TEXT_PX: f64 = 13.0;
+
+/// Titles, in CSS pixels.
+pub const TITLE_PX: f64 = 17.0;
+
+/// Estimated width in pixels of `s` at `px`: 0.6 em a character, the mean advance of DejaVu
+/// Sans over mixed text (fontconfig's sans-serif on Debian; Chromium's default, Arial, maps to
+/// the narrower Liberation Sans where that is installed, about 0.5 em): an upper bound, so that
+/// boxes and wrapped lines hold their text in either; the browser test checks that no text
+/// leaves its figure.
+pub fn text_width(s: &str, px: f64) -> f64 {
+    0.6 * px * s.chars().count() as f64
+}
+
+/// How many characters of [`text_width`] fit into `width` pixels at `px`.
+pub fn chars_in(width: f64, px: f64) -> usize {
+    ((width / (0.6 * px)).floor() as usize).max(8)
+}
+
 /// Maps a plotting error to [`Error::Draw`] on the figure's file.
 pub fn draw_err<E: std::fmt::Display>(path: &Path) -> impl Fn(E) -> Error + '_ {
     move |e| Error::Draw { path: path.to_path_buf(), message: e.to_string() }

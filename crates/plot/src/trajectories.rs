@@ -6,6 +6,10 @@
 //! has no object coordinates). [`preprocessed`] draws what is clustered (trimmed, resampled,
 //! shoulder frame, end points aligned at the origin; side view y-z, y being "forward") with each
 //! leaf's centroid as a bold line.
+//!
+//! Both are titled by what was clustered ([`Scene::subject`]: the tasks of a motion-capture
+//! directory, else the action) and carry a legend band under the panels that names every
+//! cluster's known classes with their counts and the learned rules that select it.
 
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -13,8 +17,9 @@ use std::path::Path;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::style::{cluster_colour, draw_err, equal_ranges, tick, View, FONT};
-use super::{Figure, Member};
+use super::legend::{self, Entry};
+use super::style::{cluster_colour, draw_err, equal_ranges, font, tick, View, TITLE_PX};
+use super::{Figure, Member, Scene};
 use crate::error::Result;
 use howmodels_core::cluster::ClusterModel;
 use howmodels_core::trajectory::Point;
@@ -41,15 +46,14 @@ pub(crate) struct Spec<'a> {
     pub unit: &'a str,
 }
 
-/// One panel: the lines and markers in `view`, axes in equal scale, and a legend of
-/// `legend` (label, colour) entries.
+/// One panel: the lines (in their order: later ones on top) and markers in `view`, axes in
+/// equal scale.
 pub(crate) fn panel(
     area: &DrawingArea<SVGBackend, Shift>,
     path: &Path,
     spec: Spec,
     lines: &[Line],
     markers: &[Marker],
-    legend: &[(String, RGBColor)],
 ) -> Result<()> {
     let Spec { title, view, unit } = spec;
     let err = draw_err(path);
@@ -60,7 +64,7 @@ pub(crate) fn panel(
     let all = lines.iter().flat_map(|l| l.points.iter()).chain(markers.iter().map(|m| &m.at));
     let ((x0, x1), (y0, y1)) = equal_ranges(all, view, pw, ph);
     let mut chart = ChartBuilder::on(area)
-        .caption(title, (FONT, 18))
+        .caption(title, font(TITLE_PX))
         .margin(10)
         .x_label_area_size(xl)
         .y_label_area_size(yl)
@@ -76,7 +80,8 @@ pub(crate) fn panel(
         .x_label_formatter(&tick)
         .y_label_formatter(&tick)
         .light_line_style(WHITE.mix(0.0))
-        .label_style((FONT, 12))
+        .label_style(font(12.0))
+        .axis_desc_style(font(13.0))
         .draw()
         .map_err(&err)?;
     for l in lines {
@@ -98,37 +103,15 @@ pub(crate) fn panel(
         placed.push((px + 7, py + dy, px + 7 + w, py + dy + 15));
         let el = EmptyElement::at((x, y))
             + Cross::new((0, 0), 6, BLACK.stroke_width(2))
-            + Text::new(m.label.clone(), (7, dy), (FONT, 13).into_font().color(&BLACK));
+            + Text::new(m.label.clone(), (7, dy), font(13.0).color(&BLACK));
         chart.draw_series(std::iter::once(el)).map_err(&err)?;
-    }
-    if !legend.is_empty() {
-        for (label, c) in legend {
-            let c = *c;
-            chart
-                .draw_series(std::iter::empty::<PathElement<(f64, f64)>>())
-                .map_err(&err)?
-                .label(label.clone())
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(3)));
-        }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .label_font((FONT, 12))
-            .draw()
-            .map_err(&err)?;
     }
     Ok(())
 }
 
-/// Legend entries `cluster c (n)` for the clusters present in `members`.
-pub(crate) fn cluster_legend(members: &[Member]) -> Vec<(String, RGBColor)> {
-    let mut n: BTreeMap<usize, usize> = BTreeMap::new();
-    for m in members {
-        *n.entry(m.cluster).or_default() += 1;
-    }
-    n.into_iter().map(|(c, k)| (format!("cluster {c} (n={k})"), cluster_colour(c))).collect()
+/// The legend band's entries: every cluster described ([`crate::clusters::ClusterInfo::legend`]).
+pub(crate) fn cluster_entries(scene: &Scene) -> Vec<Entry> {
+    scene.infos.iter().map(|i| Entry { colour: cluster_colour(i.id), width: 3, text: i.legend() }).collect()
 }
 
 fn member_lines<'a>(members: &'a [Member], pre: bool) -> Vec<Line<'a>> {
@@ -177,90 +160,98 @@ pub(crate) fn preprocessed_unit(shoulder_frame: bool) -> &'static str {
     }
 }
 
-fn action_of(model: &ClusterModel) -> String {
-    model.action.clone().unwrap_or_else(|| "all actions".to_string())
-}
+/// The height of the two side-by-side panels of Fig. 1 and Fig. 7.
+const PANELS_H: u32 = 640;
+/// Their width.
+const WIDTH: u32 = 1400;
 
 /// Fig. 1: raw world-frame trajectories by cluster, top (x-y) and side (x-z), objects marked.
-pub fn world(model: &ClusterModel, members: &[Member], out: &Path) -> Result<Figure> {
+pub fn world(scene: &Scene, members: &[Member], out: &Path) -> Result<Figure> {
     let file = "fig1_trajectories_world.svg";
     let path = out.join(file);
-    let root = SVGBackend::new(&path, (1400, 700)).into_drawing_area();
     let err = draw_err(&path);
-    root.fill(&WHITE).map_err(&err)?;
-    let panels = root.split_evenly((1, 2));
+    let subject = &scene.subject;
     let lines = member_lines(members, false);
     let markers: Vec<Marker> =
         object_positions(members).into_iter().map(|(o, at, n)| Marker { at, label: format!("{o} ({n})") }).collect();
-    let legend = cluster_legend(members);
-    let action = action_of(model);
+    let title = format!("Fig. 1 · {subject}: {} trajectories by cluster, raw hand points (world frame)", members.len());
+    let subtitle: Vec<String> = if markers.is_empty() {
+        Vec::new()
+    } else {
+        vec!["Crosses: the mean end point of the segments acting on each object, with their number.".into()]
+    };
+    let (root, body) = legend::frame(&path, WIDTH, PANELS_H, &title, &subtitle, &cluster_entries(scene))?;
+    let panels = body.split_evenly((1, 2));
     let unit = world_unit(members);
-    let top = format!("{action}: top view (world frame)");
-    let side = format!("{action}: side view (world frame)");
-    panel(&panels[0], &path, Spec { title: &top, view: View::TOP, unit }, &lines, &markers, &legend)?;
-    panel(&panels[1], &path, Spec { title: &side, view: View::SIDE_XZ, unit }, &lines, &markers, &[])?;
+    panel(&panels[0], &path, Spec { title: "top view (x-y)", view: View::TOP, unit }, &lines, &markers)?;
+    panel(&panels[1], &path, Spec { title: "side view (x-z)", view: View::SIDE_XZ, unit }, &lines, &markers)?;
     root.present().map_err(&err)?;
     Ok(Figure {
         file: file.into(),
         caption: format!(
-            "Fig. 1: {} {action} trajectories (raw hand points, world frame) coloured by cluster; top view x-y (left) \
-             and side view x-z (right). Crosses: mean end point of the segments acting on each object (the data \
-             has no object coordinates), with the number of segments.",
-            members.len()
+            "Fig. 1: the {} trajectories of {subject} as recorded (world frame), coloured by cluster; top and side view{}.",
+            members.len(),
+            if markers.is_empty() { "" } else { ", crosses at the objects" }
         ),
     })
 }
 
+/// The centroid of every leaf as a bold line (black under the cluster's colour).
+fn centroid_lines(model: &ClusterModel) -> Vec<Line<'_>> {
+    let mut lines = Vec::new();
+    for leaf in model.root.leaves() {
+        lines.push(Line { points: &leaf.centroid_points, colour: RGBColor(0, 0, 0), width: 4, alpha: 1.0 });
+        let colour = cluster_colour(leaf.cluster_id.unwrap_or(0));
+        lines.push(Line { points: &leaf.centroid_points, colour, width: 2, alpha: 1.0 });
+    }
+    lines
+}
+
 /// Fig. 7: preprocessed trajectories (shoulder frame, end-aligned) by cluster with centroids.
-pub fn preprocessed(model: &ClusterModel, members: &[Member], out: &Path) -> Result<Figure> {
+/// The members are drawn first and the centroids on top; a cluster's corridor (a band around
+/// its mean) belongs between the two.
+pub fn preprocessed(scene: &Scene, members: &[Member], out: &Path) -> Result<Figure> {
+    let model = scene.model;
     let file = "fig7_trajectories_preprocessed.svg";
     let path = out.join(file);
-    let root = SVGBackend::new(&path, (1400, 700)).into_drawing_area();
     let err = draw_err(&path);
-    root.fill(&WHITE).map_err(&err)?;
-    let panels = root.split_evenly((1, 2));
+    let subject = &scene.subject;
     let mut lines = member_lines(members, true);
-    let leaves = model.root.leaves();
-    for leaf in &leaves {
-        lines.push(Line { points: &leaf.centroid_points, colour: RGBColor(0, 0, 0), width: 4, alpha: 1.0 });
-        lines.push(Line {
-            points: &leaf.centroid_points,
-            colour: cluster_colour(leaf.cluster_id.unwrap_or(0)),
-            width: 2,
-            alpha: 1.0,
-        });
-    }
-    let mut legend = cluster_legend(members);
-    legend.push(("centroids (bold)".into(), RGBColor(0, 0, 0)));
-    let action = action_of(model);
+    lines.extend(centroid_lines(model));
     let shoulders = members.iter().all(|m| m.segment.left_shoulder.is_some());
     let unit = preprocessed_unit(model.preprocess.shoulder_frame && shoulders);
-    let top = format!("{action}: top view, preprocessed");
-    let side = format!("{action}: side view, preprocessed");
-    panel(&panels[0], &path, Spec { title: &top, view: View::TOP, unit }, &lines, &[], &legend)?;
-    panel(&panels[1], &path, Spec { title: &side, view: View::SIDE_YZ, unit }, &lines, &[], &[])?;
-    root.present().map_err(&err)?;
     let frame = if unit.is_empty() {
         String::new()
     } else {
         "in the shoulder frame (x towards the right shoulder, y forward, z up), ".to_string()
     };
+    let title =
+        format!("Fig. 7 · {subject}: the {} trajectories as clustered, by cluster, with the centroids", members.len());
+    let subtitle = vec![format!(
+        "Trimmed {:.0}% / {:.0}%, resampled to {} points, {frame}{}.",
+        100.0 * model.preprocess.trim_start,
+        100.0 * model.preprocess.trim_end,
+        model.components + 1,
+        if model.preprocess.align_end {
+            "shifted to a common end point (the origin)"
+        } else {
+            "end points not aligned"
+        },
+    )];
+    let mut entries = cluster_entries(scene);
+    entries.push(Entry { colour: RGBColor(0, 0, 0), width: 4, text: "bold: the centroid of each cluster".into() });
+    let (root, body) = legend::frame(&path, WIDTH, PANELS_H, &title, &subtitle, &entries)?;
+    let panels = body.split_evenly((1, 2));
+    panel(&panels[0], &path, Spec { title: "top view (x-y)", view: View::TOP, unit }, &lines, &[])?;
+    panel(&panels[1], &path, Spec { title: "side view (y-z)", view: View::SIDE_YZ, unit }, &lines, &[])?;
+    root.present().map_err(&err)?;
     Ok(Figure {
         file: file.into(),
         caption: format!(
-            "Fig. 7: the same {} trajectories as clustered: trimmed {:.0}% / {:.0}%, resampled to {} points, {frame}\
-             {}; top view x-y (left), side view y-z (right). Bold: the centroid of each \
-             of the {} clusters.",
+            "Fig. 7: the same {} trajectories as clustered (preprocessed{}), with the centroid of each of the {}              clusters in bold.",
             members.len(),
-            100.0 * model.preprocess.trim_start,
-            100.0 * model.preprocess.trim_end,
-            model.components + 1,
-            if model.preprocess.align_end {
-                "shifted to a common end point (the origin)"
-            } else {
-                "end points not aligned"
-            },
-            leaves.len()
+            if unit.is_empty() { "" } else { ", shoulder frame" },
+            model.n_clusters
         ),
     })
 }
