@@ -311,24 +311,60 @@ pub fn holdout_text(e: &HoldoutEval) -> String {
     s
 }
 
-/// Writes a top-level `index.html` in `out` linking each action's figure index.
-pub fn write_index(out: &Path, results: &[(ActionResult, PathBuf)]) -> Result<PathBuf> {
-    let mut html = String::from("<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>howmodels: the paper's experiment</title></head><body>\n<h1>How-models of reaching and lowering trajectories</h1>\n");
-    for (r, idx) in results {
-        let rel = idx.strip_prefix(out).unwrap_or(idx).display().to_string();
-        let _ = writeln!(html, "<h2>{} ({})</h2>\n<p>{} segments, {} clusters{}.</p>\n<pre>{}</pre>\n<p><a href=\"{rel}\">All figures of {}</a></p>\n<iframe src=\"{rel}\" style=\"width:100%;height:900px;border:1px solid #ccc\"></iframe>",
-            r.action, r.spec.name, r.segments.len(), r.clustering.model.n_clusters,
-            r.ari().map(|a| format!(", adjusted Rand index {a:.3}")).unwrap_or_default(),
-            html_escape(&table_one(r)), r.action);
-    }
-    html.push_str("</body></html>\n");
-    let p = out.join("index.html");
-    std::fs::write(&p, html).map_err(|e| Error::io(&p, e))?;
-    Ok(p)
+/// The figures of `r` in `dir` with all the report knows of it: the ground truth as the
+/// classes (`class_kind` names them), the learned rules, the number of outliers and `facts`
+/// (where the data came from, ...) for the summary.
+pub fn render_figures(
+    r: &ActionResult,
+    class_kind: &str,
+    facts: &[(String, String)],
+    dir: &Path,
+) -> Result<howmodels_plot::Rendered> {
+    let assignments: BTreeMap<String, usize> =
+        r.clustering.assignments.iter().map(|a| (a.id.clone(), a.cluster)).collect();
+    let classes: Option<BTreeMap<String, String>> =
+        r.families.as_ref().map(|f| r.segments.iter().zip(f).map(|(s, f)| (s.id.clone(), f.clone())).collect());
+    let outliers = r.clustering.assignments.iter().filter(|a| a.outlier).count();
+    let mut facts = facts.to_vec();
+    facts.push((
+        "Outliers".into(),
+        format!("{outliers} removed by eq. 12 while the tree was built (then classified like unseen trajectories)"),
+    ));
+    let inputs = howmodels_plot::Inputs {
+        segments: Some(&r.segments),
+        assignments: Some(&assignments),
+        classes: classes.as_ref(),
+        class_kind: Some(class_kind),
+        rules: Some(&r.model),
+        subject: None,
+        facts: &facts,
+    };
+    Ok(howmodels_plot::render(&r.clustering.model, &inputs, dir)?)
 }
 
-fn html_escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+/// Writes the report `out/index.html`: `title`, the `intro` paragraphs, and a section (summary
+/// and figures) for every rendered model, whose figures are in the given directory under `out`.
+pub fn write_index(
+    out: &Path,
+    title: &str,
+    intro: &[String],
+    rendered: &[(PathBuf, howmodels_plot::Rendered)],
+) -> Result<PathBuf> {
+    let sections: Vec<howmodels_plot::Section> = rendered
+        .iter()
+        .map(|(dir, r)| {
+            let rel = dir.strip_prefix(out).unwrap_or(dir);
+            let rel: Vec<String> = rel.components().map(|c| c.as_os_str().to_string_lossy().into_owned()).collect();
+            let mut d = rel.join("/");
+            if !d.is_empty() {
+                d.push('/');
+            }
+            howmodels_plot::Section { dir: d, rendered: r }
+        })
+        .collect();
+    let p = out.join("index.html");
+    howmodels_plot::index::write_page(&p, title, intro, &sections)?;
+    Ok(p)
 }
 
 #[cfg(test)]

@@ -1,6 +1,5 @@
 //! `howmodels experiment --out DIR`: the paper's experiment (section VI) end to end.
 
-use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -108,16 +107,32 @@ pub fn run(a: Args) -> howmodels_cli::Result<()> {
         results.push(r);
     }
     let pipeline = t.elapsed();
-    let mut indexed = Vec::new();
     if !a.no_plots {
-        for r in results {
+        let data_fact = match &a.data {
+            Some(d) => format!("the TUM Kitchen episodes in {}", d.display()),
+            None => {
+                let p = a.sim.params();
+                format!(
+                    "{} table-setting episodes of {} subjects simulated in the TUM Kitchen layout (seed {}), in {}",
+                    p.episodes,
+                    p.subjects,
+                    p.seed,
+                    data.display()
+                )
+            }
+        };
+        let mut rendered = Vec::new();
+        for r in &results {
             let dir = a.out.join("figures").join(&r.action);
-            let asg: BTreeMap<String, usize> =
-                r.clustering.assignments.iter().map(|x| (x.id.clone(), x.cluster)).collect();
-            let rendered = howmodels_plot::render_all(&r.clustering.model, Some(&r.segments), Some(&asg), &dir)?;
-            indexed.push((r, rendered.index));
+            let facts = [("Data".to_string(), data_fact.clone())];
+            rendered.push((dir.clone(), experiment::render_figures(r, "the simulator's families", &facts, &dir)?));
         }
-        let index = experiment::write_index(&a.out, &indexed)?;
+        let intro = [format!(
+            "The paper's experiment (section VI): the Reaching and LoweringAnObject segments of {data_fact}, clustered \
+             with CLUSTERTRAJ; rules learned from objectActedOn and bodyPartsUsed."
+        )];
+        let title = "How-models of reaching and lowering trajectories";
+        let index = experiment::write_index(&a.out, title, &intro, &rendered)?;
         out += &format!("Figures: {}\n", index.display());
     }
     out += &owl_counts.concat();
@@ -159,10 +174,18 @@ fn run_mocap(a: &Args, dir: &std::path::Path) -> howmodels_cli::Result<()> {
         );
         if !a.no_plots {
             let fig = a.out.join("figures").join(tag);
-            let asg: BTreeMap<String, usize> =
-                r.clustering.assignments.iter().map(|x| (x.id.clone(), x.cluster)).collect();
-            let rendered = howmodels_plot::render_all(&r.clustering.model, Some(&r.segments), Some(&asg), &fig)?;
-            indexed.push((r.clone(), rendered.index));
+            let people: std::collections::BTreeSet<&str> =
+                r.segments.iter().filter_map(|s| s.observables.get(mx::PARTICIPANT).map(String::as_str)).collect();
+            let facts = [(
+                "Data".to_string(),
+                format!(
+                    "{} movements of {} participants recorded in {}",
+                    r.segments.len(),
+                    people.len(),
+                    dir.display()
+                ),
+            )];
+            indexed.push((fig.clone(), experiment::render_figures(r, "task x arm", &facts, &fig)?));
         }
     }
     if !e.folds.is_empty() {
@@ -176,7 +199,23 @@ fn run_mocap(a: &Args, dir: &std::path::Path) -> howmodels_cli::Result<()> {
         out += "\n";
     }
     if !indexed.is_empty() {
-        out += &format!("Figures: {}\n", experiment::write_index(&a.out, &indexed)?.display());
+        let mut intro = vec![format!(
+            "Real motion capture: the movements in {}, clustered with CLUSTERTRAJ at the defaults; rules learned \
+             from the task and the arm (bodyPartsUsed); the classes are task x arm.",
+            dir.display()
+        )];
+        for (title, folds) in [("all tasks", &e.default_folds), ("the reaching tasks", &e.default_reaching_folds)] {
+            if !folds.is_empty() {
+                let f: Vec<String> = folds.iter().map(|f| format!("{} {:.3}", f.held_out, f.held_out_ari)).collect();
+                intro.push(format!(
+                    "Leaving one participant out, {title}, at the defaults: adjusted Rand index of the held-out \
+                     person's movements {}.",
+                    f.join(", ")
+                ));
+            }
+        }
+        let title = format!("How-models of real motion capture: {}", dir.display());
+        out += &format!("Figures: {}\n", experiment::write_index(&a.out, &title, &intro, &indexed)?.display());
     }
     out += &format!("Took {:.2} s\n", t.elapsed().as_secs_f64());
     emit(&out)
