@@ -1,10 +1,17 @@
 //! The figures (`howmodels_plot`) and the `cluster DIR` / `plot` pipeline of the CLI, on a small
-//! generated TUM Kitchen data set: straight reaches to a Cup and arched reaches to a Plate.
+//! generated TUM Kitchen data set: straight reaches to a Cup and arched reaches to a Plate; what
+//! the figures say (widths, titles read from the model, legends with classes, counts and rules)
+//! also on a tree of forty leaves and on the real recordings of `../shared/data/ue_adl`.
+
+#[path = "../../../tests/common/mod.rs"]
+mod common;
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use howmodels_cli::experiment;
+use howmodels_core::cluster::{ClusterModel, Node, SplitComponents, StopRule};
 use howmodels_core::{ClusterParams, Preprocess};
 use howmodels_io::tum;
 
@@ -143,9 +150,11 @@ fn figures_of_a_clustered_data_set() {
     let r = howmodels_plot::render_all(&c.model, Some(&reaching), Some(&assign), &out).unwrap();
     assert!(r.warnings.is_empty(), "{:?}", r.warnings);
     let mut expected: Vec<String> =
-        ["fig1_trajectories_world.svg", "fig7_trajectories_preprocessed.svg"].iter().map(|s| s.to_string()).collect();
+        ["fig8_tree.svg", "fig1_trajectories_world.svg", "fig7_trajectories_preprocessed.svg", "fig4_hopkins.svg"]
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
     expected.extend((1..=n).map(|k| format!("fig2_fir_cluster_{k}.svg")));
-    expected.extend(["fig4_hopkins.svg".to_string(), "fig8_tree.svg".to_string()]);
     let files: Vec<&str> = r.figures.iter().map(|f| f.file.as_str()).collect();
     assert_eq!(files, expected);
 
@@ -156,11 +165,10 @@ fn figures_of_a_clustered_data_set() {
         assert!(fig1.contains(&format!("cluster {k} (n=")), "legend of cluster {k}");
         assert!(svg["fig8_tree.svg"].contains(&format!("cluster {k}")), "leaf {k} in the tree");
     }
-    // dims are shown 1-based
-    let root_dims: Vec<String> = c.model.root.dims.iter().map(|d| (d + 1).to_string()).collect();
-    let label = format!("dims {{{}}}", root_dims.join(", "));
-    assert!(svg["fig8_tree.svg"].contains(&label), "{label} in the tree");
-    assert!(svg["fig4_hopkins.svg"].contains(&format!("root (n={}): {label}", c.model.root.size)));
+    // the split components are shown 1-based, in runs
+    let label = howmodels_plot::describe::components_label(&c.model.root.dims, c.model.components);
+    assert!(svg["fig8_tree.svg"].contains(&format!(": {label}")), "{label} in the tree");
+    assert!(svg["fig4_hopkins.svg"].contains(&format!("root (n={}): split on {label}", c.model.root.size)));
     // a fir branch with needles has many more paths than one without
     assert!(svg["fig2_fir_cluster_1.svg"].matches("<polyline").count() > 1000);
 
@@ -279,7 +287,7 @@ fn a_one_leaf_model_and_a_segments_file() {
     let r = howmodels_plot::render_all(&c.model, Some(&few), None, &out).unwrap();
     assert_eq!(r.figures.len(), 5);
     let tree = assert_well_formed_svg(&out.join("fig8_tree.svg"));
-    assert!(tree.contains("cluster 1") && tree.contains("n=5") && !tree.contains("dims"));
+    assert!(tree.contains("cluster 1 · n = 5") && !tree.contains("split on"), "{tree}");
     assert!(assert_well_formed_svg(&out.join("fig4_hopkins.svg")).contains("a leaf: no split"));
 
     // The segments-file path of the CLI: `id,cluster,outlier` as before, plot reads it back.
@@ -317,4 +325,347 @@ fn a_one_leaf_model_and_a_segments_file() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let fig1 = assert_well_formed_svg(&figs.join("fig1_trajectories_world.svg"));
     assert!(fig1.contains("cluster 1 (n=5)"));
+}
+
+/// The width and height of an SVG file's root element.
+fn svg_size(svg: &str) -> (f64, f64) {
+    let head = &svg[svg.find("<svg").expect("an svg element")..];
+    let head = &head[..head.find('>').unwrap()];
+    let attr = |name: &str| -> f64 {
+        let k = head.find(&format!(" {name}=\"")).unwrap_or_else(|| panic!("no {name} in {head}")) + name.len() + 3;
+        head[k..k + head[k..].find('"').unwrap()].parse().unwrap()
+    };
+    (attr("width"), attr("height"))
+}
+
+/// Every `<text>` of an SVG: its font size (px) and its content (entities undone).
+fn svg_texts(svg: &str) -> Vec<(f64, String)> {
+    let mut out = Vec::new();
+    let mut rest = svg;
+    while let Some(i) = rest.find("<text ") {
+        let open_end = i + rest[i..].find('>').unwrap();
+        let tag = &rest[i..open_end];
+        let k = tag.find("font-size=\"").unwrap() + 11;
+        let size: f64 = tag[k..k + tag[k..].find('"').unwrap()].parse().unwrap();
+        let close = open_end + rest[open_end..].find("</text>").unwrap();
+        let text = rest[open_end + 1..close]
+            .trim()
+            .replace("&lt;", "<")
+            .replace("&gt;", ">")
+            .replace("&apos;", "'")
+            .replace("&quot;", "\"")
+            .replace("&amp;", "&");
+        out.push((size, text));
+        rest = &rest[close..];
+    }
+    out
+}
+
+/// All the texts of an SVG joined by spaces (a wrapped sentence reads whole again).
+fn svg_words(svg: &str) -> String {
+    svg_texts(svg).into_iter().map(|t| t.1).collect::<Vec<_>>().join(" ")
+}
+
+/// The tree figure fits a page (at most 1,600 px wide) and its texts are at least 12 px.
+fn assert_tree_fits(svg: &str) {
+    let (w, _) = svg_size(svg);
+    assert!(w <= 1600.0, "Fig. 8 is {w} px wide");
+    let texts = svg_texts(svg);
+    assert!(!texts.is_empty());
+    for (size, t) in &texts {
+        assert!(*size >= 12.0, "`{t}` at {size} px");
+    }
+}
+
+fn reaching_segments(root: &Path) -> Vec<howmodels_core::Segment> {
+    dataset(root);
+    tum::filter_action(tum::read_dataset(root).unwrap().segments, "Reaching").unwrap()
+}
+
+#[test]
+fn the_tree_title_states_the_stop_rule_and_parameters_of_the_model() {
+    let tmp = tempfile::tempdir().unwrap();
+    let reaching = reaching_segments(&tmp.path().join("data"));
+    // The default (relative) rule: the threshold as the build computed it from the root.
+    let c =
+        howmodels_core::cluster::cluster_traj(&reaching, &ClusterParams::default(), &Preprocess::default()).unwrap();
+    let m = &c.model;
+    let out = tmp.path().join("relative");
+    howmodels_plot::render_all(m, Some(&reaching), None, &out).unwrap();
+    let tree = std::fs::read_to_string(out.join("fig8_tree.svg")).unwrap();
+    assert_tree_fits(&tree);
+    let words = svg_words(&tree);
+    let rule = format!(
+        "Stop rule (relative): a node is a leaf when its cohesion is below max(0.4 x root cohesion {:.3}, floor 0.12) \
+         = {:.3}, when no component's Hopkins index reaches 0.5, or below 6 trajectories.",
+        m.root.cohesion,
+        m.cohesion_threshold()
+    );
+    assert!(words.contains(&rule), "{rule}\nnot in\n{words}");
+    assert!(words
+        .contains("Split: 2-means on every component whose Hopkins index reaches 0.5 (at least the d = 5 highest)"));
+    assert!(!words.contains("thr = "), "{words}");
+    assert!(words.contains(&format!("Clustering tree of Reaching: {} clusters", m.n_clusters)), "{words}");
+
+    // Other parameters: the paper's rule at thr 0.2, the 7 highest components, 8 trajectories.
+    let params = ClusterParams::builder()
+        .stop(StopRule::Paper)
+        .threshold(0.2)
+        .dims(7)
+        .split_components(SplitComponents::Top)
+        .min_split_size(8)
+        .build()
+        .unwrap();
+    let c = howmodels_core::cluster::cluster_traj(&reaching, &params, &Preprocess::default()).unwrap();
+    let out = tmp.path().join("paper");
+    howmodels_plot::render_all(&c.model, Some(&reaching), None, &out).unwrap();
+    let words = svg_words(&std::fs::read_to_string(out.join("fig8_tree.svg")).unwrap());
+    assert!(
+        words.contains(
+            "Stop rule (the paper's): a node is a leaf when its cohesion is below thr = 0.2, when no \
+             component's Hopkins index reaches 0.5, or below 8 trajectories."
+        ),
+        "{words}"
+    );
+    assert!(words.contains("Split: 2-means on the d = 7 components of highest Hopkins index"), "{words}");
+    assert!(!words.contains("relative"), "{words}");
+    let index = std::fs::read_to_string(out.join("index.html")).unwrap();
+    assert!(index.contains("below thr = 0.2"), "the summary states the rule too");
+}
+
+#[test]
+fn legends_name_the_classes_with_counts_and_the_rules_of_each_cluster() {
+    let tmp = tempfile::tempdir().unwrap();
+    let reaching = reaching_segments(&tmp.path().join("data"));
+    // The class of a reach is its object (straight to the Cup, arched to the Plate).
+    let classes: std::collections::HashMap<String, String> =
+        reaching.iter().map(|s| (s.id.clone(), s.observables["objectActedOn"].clone())).collect();
+    let params = ClusterParams::default();
+    let r =
+        experiment::run_action_with(&reaching, "Reaching", "reachModel", &["objectActedOn"], Some(&classes), &params)
+            .unwrap();
+    let out = tmp.path().join("fig");
+    let facts = [("Data".to_string(), "two generated episodes".to_string())];
+    let rendered = experiment::render_figures(&r, "the object", &facts, &out).unwrap();
+    assert!(rendered.warnings.is_empty(), "{:?}", rendered.warnings);
+    let fig1 = svg_words(&std::fs::read_to_string(out.join("fig1_trajectories_world.svg")).unwrap());
+    let fig7 = svg_words(&std::fs::read_to_string(out.join("fig7_trajectories_preprocessed.svg")).unwrap());
+    let tree = std::fs::read_to_string(out.join("fig8_tree.svg")).unwrap();
+    assert_tree_fits(&tree);
+    let tree = svg_words(&tree);
+    for k in 1..=r.clustering.model.n_clusters {
+        // the counts, from the clustering itself
+        let mut counts: BTreeMap<&str, usize> = BTreeMap::new();
+        for (s, a) in reaching.iter().zip(&r.clustering.assignments) {
+            if a.cluster == k {
+                *counts.entry(classes[&s.id].as_str()).or_default() += 1;
+            }
+        }
+        let n: usize = counts.values().sum();
+        let mut listed: Vec<(&str, usize)> = counts.into_iter().collect();
+        listed.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.cmp(b.0)));
+        let classes_text: Vec<String> = listed.iter().map(|(c, k)| format!("{c} {k}")).collect();
+        let mut legend = format!("cluster {k} (n={n}): {}", classes_text.join(", "));
+        let rules: Vec<String> = r
+            .model
+            .rules
+            .iter()
+            .filter(|x| x.cluster == k)
+            .map(|x| x.conditions.iter().map(|(o, v)| format!("{o} = {v}")).collect::<Vec<_>>().join(" and "))
+            .collect();
+        match rules.len() {
+            0 => legend += "; no rule selects it",
+            1 => legend += &format!("; rule: {}", rules[0]),
+            _ => {}
+        }
+        assert!(fig1.contains(&legend), "`{legend}` not in Fig. 1:\n{fig1}");
+        assert!(fig7.contains(&legend), "`{legend}` not in Fig. 7");
+        let fir = svg_words(&std::fs::read_to_string(out.join(format!("fig2_fir_cluster_{k}.svg"))).unwrap());
+        assert!(fir.contains(&legend), "`{legend}` not in Fig. 2 of cluster {k}");
+        // the leaf: its majority class and purity
+        let (top, top_n) = listed[0];
+        let leaf = format!("cluster {k} · n = ");
+        assert!(tree.contains(&leaf), "{tree}");
+        let purity = format!("majority {top}: {top_n} of {n} ({:.0}%)", 100.0 * top_n as f64 / n as f64);
+        assert!(tree.contains(&purity), "`{purity}` not in the tree:\n{tree}");
+    }
+    // Two families, one rule each: every cluster with a rule names its object.
+    assert!(r.model.rules.iter().any(|x| x.conditions == [("objectActedOn".to_string(), "Cup".to_string())]));
+    let index = std::fs::read_to_string(&rendered.index).unwrap();
+    assert!(index.contains("<th>Data</th><td>two generated episodes</td>"), "the caller's facts");
+    assert!(index.contains(&format!("{:.3} against the object (2 classes, 40 trajectories)", r.ari().unwrap())));
+    assert!(
+        index.contains("<thead><tr><th>objectActedOn</th><th>cluster</th><th>n</th><th>majority of the object</th>")
+    );
+    assert!(index.contains("<td>Cup</td>") && index.contains("objectActedOn = Cup → cluster"), "{index}");
+    assert_eq!(index.matches("<figcaption>").count(), rendered.figures.len());
+}
+
+/// A balanced tree of `leaves` leaves over `components` components, every split on every
+/// other component (the longest label the runs give).
+fn wide_model(leaves: usize, components: usize) -> ClusterModel {
+    fn node(ids: std::ops::Range<usize>, components: usize) -> Node {
+        let n = ids.len();
+        let leaf = Node {
+            size: 10 * n,
+            cohesion: 0.05 + 0.01 * n as f64,
+            cohesion_error: 0.0,
+            hopkins: vec![0.6; components],
+            centroid_steps: vec![[0.0, 1.0, 0.0]; components],
+            centroid_points: (0..=components).map(|k| [0.0, k as f64, 0.1 * ids.start as f64]).collect(),
+            outliers: vec![],
+            dims: vec![],
+            split_test: None,
+            cluster_id: Some(ids.start + 1),
+            children: None,
+        };
+        if n == 1 {
+            return leaf;
+        }
+        let mid = ids.start + n / 2;
+        let (l, r) = (node(ids.start..mid, components), node(mid..ids.end, components));
+        Node { cluster_id: None, dims: (0..components).step_by(2).collect(), children: Some(Box::new([l, r])), ..leaf }
+    }
+    let model = ClusterModel {
+        version: howmodels_core::cluster::MODEL_VERSION,
+        action: Some("Reaching".into()),
+        preprocess: Preprocess::default(),
+        params: ClusterParams::default(),
+        components,
+        n_clusters: leaves,
+        root: node(0..leaves, components),
+        promps: Vec::new(),
+    };
+    model.check().unwrap();
+    model
+}
+
+#[test]
+fn a_tree_of_forty_leaves_fits_a_page() {
+    let tmp = tempfile::tempdir().unwrap();
+    // HOWMODELS_KEEP_FIGURES=DIR keeps the figures in DIR/forty-leaves, to look at them.
+    let out = std::env::var_os("HOWMODELS_KEEP_FIGURES")
+        .map(|d| PathBuf::from(d).join("forty-leaves"))
+        .unwrap_or_else(|| tmp.path().to_path_buf());
+    let m = wide_model(40, 99);
+    let r = howmodels_plot::render_all(&m, None, None, &out).unwrap();
+    assert!(r.figures.iter().any(|f| f.file == "fig8_tree.svg"));
+    let tree = std::fs::read_to_string(out.join("fig8_tree.svg")).unwrap();
+    assert_tree_fits(&tree);
+    let words = svg_words(&tree);
+    for k in 1..=40 {
+        assert!(words.contains(&format!("cluster {k} · n = 10 ")), "leaf {k}");
+    }
+    // every split's components, in runs of one: 1, 3, 5, ..., 99
+    let odd: Vec<String> = (1..=99).step_by(2).map(|k| k.to_string()).collect();
+    assert!(words.contains(&format!("split on 50 components: {}", odd.join(", "))), "{words}");
+    assert_eq!(words.matches("split on 50 components").count(), 39);
+}
+
+#[test]
+fn real_recordings_are_titled_by_their_tasks_with_classes_in_the_legends() {
+    use howmodels_cli::mocap_experiment as mx;
+    let Some(dir) = common::ue_adl() else { return };
+    let e = mx::run(&dir, &howmodels_io::mocap::MocapOptions::default(), &ClusterParams::default(), false).unwrap();
+    let tmp = tempfile::tempdir().unwrap();
+    for (r, tasks) in [
+        (&e.all, "CombingHair, Drinking, ReachAcross, ReachForward"),
+        (e.reaching.as_ref().unwrap(), "ReachAcross, ReachForward"),
+    ] {
+        let out = tmp.path().join(r.segments.len().to_string());
+        let rendered = experiment::render_figures(r, "task x arm", &[], &out).unwrap();
+        for (f, title) in [
+            ("fig1_trajectories_world.svg", format!("Fig. 1 · {tasks}: ")),
+            ("fig7_trajectories_preprocessed.svg", format!("Fig. 7 · {tasks}: ")),
+            ("fig8_tree.svg", format!("Fig. 8 · Clustering tree of {tasks}: ")),
+            ("fig2_fir_cluster_1.svg", format!("Fig. 2 · {tasks}: cluster 1")),
+        ] {
+            let words = svg_words(&std::fs::read_to_string(out.join(f)).unwrap());
+            assert!(words.starts_with(&title), "{f} is not titled by its tasks: {words}");
+            assert!(!words.contains("Reaching"), "{f} calls the movements Reaching: {words}");
+        }
+        let tree = std::fs::read_to_string(out.join("fig8_tree.svg")).unwrap();
+        assert_tree_fits(&tree);
+        let tree = svg_words(&tree);
+        let m = &r.clustering.model;
+        assert!(tree.contains(&format!("floor 0.12) = {:.3}", m.cohesion_threshold())), "{tree}");
+        let fig1 = svg_words(&std::fs::read_to_string(out.join("fig1_trajectories_world.svg")).unwrap());
+        let families = r.families.as_ref().unwrap();
+        for k in 1..=m.n_clusters {
+            let mut counts: BTreeMap<&str, usize> = BTreeMap::new();
+            for ((a, f), _) in r.clustering.assignments.iter().zip(families).zip(&r.segments) {
+                if a.cluster == k {
+                    *counts.entry(f.as_str()).or_default() += 1;
+                }
+            }
+            let n: usize = counts.values().sum();
+            let mut listed: Vec<(&str, usize)> = counts.into_iter().collect();
+            listed.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.cmp(b.0)));
+            let first = format!("cluster {k} (n={n}): {} {}", listed[0].0, listed[0].1);
+            assert!(fig1.contains(&first), "`{first}` not in the legend:\n{fig1}");
+            for (c, count) in listed.iter().take(howmodels_plot::clusters::LEGEND_CLASSES) {
+                assert!(fig1.contains(&format!("{c} {count}")), "{c} {count} of cluster {k}");
+            }
+            assert!(tree.contains(&format!("majority {}: {} of {n}", listed[0].0, listed[0].1)), "leaf {k}: {tree}");
+        }
+        let index = std::fs::read_to_string(&rendered.index).unwrap();
+        assert!(index.contains(&format!("<h2>{tasks} (mocapTrajModel)</h2>")), "{index}");
+        assert!(index.contains("<th>task</th><th>bodyPartsUsed</th><th>cluster</th>"));
+    }
+}
+
+#[test]
+fn cli_plot_names_classes_and_rules_from_learn() {
+    let tmp = tempfile::tempdir().unwrap();
+    let data = tmp.path().join("data");
+    dataset(&data);
+    let learned = tmp.path().join("learned");
+    let o = Command::new(exe())
+        .arg("learn")
+        .arg(&data)
+        .args(["--observables", "objectActedOn", "--out"])
+        .arg(&learned)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let figs = tmp.path().join("figs");
+    let o = Command::new(exe())
+        .arg("plot")
+        .arg(learned.join("model.json"))
+        .arg("--out")
+        .arg(&figs)
+        .arg("--input")
+        .arg(&data)
+        .args(["--classes", "objectActedOn", "--rules"])
+        .arg(learned.join("action_model.json"))
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let fig1 = svg_words(&std::fs::read_to_string(figs.join("fig1_trajectories_world.svg")).unwrap());
+    // straight reaches to the Cup and arched ones to the Plate: two clusters, a rule each
+    assert!(fig1.contains(": Cup 20; rule: objectActedOn = Cup"), "{fig1}");
+    assert!(fig1.contains(": Plate 20; rule: objectActedOn = Plate"), "{fig1}");
+    let index = std::fs::read_to_string(figs.join("index.html")).unwrap();
+    assert!(index.contains("<th>Adjusted Rand index</th><td>1.000 against objectActedOn (2 classes, 40 trajectories)"));
+    assert!(index.contains("<h3>The learned table (Table I)</h3>"));
+
+    // Rules of another model, with clusters this one does not have: an error naming the file.
+    let few = tmp.path().join("few.jsonl");
+    let segs = reaching_segments(&tmp.path().join("data2"));
+    howmodels_io::segments::write_segments(&few, &segs[..5]).unwrap();
+    let one = tmp.path().join("one.json");
+    let o = Command::new(exe()).arg("cluster").arg(&few).arg("--out").arg(&one).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let o = Command::new(exe())
+        .arg("plot")
+        .arg(&one)
+        .arg("--out")
+        .arg(tmp.path().join("bad"))
+        .arg("--rules")
+        .arg(learned.join("action_model.json"))
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(e.contains("action_model.json") && e.contains("is not a cluster of"), "{e}");
 }
