@@ -9,7 +9,8 @@ Checks, each printed as `ok   ...` or `FAIL ...`:
   - every text of the tree figure (fig8_tree.svg) is at least MIN_TEXT_PX high as rendered
     on the page: its font size in the SVG times the scale at which the page shows the image;
     and no text of it leaves the figure;
-  - the console shows no error (nor an uncaught exception, nor a failed request).
+  - the console shows no error (nor an uncaught exception, nor a failed request);
+  - the page needs no network: every request is for a local file.
 With --screenshot the whole page is saved there as a PNG (a test artifact).
 
 Drives Debian's chromium (HOWMODELS_CHROMIUM, default /usr/bin/chromium) with Playwright for
@@ -100,6 +101,8 @@ def main():
             page.on("console", lambda m: errors.append(f"console {m.type}: {m.text}") if m.type == "error" else None)
             page.on("pageerror", lambda e: errors.append(f"uncaught: {e}"))
             page.on("requestfailed", lambda r: errors.append(f"request failed: {r.url} ({r.failure})"))
+            remote = []
+            page.on("request", lambda r: None if r.url.startswith(("file:", "data:")) else remote.append(r.url))
             page.goto(index.as_uri(), wait_until="load")
 
             images = []
@@ -138,6 +141,8 @@ def main():
                       + (f" ({len(outside)}, e.g. {outside[0][:60]!r})" if outside else ""))
             svg_page.close()
             check(not errors, "the console shows no error" + (f": {'; '.join(errors[:5])}" if errors else ""))
+            check(not remote, "the page needs no network (every request is for a local file)"
+                  + (f": {', '.join(remote[:5])}" if remote else ""))
             if a.screenshot:
                 Path(a.screenshot).parent.mkdir(parents=True, exist_ok=True)
                 page.screenshot(path=a.screenshot, full_page=True)

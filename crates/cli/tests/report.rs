@@ -3,7 +3,7 @@
 //! `../shared/data/ue_adl`), and `tests/browser/check_report.py` opens it in headless Chromium
 //! (Debian's `chromium`, driven by Playwright for Python): every image loads, no horizontal
 //! scroll at a 1,600 px wide viewport, every text of the tree figure at least 9 px high as
-//! rendered, no console error. A screenshot of each page is kept as a test artifact in
+//! rendered, no console error, nothing requested from the network. A screenshot of each page is kept as a test artifact in
 //! `test-artifacts/` beside the build's `release/` directory (the path is printed).
 //!
 //! Chromium or the browser venv (`scripts/setup-test.sh` installs both) missing: a failure in
@@ -72,6 +72,7 @@ fn check_in_browser(python: &Path, index: &Path, shot: &str) {
         "every text at least 9 px high as rendered",
         "no text leaves the figure",
         "ok   the console shows no error",
+        "ok   the page needs no network",
         "all checks passed",
     ] {
         assert!(stdout.contains(check), "`{check}` missing:\n{stdout}");
