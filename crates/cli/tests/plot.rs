@@ -611,6 +611,14 @@ fn real_recordings_are_titled_by_their_tasks_with_classes_in_the_legends() {
         let index = std::fs::read_to_string(&rendered.index).unwrap();
         assert!(index.contains(&format!("<h2>{tasks} (mocapTrajModel)</h2>")), "{index}");
         assert!(index.contains("<th>task</th><th>bodyPartsUsed</th><th>cluster</th>"));
+        // a combination whose movements spread over clusters lists each with its count
+        for row in r.model.table.iter().filter(|row| row.counts.len() > 1) {
+            let mut counts: Vec<(&usize, &usize)> = row.counts.iter().collect();
+            counts.sort_by(|a, b| b.1.cmp(a.1).then(a.0.cmp(b.0)));
+            let cell: Vec<String> = counts.iter().map(|(c, k)| format!("{c} ({k})")).collect();
+            let values: String = row.values.iter().map(|(_, v)| format!("<td>{v}</td>")).collect();
+            assert!(index.contains(&format!("{values}<td>{}", cell.join(", "))), "{values}: {cell:?}");
+        }
     }
 }
 

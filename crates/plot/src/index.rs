@@ -112,7 +112,8 @@ pub fn summarise(scene: &Scene, inputs: &Inputs) -> Summary {
     Summary { heading, facts, table, rules }
 }
 
-/// Table I: every observed combination of the observables, its cluster, its number of
+/// Table I: every observed combination of the observables, its cluster (every cluster with its
+/// count where its trajectories spread; the rules' cluster where it differs), its number of
 /// trajectories and, when classes are known, the majority class of its members.
 fn learned_table(scene: &Scene, inputs: &Inputs, r: &howmodels_core::gram::ActionModel) -> Table {
     let obs = &r.spec.observables;
@@ -139,11 +140,18 @@ fn learned_table(scene: &Scene, inputs: &Inputs, r: &howmodels_core::gram::Actio
         .iter()
         .map(|row| {
             let mut cells: Vec<String> = row.values.iter().map(|(_, v)| v.clone()).collect();
-            cells.push(if row.predicted == row.cluster {
-                row.cluster.to_string()
+            // The majority cluster; where the instances spread, every cluster with its count.
+            let mut cell = if row.counts.len() > 1 {
+                let mut counts: Vec<(&usize, &usize)> = row.counts.iter().collect();
+                counts.sort_by(|a, b| b.1.cmp(a.1).then(a.0.cmp(b.0)));
+                counts.iter().map(|(c, k)| format!("{c} ({k})")).collect::<Vec<_>>().join(", ")
             } else {
-                format!("{} (the rules: {})", row.cluster, row.predicted)
-            });
+                row.cluster.to_string()
+            };
+            if row.predicted != row.cluster {
+                cell += &format!("; the rules: {}", row.predicted);
+            }
+            cells.push(cell);
             cells.push(row.support.to_string());
             if with_classes {
                 let key: Vec<&str> = row.values.iter().map(|(_, v)| v.as_str()).collect();
