@@ -8,8 +8,9 @@
 //! 1. speed `v_i = |p_{i+1} - p_{i-1}| / (2 / rate)` (one-sided at the ends), in units per second;
 //! 2. smoothed by a centred moving average of [`Segmentation::smooth_frames`] frames (tracking
 //!    noise of a still hand makes single-frame speeds jitter around the threshold);
-//! 3. the frames above `speed_share x peak` (peak = the recording's highest smoothed speed;
-//!    default 5%) form runs;
+//! 3. a recording whose peak (its highest smoothed speed) is below `min_peak_speed` (default
+//!    100 mm/s) holds **no movement**: its hand only jitters at rest. Otherwise the frames above
+//!    `speed_share x peak` (default 5%) form runs;
 //! 4. runs whose own peak is below `min_peak_share x peak` (default 20%) are **twitches** (a hand
 //!    adjusting its rest on the table) and are dropped;
 //! 5. runs separated by less than `min_rest` seconds of sub-threshold speed (default 1.5 s) belong
@@ -19,6 +20,14 @@
 //! 6. a movement shorter than `min_duration` seconds (default 0.2 s) is dropped;
 //! 7. a movement still above the threshold at the first or last frame of the recording is cut
 //!    by the recording and **incomplete**: it is dropped (and counted), unless `keep_incomplete`.
+//!
+//! Where `min_peak_speed` comes from: on the 160 shared movement files the resting hand's
+//! smoothed speed (the first 0.3 s of each recording) has a median of 7.5 mm/s, its 90th
+//! percentile is 30 mm/s and its highest 69 mm/s (a movement starting early), while the slowest
+//! movement peaks at 347 mm/s (a forward reach); 100 mm/s is about the geometric middle of 30 and
+//! 350, three times the resting jitter and a third of the slowest reach. Without it, 5% of a
+//! resting hand's peak is a threshold inside its jitter, and a file without movement would give
+//! "movements" of noise.
 //!
 //! The onset is the first frame of a movement's first run, the offset the last frame of its last
 //! run (both inclusive): the movement is where the hand speed exceeds the share of the peak.
@@ -33,6 +42,9 @@ use crate::error::{Error, Result};
 pub struct Segmentation {
     /// Share of the peak speed above which the hand moves (default 0.05).
     pub speed_share: f64,
+    /// A recording whose peak smoothed speed is below this (units per second; default 100, for
+    /// millimetres) holds no movement.
+    pub min_peak_speed: f64,
     /// Frames of the centred moving average of the speed (default 5; 1 = no smoothing).
     pub smooth_frames: usize,
     /// Shortest rest, in seconds, that separates two movements (default 1.5).
@@ -49,6 +61,7 @@ impl Default for Segmentation {
     fn default() -> Self {
         Segmentation {
             speed_share: 0.05,
+            min_peak_speed: 100.0,
             smooth_frames: 5,
             min_rest: 1.5,
             min_peak_share: 0.2,
@@ -76,6 +89,8 @@ pub struct Movements {
     pub incomplete: usize,
     /// The threshold used (units per second): `speed_share x peak`.
     pub threshold: f64,
+    /// The recording's peak smoothed speed (units per second).
+    pub peak: f64,
 }
 
 impl Segmentation {
@@ -90,6 +105,12 @@ impl Segmentation {
         }
         if self.smooth_frames == 0 {
             return Err(Error::param("smooth_frames", "at least 1 frame"));
+        }
+        if !(self.min_peak_speed.is_finite() && self.min_peak_speed >= 0.0) {
+            return Err(Error::param(
+                "min_peak_speed",
+                format!("{} must be a finite number >= 0 (units per second)", self.min_peak_speed),
+            ));
         }
         for (name, v) in [("min_rest", self.min_rest), ("min_duration", self.min_duration)] {
             if !(v.is_finite() && v >= 0.0) {
@@ -137,8 +158,8 @@ pub fn movements(points: &[Point], rate: f64, params: &Segmentation) -> Result<M
     let v = hand_speed(points, rate, params.smooth_frames);
     let peak = v.iter().copied().fold(0.0, f64::max);
     let threshold = params.speed_share * peak;
-    let mut out = Movements { threshold, ..Movements::default() };
-    if peak <= 0.0 {
+    let mut out = Movements { threshold, peak, ..Movements::default() };
+    if peak <= 0.0 || peak < params.min_peak_speed {
         return Ok(out);
     }
     // Step 3: runs above the threshold, [start, end] inclusive; step 4: drop twitches.
@@ -262,6 +283,24 @@ mod tests {
         let m = movements(&pts, 100.0, &Segmentation::default()).unwrap();
         assert_eq!(m.movements.len(), 1);
         assert!(m.movements[0].onset > 270, "{:?}", m.movements);
+    }
+
+    #[test]
+    fn a_resting_hand_that_only_jitters_holds_no_movement() {
+        // 1 mm of tracking jitter per frame at 100 Hz: speeds of tens of mm/s, no movement.
+        let pts: Vec<Point> = (0..400).map(|i| [(i % 3) as f64 * 0.5, ((i * 7) % 5) as f64 * 0.3, 0.0]).collect();
+        let m = movements(&pts, 100.0, &Segmentation::default()).unwrap();
+        assert!(m.peak > 0.0 && m.peak < 100.0, "{}", m.peak);
+        assert!(m.movements.is_empty() && m.incomplete == 0, "{m:?}");
+        // Without the floor, 5% of the jitter's own peak finds "movements" in it.
+        let any = Segmentation { min_peak_speed: 0.0, ..Segmentation::default() };
+        let noise = movements(&pts, 100.0, &any).unwrap();
+        assert!(noise.movements.len() + noise.incomplete > 0, "{noise:?}");
+        assert!(Segmentation { min_peak_speed: -1.0, ..any }
+            .validate()
+            .unwrap_err()
+            .to_string()
+            .contains("min_peak_speed"));
     }
 
     #[test]
