@@ -207,10 +207,17 @@ fn gap_filling_reproduces_a_removed_stretch_and_a_long_gap_is_refused() {
     }
     std::fs::write(&g, csv.text()).unwrap();
     assert_eq!(filled.points[peak + 10], orig.points[peak + 10]);
-    // Longer than --max-gap: refused, naming file, marker and frames (frame numbers of the file).
+    // Longer than --max-gap, the other three markers seen: the rigid-body fill places it.
+    let rigid = one(&g, &MocapOptions { max_gap: 9, ..whole() });
+    assert!(gap.clone().all(|r| close(rigid.points[r], orig.points[r], 6.0)));
+    // Longer than --max-gap with a second marker of the cluster missing there too: refused,
+    // naming file, marker and frames (frame numbers of the file).
+    blank(&mut csv, "RHAN3", gap.start + 2..gap.end + 10);
+    std::fs::write(&g, csv.text()).unwrap();
     let e = mocap::load(&g, &MocapOptions { max_gap: 9, ..whole() }).unwrap_err().to_string();
     let (a, b) = (csv.rows[gap.start][0].clone(), csv.rows[gap.end - 1][0].clone());
     assert!(e.contains("ADL001FR1.csv") && e.contains("`RHAN1`") && e.contains(&format!("frames {a}-{b}")), "{e}");
+    assert!(e.contains("only RHAN2, RHAN4 are"), "{e}");
 }
 
 /// Three real movements of one person, rests of 2 s between them, written as one recording:
@@ -397,4 +404,223 @@ fn the_command_line_clusters_and_writes_steps_of_the_shared_recordings() {
     {
         assert!(out.contains(opt), "{opt} is not in cluster --help");
     }
+}
+
+/// Links every file of `from` (at any depth) into `to`, keeping the layout.
+fn link_tree(from: &Path, to: &Path) {
+    for e in std::fs::read_dir(from).unwrap() {
+        let p = e.unwrap().path();
+        let q = to.join(p.file_name().unwrap());
+        if p.is_dir() {
+            std::fs::create_dir_all(&q).unwrap();
+            link_tree(&p, &q);
+        } else if p.extension().is_some_and(|x| x == "csv") {
+            std::os::unix::fs::symlink(&p, &q).unwrap();
+        }
+    }
+}
+
+/// Three files a lab hands over that cannot be used, written into `dir` from shared
+/// recordings: two markers of the moving hand's cluster missing for 300 frames of the movement
+/// (`ADL009CL1`), a recording of the resting hand only (`ADL009FR2`: the rest before the
+/// movement of a real file, played forward and back, so nothing but tracking jitter moves), and
+/// a copy cut in the middle of a line (`ADL009DL3`).
+fn bad_files(root: &Path, dir: &Path) {
+    std::fs::create_dir_all(dir).unwrap();
+    let f = root.join("ADL001/ADL001CL1.csv");
+    let s = one(&f, &MocapOptions::default());
+    let on = s.source.as_ref().unwrap().start as usize;
+    let mut gap = read_csv(&f);
+    blank(&mut gap, "LHAN1", on..on + 300);
+    blank(&mut gap, "LHAN2", on + 50..on + 250);
+    std::fs::write(dir.join("ADL009CL1.csv"), gap.text()).unwrap();
+    let f = root.join("ADL001/ADL001FR1.csv");
+    let on = one(&f, &MocapOptions::default()).source.unwrap().start as usize;
+    let mut still = read_csv(&f);
+    let rest: Vec<Vec<String>> = still.rows[..on.saturating_sub(10)].to_vec();
+    still.rows = rest.iter().chain(rest.iter().rev()).cycle().take(600).cloned().collect();
+    for (i, r) in still.rows.iter_mut().enumerate() {
+        r[0] = (i + 1).to_string();
+    }
+    std::fs::write(dir.join("ADL009FR2.csv"), still.text()).unwrap();
+    let text = std::fs::read(root.join("ADL001/ADL001DL3.csv")).unwrap();
+    let mut cut = text.len() * 3 / 5;
+    while text[cut] == b'\n' || text[cut - 1] == b'\n' {
+        cut += 1;
+    }
+    std::fs::write(dir.join("ADL009DL3.csv"), &text[..cut]).unwrap();
+}
+
+#[test]
+fn a_directory_with_unusable_files_loads_the_rest_and_names_each_one() {
+    let Some(root) = common::ue_adl() else { return };
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::create_dir_all(dir.path().join("ADL001")).unwrap();
+    link_tree(&root.join("ADL001"), &dir.path().join("ADL001"));
+    bad_files(&root, &dir.path().join("ADL009"));
+    let d = mocap::load(dir.path(), &MocapOptions::default()).unwrap();
+    assert_eq!((d.segments.len(), d.report.files), (40, 43));
+    assert!(d.segments.iter().all(|s| s.id.starts_with("ADL001/")));
+    let got: Vec<(&str, mocap::Problem)> = d.report.unusable.iter().map(|u| (u.name.as_str(), u.problem)).collect();
+    assert_eq!(
+        got,
+        vec![
+            ("ADL009/ADL009CL1", mocap::Problem::Gap),
+            ("ADL009/ADL009DL3", mocap::Problem::Unreadable),
+            ("ADL009/ADL009FR2", mocap::Problem::NoMovement)
+        ]
+    );
+    let errors: Vec<&str> = d.report.unusable.iter().map(|u| u.error.as_str()).collect();
+    // Each names its file and the reason, as the file's own error does.
+    assert!(
+        errors[0].contains("ADL009CL1.csv:") && errors[0].contains("marker `LHAN1` is missing in frames"),
+        "{}",
+        errors[0]
+    );
+    assert!(errors[0].contains("only LHAN3, LHAN4 are"), "{}", errors[0]);
+    assert!(errors[1].contains("ADL009DL3.csv:") && errors[1].contains("truncated"), "{}", errors[1]);
+    assert!(errors[2].contains("ADL009FR2.csv:") && errors[2].contains("no movement found"), "{}", errors[2]);
+    let summary = d.report.summary().unwrap();
+    assert!(summary.starts_with("skipped 3 of 43 file(s): "), "{summary}");
+    for part in [
+        "1 unreadable or malformed (ADL009/ADL009DL3)",
+        "1 marker gap not filled (ADL009/ADL009CL1)",
+        "1 no movement (ADL009/ADL009FR2)",
+    ] {
+        assert!(summary.contains(part), "{summary}");
+    }
+    // Strict: the first problem, in file order, aborts the load.
+    let strict = MocapOptions { strict: true, ..MocapOptions::default() };
+    let e = mocap::load(dir.path(), &strict).unwrap_err().to_string();
+    assert_eq!(e, errors[0]);
+    // A file on its own fails with its error.
+    for (name, error) in ["ADL009CL1", "ADL009DL3", "ADL009FR2"].iter().zip(&errors) {
+        let e = mocap::load(&dir.path().join(format!("ADL009/{name}.csv")), &MocapOptions::default()).unwrap_err();
+        assert_eq!(&e.to_string(), error);
+    }
+    // A directory of only unusable files: an error naming every one.
+    let e = mocap::load(&dir.path().join("ADL009"), &MocapOptions::default()).unwrap_err().to_string();
+    assert!(e.contains("no usable motion-capture file") && e.contains("skipped 3 of 3"), "{e}");
+    assert!(errors.iter().all(|x| e.contains(x)), "{e}");
+}
+
+#[test]
+fn the_command_line_warns_per_skipped_file_sums_up_at_the_end_and_strict_aborts() {
+    let Some(root) = common::ue_adl() else { return };
+    let dir = tempfile::tempdir().unwrap();
+    let data = dir.path().join("lab");
+    std::fs::create_dir_all(data.join("ADL001")).unwrap();
+    link_tree(&root.join("ADL001"), &data.join("ADL001"));
+    bad_files(&root, &data.join("ADL009"));
+    let out = dir.path().join("steps.csv");
+    let (code, stdout, err) = howmodels(&["steps", data.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(stdout.starts_with("40 segments"), "{stdout}");
+    let warnings: Vec<&str> = err.lines().filter(|l| l.starts_with("howmodels: warning: skipped ")).collect();
+    assert_eq!(warnings.len(), 3, "{err}");
+    assert!(warnings[0].contains("ADL009CL1.csv") && warnings[0].contains("LHAN1"), "{err}");
+    let last = err.lines().last().unwrap();
+    assert!(
+        last.contains("skipped 3 of 43 file(s)") && last.contains("ADL009/ADL009FR2"),
+        "the summary ends the run: {err}"
+    );
+    let (code, _, err) = howmodels(&["steps", data.to_str().unwrap(), "--out", out.to_str().unwrap(), "--strict"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("howmodels: error: ") && err.contains("ADL009CL1.csv") && !err.contains("skipped 3"), "{err}");
+    let (code, _, err) = howmodels(&["steps", data.join("ADL009").to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("no usable motion-capture file"), "{err}");
+}
+
+/// The root-mean-square distance of `filled` from `truth` over `frames`, in mm.
+fn rms(filled: &[[f64; 3]], truth: &[Option<[f64; 3]>], frames: std::ops::Range<usize>) -> f64 {
+    let n = frames.len() as f64;
+    let s: f64 = frames
+        .map(|f| {
+            let t = truth[f].expect("seen in the recording");
+            (0..3).map(|c| (filled[f][c] - t[c]).powi(2)).sum::<f64>()
+        })
+        .sum();
+    (s / n).sqrt()
+}
+
+/// Issue 22: one hand marker of the moving hand removed for 300 frames of the movement (the
+/// whole movement when it is shorter) in every shared recording, in turn each of the four, and
+/// reconstructed from the other three by the rigid-body fill. Prints the RMS error against the
+/// removed positions (`crates/io/src/mocap/rigid.rs`).
+#[test]
+fn rigid_body_fill_reconstructs_a_hand_marker_missing_for_300_frames() {
+    use howmodels_io::mocap::gaps;
+    let Some(root) = common::ue_adl() else { return };
+    let d = mocap::load(&root, &MocapOptions::default()).unwrap();
+    let mut errors = Vec::new();
+    for s in &d.segments {
+        let rec = mocap::read_recording(&root.join(format!("{}.csv", s.id)), 10.0).unwrap();
+        let arm = if s.observables["bodyPartsUsed"] == "LeftHand" { "L" } else { "R" };
+        let names: Vec<String> = (1..=4).map(|k| format!("{arm}HAN{k}")).collect();
+        let src = s.source.as_ref().unwrap();
+        let on = rec.frames.iter().position(|&f| f == src.start).unwrap();
+        let gap = on..on + s.points.len().min(300);
+        let tracks: Vec<Vec<Option<[f64; 3]>>> = names.iter().map(|n| rec.marker(n).unwrap().to_vec()).collect();
+        let nm: Vec<&str> = names.iter().map(String::as_str).collect();
+        let at = gaps::FrameNames { file: &rec.file, frames: &rec.frames, lines: &rec.lines };
+        for m in 0..4 {
+            if gap.clone().any(|f| tracks[m][f].is_none()) {
+                continue; // the marker was not seen everywhere: nothing to compare with
+            }
+            let mut cut = tracks.clone();
+            cut[m][gap.clone()].fill(None);
+            let refs: Vec<&[Option<[f64; 3]>]> = cut.iter().map(Vec::as_slice).collect();
+            let filled = gaps::fill_cluster(&refs, &nm, 10, &at).unwrap();
+            errors.push(rms(&filled[m], &tracks[m], gap.clone()));
+        }
+    }
+    errors.sort_by(f64::total_cmp);
+    let n = errors.len();
+    let (median, p90, max) = (errors[n / 2], errors[n * 9 / 10], errors[n - 1]);
+    println!("rigid-body fill of one hand marker over up to 300 frames, {n} reconstructions: RMS median {median:.2} mm, 90th percentile {p90:.2} mm, max {max:.2} mm");
+    assert!(n >= 600, "{n} reconstructions");
+    assert!(
+        median <= 2.0 && p90 <= 4.0 && max <= 8.0,
+        "median {median:.2} mm, 90th percentile {p90:.2} mm, max {max:.2} mm"
+    );
+}
+
+/// The shared set with one recording's hand marker removed for 300 frames clusters exactly as
+/// the recordings do: the rigid-body fill changes nothing a clustering sees.
+#[test]
+fn the_clustering_of_the_shared_set_is_unchanged_by_a_filled_marker() {
+    let Some(root) = common::ue_adl() else { return };
+    let dir = tempfile::tempdir().unwrap();
+    link_tree(&root, dir.path());
+    let f = root.join("ADL002/ADL002DR2.csv");
+    let s = one(&f, &MocapOptions::default());
+    let on = s.source.as_ref().unwrap().start as usize;
+    let mut csv = read_csv(&f);
+    blank(&mut csv, "RHAN2", on..on + 300);
+    let g = dir.path().join("ADL002/ADL002DR2.csv");
+    std::fs::remove_file(&g).unwrap();
+    std::fs::write(&g, csv.text()).unwrap();
+    let (a, b) = (
+        mocap::load(&root, &MocapOptions::default()).unwrap(),
+        mocap::load(dir.path(), &MocapOptions::default()).unwrap(),
+    );
+    let ids = |d: &mocap::MocapData| d.segments.iter().map(|s| s.id.clone()).collect::<Vec<_>>();
+    assert_eq!(ids(&a), ids(&b));
+    let k = a.segments.iter().position(|s| s.id == "ADL002/ADL002DR2").unwrap();
+    let worst = a.segments[k]
+        .points
+        .iter()
+        .zip(&b.segments[k].points)
+        .map(|(p, q)| (0..3).map(|c| (p[c] - q[c]).powi(2)).sum::<f64>().sqrt())
+        .fold(0.0, f64::max);
+    println!("hand centroid of ADL002DR2 with RHAN2 filled over 300 frames: at most {worst:.2} mm off");
+    assert!(worst > 0.0 && worst < 5.0, "{worst} mm");
+    let p = howmodels_core::ClusterParams::default();
+    let pre = howmodels_core::Preprocess::default();
+    let (ca, cb) = (
+        howmodels_core::cluster::cluster_traj(&a.segments, &p, &pre).unwrap(),
+        howmodels_core::cluster::cluster_traj(&b.segments, &p, &pre).unwrap(),
+    );
+    assert_eq!(ca.assignments, cb.assignments);
 }

@@ -13,10 +13,16 @@
 //! 10 frames at rest within 0.5 mm. (A spline of the marker's offset from the other markers of
 //! its cluster was tried and was no better: 4.9 mm.)
 //!
-//! A longer gap is an error naming the file, the marker and the frame range (as frame numbers of
-//! the file), so that a movement is refused rather than bridged by a guess: the caller decides
-//! (a manifest or a shorter range can leave the gap out).
+//! A longer gap of a marker that belongs to a cluster of at least three (the four hand and four
+//! shoulder markers of the Vicon set) is filled by the **rigid-body fit** of the cluster to its
+//! markers seen in each frame of the gap ([`super::rigid`], as Vicon Nexus's rigid-body fill):
+//! the spline is used wherever it is enough, the fit only beyond `max_gap`. A longer gap the fit
+//! cannot fill (a marker of its own, or fewer than three markers of the cluster seen) is an
+//! error naming the file, the marker and the frame range (as frame numbers of the file), so that
+//! a movement is refused rather than bridged by a guess: the caller decides (a manifest or a
+//! shorter range can leave the gap out; a directory load skips the file with that message).
 
+use super::rigid;
 use crate::error::{Error, Result};
 use howmodels_core::trajectory::Point;
 
@@ -34,30 +40,108 @@ pub struct FrameNames<'a> {
     pub lines: &'a [usize],
 }
 
-/// The track of one marker with its gaps filled (module documentation); `marker` names it.
+/// The track of one marker with its gaps filled (module documentation; a marker of its own:
+/// a gap longer than `max_gap` is an error); `marker` names it.
 pub fn fill(track: &[Option<Point>], max_gap: usize, marker: &str, at: &FrameNames) -> Result<Vec<Point>> {
-    let n = track.len();
-    let seen: Vec<usize> = (0..n).filter(|&i| track[i].is_some()).collect();
-    let range_err = |a: usize, b: usize, what: &str| {
-        let line = at.lines.get(a).copied().unwrap_or(0);
-        Error::parse(
-            at.file,
-            line,
-            format!(
-                "marker `{marker}` is missing in frames {}-{} ({} frames{what}; at most {max_gap} are filled, see --max-gap)",
-                at.frames[a],
-                at.frames[b],
-                b - a + 1
-            ),
-        )
-    };
-    if seen.is_empty() {
-        if n == 0 {
-            return Ok(Vec::new());
-        }
-        return Err(range_err(0, n - 1, ", the whole recording"));
+    let (out, long) = fill_short(track, max_gap);
+    if let Some(&gap) = long.first() {
+        return Err(gap_error(marker, gap, max_gap, at, String::new()));
     }
-    let mut out: Vec<Point> = track.iter().map(|p| p.unwrap_or([f64::NAN; 3])).collect();
+    Ok(out.into_iter().map(|p| p.expect("every gap is filled")).collect())
+}
+
+/// The tracks of one cluster's markers (`names[m]` names `tracks[m]`; their centroid is one
+/// point of the marker map) with their gaps filled: by the spline up to `max_gap` frames, beyond
+/// by the rigid-body fit of the cluster (module documentation). The error names the first gap
+/// that neither fills.
+pub fn fill_cluster(
+    tracks: &[&[Option<Point>]],
+    names: &[&str],
+    max_gap: usize,
+    at: &FrameNames,
+) -> Result<Vec<Vec<Point>>> {
+    let (mut known, long): (Vec<Track>, Vec<Vec<Gap>>) = tracks.iter().map(|t| fill_short(t, max_gap)).unzip();
+    if long.iter().any(|g| !g.is_empty()) {
+        let first = (0..tracks.len()).find_map(|m| long[m].first().map(|&g| (m, g))).expect("a long gap");
+        let n = tracks.len();
+        if n < rigid::MIN_SEEN {
+            return Err(gap_error(names[first.0], first.1, max_gap, at, String::new()));
+        }
+        let Some(shape) = rigid::mean_shape(tracks) else {
+            let why = format!(
+                "; no frame sees all {n} markers of its cluster ({}), so the rigid-body fill has no shape",
+                names.join(", ")
+            );
+            return Err(gap_error(names[first.0], first.1, max_gap, at, why));
+        };
+        // Every fill is placed from `known` alone (seen or spline-filled positions), then written.
+        let mut placed: Vec<(usize, usize, Vec<Point>)> = Vec::new();
+        for (m, gaps) in long.iter().enumerate() {
+            for &gap in gaps {
+                match rigid::fill_gap(&shape, &known, m, gap) {
+                    Ok(ps) => placed.push((m, gap.0, ps)),
+                    Err(f) => {
+                        let seen: Vec<&str> = (0..n).filter(|&k| known[k][f].is_some()).map(|k| names[k]).collect();
+                        let there = match seen.len() {
+                            0 => "none is".to_string(),
+                            k if k < rigid::MIN_SEEN => {
+                                format!("only {} {}", seen.join(", "), if k == 1 { "is" } else { "are" })
+                            }
+                            _ => format!("{} are in a line", seen.join(", ")),
+                        };
+                        let why = format!(
+                            "; the rigid-body fill needs {} markers of its cluster seen, not in a line, and in frame {} {there}",
+                            rigid::MIN_SEEN,
+                            at.frames[f],
+                        );
+                        return Err(gap_error(names[m], gap, max_gap, at, why));
+                    }
+                }
+            }
+        }
+        for (m, start, ps) in placed {
+            for (k, p) in ps.into_iter().enumerate() {
+                known[m][start + k] = Some(p);
+            }
+        }
+    }
+    Ok(known.into_iter().map(|t| t.into_iter().map(|p| p.expect("every gap is filled")).collect()).collect())
+}
+
+/// A marker's positions per frame, `None` where it is not known.
+type Track = Vec<Option<Point>>;
+
+/// A gap: its first and last frame index, inclusive.
+type Gap = (usize, usize);
+
+/// The error of a gap that is not filled; `why` adds the reason to the message.
+fn gap_error(marker: &str, (a, b): Gap, max_gap: usize, at: &FrameNames, why: String) -> Error {
+    let line = at.lines.get(a).copied().unwrap_or(0);
+    let whole = if a == 0 && b + 1 == at.frames.len() { ", the whole recording" } else { "" };
+    Error::parse(
+        at.file,
+        line,
+        format!(
+            "marker `{marker}` is missing in frames {}-{} ({} frames{whole}; at most {max_gap} are filled by the spline, see --max-gap){why}",
+            at.frames[a],
+            at.frames[b],
+            b - a + 1
+        ),
+    )
+}
+
+/// A track with its gaps of at most `max_gap` frames filled (module documentation) and the
+/// longer ones left empty; returns it and those longer gaps (first and last index, inclusive).
+fn fill_short(track: &[Option<Point>], max_gap: usize) -> (Track, Vec<Gap>) {
+    let n = track.len();
+    let mut out: Vec<Option<Point>> = track.to_vec();
+    let mut long = Vec::new();
+    if track.iter().all(Option::is_none) {
+        if n > 0 {
+            long.push((0, n - 1));
+        }
+        return (out, long);
+    }
     let mut i = 0;
     while i < n {
         if track[i].is_some() {
@@ -69,12 +153,12 @@ pub fn fill(track: &[Option<Point>], max_gap: usize, marker: &str, at: &FrameNam
             i += 1;
         }
         let end = i - 1; // inclusive
-        let len = end - start + 1;
-        if len > max_gap {
-            return Err(range_err(start, end, ""));
+        if end - start + 1 > max_gap {
+            long.push((start, end));
+            continue;
         }
         if start == 0 || end == n - 1 {
-            let hold = if start == 0 { out[end + 1] } else { out[start - 1] };
+            let hold = if start == 0 { track[end + 1] } else { track[start - 1] };
             out[start..=end].fill(hold);
             continue;
         }
@@ -84,15 +168,19 @@ pub fn fill(track: &[Option<Point>], max_gap: usize, marker: &str, at: &FrameNam
         let after: Vec<usize> = (end + 1..(end + 1 + CONTEXT).min(n)).take_while(|&k| track[k].is_some()).collect();
         let knots: Vec<usize> = before.into_iter().rev().chain(after).collect();
         let xs: Vec<f64> = knots.iter().map(|&k| k as f64).collect();
+        let mut filled = vec![[0.0; 3]; end + 1 - start];
         for c in 0..3 {
-            let ys: Vec<f64> = knots.iter().map(|&k| out[k][c]).collect();
+            let ys: Vec<f64> = knots.iter().map(|&k| track[k].expect("a knot is seen")[c]).collect();
             let m = natural_second_derivatives(&xs, &ys);
-            for (g, p) in out[start..=end].iter_mut().enumerate() {
+            for (g, p) in filled.iter_mut().enumerate() {
                 p[c] = eval(&xs, &ys, &m, (start + g) as f64);
             }
         }
+        for (g, p) in filled.into_iter().enumerate() {
+            out[start + g] = Some(p);
+        }
     }
-    Ok(out)
+    (out, long)
 }
 
 /// Second derivatives of the natural cubic spline through `(xs, ys)` (xs strictly increasing;

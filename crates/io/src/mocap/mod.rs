@@ -8,7 +8,8 @@
 //! 1. labels from the file name ([`labels::NamePattern`]) or a manifest ([`labels`]);
 //! 2. the marker map ([`markers`]) picks the moving hand's markers (the `arm` label; when no
 //!    label says, the hand whose centroid travels farther) and both shoulders' markers;
-//! 3. their gaps are filled or refused ([`gaps`]);
+//! 3. their gaps are filled (a cubic spline up to `max_gap` frames, beyond it the rigid-body fit
+//!    of the marker's cluster, [`rigid`]) or refused ([`gaps`]);
 //! 4. the hand point and the shoulders are the per-frame centroids of their markers;
 //! 5. the movements are found from the hand speed
 //!    ([`howmodels_core::trajectory::segmentation`]), or taken from the manifest's frame
@@ -17,12 +18,22 @@
 //!    without extension (`ADL001/ADL001FL1`; `...:onset-offset` frame numbers when a recording
 //!    holds several movements), points = hand centroids, both shoulders, action, observables, and
 //!    its [`SegmentSource`] (episode = that id's file part, hand, first and last frame number).
+//!
+//! **A directory (or a manifest) survives its bad files.** A lab's directory holds a few files
+//! that cannot be used: unreadable or cut short, a name without labels, a marker gap that
+//! neither the spline nor the rigid-body fit fills, no movement. Each such file is skipped: its
+//! error goes into [`MocapReport::unusable`] (with the [`Problem`] it had), nothing of it into
+//! the segments, and the rest is loaded. Only when no file is usable is the load an error
+//! (naming every file and its problem). [`MocapOptions::strict`] keeps the abort at the first
+//! problem (in file order), and a single file given on its own always fails with its error.
 
 pub mod bvh;
 pub mod c3d;
 pub mod gaps;
 pub mod labels;
 pub mod markers;
+pub mod options;
+pub mod rigid;
 pub mod vicon;
 
 use crate::tum_vocab::HandNames;
@@ -37,6 +48,7 @@ use howmodels_core::trajectory::{Hand, Point, Segment, SegmentSource, MIN_POINTS
 
 use labels::{Labels, ManifestEntry, NamePattern};
 use markers::{MarkerOverrides, Role};
+pub use options::{MocapOptionsBuilder, OptionError, OptionValue};
 
 /// Marker (or joint) positions of one recording.
 #[derive(Clone, Debug, PartialEq)]
@@ -158,6 +170,9 @@ pub struct MocapOptions {
     pub segmentation: Option<Segmentation>,
     /// Millimetres per BVH unit (BVH files do not say; default centimetres).
     pub bvh_unit_mm: f64,
+    /// Abort a directory or manifest load at the first file that cannot be used, instead of
+    /// skipping it (module documentation).
+    pub strict: bool,
 }
 
 impl Default for MocapOptions {
@@ -171,25 +186,68 @@ impl Default for MocapOptions {
             max_gap: gaps::DEFAULT_MAX_GAP,
             segmentation: Some(Segmentation::default()),
             bvh_unit_mm: bvh::DEFAULT_UNIT_MM,
+            strict: false,
         }
     }
+}
+
+/// Why a file could not be used.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Problem {
+    /// Not readable, malformed or cut short (the reader's error).
+    Unreadable,
+    /// The file name does not match the label pattern.
+    Labels,
+    /// The marker map does not fit the file (a marker absent, no hand).
+    Markers,
+    /// A marker gap that neither the spline nor the rigid-body fit fills.
+    Gap,
+    /// No (complete) movement found in the recording.
+    NoMovement,
+    /// Anything else the recording's segments were refused for (e.g. too few frames).
+    Other,
+}
+
+impl Problem {
+    /// A short description, as the summary names it.
+    pub fn describe(self) -> &'static str {
+        match self {
+            Problem::Unreadable => "unreadable or malformed",
+            Problem::Labels => "name without labels",
+            Problem::Markers => "markers not in the file",
+            Problem::Gap => "marker gap not filled",
+            Problem::NoMovement => "no movement",
+            Problem::Other => "refused",
+        }
+    }
+}
+
+/// A file of a directory or manifest load that could not be used.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Unusable {
+    /// The file, relative to the loaded directory (or the manifest's).
+    pub name: String,
+    /// What kind of problem it had.
+    pub problem: Problem,
+    /// Its error, naming the file (and the line, frame, marker where known).
+    pub error: String,
 }
 
 /// What loading found besides the segments.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct MocapReport {
-    /// Recordings read.
+    /// Recordings read (used or not).
     pub files: usize,
     /// Files skipped by the skip pattern.
     pub skipped: Vec<String>,
     /// Movements dropped because the recording cut them (per file).
     pub incomplete: Vec<(String, usize)>,
-    /// Recordings in which no movement was found.
-    pub without_movement: Vec<String>,
+    /// Files that could not be used, in file order (module documentation).
+    pub unusable: Vec<Unusable>,
 }
 
 impl MocapReport {
-    /// Human-readable warnings.
+    /// Human-readable warnings besides the unusable files: movements cut by their recording.
     pub fn warnings(&self) -> Vec<String> {
         let mut w = Vec::new();
         if !self.incomplete.is_empty() {
@@ -200,15 +258,22 @@ impl MocapReport {
                 ex.join(", ")
             ));
         }
-        if !self.without_movement.is_empty() {
-            let ex: Vec<&str> = self.without_movement.iter().take(5).map(String::as_str).collect();
-            w.push(format!(
-                "no movement found in {} recording(s) (e.g. {})",
-                self.without_movement.len(),
-                ex.join(", ")
-            ));
-        }
         w
+    }
+
+    /// The summary of the unusable files: how many of how many, per problem its count and the
+    /// files' names; `None` when every file was used.
+    pub fn summary(&self) -> Option<String> {
+        if self.unusable.is_empty() {
+            return None;
+        }
+        let mut by: std::collections::BTreeMap<Problem, Vec<&str>> = std::collections::BTreeMap::new();
+        for u in &self.unusable {
+            by.entry(u.problem).or_default().push(&u.name);
+        }
+        let parts: Vec<String> =
+            by.iter().map(|(p, names)| format!("{} {} ({})", names.len(), p.describe(), names.join(", "))).collect();
+        Some(format!("skipped {} of {} file(s): {}", self.unusable.len(), self.files, parts.join("; ")))
     }
 }
 
@@ -257,13 +322,17 @@ fn files_under(dir: &Path) -> Result<Vec<PathBuf>> {
 
 /// Loads a motion-capture file, a directory of them (at any depth), or — with
 /// [`LabelSource::Manifest`] — the recordings its manifest names (`path` is then ignored unless
-/// it is the manifest's directory: the manifest decides).
+/// it is the manifest's directory: the manifest decides). Files of a directory or manifest that
+/// cannot be used are skipped into [`MocapReport::unusable`] unless [`MocapOptions::strict`]
+/// (module documentation).
 pub fn load(path: &Path, opts: &MocapOptions) -> Result<MocapData> {
     if let Some(s) = &opts.segmentation {
         s.validate()?;
     }
+    let several = matches!(opts.labels, LabelSource::Manifest(_)) || path.is_dir();
+    let lenient = several && !opts.strict;
     let mut report = MocapReport::default();
-    let jobs: Vec<(PathBuf, String, Vec<Job>)> = match &opts.labels {
+    let jobs: Vec<FileJobs> = match &opts.labels {
         LabelSource::Manifest(m) => {
             let entries = labels::read_manifest(m)?;
             let root = m.parent().unwrap_or(Path::new(".")).to_path_buf();
@@ -283,19 +352,20 @@ pub fn load(path: &Path, opts: &MocapOptions) -> Result<MocapData> {
                     continue;
                 }
                 let file = f.display().to_string();
-                let labels = match p.labels(&stem, &file)? {
-                    Some(l) => l,
-                    None if opts.require_labels => {
-                        return Err(Error::parse(
-                            file,
-                            0,
-                            format!("the file name `{stem}` does not match the label pattern `{}` (see --label-pattern, --manifest)", p.as_str()),
-                        ))
-                    }
-                    None => Labels::default(),
+                let labels = match p.labels(&stem, &file) {
+                    Ok(Some(l)) => Ok(l),
+                    Ok(None) if opts.require_labels => Err(Error::parse(
+                        file,
+                        0,
+                        format!("the file name `{stem}` does not match the label pattern `{}` (see --label-pattern, --manifest)", p.as_str()),
+                    )),
+                    Ok(None) => Ok(Labels::default()),
+                    Err(e) => Err(e),
                 };
                 let id = id_of(&f, &root);
-                jobs.push((f, id, vec![Job { range: None, labels, line: 0 }]));
+                let job =
+                    labels.map(|labels| vec![Job { range: None, labels, line: 0 }]).map_err(|e| (Problem::Labels, e));
+                jobs.push((f, id, job));
             }
             jobs
         }
@@ -304,18 +374,32 @@ pub fn load(path: &Path, opts: &MocapOptions) -> Result<MocapData> {
         return Err(Error::parse(path.display().to_string(), 0, "no motion-capture file (.csv, .c3d, .bvh) to load"));
     }
     report.files = jobs.len();
-    let results: Vec<Result<(Vec<Segment>, usize, bool)>> =
-        jobs.par_iter().map(|(f, id, js)| load_one(f, id, js, opts)).collect();
+    let loaded: Vec<Option<Staged<Loaded>>> =
+        jobs.par_iter().map(|(f, id, js)| js.as_ref().ok().map(|js| load_one(f, id, js, opts))).collect();
     let mut segments = Vec::new();
-    for ((_, id, _), r) in jobs.iter().zip(results) {
-        let (segs, incomplete, none) = r?;
-        if incomplete > 0 {
-            report.incomplete.push((id.clone(), incomplete));
+    for ((_, id, js), r) in jobs.into_iter().zip(loaded) {
+        match js.and_then(|_| r.expect("loaded")) {
+            Ok((segs, incomplete)) => {
+                if incomplete > 0 {
+                    report.incomplete.push((id.clone(), incomplete));
+                }
+                segments.extend(segs);
+            }
+            Err((_, e)) if !lenient => return Err(e),
+            Err((problem, e)) => report.unusable.push(Unusable { name: id, problem, error: e.to_string() }),
         }
-        if none {
-            report.without_movement.push(id.clone());
-        }
-        segments.extend(segs);
+    }
+    if segments.is_empty() && !report.unusable.is_empty() {
+        let each: Vec<&str> = report.unusable.iter().map(|u| u.error.as_str()).collect();
+        return Err(Error::parse(
+            path.display().to_string(),
+            0,
+            format!(
+                "no usable motion-capture file, {}: {}",
+                report.summary().expect("unusable files"),
+                each.join("; ")
+            ),
+        ));
     }
     let mut seen = std::collections::HashSet::new();
     if let Some(s) = segments.iter().find(|s| !seen.insert(s.id.clone())) {
@@ -323,6 +407,15 @@ pub fn load(path: &Path, opts: &MocapOptions) -> Result<MocapData> {
     }
     Ok(MocapData { segments, report })
 }
+
+/// A file's segments and the incomplete movements dropped from it.
+type Loaded = (Vec<Segment>, usize);
+
+/// A result whose error says which [`Problem`] it is.
+type Staged<T> = std::result::Result<T, (Problem, Error)>;
+
+/// A file, its id, and its movements to load (or why the file cannot be used).
+type FileJobs = (PathBuf, String, Staged<Vec<Job>>);
 
 /// One movement (or one range to segment) of a recording.
 #[derive(Clone, Debug)]
@@ -345,7 +438,7 @@ fn id_of(f: &Path, root: &Path) -> String {
 }
 
 /// Manifest entries grouped by file, in order of first appearance.
-fn group_manifest(entries: Vec<ManifestEntry>, root: &Path) -> Vec<(PathBuf, String, Vec<Job>)> {
+fn group_manifest(entries: Vec<ManifestEntry>, root: &Path) -> Vec<FileJobs> {
     let mut out: Vec<(PathBuf, String, Vec<Job>)> = Vec::new();
     for e in entries {
         let job = Job { range: e.range, labels: e.labels, line: e.line };
@@ -357,12 +450,12 @@ fn group_manifest(entries: Vec<ManifestEntry>, root: &Path) -> Vec<(PathBuf, Str
             }
         }
     }
-    out
+    out.into_iter().map(|(f, id, jobs)| (f, id, Ok(jobs))).collect()
 }
 
-/// The segments of one recording: (segments, incomplete movements dropped, no movement found).
-fn load_one(path: &Path, id: &str, jobs: &[Job], opts: &MocapOptions) -> Result<(Vec<Segment>, usize, bool)> {
-    let rec = read_recording(path, opts.bvh_unit_mm)?;
+/// The segments of one recording and the incomplete movements dropped.
+fn load_one(path: &Path, id: &str, jobs: &[Job], opts: &MocapOptions) -> Staged<Loaded> {
+    let rec = read_recording(path, opts.bvh_unit_mm).map_err(|e| (Problem::Unreadable, e))?;
     recording_segments(&rec, id, jobs, opts)
 }
 
@@ -374,29 +467,36 @@ pub struct Tracks {
     pub shoulders: [Vec<Point>; 2],
 }
 
-/// Resolves the marker map on `rec`, fills the gaps of the markers it uses and returns the
-/// per-frame centroids of each role.
+/// Resolves the marker map on `rec`, fills the gaps of the markers it uses (each role's
+/// markers as one cluster, [`gaps::fill_cluster`]) and returns the per-frame centroids of each
+/// role.
 pub fn tracks(rec: &Recording, overrides: &MarkerOverrides, max_gap: usize) -> Result<Tracks> {
     let map = markers::resolve(&rec.markers, overrides, &rec.file)?;
+    let get = |role| role_track(rec, &map, role, max_gap).map_err(|e| e.1);
+    let hands = [get(Role::LeftHand)?, get(Role::RightHand)?];
+    let l = get(Role::LeftShoulder)?.expect("resolve gives both shoulders");
+    let r = get(Role::RightShoulder)?.expect("resolve gives both shoulders");
+    Ok(Tracks { hands, shoulders: [l, r] })
+}
+
+/// The per-frame centroid of a role's markers, their gaps filled as one cluster; `None` when
+/// the map has no such role.
+fn role_track(rec: &Recording, map: &markers::ResolvedMap, role: Role, max_gap: usize) -> Staged<Option<Vec<Point>>> {
+    let Some(ms) = map.role(role) else { return Ok(None) };
     let at = gaps::FrameNames { file: &rec.file, frames: &rec.frames, lines: &rec.lines };
-    let centroid = |role: Role| -> Result<Option<Vec<Point>>> {
-        let Some(ms) = map.role(role) else { return Ok(None) };
-        let mut sum = vec![[0.0; 3]; rec.len()];
-        for (name, i) in ms {
-            let filled = gaps::fill(&rec.positions[*i], max_gap, name, &at)?;
-            for (s, p) in sum.iter_mut().zip(&filled) {
-                for c in 0..3 {
-                    s[c] += p[c];
-                }
+    let tracks: Vec<&[Option<Point>]> = ms.iter().map(|(_, i)| rec.positions[*i].as_slice()).collect();
+    let names: Vec<&str> = ms.iter().map(|(n, _)| n.as_str()).collect();
+    let filled = gaps::fill_cluster(&tracks, &names, max_gap, &at).map_err(|e| (Problem::Gap, e))?;
+    let mut sum = vec![[0.0; 3]; rec.len()];
+    for t in &filled {
+        for (s, p) in sum.iter_mut().zip(t) {
+            for c in 0..3 {
+                s[c] += p[c];
             }
         }
-        let k = ms.len() as f64;
-        Ok(Some(sum.into_iter().map(|s| s.map(|v| v / k)).collect()))
-    };
-    let hands = [centroid(Role::LeftHand)?, centroid(Role::RightHand)?];
-    let l = centroid(Role::LeftShoulder)?.expect("resolve gives both shoulders");
-    let r = centroid(Role::RightShoulder)?.expect("resolve gives both shoulders");
-    Ok(Tracks { hands, shoulders: [l, r] })
+    }
+    let k = ms.len() as f64;
+    Ok(Some(sum.into_iter().map(|s| s.map(|v| v / k)).collect()))
 }
 
 /// Path length of a track.
@@ -404,26 +504,36 @@ fn travel(t: &[Point]) -> f64 {
     t.windows(2).map(|w| (0..3).map(|c| (w[1][c] - w[0][c]).powi(2)).sum::<f64>().sqrt()).sum()
 }
 
-/// The segments of a read recording for the given jobs (see the module documentation).
-fn recording_segments(
-    rec: &Recording,
-    id: &str,
-    jobs: &[Job],
-    opts: &MocapOptions,
-) -> Result<(Vec<Segment>, usize, bool)> {
+/// The segments of a read recording for the given jobs (see the module documentation), and
+/// the incomplete movements dropped. Only the hands the jobs need are filled: a gap in the
+/// other hand's markers does not refuse a recording (both when a job does not say its hand).
+fn recording_segments(rec: &Recording, id: &str, jobs: &[Job], opts: &MocapOptions) -> Staged<Loaded> {
+    let refuse = |problem: Problem, message: String| (problem, Error::parse(&rec.file, 0, message));
     if rec.len() < MIN_POINTS {
-        return Err(Error::parse(&rec.file, 0, format!("{} frames, at least {MIN_POINTS} are needed", rec.len())));
+        return Err(refuse(Problem::Other, format!("{} frames, at least {MIN_POINTS} are needed", rec.len())));
     }
-    let t = tracks(rec, &opts.markers, opts.max_gap)?;
+    let map = markers::resolve(&rec.markers, &opts.markers, &rec.file).map_err(|e| (Problem::Markers, e))?;
+    let mut needed = [false; 2];
+    for job in jobs {
+        match job.labels.hand {
+            Some(h) => needed[h.index()] = true,
+            None => needed = [true; 2],
+        }
+    }
+    let hand_track =
+        |h: Hand| if needed[h.index()] { role_track(rec, &map, Role::hand(h), opts.max_gap) } else { Ok(None) };
+    let hands = [hand_track(Hand::Left)?, hand_track(Hand::Right)?];
+    let shoulder = |role| role_track(rec, &map, role, opts.max_gap).map(|t| t.expect("resolve gives both shoulders"));
+    let t = Tracks { hands, shoulders: [shoulder(Role::LeftShoulder)?, shoulder(Role::RightShoulder)?] };
     let mut out: Vec<(usize, usize, Hand, &Labels)> = Vec::new();
     let mut incomplete = 0;
+    let mut peak: f64 = 0.0;
     for job in jobs {
         let hand = match job.labels.hand {
             Some(h) if t.hands[h.index()].is_some() => h,
             Some(h) => {
-                return Err(Error::parse(
-                    &rec.file,
-                    0,
+                return Err(refuse(
+                    Problem::Markers,
                     format!(
                         "the labels say {}, but the marker map has no {} (see --markers)",
                         h.body_part(),
@@ -452,9 +562,8 @@ fn recording_segments(
                 let hi = rec.frames.partition_point(|&f| f <= b);
                 let where_ = if job.line > 0 { format!("manifest line {}: ", job.line) } else { String::new() };
                 if hi <= lo || hi - lo < MIN_POINTS {
-                    return Err(Error::parse(
-                        &rec.file,
-                        0,
+                    return Err(refuse(
+                        Problem::Other,
                         format!(
                             "{where_}frames {a}-{b} hold {} frame(s) of the recording (frames {}-{}), at least {MIN_POINTS} are needed",
                             hi.saturating_sub(lo),
@@ -468,8 +577,10 @@ fn recording_segments(
         };
         match (&opts.segmentation, job.range) {
             (Some(s), None) => {
-                let found = segmentation::movements(&hand_pts[lo..=hi], rec.frame_rate, s)?;
+                let found = segmentation::movements(&hand_pts[lo..=hi], rec.frame_rate, s)
+                    .map_err(|e| (Problem::Other, Error::from(e)))?;
                 incomplete += found.incomplete;
+                peak = peak.max(found.peak);
                 for m in found.movements {
                     out.push((lo + m.onset, lo + m.offset, hand, &job.labels));
                 }
@@ -477,7 +588,6 @@ fn recording_segments(
             _ => out.push((lo, hi, hand, &job.labels)),
         }
     }
-    let none = out.is_empty();
     let several = out.len() > 1;
     let mut segs = Vec::with_capacity(out.len());
     for (a, b, hand, labels) in out {
@@ -498,12 +608,27 @@ fn recording_segments(
             source: Some(SegmentSource { episode: id.to_string(), hand: hand.column().into(), start: fa, end: fb }),
         });
     }
-    Ok((segs, incomplete, none))
+    if segs.is_empty() {
+        let cut = if incomplete > 0 {
+            format!(
+                ", {incomplete} movement(s) cut by the start or end of the recording dropped (see --keep-incomplete)"
+            )
+        } else {
+            String::new()
+        };
+        return Err(refuse(
+            Problem::NoMovement,
+            format!(
+                "no movement found in the recording (the hand's smoothed speed peaks at {peak:.0} per second{cut})"
+            ),
+        ));
+    }
+    Ok((segs, incomplete))
 }
 
 /// The segments of a recording already read (labels given): for formats read by the caller,
 /// tests and the fuzz targets.
 pub fn segments_of(rec: &Recording, id: &str, labels: Labels, opts: &MocapOptions) -> Result<Vec<Segment>> {
     let jobs = [Job { range: None, labels, line: 0 }];
-    recording_segments(rec, id, &jobs, opts).map(|r| r.0)
+    recording_segments(rec, id, &jobs, opts).map(|r| r.0).map_err(|e| e.1)
 }

@@ -41,7 +41,7 @@ fn unit_scale(unit: &str) -> Option<f64> {
 /// Parses the text of a Vicon trajectories CSV export; `file` names it in errors.
 pub fn parse(text: &str, file: &str) -> Result<Recording> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let mut lines = text.lines().enumerate().map(|(i, l)| (i + 1, l.strip_suffix('\r').unwrap_or(l)));
+    let mut lines = text.lines().enumerate().map(|(i, l)| (i + 1, l.strip_suffix('\r').unwrap_or(l))).peekable();
     let first_field = |l: &str| l.split(',').next().unwrap_or("").trim().to_string();
     // The section header.
     let mut header_line = None;
@@ -144,12 +144,25 @@ pub fn parse(text: &str, file: &str) -> Result<Recording> {
         markers,
         positions: vec![Vec::new(); count],
     };
-    for (no, l) in lines {
+    // Nexus writes every field of every frame (three empty ones for a marker not seen): a last
+    // line with fewer is a file cut short while it was written or copied.
+    let width = columns.last().map_or(0, |c| c + 3);
+    while let Some((no, l)) = lines.next() {
         if l.trim().is_empty() {
             break; // the end of the section
         }
         let fields: Vec<&str> = l.split(',').collect();
         let frame_text = fields[0].trim();
+        if fields.len() < width && lines.peek().is_none() {
+            return Err(Error::parse(
+                file,
+                no,
+                format!(
+                    "the file ends inside the line of frame `{frame_text}` ({} of its {width} fields): it is truncated",
+                    fields.len()
+                ),
+            ));
+        }
         let frame: i64 = frame_text
             .parse()
             .map_err(|_| Error::parse(file, no, format!("Frame: `{frame_text}` is not a frame number")))?;
@@ -242,6 +255,11 @@ mod tests {
         assert!(e.starts_with("f.csv:7:") && e.contains("does not follow"), "{e}");
         let e = parse("Trajectories\n100\n", "f.csv").unwrap_err().to_string();
         assert!(e.contains("ends before the marker names"), "{e}");
+        // Cut inside the last line: named as a truncated file, wherever the cut falls.
+        for cut in ["2,0,4,5,6,", "2,0,4,5", "2,0,4,5,6"] {
+            let e = parse(&OK.replace("2,0,4,5,6,,,\n", cut), "f.csv").unwrap_err().to_string();
+            assert!(e.starts_with("f.csv:7:") && e.contains("truncated"), "{cut}: {e}");
+        }
     }
 
     #[test]

@@ -2,6 +2,22 @@
 
 use howmodels_cli::Error;
 
+/// Lines printed on stderr when the command ends (successful or not): summaries that belong
+/// after the run's own output, such as the files a directory load skipped.
+static AT_END: std::sync::Mutex<Vec<String>> = std::sync::Mutex::new(Vec::new());
+
+/// Prints `line` on stderr when the command ends ([`print_at_end`]).
+pub fn at_end(line: String) {
+    AT_END.lock().unwrap_or_else(|e| e.into_inner()).push(line);
+}
+
+/// Prints the lines of [`at_end`], once.
+pub fn print_at_end() {
+    for line in std::mem::take(&mut *AT_END.lock().unwrap_or_else(|e| e.into_inner())) {
+        eprintln!("{line}");
+    }
+}
+
 /// Sends `log` records to stderr (`HOWMODELS_LOG` sets the level).
 pub fn init_logging() {
     howmodels_cli::logging::log_to_stderr();

@@ -71,6 +71,7 @@ fn main() {
         Command::Families(a) => families::run(a),
         Command::Steps(a) => steps::run(a),
     };
+    common::print_at_end();
     if let Err(e) = result {
         eprintln!("howmodels: error: {e}");
         std::process::exit(e.exit_code());

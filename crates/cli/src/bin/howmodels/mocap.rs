@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 use howmodels_cli::Error;
 use howmodels_core::trajectory::segmentation::Segmentation;
 use howmodels_core::Segment;
-use howmodels_io::mocap::{self, labels, markers::MarkerOverrides, LabelSource, MocapOptions};
+use howmodels_io::mocap::{self, labels, MocapOptions, MocapOptionsBuilder, OptionError, OptionValue};
 
 /// How a motion-capture INPUT (a Vicon Nexus trajectories `.csv`, a `.c3d`, a `.bvh`, or a
 /// directory of them at any depth) becomes segments: the marker map gives the hand point and
@@ -44,13 +44,18 @@ pub struct MocapArgs {
     /// Action class of the movements when no label gives one.
     #[arg(long, value_name = "NAME", default_value = labels::DEFAULT_ACTION)]
     pub mocap_action: String,
-    /// Longest marker gap filled by a cubic spline, in frames; a longer one refuses the file
-    /// with the marker and frames named.
+    /// Longest marker gap filled by a cubic spline, in frames; a longer one is filled by the
+    /// rigid-body fit of the marker's cluster to its markers seen (at least three), else it
+    /// refuses the file with the marker and frames named.
     #[arg(long, value_name = "FRAMES", default_value_t = mocap::gaps::DEFAULT_MAX_GAP)]
     pub max_gap: usize,
     /// A movement is where the smoothed hand speed exceeds this share of the recording's peak.
     #[arg(long, value_name = "SHARE", default_value_t = Segmentation::default().speed_share)]
     pub speed_share: f64,
+    /// A recording whose hand speed (smoothed) never reaches this, in mm/s, holds no movement
+    /// (its hand only jitters at rest).
+    #[arg(long, value_name = "MM_PER_S", default_value_t = Segmentation::default().min_peak_speed)]
+    pub min_peak_speed: f64,
     /// Frames of the moving average that smooths the hand speed.
     #[arg(long, value_name = "FRAMES", default_value_t = Segmentation::default().smooth_frames)]
     pub smooth_frames: usize,
@@ -70,6 +75,10 @@ pub struct MocapArgs {
     /// Millimetres per BVH unit (BVH does not say; 10 = centimetres).
     #[arg(long, value_name = "MM", default_value_t = mocap::bvh::DEFAULT_UNIT_MM)]
     pub bvh_unit_mm: f64,
+    /// Abort at the first file of a directory that cannot be used (by default it is skipped
+    /// with a warning, and the run ends with a summary of the files skipped).
+    #[arg(long)]
+    pub strict: bool,
 }
 
 impl Default for MocapArgs {
@@ -86,50 +95,61 @@ impl Default for MocapArgs {
             mocap_action: labels::DEFAULT_ACTION.to_string(),
             max_gap: mocap::gaps::DEFAULT_MAX_GAP,
             speed_share: s.speed_share,
+            min_peak_speed: s.min_peak_speed,
             smooth_frames: s.smooth_frames,
             min_rest: s.min_rest,
             min_peak_share: s.min_peak_share,
             keep_incomplete: s.keep_incomplete,
             no_segment: false,
             bvh_unit_mm: mocap::bvh::DEFAULT_UNIT_MM,
+            strict: false,
         }
     }
 }
 
 impl MocapArgs {
-    /// The library options these arguments give.
+    /// The library options these arguments give, through the parser Prolog's
+    /// `kb_load_mocap/2` uses too ([`mocap::options`]).
     pub fn options(&self) -> howmodels_cli::Result<MocapOptions> {
-        let mut markers = MarkerOverrides::default();
+        use OptionValue::{Bool, Number, Text};
+        let text = |s: &str| Text(s.to_string());
+        let path = |p: &Path| Text(p.display().to_string());
+        let mut given: Vec<(&str, OptionValue)> = Vec::new();
         if let Some(f) = &self.marker_map {
-            markers = MarkerOverrides::read_file(f)?;
+            given.push(("marker_map", path(f)));
         }
         if let Some(m) = &self.markers {
-            markers = markers.merged(MarkerOverrides::parse_arg(m)?);
+            given.push(("markers", text(m)));
         }
-        let labels = match (&self.manifest, &self.label_pattern) {
-            (Some(m), _) => LabelSource::Manifest(m.clone()),
-            (None, Some(p)) => LabelSource::Pattern(labels::NamePattern::new(p)?),
-            (None, None) => LabelSource::Pattern(labels::NamePattern::ue_adl()),
-        };
-        let skip = regex::Regex::new(&self.skip).map_err(|e| Error::param("skip", e.to_string()))?;
-        let segmentation = (!self.no_segment).then(|| Segmentation {
-            speed_share: self.speed_share,
-            smooth_frames: self.smooth_frames,
-            min_rest: self.min_rest,
-            min_peak_share: self.min_peak_share,
-            keep_incomplete: self.keep_incomplete,
-            ..Segmentation::default()
-        });
-        Ok(MocapOptions {
-            markers,
-            labels,
-            require_labels: !self.unlabelled,
-            skip,
-            action: self.mocap_action.clone(),
-            max_gap: self.max_gap,
-            segmentation,
-            bvh_unit_mm: self.bvh_unit_mm,
-        })
+        if let Some(m) = &self.manifest {
+            given.push(("manifest", path(m)));
+        }
+        if let Some(p) = &self.label_pattern {
+            given.push(("label_pattern", text(p)));
+        }
+        given.extend([
+            ("unlabelled", Bool(self.unlabelled)),
+            ("skip", text(&self.skip)),
+            ("action", text(&self.mocap_action)),
+            ("max_gap", Number(self.max_gap as f64)),
+            ("speed_share", Number(self.speed_share)),
+            ("min_peak_speed", Number(self.min_peak_speed)),
+            ("smooth_frames", Number(self.smooth_frames as f64)),
+            ("min_rest", Number(self.min_rest)),
+            ("min_peak_share", Number(self.min_peak_share)),
+            ("keep_incomplete", Bool(self.keep_incomplete)),
+            ("segment", Bool(!self.no_segment)),
+            ("bvh_unit_mm", Number(self.bvh_unit_mm)),
+            ("strict", Bool(self.strict)),
+        ]);
+        let mut b = MocapOptionsBuilder::new();
+        for (name, value) in given {
+            b.set(name, value).map_err(|e| match e {
+                OptionError::Invalid(e) => Error::from(e),
+                other => Error::param("mocap", other.to_string()),
+            })?;
+        }
+        Ok(b.build()?)
     }
 
     /// True when INPUT is to be read as motion capture (or a manifest is given).
@@ -137,14 +157,19 @@ impl MocapArgs {
         self.manifest.is_some() || mocap::is_mocap_input(input)
     }
 
-    /// The segments of a motion-capture INPUT; warnings go to stderr.
+    /// The segments of a motion-capture INPUT. Warnings go to stderr: one per file skipped
+    /// (its error), the others; the summary of the files skipped is printed when the run ends
+    /// ([`crate::common::at_end`]).
     pub fn read(&self, input: &Path) -> howmodels_cli::Result<Vec<Segment>> {
         let data = mocap::load(input, &self.options()?)?;
+        for u in &data.report.unusable {
+            eprintln!("howmodels: warning: skipped {}", u.error);
+        }
         for w in data.report.warnings() {
             eprintln!("howmodels: warning: {}: {w}", input.display());
         }
-        if data.segments.is_empty() {
-            return Err(Error::parse(input.display().to_string(), 0, "no movement found in the recordings"));
+        if let Some(s) = data.report.summary() {
+            crate::common::at_end(format!("howmodels: warning: {}: {s}", input.display()));
         }
         Ok(data.segments)
     }

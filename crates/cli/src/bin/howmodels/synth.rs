@@ -23,7 +23,8 @@ pub struct SimArgs {
     /// Number of episodes, assigned to the subjects in contiguous blocks.
     #[arg(long, default_value_t = SynthParams::default().episodes)]
     pub episodes: usize,
-    /// Number of subjects (1-4).
+    /// Number of subjects (1-64): the first four are the default roster, more are drawn around
+    /// them, each with a personal way of reaching.
     #[arg(long, default_value_t = SynthParams::default().subjects)]
     pub subjects: usize,
     /// Seed of every random choice.
