@@ -304,7 +304,7 @@ const LOWERING_MIN_ARI: f64 = 0.45;
 fn invalid_parameters_are_errors_naming_the_parameter() {
     for (p, name) in [
         (SynthParams { episodes: 0, ..SynthParams::default() }, "episodes"),
-        (SynthParams { subjects: 5, ..SynthParams::default() }, "subjects"),
+        (SynthParams { subjects: 65, ..SynthParams::default() }, "subjects"),
         (SynthParams { subjects: 0, ..SynthParams::default() }, "subjects"),
     ] {
         let e = generate(&p).unwrap_err().to_string();

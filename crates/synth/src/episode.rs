@@ -258,8 +258,10 @@ impl<'t, 'a> Script<'t, 'a> {
         // The right hand swings out to the side first (an absolute outward offset).
         let out = if family == "reach-silverware-right" { 0.10 * h } else { 0.0 };
         let j = 0.06;
-        let (fx, fy, fz) = (fx + self.tl.u(-j, j), fy + self.tl.u(-j, j), fz + self.tl.u(-j, j));
-        let t1 = t1 + self.tl.u(-0.05, 0.05);
+        let st = self.tl.subject.style;
+        let (fx, fy, fz) =
+            (fx + st[0] + self.tl.u(-j, j), fy + st[1] + self.tl.u(-j, j), fz + st[2] + self.tl.u(-j, j));
+        let t1 = t1 + st[3] + self.tl.u(-0.05, 0.05);
         let via = [s[0] + fx * d[0] + out, s[1] + fy * d[1], s[2] + fz * d[2] + lift * h];
         let via = pose.to_world(via);
         let secs = self.dur(base);

@@ -83,7 +83,8 @@ pub use write::{write, write_dataset, Summary};
 pub struct SynthParams {
     /// Number of episodes (default 20, as in the paper).
     pub episodes: usize,
-    /// Number of subjects, 1 to 4 (default 4).
+    /// Number of subjects, 1 to [`subject::MAX_SUBJECTS`] (default 4: the roster; more are
+    /// drawn around it with personal ways of reaching, [`Subject::population`]).
     pub subjects: usize,
     /// Seed of every random choice; the same seed gives byte-identical files.
     pub seed: u64,
@@ -105,12 +106,9 @@ impl SynthParams {
         if self.episodes == 0 || self.episodes > 10_000 {
             return Err(Error::param("episodes", format!("{} must be in 1..=10000", self.episodes)));
         }
-        let n = Subject::roster().len();
+        let n = subject::MAX_SUBJECTS;
         if self.subjects == 0 || self.subjects > n {
-            return Err(Error::param(
-                "subjects",
-                format!("{} must be in 1..={n} (the simulated subjects)", self.subjects),
-            ));
+            return Err(Error::param("subjects", format!("{} must be in 1..={n}", self.subjects)));
         }
         let n = &self.noise;
         let ok = |v: f64| v.is_finite() && v >= 0.0;
@@ -263,8 +261,7 @@ impl Dataset {
 /// Simulates the data set.
 pub fn generate(p: &SynthParams) -> Result<Dataset> {
     p.validate()?;
-    let roster = Subject::roster();
-    let subjects: Vec<Subject> = roster[..p.subjects].to_vec();
+    let subjects = Subject::population(p.subjects, p.seed);
     let kitchen = Kitchen::default();
     let episodes = (0..p.episodes)
         .into_par_iter()

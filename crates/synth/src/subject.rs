@@ -1,4 +1,11 @@
-//! The four simulated subjects: body height, arm length, handedness, walking speed.
+//! The simulated subjects: body height, arm length, handedness, walking speed, a personal way
+//! of reaching.
+//!
+//! The first four are the [`Subject::roster`] of the default data set; more subjects
+//! ([`Subject::population`]) are drawn, seeded, around them, each with a personal bias of the
+//! reaching paths ([`Subject::style`]): people of a larger set differ in how they reach as real
+//! people do, so that a method whose cluster count grows with the number of people shows it on
+//! the simulator too (`crates/cli/tests/synth.rs`, 4 / 8 / 16 subjects).
 //!
 //! Segment lengths are proportions of the body height (Drillis and Contini's anthropometric
 //! table, rounded); the arm is scaled by a per-subject factor so that two subjects of the same
@@ -21,7 +28,15 @@ pub struct Subject {
     pub walk_speed: f64,
     /// Movement tempo: durations of hand motions are multiplied by this.
     pub tempo: f64,
+    /// Personal bias of every reach's via point: added to its fractions of the displacement
+    /// (forward, sideways, up) and to its timing (share of the duration). Zero for the roster;
+    /// drawn for the rest of a population with a standard deviation of 0.03, about the
+    /// within-person jitter of the via fractions (uniform +-0.06, sd 0.035).
+    pub style: [f64; 4],
 }
+
+/// Largest population [`Subject::population`] draws.
+pub const MAX_SUBJECTS: usize = 64;
 
 impl Subject {
     /// The simulated subjects: four people of different height, arm length and handedness.
@@ -34,6 +49,7 @@ impl Subject {
                 preference: 0.70,
                 walk_speed: 1100.0,
                 tempo: 1.00,
+                style: [0.0; 4],
             },
             Subject {
                 height: 1640.0,
@@ -42,6 +58,7 @@ impl Subject {
                 preference: 0.75,
                 walk_speed: 950.0,
                 tempo: 1.12,
+                style: [0.0; 4],
             },
             Subject {
                 height: 1860.0,
@@ -50,6 +67,7 @@ impl Subject {
                 preference: 0.68,
                 walk_speed: 1200.0,
                 tempo: 0.92,
+                style: [0.0; 4],
             },
             Subject {
                 height: 1720.0,
@@ -58,8 +76,36 @@ impl Subject {
                 preference: 0.62,
                 walk_speed: 1000.0,
                 tempo: 1.05,
+                style: [0.0; 4],
             },
         ]
+    }
+
+    /// `n` subjects (at most [`MAX_SUBJECTS`]): the roster's first ones, then people drawn with
+    /// `seed`: height N(1740, 80) mm within 1550-1950, arm factor 0.94-1.06, right-handed with
+    /// probability 0.85, preference 0.6-0.8, walking 900-1250 mm/s, tempo 0.88-1.15 (the
+    /// roster's ranges, a little wider), and a [`style`](Subject::style).
+    pub fn population(n: usize, seed: u64) -> Vec<Subject> {
+        use rand::{Rng, SeedableRng};
+        use rand_distr::{Distribution, Normal};
+        let roster = Subject::roster();
+        let mut out: Vec<Subject> = roster.iter().take(n).cloned().collect();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(howmodels_core::seed::mix(seed, 0x5_0b1e));
+        let height = Normal::new(1740.0, 80.0).expect("valid normal");
+        let style = Normal::new(0.0, 0.03).expect("valid normal");
+        while out.len() < n.min(MAX_SUBJECTS) {
+            let h: f64 = height.sample(&mut rng);
+            out.push(Subject {
+                height: h.clamp(1550.0, 1950.0),
+                arm_scale: rng.random_range(0.94..1.06),
+                dominant: if rng.random_bool(0.85) { Hand::Right } else { Hand::Left },
+                preference: rng.random_range(0.6..0.8),
+                walk_speed: rng.random_range(900.0..1250.0),
+                tempo: rng.random_range(0.88..1.15),
+                style: [0; 4].map(|_| style.sample(&mut rng)),
+            });
+        }
+        out
     }
 
     /// Upper-arm length (shoulder joint OA to elbow UA), mm.
