@@ -45,6 +45,47 @@ pub fn candidates(base: &ClusterParams) -> Vec<Candidate> {
     out
 }
 
+/// Parameters other than the defaults from a variant spec: `key=value` pairs separated by
+/// spaces (`stop`, `split`, `d`, `rel`, `floor`, `thr`, `share`, `outliers`, `sigma`; "" = the defaults), as the examples
+/// `mocap_variants` and `stability` take them.
+pub fn variant(spec: &str) -> std::result::Result<ClusterParams, String> {
+    let mut b = ClusterParams::builder();
+    for kv in spec.split_whitespace() {
+        let (k, v) = kv.split_once('=').ok_or(format!("`{kv}`: expected key=value"))?;
+        let num = |v: &str| v.parse::<f64>().map_err(|e| format!("{k}: {e}"));
+        b = match k {
+            "stop" => b.stop(v.parse()?),
+            "split" => b.split_components(v.parse()?),
+            "d" => b.dims(v.parse().map_err(|e| format!("d: {e}"))?),
+            "rel" => b.relative_threshold(num(v)?),
+            "floor" => b.relative_floor(num(v)?),
+            "thr" => b.threshold(num(v)?),
+            "sigma" => b.outlier_sigma(num(v)?),
+            "share" => b.min_cluster_share(num(v)?),
+            "outliers" => b.outlier_rule(v.parse()?),
+            _ => return Err(format!("unknown key `{k}` (stop, split, d, rel, floor, thr, share, outliers, sigma)")),
+        };
+    }
+    b.build().map_err(|e| e.to_string())
+}
+
+/// The class (task x arm) and the participant of every segment.
+pub fn classes_and_people(segments: &[Segment]) -> Result<(Vec<String>, Vec<String>)> {
+    let classes = segments.iter().map(class_of).collect::<Result<Vec<_>>>()?;
+    let people = segments
+        .iter()
+        .map(|s| {
+            s.observables.get(PARTICIPANT).cloned().ok_or_else(|| {
+                Error::from(howmodels_core::Error::segment(
+                    s.id.clone(),
+                    format!("no `{PARTICIPANT}` label to leave out"),
+                ))
+            })
+        })
+        .collect::<Result<Vec<_>>>()?;
+    Ok((classes, people))
+}
+
 /// Everything the real-data experiment computed.
 #[derive(Clone, Debug)]
 pub struct MocapExperiment {
@@ -109,18 +150,7 @@ pub fn run(dir: &Path, opts: &MocapOptions, params: &ClusterParams, lopo: bool) 
         if segs.len() < 2 {
             return Ok(Vec::new());
         }
-        let classes: Vec<String> = segs.iter().map(class_of).collect::<Result<_>>()?;
-        let groups: Vec<String> = segs
-            .iter()
-            .map(|s| {
-                s.observables.get(PARTICIPANT).cloned().ok_or_else(|| {
-                    Error::from(howmodels_core::Error::segment(
-                        s.id.clone(),
-                        format!("no `{PARTICIPANT}` label to leave out"),
-                    ))
-                })
-            })
-            .collect::<Result<_>>()?;
+        let (classes, groups) = classes_and_people(segs)?;
         Ok(leave_one_group_out(segs, &classes, &groups, cands, &Preprocess::default())?)
     };
     let mut e = MocapExperiment {

@@ -252,5 +252,5 @@ fn experiment_end_to_end() {
 
 /// The lowest LoweringAnObject ARI accepted on the simulated kitchen (README: the experiment
 /// prints it against the simulator's families; the synthetic families of lowering overlap
-/// more than those of reaching; measured 0.505).
+/// more than those of reaching; measured 0.633).
 const LOWERING_MIN_ARI: f64 = 0.45;

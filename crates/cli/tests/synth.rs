@@ -3,7 +3,7 @@
 
 use std::collections::{BTreeMap, HashMap};
 
-use howmodels_core::cluster::cluster_traj;
+use howmodels_core::cluster::{cluster_traj, OutlierRule};
 use howmodels_core::eval::adjusted_rand_index;
 use howmodels_core::{ClusterParams, Preprocess};
 use howmodels_synth::{generate, write, Dataset, HandLabel, SynthParams, JOINTS};
@@ -36,8 +36,12 @@ fn default_dataset() -> &'static Dataset {
 }
 
 /// The project's target: ARI >= 0.9 for Reaching with the default parameters and
-/// preprocessing on the default data set; and the shoulder frame is what makes it work (the
-/// subject stands at different angles, so world-frame trajectories differ by rotation).
+/// preprocessing on the default data set. The subject stands at different angles, so
+/// world-frame trajectories differ by rotation: with the paper's outlier test (2 sigma at every
+/// node) that spread is removed as outliers and misplaced, and only the shoulder frame recovers
+/// the families (world frame: ARI 0.844, measured); the default outlier rule (Chauvenet's
+/// criterion on the whole set, `cluster/outliers.rs`) keeps those movements and recovers them
+/// in either frame (1.000).
 #[test]
 fn reaching_families_are_recovered_by_clustertraj_in_the_shoulder_frame() {
     let ds = default_dataset();
@@ -48,11 +52,21 @@ fn reaching_families_are_recovered_by_clustertraj_in_the_shoulder_frame() {
     println!("{lreport}");
     assert!(lari >= LOWERING_MIN_ARI, "{lreport}");
     let (segments, families): (Vec<_>, Vec<_>) = ds.segments(HandLabel::Reaching).into_iter().unzip();
-    let pre = Preprocess { shoulder_frame: false, ..Preprocess::default() };
-    let c = cluster_traj(&segments, &ClusterParams::default(), &pre).unwrap();
-    let clusters: Vec<usize> = c.assignments.iter().map(|a| a.cluster).collect();
-    let world = adjusted_rand_index(&clusters, &families);
-    assert!(world < ari - 0.1, "world-frame ARI {world}, shoulder-frame ARI {ari}: the rotations should hurt");
+    let world = Preprocess { shoulder_frame: false, ..Preprocess::default() };
+    let ari_of = |params: &ClusterParams, pre: &Preprocess| {
+        let c = cluster_traj(&segments, params, pre).unwrap();
+        adjusted_rand_index(&c.assignments.iter().map(|a| a.cluster).collect::<Vec<_>>(), &families)
+    };
+    let sigma = ClusterParams::default().to_builder().outlier_rule(OutlierRule::Sigma).build().unwrap();
+    let (shoulder2, world2) = (ari_of(&sigma, &Preprocess::default()), ari_of(&sigma, &world));
+    println!("2-sigma outliers: shoulder frame {shoulder2:.3}, world frame {world2:.3}");
+    assert!(
+        world2 < shoulder2 - 0.1,
+        "world-frame ARI {world2}, shoulder-frame ARI {shoulder2}: the rotations should hurt"
+    );
+    let world_default = ari_of(&ClusterParams::default(), &world);
+    println!("default outliers: world frame {world_default:.3}");
+    assert!(world_default >= 0.9, "world-frame ARI {world_default} at the defaults");
 }
 
 fn small() -> SynthParams {
@@ -277,7 +291,7 @@ fn both_hands_handedness_glitches_and_world_rotation() {
 /// ARI >= 0.95 for seeds 0-7, as the README says; measured 1.000 for every seed since the
 /// relative rule's floor is 0.12, `stop.rs`; with the paper's 0.15 as the floor seed 5 joined
 /// its cupboard and left-hand silverware reaches, 0.935); LoweringAnObject bounded below too
-/// (measured 0.478-0.702); prints the table (`-- --nocapture`).
+/// (measured 0.550-0.700); prints the table (`-- --nocapture`).
 #[test]
 fn reaching_families_are_recovered_for_other_seeds() {
     let mut worst = f64::INFINITY;
@@ -296,7 +310,7 @@ fn reaching_families_are_recovered_for_other_seeds() {
 }
 
 /// The lowest LoweringAnObject ARI accepted on the simulated kitchen (tests/cli.rs has the same
-/// bound for `howmodels experiment`): its three families overlap (measured 0.478-0.702 for
+/// bound for `howmodels experiment`): its three families overlap (measured 0.550-0.700 for
 /// seeds 0-7).
 const LOWERING_MIN_ARI: f64 = 0.45;
 
@@ -330,7 +344,7 @@ fn cli_writes_a_data_set_and_rejects_bad_input() {
     let bad = std::process::Command::new(env!("CARGO_BIN_EXE_howmodels"))
         .args(["synth", "--out"])
         .arg(dir.path())
-        .args(["--subjects", "9"])
+        .args(["--subjects", "65"])
         .output()
         .unwrap();
     assert_eq!(bad.status.code(), Some(2));

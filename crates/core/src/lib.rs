@@ -44,6 +44,7 @@ pub mod hopkins;
 pub mod metric;
 pub mod promp;
 pub mod seed;
+pub mod stats;
 pub mod trajectory;
 
 pub use cluster::{Assignment, ClusterModel, ClusterParams, Node};

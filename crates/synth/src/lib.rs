@@ -41,10 +41,11 @@
 //! Validation (`tests/synth.rs`): on the default data set (20 episodes, 4 subjects, seed 0,
 //! 160 Reaching segments) CLUSTERTRAJ with `ClusterParams::default()` and
 //! `Preprocess::default()` finds the five Reaching families of [`episode`] with an adjusted
-//! Rand index of 1.0 (seeds 1-7: 0.89-1.0); without the shoulder frame the index drops, since
-//! the person stands at different angles. Tracking noise and label jitter are what keep the
+//! Rand index of 1.0 (seeds 1-7: 1.0); the person stands at different angles, so without the
+//! shoulder frame the paper's outlier test (2 sigma at every node) removes and misplaces part of
+//! that spread (ARI 0.84). Tracking noise and label jitter are what keep the
 //! families' cohesion (eq. 11) near 0.1 instead of 0.05. LoweringAnObject is less separable
-//! (ARI 0.3-0.6), as in the paper's Fig. 7.
+//! (ARI 0.55-0.70), as in the paper's Fig. 7.
 
 pub mod episode;
 pub mod kitchen;

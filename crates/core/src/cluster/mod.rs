@@ -18,10 +18,10 @@ mod two_means;
 pub use classify::{Classification, ClassifyRule};
 pub use cohesion::{cohesion, member_mean_distances, Cohesion, Sampling};
 pub use model::{Assignment, ClusterModel, Node, MODEL_VERSION};
-pub use outliers::outliers;
+pub use outliers::{outliers, OutlierRule};
 pub use params::{ClusterParams, ClusterParamsBuilder};
 pub use prepared::Prepared;
-pub use stop::{separation, SeparationParams, SplitTest, StopRule};
+pub use stop::{separation, SeparationParams, SplitTest, StopRule, MIN_CLUSTER_SHARE};
 pub use tree::{
     cluster_steps, cluster_steps_with_progress, cluster_traj, cluster_traj_with_progress, Clustering, Progress,
 };

@@ -1,4 +1,28 @@
-//! Eq. 12: outlier detection.
+//! Eq. 12: outlier detection, and how far above the mean an outlier lies.
+//!
+//! **Which cut-off** ([`OutlierRule`]). The paper flags a trajectory more than 2 standard
+//! deviations from the mean ([`OutlierRule::Sigma`]), at every node of the tree. Even where no
+//! trajectory is a tracking error, 2 sigma is exceeded by a share of any set (2.3% of a normal
+//! one, more of the right-skewed mean distances), and the test runs again at every level of the
+//! tree: the share called outliers grows with the depth of the tree, and so with the number of
+//! people. Measured: 10-16% of the simulator's Reaching called outliers at 4-16 subjects, where
+//! 1.9% of the movements have a tracking glitch; 11% of the four shared people
+//! (`cargo run --release -p howmodels-cli --example stability`, docs/mocap.md).
+//!
+//! The default, [`OutlierRule::Chauvenet`], is Chauvenet's criterion applied to the whole set
+//! clustered: a trajectory is an outlier when it lies so far above the mean that, if the values
+//! were normal, fewer than half a trajectory of all N would lie there: more than
+//! `z_N = Phi^-1(1 - 1 / (2N))` standard deviations (and never fewer than `outlier_sigma`, the
+//! paper's 2; `z_N` passes 2 at N = 22). Why this is stable in n: the nodes of one depth of the
+//! tree partition the set, so in data without outliers each depth expects at most half a false
+//! outlier in all, and the tree at most half its depth: a count that grows with the logarithm of
+//! the number of clusters, not with n, and a share that falls as n grows. A tracking error lies
+//! far beyond either cut-off. Measured with it: 1.2-4.4% of the simulator's Reaching at 4-16
+//! subjects, catching 47 of its 61 glitched movements (the paper's 2 sigma: 45), and 1.2-5.0% of
+//! every subset of the shared people (3.1% of all four). The 1/2 is Chauvenet's (1863); nothing
+//! here was chosen on the data.
+
+use serde::{Deserialize, Serialize};
 
 use super::cohesion::{
     extend_rows, mean_distances, reference_sample, row_sums, sampled_cohesion, Cohesion, RowSums, Sampling,
@@ -26,6 +50,39 @@ pub fn outliers(x: &[f64], sigma: f64, min_n: usize) -> Vec<usize> {
         return Vec::new();
     }
     (0..n).filter(|&k| (x[k] - mean) / sd > sigma).collect()
+}
+
+/// How far above the mean (in standard deviations) a trajectory is an outlier (module
+/// documentation).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum OutlierRule {
+    /// The paper: `outlier_sigma` (2) at every node.
+    Sigma,
+    /// Chauvenet's criterion on the whole set of N trajectories: `Phi^-1(1 - 1 / (2N))`, at
+    /// least `outlier_sigma`.
+    #[default]
+    Chauvenet,
+}
+
+impl std::str::FromStr for OutlierRule {
+    type Err = String;
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        match s {
+            "sigma" | "paper" => Ok(OutlierRule::Sigma),
+            "chauvenet" => Ok(OutlierRule::Chauvenet),
+            _ => Err(format!("unknown outlier rule `{s}` (chauvenet | sigma)")),
+        }
+    }
+}
+
+/// The cut-off of eq. 12 in standard deviations above the mean, for a tree of `total`
+/// trajectories (module documentation).
+pub(crate) fn sigma(p: &super::ClusterParams, total: usize) -> f64 {
+    match p.outlier_rule {
+        OutlierRule::Sigma => p.outlier_sigma,
+        OutlierRule::Chauvenet => p.outlier_sigma.max(crate::stats::normal_quantile(1.0 - 0.5 / total.max(1) as f64)),
+    }
 }
 
 /// Eq. 12's test: more than `sigma` standard deviations above the mean, in sets of at least
@@ -157,6 +214,20 @@ mod tests {
             );
             assert!(s.cohesion.error > 0.0);
         }
+    }
+
+    #[test]
+    fn chauvenets_cut_off_grows_with_the_set_from_the_papers_two_sigma() {
+        let p = crate::ClusterParams::default();
+        assert_eq!(p.outlier_rule(), OutlierRule::Chauvenet);
+        assert_eq!(sigma(&p, 10), 2.0);
+        assert!(sigma(&p, 21) == 2.0 && sigma(&p, 22) > 2.0);
+        assert!((sigma(&p, 160) - 2.734).abs() < 1e-3, "{}", sigma(&p, 160));
+        assert!((sigma(&p, 100_000) - 4.417).abs() < 1e-3, "{}", sigma(&p, 100_000));
+        let paper = crate::ClusterParams::paper();
+        assert_eq!((paper.outlier_rule(), sigma(&paper, 100_000)), (OutlierRule::Sigma, 2.0));
+        assert_eq!("sigma".parse::<OutlierRule>().unwrap(), OutlierRule::Sigma);
+        assert!("mad".parse::<OutlierRule>().is_err());
     }
 
     #[test]

@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 
 use super::stop::{SeparationParams, StopRule};
 use super::two_means::SplitComponents;
-use super::ClassifyRule;
+use super::{ClassifyRule, OutlierRule};
 use crate::error::{Error, Result};
 use crate::hopkins::HopkinsParams;
 use crate::metric::Metric;
@@ -33,6 +33,10 @@ pub struct ClusterParams {
     pub(crate) relative_floor: f64,
     /// Parameters of [`StopRule::Separation`].
     pub(crate) separation: SeparationParams,
+    /// The smallest cluster the Hopkins index (eq. 10) of a node is to see, as a share of all
+    /// trajectories clustered (`stop.rs`: why this makes the cluster count stable in the number
+    /// of people); 0 = the index's own `k` at every node, as the paper.
+    pub(crate) min_cluster_share: f64,
     /// `thr`: with [`StopRule::Paper`], a node whose cohesion (eq. 11) is below this becomes a
     /// leaf (paper: 0.15).
     pub(crate) threshold: f64,
@@ -50,8 +54,11 @@ pub struct ClusterParams {
     pub(crate) hopkins: HopkinsParams,
     /// Remove outliers (eq. 12) at every node.
     pub(crate) remove_outliers: bool,
-    /// Outlier test: more than this many standard deviations above the mean (paper: 2).
+    /// Outlier test: more than this many standard deviations above the mean (paper: 2); with
+    /// [`OutlierRule::Chauvenet`] (the default) the least cut-off (`outliers.rs`).
     pub(crate) outlier_sigma: f64,
+    /// How the outlier test's cut-off is set (`outliers.rs`).
+    pub(crate) outlier_rule: OutlierRule,
     /// Nodes with fewer trajectories than this are leaves: too small to cluster.
     pub(crate) min_split_size: usize,
     /// Exact cohesion and outlier statistics up to this many trajectories; sampled above.
@@ -78,6 +85,7 @@ impl Default for ClusterParams {
             relative_threshold: 0.4,
             relative_floor: 0.12,
             separation: SeparationParams::default(),
+            min_cluster_share: super::stop::MIN_CLUSTER_SHARE,
             threshold: 0.15,
             dims: 5,
             split_components: SplitComponents::default(),
@@ -86,6 +94,7 @@ impl Default for ClusterParams {
             hopkins: HopkinsParams::default(),
             remove_outliers: true,
             outlier_sigma: 2.0,
+            outlier_rule: OutlierRule::default(),
             min_split_size: 6,
             exact_limit: 2000,
             sample_refs: 256,
@@ -114,6 +123,9 @@ impl ClusterParams {
                 format!("{} must be a finite number >= 0", self.relative_floor),
             ));
         }
+        if !(self.min_cluster_share.is_finite() && (0.0..=0.5).contains(&self.min_cluster_share)) {
+            return Err(Error::param("min_cluster_share", format!("{} must be in [0, 0.5]", self.min_cluster_share)));
+        }
         if self.dims == 0 {
             return Err(Error::param("dims", "at least one component is needed"));
         }
@@ -137,13 +149,17 @@ impl ClusterParams {
         self.hopkins.validate()
     }
 
-    /// The paper's parameters: [`StopRule::Paper`] (cohesion below 0.15) and the d = 5
-    /// highest-Hopkins split components, everything else at its default.
+    /// The paper's parameters: [`StopRule::Paper`] (cohesion below 0.15), the d = 5
+    /// highest-Hopkins split components, the Hopkins index's own k at every node
+    /// (`min_cluster_share` 0) and outliers 2 sigma above the mean at every node
+    /// ([`OutlierRule::Sigma`]), everything else at its default.
     pub fn paper() -> Self {
         ClusterParams {
             stop: StopRule::Paper,
             dims: 5,
             split_components: SplitComponents::Top,
+            min_cluster_share: 0.0,
+            outlier_rule: OutlierRule::Sigma,
             ..ClusterParams::default()
         }
     }
@@ -179,6 +195,12 @@ impl ClusterParams {
     /// Parameters of [`StopRule::Separation`].
     pub fn separation(&self) -> &SeparationParams {
         &self.separation
+    }
+
+    /// The smallest cluster the Hopkins index of a node is to see, as a share of all
+    /// trajectories (0: the index's own `k`).
+    pub fn min_cluster_share(&self) -> f64 {
+        self.min_cluster_share
     }
 
     /// `thr` of Fig. 5: with [`StopRule::Paper`], the cohesion (eq. 11) below which a node is a leaf.
@@ -217,9 +239,15 @@ impl ClusterParams {
         self.remove_outliers
     }
 
-    /// The outlier test's standard deviations above the mean (eq. 12).
+    /// The outlier test's standard deviations above the mean (eq. 12; with
+    /// [`OutlierRule::Chauvenet`] the least).
     pub fn outlier_sigma(&self) -> f64 {
         self.outlier_sigma
+    }
+
+    /// How the outlier test's cut-off is set.
+    pub fn outlier_rule(&self) -> OutlierRule {
+        self.outlier_rule
     }
 
     /// Nodes with fewer trajectories than this are leaves.
@@ -306,6 +334,12 @@ impl ClusterParamsBuilder {
         self
     }
 
+    /// Sets [`ClusterParams::min_cluster_share`].
+    pub fn min_cluster_share(mut self, min_cluster_share: f64) -> Self {
+        self.0.min_cluster_share = min_cluster_share;
+        self
+    }
+
     /// Sets [`ClusterParams::threshold`].
     pub fn threshold(mut self, threshold: f64) -> Self {
         self.0.threshold = threshold;
@@ -351,6 +385,12 @@ impl ClusterParamsBuilder {
     /// Sets [`ClusterParams::outlier_sigma`].
     pub fn outlier_sigma(mut self, outlier_sigma: f64) -> Self {
         self.0.outlier_sigma = outlier_sigma;
+        self
+    }
+
+    /// Sets [`ClusterParams::outlier_rule`].
+    pub fn outlier_rule(mut self, outlier_rule: OutlierRule) -> Self {
+        self.0.outlier_rule = outlier_rule;
         self
     }
 

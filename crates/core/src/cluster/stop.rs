@@ -36,6 +36,32 @@
 //! thresholds are above it). The root's cohesion is stored in the model (the root node), so the
 //! threshold used can be read back.
 //!
+//! **What counts as a cluster grows with the data set, not with the people in it**
+//! ([`ClusterParams::min_cluster_share`](super::ClusterParams), 5%; issue 22). The extended
+//! Hopkins index (eq. 8-9) takes the k nearest neighbours of each sample point, so a group of
+//! fewer than about k members does not count as a cluster (Fig. 3(d), the small-clusters
+//! problem). With the index's own k = 10 at every node, the smallest group it sees is 10
+//! movements whatever the size of the set. That made the cluster count grow with the number of
+//! people: one person's repetitions of one movement are a tight group (5 on UE-ADL), so with
+//! one person the classes themselves (5 movements each) were too small to be seen (3 clusters
+//! for 8 classes), and with more people groups of two or three people of one class became
+//! large enough to be seen and split off, until each was as tight as the cohesion threshold
+//! wants (3, 6, 7, 8 clusters for 1, 2, 3, 4 of the shared people; 14 for twelve other people,
+//! issue 22). Now the neighbours span a share of *all* trajectories clustered, at every node:
+//! `k = 0.05 N` (N = 40: k = 2; N = 160: k = 8; larger N: k = 10 on a subsample in which the share
+//! holds k, [`node_hopkins`]). More people of the same classes make each class the same share
+//! of the data and each person a smaller one, so what the index sees as a cluster does not
+//! change with the number of people: the 15 subsets of 1-4 shared people give 6-9 clusters
+//! for their 8 classes, and the simulator 4-5 for its 5 families at 4, 8 and 16 subjects
+//! (`cargo run --release -p howmodels-cli --example stability`, docs/mocap.md). It also costs
+//! less: a large node's index runs on a subsample of `200 n / N` members.
+//!
+//! Which data chose 5%: of the shares tried (0.05, 0.075 and 0.1, and 0 for the index's own k)
+//! on the 15 subsets of the shared people and on the simulator, 5% is the only one with every
+//! subset within a factor 1.5 of its classes (at 7.5% and 10% single people give 5 clusters);
+//! the simulator is the same at all of them. The held-out folds were not used to choose it
+//! (docs/mocap.md gives them).
+//!
 //! **The split test** ([`StopRule::Separation`], an option): the paper's rule, and a split only
 //! where the two halves 2-means finds differ beyond what a group *without* structure but with
 //! the node's own variability gives (the logic of SigClust, Liu, Hayes, Nobel and Marron, JASA
@@ -136,6 +162,29 @@ impl SeparationParams {
         }
         Ok(())
     }
+}
+
+/// The default [`ClusterParams::min_cluster_share`](super::ClusterParams): a cluster the
+/// Hopkins index is to see holds at least 5% of all trajectories (module documentation).
+pub const MIN_CLUSTER_SHARE: f64 = 0.05;
+
+/// The Hopkins parameters of a node of `n` of the `total` trajectories clustered: with
+/// `min_cluster_share` s > 0, a cluster of `s * total` members is what the `k` nearest
+/// neighbours of the extended index (eq. 8-9) span. Up to the index's own `k` (10) neighbours
+/// that is `k = s * total` on the whole node (at least 1); beyond, the node is subsampled to
+/// `n * k / (s * total)` members, in which such a cluster holds `k` (so the index costs no more
+/// than with its own `k`, and less on a large node). With s = 0, the index's own parameters.
+pub(crate) fn node_hopkins(p: &super::ClusterParams, total: usize, n: usize) -> crate::hopkins::HopkinsParams {
+    let h = p.hopkins.clone();
+    let target = p.min_cluster_share * total as f64;
+    if target <= 0.0 {
+        return h;
+    }
+    if target <= h.k as f64 {
+        return crate::hopkins::HopkinsParams { k: (target.round() as usize).max(1), ..h };
+    }
+    let sub = ((n as f64 * h.k as f64 / target).ceil() as usize).max(2);
+    crate::hopkins::HopkinsParams { max_points: sub.min(h.max_points), ..h }
 }
 
 /// The cohesion below which a node is a leaf, given the root's cohesion: the paper's absolute

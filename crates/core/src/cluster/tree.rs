@@ -172,7 +172,7 @@ impl Builder<'_> {
                 input,
                 metric,
                 Sampling::of(p),
-                OutlierTest { sigma: p.outlier_sigma, min_n: OUTLIER_MIN_N },
+                OutlierTest { sigma: super::outliers::sigma(p, self.set.len()), min_n: OUTLIER_MIN_N },
                 mix(seed, 1),
             );
             (s.x, s.cohesion, s.outliers, s.refined)
@@ -200,7 +200,8 @@ impl Builder<'_> {
         };
         let t_cohesion = t0.elapsed();
         // 2) Hopkins index per component, 4) centroid.
-        let hopkins = hopkins_components(self.set, &members, &p.hopkins, mix(seed, 2));
+        let hp = super::stop::node_hopkins(p, self.set.len(), members.len());
+        let hopkins = hopkins_components(self.set, &members, &hp, mix(seed, 2));
         log::debug!(
             "node of {} trajectories: cohesion and outliers {:.3} s ({} rows refined), Hopkins {:.3} s, {} outliers",
             input.len(),

@@ -3,7 +3,9 @@
 use std::path::PathBuf;
 
 use howmodels_cli::Error;
-use howmodels_core::cluster::{ClassifyRule, Clustering, Prepared, SeparationParams, SplitComponents, StopRule};
+use howmodels_core::cluster::{
+    ClassifyRule, Clustering, OutlierRule, Prepared, SeparationParams, SplitComponents, StopRule,
+};
 use howmodels_core::hopkins::{Frame, HopkinsParams};
 use howmodels_core::{ClusterParams, Metric, Preprocess};
 
@@ -65,9 +67,14 @@ pub struct Args {
     /// Trajectory distance: angle (eq. 5) or angle-length (eq. 6).
     #[arg(long, default_value = "angle")]
     metric: Metric,
-    /// Neighbours k of the extended Hopkins index.
+    /// Neighbours k of the extended Hopkins index (at most; see --min-cluster-share).
     #[arg(long, default_value_t = HopkinsParams::default().k)]
     k: usize,
+    /// The smallest cluster the Hopkins index of a node is to see, as a share of all segments
+    /// (its k nearest neighbours span that many; on a subsample of a large node): what keeps
+    /// the cluster count from growing with the number of people. 0: k at every node (the paper).
+    #[arg(long, default_value_t = ClusterParams::default().min_cluster_share())]
+    min_cluster_share: f64,
     /// Reference points for the Hopkins index: hull or bbox.
     #[arg(long, default_value = "hull")]
     frame: Frame,
@@ -79,6 +86,11 @@ pub struct Args {
     /// Keep outliers in the data (skip eq. 12).
     #[arg(long)]
     keep_outliers: bool,
+    /// Eq. 12's cut-off: chauvenet (the default: Chauvenet's criterion on all segments, so that
+    /// the share called outliers does not grow with their number; at least 2 sigma) or sigma
+    /// (the paper: 2 standard deviations above the mean at every node).
+    #[arg(long, default_value = "chauvenet")]
+    outlier_rule: OutlierRule,
     /// Points per trajectory after spline resampling.
     #[arg(long, default_value_t = Preprocess::default().resample.expect("the default resamples"))]
     resample: usize,
@@ -117,8 +129,10 @@ impl Args {
             .seed(self.seed)
             .separation(separation)
             .hopkins(hopkins)
+            .min_cluster_share(self.min_cluster_share)
             .remove_outliers(!self.keep_outliers)
             .promp(howmodels_core::promp::PrompParams { basis: self.promp_basis })
+            .outlier_rule(self.outlier_rule)
             .build()
     }
     pub fn preprocess(&self) -> Preprocess {
