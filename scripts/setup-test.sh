@@ -5,7 +5,8 @@
 # (scripts/sparql-servers.sh install: Oxigraph server in its venv, Virtuoso Open Source 7), and
 # the browser of the report's test (tests/browser): Debian's chromium and a venv with Playwright
 # for Python, which drives that chromium (Playwright's own browser download is never used).
-# Idempotent; quiet when all is there. What it cannot
+# and the peers' venv (bench/peers/venv.sh: scikit-learn & co., for the real-data comparison
+# of crates/cli/tests/mocap_experiment.rs). Idempotent; quiet when all is there. What it cannot
 # install (the KnowRob ontology in ../shared) is reported by the tests themselves: a failure in
 # CI, a skip in the summary elsewhere.
 #   scripts/setup-test.sh            everything
@@ -55,6 +56,7 @@ if [ "${1:-}" != "--venv" ]; then
   [ ${#need[@]} -eq 0 ] || apt_install "${need[@]}"
   bash "$(dirname "$0")/sparql-servers.sh" install all
   browser
+  bash "$(dirname "$0")/../bench/peers/venv.sh" >/dev/null
 fi
 
 if ! "$venv/bin/python" -c 'import rdflib, owlready2' >/dev/null 2>&1; then

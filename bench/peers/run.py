@@ -11,7 +11,8 @@ Agreement is the adjusted Rand index (ARI) against the known families.
 
 Usage: see bench/peers/README.md (normally `bash bench/peers/run.sh`). Run with the virtual
 environment that run.sh creates; `run.py worker ...` is the internal entry point of one
-measured peer run.
+measured peer run, `run.py folds STEPS.csv` prints the peers' leave-one-participant-out folds
+on real recordings as JSON (for crates/cli/tests/mocap_experiment.rs).
 """
 
 from __future__ import annotations
@@ -482,20 +483,11 @@ def _fold_tables(text: str) -> dict[str, dict[str, tuple[int, float]]]:
     return tables
 
 
-def real_rows(hm: Path, mocap: Path, args) -> str:
-    """howmodels (defaults) against HDBSCAN, KMeans(k) and BisectingKMeans(k) on the very same
-    step vectors of the real recordings, leaving one participant out: every tool is fitted on
-    three participants and labels the fourth (KMeans and BisectingKMeans by their nearest
-    centre, HDBSCAN, which has no predict, by the label of the nearest training movement;
-    howmodels by CLASSIFYTRAJ); ARI of the fourth's labels against task x arm."""
+def load_steps(steps_csv: Path):
+    """The ids, step vectors, participants and task x arm classes of a `howmodels steps` CSV of
+    UE-ADL recordings."""
     import numpy as np
-    from sklearn.cluster import HDBSCAN, BisectingKMeans, KMeans
-    from sklearn.metrics import adjusted_rand_score
-    from sklearn.neighbors import KNeighborsClassifier
 
-    work = args.work
-    steps_csv = work / "real-steps.csv"
-    check([str(hm), "steps", str(mocap), "--out", str(steps_csv)])
     with open(steps_csv) as f:
         width = len(f.readline().split(","))
     ids = np.loadtxt(steps_csv, delimiter=",", skiprows=1, usecols=0, dtype=str, ndmin=1)
@@ -507,33 +499,90 @@ def real_rows(hm: Path, mocap: Path, args) -> str:
     part = np.array([m.group(1) for m in parsed])
     task = np.array([m.group(2) for m in parsed])
     cls = np.array([m.group(2) + m.group(3) for m in parsed])
+    return ids, X, part, task, cls
+
+
+# The two evaluations: all tasks, and the reaching tasks alone.
+SUBSETS = (("all", "all tasks (8 classes)", "All tasks (classes task x arm), at the defaults"),
+           ("reaching", "reaching tasks alone (4 classes)", "Reaching tasks alone, at the defaults"))
+
+
+def peer_folds(X, part, task, cls, seed: int) -> dict:
+    """The peers on the step vectors, leaving one participant out: every tool is fitted on the
+    other participants and labels the held-out one (KMeans and BisectingKMeans by their nearest
+    centre, HDBSCAN, which has no predict, by the label of the nearest training movement); ARI of
+    those labels against task x arm. Also "none": all participants clustered together.
+    Returns {subset: {participant or "none": {"hdbscan": ari, "hdbscan_k": k, "kmeans": ari,
+    "bisecting": ari}}} for the subsets "all" and "reaching"."""
+    import numpy as np
+    from sklearn.cluster import HDBSCAN, BisectingKMeans, KMeans
+    from sklearn.metrics import adjusted_rand_score
+    from sklearn.neighbors import KNeighborsClassifier
+
+    out: dict = {}
+    for key, _, _ in SUBSETS:
+        keep = np.ones(len(X), bool) if key == "all" else np.isin(task, ["F", "A"])
+        Xs, ps, ys = X[keep], part[keep], cls[keep]
+        k = len(set(ys))
+        rows = {}
+        for p in sorted(set(ps)):
+            tr, te = ps != p, ps == p
+            h = HDBSCAN(min_cluster_size=5, copy=True).fit_predict(Xs[tr])
+            hp = KNeighborsClassifier(n_neighbors=1).fit(Xs[tr], h).predict(Xs[te])
+            km = KMeans(n_clusters=k, n_init=10, random_state=seed).fit(Xs[tr])
+            bk = BisectingKMeans(n_clusters=k, random_state=seed).fit(Xs[tr])
+            rows[p] = {"hdbscan": adjusted_rand_score(ys[te], hp), "hdbscan_k": len(set(h) - {-1}),
+                       "kmeans": adjusted_rand_score(ys[te], km.predict(Xs[te])),
+                       "bisecting": adjusted_rand_score(ys[te], bk.predict(Xs[te]))}
+        h = HDBSCAN(min_cluster_size=5, copy=True).fit_predict(Xs)
+        rows["none"] = {"hdbscan": adjusted_rand_score(ys, h), "hdbscan_k": len(set(h) - {-1}),
+                        "kmeans": adjusted_rand_score(ys, KMeans(n_clusters=k, n_init=10, random_state=seed).fit_predict(Xs)),
+                        "bisecting": adjusted_rand_score(ys, BisectingKMeans(n_clusters=k, random_state=seed).fit_predict(Xs))}
+        out[key] = rows
+    return out
+
+
+def folds_main(argv: list[str]) -> int:
+    """`run.py folds STEPS.csv [--seed S]`: the peers' folds (peer_folds) as JSON on stdout, for
+    the Rust test that compares howmodels with them (crates/cli/tests/mocap_experiment.rs)."""
+    p = argparse.ArgumentParser(prog="run.py folds")
+    p.add_argument("steps", type=Path)
+    p.add_argument("--seed", type=int, default=0)
+    a = p.parse_args(argv)
+    _, X, part, task, cls = load_steps(a.steps)
+    print(json.dumps(peer_folds(X, part, task, cls, a.seed)))
+    return 0
+
+
+def real_rows(hm: Path, mocap: Path, args) -> str:
+    """howmodels (defaults) against HDBSCAN, KMeans(k) and BisectingKMeans(k) on the very same
+    step vectors of the real recordings, leaving one participant out (peer_folds)."""
+    work = args.work
+    steps_csv = work / "real-steps.csv"
+    check([str(hm), "steps", str(mocap), "--out", str(steps_csv)])
+    ids, X, part, task, cls = load_steps(steps_csv)
     r = measure([str(hm), "experiment", "--mocap", str(mocap), "--out", str(work / "real-experiment"), "--no-plots", "--seed", str(args.seed)], work, "real-experiment", args.timeout, args.mem_limit_mib)
     if not r.ok:
         raise SystemExit(f"howmodels experiment --mocap failed: {r.status}\n{r.stderr}")
     hm_tables = _fold_tables(r.stdout)
     whole = re.findall(r"(\d+) segments, (\d+) clusters, \d+ outliers, adjusted Rand index vs. families ([0-9.]+)", r.stdout)
+    peers = peer_folds(X, part, task, cls, args.seed)
     lines = ["# Real motion capture: howmodels against its peers, leaving one participant out", "",
              f"Recordings: `{mocap}` ({len(ids)} movements); step vectors from `howmodels steps` (the very rows every tool clusters).",
              "Each tool is fitted on three participants and labels the fourth; ARI of the fourth's labels against task x arm.", ""]
-    for w, (subset, title, keep) in enumerate((("all tasks (8 classes)", "All tasks (classes task x arm), at the defaults", np.ones(len(ids), bool)),
-                                ("reaching tasks alone (4 classes)", "Reaching tasks alone, at the defaults", np.isin(task, ["F", "A"])))):
-        Xs, ps, ys = X[keep], part[keep], cls[keep]
-        k = len(set(ys))
-        lines += [f"## {subset}", "", "| held out | howmodels (defaults) k | ARI | HDBSCAN (mcs 5) k | ARI | KMeans k={k} n_init 10 ARI | BisectingKMeans k={k} ARI |".replace("k={k}", f"k={k}"), "|---|---:|---:|---:|---:|---:|---:|"]
-        for p in sorted(set(ps)):
-            tr, te = ps != p, ps == p
-            h = HDBSCAN(min_cluster_size=5, copy=True).fit_predict(Xs[tr])
-            hp = KNeighborsClassifier(n_neighbors=1).fit(Xs[tr], h).predict(Xs[te])
-            km = KMeans(n_clusters=k, n_init=10, random_state=args.seed).fit(Xs[tr])
-            bk = BisectingKMeans(n_clusters=k, random_state=args.seed).fit(Xs[tr])
-            hk, ha = hm_tables.get(title, {}).get(p, ("–", float("nan")))
-            lines.append(f"| {p} | {hk} | {ha:.3f} | {len(set(h) - {-1})} | {adjusted_rand_score(ys[te], hp):.3f} | {adjusted_rand_score(ys[te], km.predict(Xs[te])):.3f} | {adjusted_rand_score(ys[te], bk.predict(Xs[te])):.3f} |")
-        # All participants clustered together (no one held out).
-        h = HDBSCAN(min_cluster_size=5, copy=True).fit_predict(Xs)
-        km = KMeans(n_clusters=k, n_init=10, random_state=args.seed).fit_predict(Xs)
-        bk = BisectingKMeans(n_clusters=k, random_state=args.seed).fit_predict(Xs)
-        hk, ha = (whole[w][1], float(whole[w][2])) if len(whole) > w else ("–", float("nan"))
-        lines.append(f"| none (all clustered) | {hk} | {ha:.3f} | {len(set(h) - {-1})} | {adjusted_rand_score(ys, h):.3f} | {adjusted_rand_score(ys, km):.3f} | {adjusted_rand_score(ys, bk):.3f} |")
+    import numpy as np
+
+    for w, (key, subset, title) in enumerate(SUBSETS):
+        k = len(set(cls if key == "all" else cls[np.isin(task, ["F", "A"])]))
+        lines += [f"## {subset}", "", f"| held out | howmodels (defaults) k | ARI | HDBSCAN (mcs 5) k | ARI | KMeans k={k} n_init 10 ARI | BisectingKMeans k={k} ARI |", "|---|---:|---:|---:|---:|---:|---:|"]
+        for p, f in peers[key].items():
+            if p == "none":
+                hk, ha = (whole[w][1], float(whole[w][2])) if len(whole) > w else ("–", float("nan"))
+                label = "none (all clustered)"
+            else:
+                hk, ha = hm_tables.get(title, {}).get(p, ("–", float("nan")))
+                label = p
+            lines.append(f"| {label} | {hk} | {ha:.3f} | {f['hdbscan_k']} | {f['hdbscan']:.3f} | {f['kmeans']:.3f} | {f['bisecting']:.3f} |")
         lines.append("")
     return "\n".join(lines) + "\n"
 
@@ -541,6 +590,8 @@ def real_rows(hm: Path, mocap: Path, args) -> str:
 def main() -> int:
     if len(sys.argv) > 1 and sys.argv[1] == "worker":
         return worker(sys.argv[2:])
+    if len(sys.argv) > 1 and sys.argv[1] == "folds":
+        return folds_main(sys.argv[2:])
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--sizes", default="1000,10000,100000", help="trajectory counts, comma-separated (rounded down to multiples of 4)")
     p.add_argument("--hopkins-sizes", default="1000,100000", help="point counts of the Hopkins comparison ('' = none)")

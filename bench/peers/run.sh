@@ -9,7 +9,6 @@ set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
-venv="${PEERS_VENV:-$HOME/.cache/howmodels/peers-venv}"
 
 if [ ! -x /usr/bin/time ]; then
     echo "run.sh: /usr/bin/time (GNU time) is needed to measure peak memory: apt-get install time" >&2
@@ -17,15 +16,7 @@ if [ ! -x /usr/bin/time ]; then
 fi
 
 # The virtual environment, (re)installed when requirements.txt changes.
-if [ ! -x "$venv/bin/python" ]; then
-    python3 -m venv "$venv"
-fi
-want="$(sha256sum "$here/requirements.txt" | cut -d' ' -f1)"
-if [ "$(cat "$venv/.howmodels-requirements" 2>/dev/null || true)" != "$want" ]; then
-    "$venv/bin/python" -m pip install --quiet --upgrade pip
-    "$venv/bin/python" -m pip install --quiet -r "$here/requirements.txt"
-    echo "$want" > "$venv/.howmodels-requirements"
-fi
+python="$(bash "$here/venv.sh")"
 
 # The release CLI.
 if [ -z "${HOWMODELS_BIN:-}" ]; then
@@ -35,4 +26,4 @@ if [ -z "${HOWMODELS_BIN:-}" ]; then
     export HOWMODELS_BIN="$target/release/howmodels"
 fi
 
-exec "$venv/bin/python" "$here/run.py" "$@"
+exec "$python" "$here/run.py" "$@"

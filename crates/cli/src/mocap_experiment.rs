@@ -124,11 +124,7 @@ pub fn run(dir: &Path, opts: &MocapOptions, params: &ClusterParams, lopo: bool) 
     let data = mocap::load(dir, opts)?;
     let warnings = data.report.warnings();
     let segments = data.segments;
-    let reach: Vec<Segment> = segments
-        .iter()
-        .filter(|s| s.observables.get("task").is_some_and(|t| REACHING_TASKS.contains(&t.as_str())))
-        .cloned()
-        .collect();
+    let reach = reaching(&segments);
     let cluster = |segs: &[Segment]| -> Result<ActionResult> {
         let classes: HashMap<String, String> =
             segs.iter().map(|s| Ok((s.id.clone(), class_of(s)?))).collect::<Result<_>>()?;
@@ -146,13 +142,6 @@ pub fn run(dir: &Path, opts: &MocapOptions, params: &ClusterParams, lopo: bool) 
     };
     let all = cluster(&segments)?;
     let reaching = if reach.len() >= 2 { Some(cluster(&reach)?) } else { None };
-    let validate = |segs: &[Segment], cands: &[Candidate]| -> Result<Vec<Fold>> {
-        if segs.len() < 2 {
-            return Ok(Vec::new());
-        }
-        let (classes, groups) = classes_and_people(segs)?;
-        Ok(leave_one_group_out(segs, &classes, &groups, cands, &Preprocess::default())?)
-    };
     let mut e = MocapExperiment {
         all,
         reaching,
@@ -164,13 +153,35 @@ pub fn run(dir: &Path, opts: &MocapOptions, params: &ClusterParams, lopo: bool) 
     };
     if lopo {
         let grid = candidates(params);
-        let fixed = [Candidate { name: "defaults".into(), params: params.clone() }];
         e.folds = validate(&segments, &grid)?;
         e.reaching_folds = validate(&reach, &grid)?;
-        e.default_folds = validate(&segments, &fixed)?;
-        e.default_reaching_folds = validate(&reach, &fixed)?;
+        (e.default_folds, e.default_reaching_folds) = (fixed_folds(&segments, params)?, fixed_folds(&reach, params)?);
     }
     Ok(e)
+}
+
+/// The movements of the reaching tasks ([`REACHING_TASKS`]).
+pub fn reaching(segments: &[Segment]) -> Vec<Segment> {
+    segments
+        .iter()
+        .filter(|s| s.observables.get("task").is_some_and(|t| REACHING_TASKS.contains(&t.as_str())))
+        .cloned()
+        .collect()
+}
+
+/// Leaving each participant out, with the parameters chosen per fold from `cands` (classes task
+/// x arm, groups the participants); no folds for fewer than two movements.
+fn validate(segs: &[Segment], cands: &[Candidate]) -> Result<Vec<Fold>> {
+    if segs.len() < 2 {
+        return Ok(Vec::new());
+    }
+    let (classes, groups) = classes_and_people(segs)?;
+    Ok(leave_one_group_out(segs, &classes, &groups, cands, &Preprocess::default())?)
+}
+
+/// Leaving each participant out at `params` in every fold.
+pub fn fixed_folds(segs: &[Segment], params: &ClusterParams) -> Result<Vec<Fold>> {
+    validate(segs, &[Candidate { name: "defaults".into(), params: params.clone() }])
 }
 
 /// The table of the folds.
