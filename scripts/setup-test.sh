@@ -4,7 +4,7 @@
 # owlready2 (HermiT, the OWL API jar), and the SPARQL servers of the shared knowledge base
 # (scripts/sparql-servers.sh install: Oxigraph server in its venv, Virtuoso Open Source 7), and
 # the browser of the report's test (tests/browser): Debian's chromium and a venv with Playwright
-# for Python, which drives that chromium (Playwright's own browser download is never used).
+# for Python, which drives that chromium (Playwright's own browser download is never used),
 # and the peers' venv (bench/peers/venv.sh: scikit-learn & co., for the real-data comparison
 # of crates/cli/tests/mocap_experiment.rs). Idempotent; quiet when all is there. What it cannot
 # install (the KnowRob ontology in ../shared) is reported by the tests themselves: a failure in
