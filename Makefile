@@ -70,12 +70,14 @@ link:
 test: build
 	@CARGO="$(CARGO)" bash scripts/test.sh $(FEATURES) $(LIB)
 
-# rustfmt's style and clippy with warnings as errors (part of `make test`).
+# rustfmt's style, clippy and rustdoc with warnings as errors, the docs' paths and no import
+# circle between files (part of `make test`).
 lint:
 	$(CARGO) fmt --all --check
 	$(CARGO) clippy --release --workspace --all-targets --features $(FEATURES) -- -D warnings
 	RUSTDOCFLAGS="-D warnings" $(CARGO) doc --release --workspace --no-deps --features $(FEATURES)
 	python3 scripts/check_doc_paths.py
+	python3 scripts/check_import_cycles.py
 
 test-rust:
 	$(CARGO) test --release --features $(FEATURES)

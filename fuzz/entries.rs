@@ -142,7 +142,11 @@ pub fn names(data: &[u8]) -> Outcome {
     let _ = short(text);
     match resolved {
         Ok(_) => Outcome::Parsed,
-        Err(howmodels_kb::Error::Name { message: m }) => {
+        Err(
+            howmodels_kb::Error::Name { message: m }
+            | howmodels_kb::Error::UnknownPrefix { message: m, .. }
+            | howmodels_kb::Error::Domain { message: m, .. },
+        ) => {
             // The error names the term at fault: the name, its local part, or the IRI it makes.
             let local = text.split_once(':').map(|(_, l)| format!("{l:?}"));
             let named = m.contains(&format!("{text:?}"))

@@ -31,6 +31,7 @@ in_ci() {
 setup_failed=0
 lint_failed=0
 docs_failed=0
+cycles_failed=0
 selftest_failed=0
 rp=0 rf=0 ri=0 tp=0 tf=0
 if [ "$mode" = all ]; then
@@ -57,6 +58,11 @@ if [ "$mode" = all ]; then
     # Every path and module that README.md and docs/ name exists (scripts/check_doc_paths.py).
     python3 scripts/check_doc_paths.py > "$work/docs" 2>&1 || docs_failed=1
     cat "$work/docs"
+
+    # No import circle between the files of the knowledge base and of the Prolog layer
+    # (scripts/check_import_cycles.py, with its self-test).
+    python3 scripts/check_import_cycles.py > "$work/cycles" 2>&1 || cycles_failed=1
+    cat "$work/cycles"
 
     $cargo test --release --no-fail-fast --features "$features" 2>&1 | tee "$work/rust"
     rust_status=${PIPESTATUS[0]}
@@ -108,6 +114,7 @@ if [ "$mode" = all ]; then
     if [ "$lint_failed" -eq 0 ]; then echo "lint (cargo fmt --check, clippy and doc -D warnings): passed"; else echo "  FAILED: lint ($lint_failed of cargo fmt --check, clippy, doc -D warnings)"; fi
     [ "$setup_failed" -eq 0 ] || echo "  FAILED: scripts/setup-test.sh"
     if [ "$docs_failed" -eq 0 ]; then echo "docs (scripts/check_doc_paths.py): passed"; else echo "  FAILED: docs: a path or module named in README.md or docs/ does not exist"; fi
+    if [ "$cycles_failed" -eq 0 ]; then echo "imports (scripts/check_import_cycles.py): no circle"; else echo "  FAILED: imports: a circle between files (scripts/check_import_cycles.py, see above)"; fi
 fi
 skips="$(sort -u "$HOWMODELS_SKIP_LOG")"
 if [ -n "$skips" ]; then
@@ -118,6 +125,6 @@ else
 fi
 in_ci && echo "CI=${CI}: a missing prerequisite is a failure, not a skip"
 passed=$((rp + pp + tp))
-failed=$((rf + pf + tf + setup_failed + lint_failed + docs_failed))
+failed=$((rf + pf + tf + setup_failed + lint_failed + docs_failed + cycles_failed))
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -1,5 +1,5 @@
 //! `kb_load_mocap/1,2` (prolog/how_models.pl): motion-capture recordings into the knowledge
-//! base, thin over [`howmodels_io::mocap::load`] and [`howmodels_kb::actions::assert_segments`].
+//! base, thin over [`howmodels_io::mocap::load`] and `Kb::assert_segments`.
 //! Kept apart from `preds.rs` so that each can change without the other.
 
 use std::path::PathBuf;
@@ -86,7 +86,7 @@ fn load(path: &Pl, opts: &Pl) -> Result<i64, Fail> {
     for w in data.report.warnings() {
         log::warn!("{p}: {w}");
     }
-    Ok(howmodels_kb::actions::assert_segments(&*current()?, &data.segments)? as i64)
+    Ok(current()?.assert_segments(&data.segments)? as i64)
 }
 
 predicates! {

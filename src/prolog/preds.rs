@@ -11,7 +11,7 @@ use super::term::{atom, compound, contains_var, is_dash_var, number, put, rdf11,
 use super::{current, raise, replace, Fail};
 use howmodels_core::trajectory::{Point, Segment};
 use howmodels_kb::names::local_name;
-use howmodels_kb::options::OptValue;
+use howmodels_kb::OptValue;
 use howmodels_kb::{Kb, Short, Status};
 
 pub(super) type R<T> = std::result::Result<T, Fail>;
@@ -187,7 +187,7 @@ fn context_map(kb: &Kb, p: &Pl) -> R<BTreeMap<String, String>> {
         match it {
             Pl::Compound(n, a) if n == "=" && a.len() == 2 => {
                 let k = local_name(iri(&a[0])?.as_str()).to_string();
-                let v = howmodels_kb::actions::value_of(kb, &object(&a[1])?)?;
+                let v = kb.value_of(&object(&a[1])?)?;
                 out.insert(k, v);
             }
             _ => return Err(bad("observable_value", it, format!("{} is not Observable=Value", show(it)))),
@@ -279,8 +279,8 @@ predicates! {
         let (n, v) = (read(context, name)?, read(context, value)?);
         run(context, "kb_set_option", 1, || {
             let n = text(&n, "option")?;
-            if !howmodels_kb::options::NAMES.contains(&n.as_str()) {
-                let msg = format!("unknown option {n} (known: {})", howmodels_kb::options::NAMES.join(", "));
+            if !howmodels_kb::models::OPTION_NAMES.contains(&n.as_str()) {
+                let msg = format!("unknown option {n} (known: {})", howmodels_kb::models::OPTION_NAMES.join(", "));
                 return Err(Fail::Domain("kb_option", compound(&n, vec![v.clone()]), msg));
             }
             let v = match &v {
@@ -413,7 +413,7 @@ predicates! {
         run(context, "kb_load_segments", 1, || {
             let f = text(&f, "file")?;
             let segs = howmodels_io::segments::read_segments(&PathBuf::from(f))?;
-            let k = howmodels_kb::actions::assert_segments(&*current()?, &segs)?;
+            let k = current()?.assert_segments(&segs)?;
             Ok(Some(vec![(n, Pl::Int(k as i64))]))
         })
     }
@@ -423,7 +423,7 @@ predicates! {
         run(context, "kb_load_tum", 1, || {
             let d = text(&d, "directory")?;
             let segs = load_tum(&PathBuf::from(d))?;
-            let k = howmodels_kb::actions::assert_segments(&*current()?, &segs)?;
+            let k = current()?.assert_segments(&segs)?;
             Ok(Some(vec![(n, Pl::Int(k as i64))]))
         })
     }

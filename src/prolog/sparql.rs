@@ -1,5 +1,5 @@
 //! `kb_open([sparql(URL), ...])`: the knowledge base on a SPARQL 1.1 server (see
-//! [`crate::kb::remote`]). The options arrive from `prolog/how_models.pl` as a list of
+//! `howmodels_kb::storage`). The options arrive from `prolog/how_models.pl` as a list of
 //! `Key=Value` (checked there); credentials not given as options come from the environment
 //! (`HOWMODELS_SPARQL_USER`, `HOWMODELS_SPARQL_PASSWORD`).
 
@@ -14,7 +14,7 @@ use super::handle::new_handle;
 use super::preds::{text, R};
 use super::term::{read, Pl};
 use super::{raise, replace, Fail};
-use howmodels_kb::remote::DEFAULT_GRAPH;
+use howmodels_kb::storage::DEFAULT_GRAPH;
 use howmodels_kb::{Error, Kb};
 
 fn bad(message: String) -> Fail {

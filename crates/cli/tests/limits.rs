@@ -40,7 +40,7 @@ fn tum_files_over_4_gib_are_refused_naming_the_file() {
 
 #[test]
 fn rdf_files_over_4_gib_are_refused_naming_the_file_and_the_store_is_unchanged() {
-    assert_eq!(howmodels_kb::store::MAX_RDF_BYTES, 4 << 30);
+    assert_eq!(howmodels_kb::MAX_RDF_BYTES, 4 << 30);
     let dir = tempfile::tempdir().unwrap();
     let kb = Kb::memory().unwrap();
     let small = dir.path().join("one.nt");
@@ -48,7 +48,7 @@ fn rdf_files_over_4_gib_are_refused_naming_the_file_and_the_store_is_unchanged()
     assert_eq!(kb.load(&small).unwrap(), 1);
     for ext in ["nt", "ttl", "rdf"] {
         let big = dir.path().join(format!("big.{ext}"));
-        sparse(&big, howmodels_kb::store::MAX_RDF_BYTES + 1);
+        sparse(&big, howmodels_kb::MAX_RDF_BYTES + 1);
         let e = err_text(kb.load(&big));
         let want = format!("{}:0: 4294967297 bytes is over the limit of 4294967296 bytes", big.display());
         assert!(e.contains(&want), "`{want}` not in `{e}`");

@@ -20,19 +20,14 @@
 //!   time points `inst:timepoint_<episode>_<frame>` (`a knowrob:TimePoint`, `howmodels:episode`,
 //!   `howmodels:frame`).
 //!
-//! Reading back ([`value_of`]): the value of an observable is the local name of the most specific
-//! `rdf:type` of the object individual (types in the rdf, rdfs and owl namespaces do not count),
-//! or the object's own local name when it has no such type (a class used directly), or a
-//! literal's text. The same reading turns a context of `select` into values, so a context may
-//! name classes (`'Cup'`) or individuals (`cup_3`).
+//! Reading back: `Graph::value_of` (`graph/values.rs`). Asserting: `Kb::assert_segments`.
 
 use oxigraph::model::{Literal, NamedNode, NamedNodeRef, NamedOrBlankNode, Term, Triple};
 
-use super::names::{in_ns, local_name, sanitize_local, valid_local, Names};
-use super::owl::trajectory_literal;
-use super::store::Kb;
-use super::vocab::{howmodels, instance, owl, rdf, rdfs, xsd};
 use crate::error::Result;
+use crate::names::{in_ns, local_name, sanitize_local, valid_local, Names};
+use crate::owl::trajectory_literal;
+use crate::vocab::{howmodels, instance, rdf, xsd};
 use howmodels_core::trajectory::Segment;
 
 fn nn(s: &str) -> NamedNode {
@@ -103,67 +98,4 @@ pub fn segment_triples(seg: &Segment, names: Names) -> Result<Vec<Triple>> {
         }
     }
     Ok(out)
-}
-
-/// Asserts every segment in one transaction, in the knowledge base's KnowRob namespace; returns
-/// the number of action individuals.
-pub fn assert_segments(kb: &Kb, segments: &[Segment]) -> Result<usize> {
-    let names = kb.names();
-    let mut all = Vec::new();
-    for s in segments {
-        all.extend(segment_triples(s, names)?);
-    }
-    kb.insert_all(&all)?;
-    Ok(segments.len())
-}
-
-/// Types that say what kind of RDF resource something is (`owl:Class`, `owl:NamedIndividual`,
-/// `rdfs:Class`, ...), not which class of things it belongs to: the rdf, rdfs and owl namespaces.
-fn is_meta(iri: &str) -> bool {
-    iri.starts_with(owl::NS) || iri.starts_with(rdfs::NS) || iri.starts_with(rdf::NS)
-}
-
-/// The value of an observable object (see the module doc). A class used as the value (typed
-/// only `owl:Class` and the like, e.g. `knowrob:Cup` once knowrob.owl is loaded) is its own
-/// local name, as is an individual without a type.
-pub fn value_of(kb: &Kb, o: &Term) -> Result<String> {
-    match o {
-        Term::NamedNode(_) | Term::BlankNode(_) => {
-            let s: NamedOrBlankNode = match o {
-                Term::NamedNode(n) => n.clone().into(),
-                Term::BlankNode(b) => b.clone().into(),
-                _ => unreachable!(),
-            };
-            let mut types: Vec<String> = kb
-                .objects(&s, rdf::TYPE)?
-                .into_iter()
-                .filter_map(|t| match t {
-                    Term::NamedNode(n) if !is_meta(n.as_str()) => Some(n.into_string()),
-                    _ => None,
-                })
-                .collect();
-            types.sort();
-            if types.is_empty() {
-                return Ok(super::names::term_local(o));
-            }
-            // Most specific: a type that is no (direct) superclass of another of the types.
-            let specific = types
-                .iter()
-                .find(|t| {
-                    !types.iter().any(|u| {
-                        u != *t
-                            && kb
-                                .triples(
-                                    Some(&nn(u).into()),
-                                    Some(&rdfs::SUB_CLASS_OF.into_owned()),
-                                    Some(&nn(t).into()),
-                                )
-                                .is_ok_and(|v| !v.is_empty())
-                    })
-                })
-                .unwrap_or(&types[0]);
-            Ok(local_name(specific).to_string())
-        }
-        _ => Ok(super::names::term_local(o)),
-    }
 }

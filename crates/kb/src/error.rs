@@ -21,6 +21,38 @@ pub enum Error {
         #[source]
         source: std::io::Error,
     },
+    /// A directory could not be created or read (a persistent store's, a recording's).
+    #[error("{path}: {source}")]
+    Dir {
+        /// The directory.
+        path: PathBuf,
+        /// The operating system's error.
+        #[source]
+        source: std::io::Error,
+    },
+    /// A syntax error in a text of a language the knowledge base reads (SPARQL).
+    #[error("{language} syntax error at line {line}, column {column}: {message}")]
+    Syntax {
+        /// The language (`sparql`).
+        language: &'static str,
+        /// What was expected.
+        message: String,
+        /// Line of the error (1-based).
+        line: usize,
+        /// Column of the error (1-based, in characters).
+        column: usize,
+        /// Characters before the error in the text (0-based).
+        offset: usize,
+    },
+    /// A SPARQL text of the wrong form: an update given as a query, a query as an update, or a
+    /// query form the knowledge base does not answer (CONSTRUCT, DESCRIBE).
+    #[error("{}", query_form_message(form, expected))]
+    QueryForm {
+        /// What the text is (`update`, `query`, `CONSTRUCT or DESCRIBE`).
+        form: &'static str,
+        /// What was expected (`sparql_query`: a SELECT or ASK; `sparql_update`).
+        expected: &'static str,
+    },
     /// An operation of the RDF store failed (storage, a transaction, a SPARQL query, an RDF
     /// file's syntax): `what` says which, the source is oxigraph's error.
     #[error("knowledge base: {what}: {source}")]
@@ -36,6 +68,26 @@ pub enum Error {
     #[error("knowledge base: {message}")]
     Name {
         /// What is wrong, quoting the name.
+        message: String,
+    },
+    /// A prefix `P:` that is not one of the knowledge base's ([`crate::names::PREFIXES`]).
+    #[error("knowledge base: {message}")]
+    UnknownPrefix {
+        /// The prefix, without `:`.
+        prefix: String,
+        /// What is wrong, quoting the name.
+        message: String,
+    },
+    /// A value outside the ones that make sense where it is given: an IRI that does not parse,
+    /// a local name or language tag that is not one, a namespace that is not KnowRob's.
+    #[error("knowledge base: {message}")]
+    Domain {
+        /// The domain, as SWI-Prolog's `domain_error/2` names it (`iri`, `rdf_local_name`,
+        /// `language_tag`, `blank_node`, `knowrob_namespace`).
+        domain: &'static str,
+        /// The value.
+        culprit: String,
+        /// What is wrong.
         message: String,
     },
     /// An option of the knowledge base that it does not know or whose value is invalid.
@@ -72,18 +124,30 @@ pub enum Error {
     #[error(transparent)]
     Core(#[from] howmodels_core::Error),
     /// A SPARQL server's error (unreachable, a time-out, an error answer, an answer that is
-    /// not SPARQL results), naming the endpoint (see [`crate::remote`]).
+    /// not SPARQL results), naming the endpoint (see `storage/remote.rs`).
     #[error("knowledge base: {0}")]
     Sparql(#[from] howmodels_sparql::Error),
+}
+
+fn query_form_message(form: &str, expected: &str) -> String {
+    match (form, expected) {
+        ("update", _) => "a SPARQL Update is not a query: kb_sparql_update/1,2 (Kb::sparql_update) runs it".into(),
+        ("query", _) => "a SPARQL query is not an update: kb_sparql/2,3 (Kb::sparql) answers it".into(),
+        (form, _) => format!("{form} queries are not supported: use SELECT or ASK"),
+    }
 }
 
 /// Result alias for the knowledge base.
 pub type Result<T, E = Error> = std::result::Result<T, E>;
 
 impl Error {
-    /// An I/O error on `path`.
+    /// An I/O error on the file `path`.
     pub fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
         Error::Io { path: path.into(), source }
+    }
+    /// An I/O error on the directory `path`.
+    pub fn dir(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
+        Error::Dir { path: path.into(), source }
     }
     /// A store operation `what` failed with oxigraph's `source`.
     pub fn store(what: impl Into<String>, source: impl Into<Source>) -> Self {
@@ -93,13 +157,18 @@ impl Error {
     pub fn name(message: impl Into<String>) -> Self {
         Error::Name { message: message.into() }
     }
+    /// A value outside `domain`.
+    pub fn domain(domain: &'static str, culprit: impl Into<String>, message: impl Into<String>) -> Self {
+        Error::Domain { domain, culprit: culprit.into(), message: message.into() }
+    }
     /// A model error.
     pub fn model(model: impl Into<String>, message: impl Into<String>) -> Self {
         Error::Model { model: model.into(), message: message.into() }
     }
 
-    /// The kind of the error, as the Prolog layer raises it (`howmodels_error(Kind)`): `io`,
-    /// `parse`, `segment`, `param`, `model`, `kb` or `sparql`.
+    /// The kind of the error, as the Prolog layer raises it (`howmodels_error(Kind)`) where no
+    /// ISO or SWI-Prolog error term fits: `io`, `parse`, `segment`, `param`, `model`, `kb` or
+    /// `sparql`.
     pub fn kind(&self) -> &'static str {
         use howmodels_core::Error as Core;
         use howmodels_io::Error as Format;
@@ -111,9 +180,12 @@ impl Error {
             }
         }
         match self {
-            Error::Io { .. } => "io",
+            Error::Io { .. } | Error::Dir { .. } => "io",
+            Error::Syntax { .. } | Error::QueryForm { .. } => "kb",
             Error::Store { .. }
             | Error::Name { .. }
+            | Error::UnknownPrefix { .. }
+            | Error::Domain { .. }
             | Error::Option { .. }
             | Error::Unsupported { .. }
             | Error::Closed => "kb",

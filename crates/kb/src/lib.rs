@@ -1,20 +1,21 @@
-//! The RDF knowledge base (oxigraph): vocabularies, name resolution, the store, actions and
-//! learned models as triples. Knows the core's types, not Prolog (the SWI-Prolog predicates in
-//! the root package `howmodels` are a thin layer over this crate).
+//! The RDF knowledge base (oxigraph, or a SPARQL 1.1 server): vocabularies, name resolution,
+//! actions and learned models as triples. Knows the core's types, not Prolog (the SWI-Prolog
+//! predicates in the root package `howmodels` are a thin layer over this crate).
 //!
-//! - [`names`]: short names / prefixed names / IRIs / literals -> RDF terms and back;
-//! - [`store`]: [`Kb`], the oxigraph store (memory, or RocksDB with the `rocksdb` feature),
-//!   load / save / SPARQL;
-//! - [`cursor`]: answers one at a time (triple patterns, SPARQL) from a snapshot;
-//! - [`actions`]: segments as KnowRob-style action individuals;
-//! - [`spec`]: action-model specs and the training sets they name;
-//! - [`model`]: learning, the registry, the trigger and the queries of learned models;
-//! - [`owl`]: learned action models as OWL classes, the trajectory literal (GrAM work);
-//! - [`prediction`]: AM-EvA's `Prediction` individuals, answered by the models;
-//! - [`options`]: the learning parameters by name;
-//! - [`rdfxml`]: DOCTYPE entity expansion for RDF/XML input;
-//! - [`remote`]: the knowledge base on a SPARQL 1.1 server (`howmodels-sparql`).
-
+//! In layers, each importing only those below it (`scripts/check_import_cycles.py` checks that
+//! no two files import each other, directly or through others):
+//!
+//! 1. vocabulary and pure helpers: [`error`], [`vocab`], [`names`] (short names / prefixed names
+//!    / IRIs / literals -> RDF terms and back), [`rdfxml`] (DOCTYPE entity expansion), [`owl`]
+//!    (learned action models as OWL classes, the trajectory literal), [`actions`] (segments as
+//!    KnowRob-style action individuals);
+//! 2. [`storage`]: where the triples live, the one place a backend is chosen (oxigraph in
+//!    memory or on RocksDB with the `rocksdb` feature, a SPARQL 1.1 server), cursors,
+//!    compaction, SPARQL and RDF files;
+//! 3. [`graph`]: reads of the triples: specs, training sets, values, predictions' questions;
+//! 4. [`models`]: the learning parameters, the registry of learned models, learning, the
+//!    trigger, the answers of models and of AM-EvA's `Prediction` individuals;
+//! 5. [`kb`]: [`Kb`], the facade, and [`OpenOptions`] for [`Kb::open_with`].
 //!
 //! # Example
 //!
@@ -22,11 +23,11 @@
 //!
 //! ```
 //! use howmodels_core::Segment;
-//! use howmodels_kb::{actions, Kb};
+//! use howmodels_kb::Kb;
 //!
 //! let kb = Kb::memory()?;
 //! let reach = Segment::new("r1", vec![[0.0, 0.0, 0.0], [0.1, 0.0, 0.05], [0.2, 0.0, 0.08], [0.3, 0.0, 0.1]]);
-//! actions::assert_segments(&kb, &[reach])?;
+//! kb.assert_segments(&[reach])?;
 //! let rows = kb.sparql_select("SELECT ?a WHERE { ?a a ?c }")?;
 //! assert!(!rows.rows.is_empty());
 //! // A name that is not an RDF term is an error naming it.
@@ -35,22 +36,21 @@
 //! ```
 
 pub mod actions;
-pub mod cursor;
 pub mod error;
-pub mod model;
+pub mod graph;
+pub mod kb;
+pub mod models;
 pub mod names;
-pub mod options;
 pub mod owl;
-pub mod prediction;
 pub mod rdfxml;
-pub mod remote;
-pub mod spec;
-pub mod store;
+pub mod storage;
 pub mod vocab;
 
-pub use cursor::{Solutions, Triples};
 pub use error::{Error, Result};
-pub use model::{ClusterInfo, KbConfig, RuleInfo, Status, TrajectoryChoice};
+pub use graph::{ModelSpec, TrainingSet};
+pub use kb::{Kb, OpenOptions};
+pub use models::{ClusterInfo, KbConfig, OptValue, RuleInfo, Status, TrajectoryChoice};
 pub use names::{Arg, Names, Short};
-pub use spec::{ModelSpec, TrainingSet};
-pub use store::{Compaction, Kb, Location, Rows, COMPACT_FLOOR, PERSISTENT};
+pub use storage::{
+    Backing, Capabilities, Compaction, Location, Rows, Solutions, Triples, COMPACT_FLOOR, MAX_RDF_BYTES, PERSISTENT,
+};

@@ -35,8 +35,8 @@ use std::sync::OnceLock;
 
 use oxigraph::model::{BlankNode, Literal, NamedNode, NamedNodeRef, NamedOrBlankNode, Term};
 
-use super::vocab::{self, actionmodel, howmodels, knowrob, knowrob_org, owl, rdf, rdfs, xsd};
 use crate::error::{Error, Result};
+use crate::vocab::{self, actionmodel, howmodels, knowrob, knowrob_org, owl, rdf, rdfs, xsd};
 
 /// A term as it comes from Prolog, before resolution (the Prolog layer only sorts terms by shape).
 #[derive(Clone, Debug, PartialEq)]
@@ -75,7 +75,7 @@ pub const PREFIXES: &[(&str, &str)] = &[
 /// A serializer for `format` declaring the canonical prefix of every known namespace (the
 /// first of [`PREFIXES`] for it), as `kb_save/1` and the learned OWL files write them
 /// ([`Names::PAPER`]'s; see [`Names::serializer`]).
-pub fn serializer(format: oxigraph::io::RdfFormat) -> crate::Result<oxigraph::io::RdfSerializer> {
+pub fn serializer(format: oxigraph::io::RdfFormat) -> Result<oxigraph::io::RdfSerializer> {
     Names::PAPER.serializer(format)
 }
 
@@ -108,10 +108,14 @@ impl Names {
     pub fn for_knowrob(ns: &str) -> Result<Names> {
         match vocab::KNOWROB_NAMESPACES.iter().find(|k| **k == ns) {
             Some(k) => Ok(Names { knowrob: k }),
-            None => Err(Error::name(format!(
-                "knowrob_namespace: {ns:?} is not a KnowRob namespace (known: {})",
-                vocab::KNOWROB_NAMESPACES.join(", ")
-            ))),
+            None => Err(Error::domain(
+                "knowrob_namespace",
+                ns,
+                format!(
+                    "knowrob_namespace: {ns:?} is not a KnowRob namespace (known: {})",
+                    vocab::KNOWROB_NAMESPACES.join(", ")
+                ),
+            )),
         }
     }
 
@@ -131,7 +135,7 @@ impl Names {
     }
 
     /// A serializer for `format` declaring the canonical prefix of every known namespace.
-    pub fn serializer(&self, format: oxigraph::io::RdfFormat) -> crate::Result<oxigraph::io::RdfSerializer> {
+    pub fn serializer(&self, format: oxigraph::io::RdfFormat) -> Result<oxigraph::io::RdfSerializer> {
         let mut ser = oxigraph::io::RdfSerializer::from_format(format);
         let mut seen: Vec<&str> = Vec::new();
         for (p, ns) in self.prefixes() {
@@ -173,7 +177,7 @@ impl Names {
         if let Some(id) = name.strip_prefix("_:") {
             return BlankNode::new(id)
                 .map(Into::into)
-                .map_err(|e| Error::name(format!("invalid blank node {name:?}: {e}")));
+                .map_err(|e| Error::domain("blank_node", name, format!("invalid blank node {name:?}: {e}")));
         }
         if let Some((prefix, local)) = name.split_once(':') {
             if let Some(ns) = self.prefix_ns(prefix) {
@@ -182,10 +186,13 @@ impl Names {
             if name.contains("://") || name.starts_with("urn:") {
                 return Ok(iri(name.to_string())?.into());
             }
-            return Err(Error::name(format!(
-                "{name:?}: unknown prefix {prefix:?} (known: {}) and not a full IRI",
-                PREFIXES.iter().map(|p| p.0).collect::<Vec<_>>().join(", ")
-            )));
+            return Err(Error::UnknownPrefix {
+                prefix: prefix.to_string(),
+                message: format!(
+                    "{name:?}: unknown prefix {prefix:?} (known: {}) and not a full IRI",
+                    PREFIXES.iter().map(|p| p.0).collect::<Vec<_>>().join(", ")
+                ),
+            });
         }
         if name.is_empty() {
             return Err(Error::name("empty name"));
@@ -201,7 +208,10 @@ impl Names {
         match arg {
             Arg::Atom(a) => self.resolve_name(a),
             Arg::Prefixed(p, l) => {
-                let ns = self.prefix_ns(p).ok_or_else(|| Error::name(format!("unknown prefix {p:?} in {p}:{l}")))?;
+                let ns = self.prefix_ns(p).ok_or_else(|| Error::UnknownPrefix {
+                    prefix: p.clone(),
+                    message: format!("unknown prefix {p:?} in {p}:{l}"),
+                })?;
                 Ok(in_ns(ns, l)?.into())
             }
             other => Err(Error::name(format!("a literal cannot be a subject or predicate: {other:?}"))),
@@ -224,7 +234,7 @@ impl Names {
             Arg::Atom(_) | Arg::Prefixed(..) => self.resolve_subject(arg)?.into(),
             Arg::Str(s) => Literal::new_simple_literal(s.clone()).into(),
             Arg::Lang(s, l) => Literal::new_language_tagged_literal(s.clone(), l.clone())
-                .map_err(|e| Error::name(format!("invalid language tag {l:?}: {e}")))?
+                .map_err(|e| Error::domain("language_tag", l, format!("invalid language tag {l:?}: {e}")))?
                 .into(),
             Arg::Typed(lex, ty) => {
                 let ty = self.resolve_iri(ty)?;
@@ -344,14 +354,18 @@ fn iri(s: String) -> Result<NamedNode> {
     }
     match NamedNodeRef::new(&s) {
         Ok(_) => Ok(NamedNode::new_unchecked(s)),
-        Err(e) => Err(Error::name(format!("invalid IRI <{s}>: {e}"))),
+        Err(e) => Err(Error::domain("iri", s.as_str(), format!("invalid IRI <{s}>: {e}"))),
     }
 }
 
 /// `ns` + `local` after checking `local`.
 pub fn in_ns(ns: &str, local: &str) -> Result<NamedNode> {
     if !valid_local(local) {
-        return Err(Error::name(format!("invalid local name {local:?} (letters, digits, _ - . only)")));
+        return Err(Error::domain(
+            "rdf_local_name",
+            local,
+            format!("invalid local name {local:?} (letters, digits, _ - . only)"),
+        ));
     }
     // No second parse: every namespace here is an absolute IRI ending in `#` or `/`, and a valid
     // local name is made of iunreserved characters (Unicode letters and digits are all in

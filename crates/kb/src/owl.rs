@@ -54,8 +54,8 @@ use std::io::Write;
 use oxigraph::io::RdfFormat;
 use oxigraph::model::{BlankNode, Literal, NamedNode, NamedNodeRef, Term, Triple};
 
-use super::vocab::{actionmodel, howmodels, knowrob, owl, rdf, rdfs, xsd};
 use crate::error::{Error, Result};
+use crate::vocab::{actionmodel, howmodels, knowrob, owl, rdf, rdfs, xsd};
 use howmodels_core::cluster::ClusterModel;
 use howmodels_core::gram::{ActionModel, Rule, Spec, UNKNOWN};
 use howmodels_core::trajectory::Point;
@@ -309,7 +309,7 @@ pub fn learned_triples(
 /// The class of cluster `k` of the model individual `model`, named by its local name
 /// (`hm:reachTrajModel_Cluster3` for `inst:reachTrajModel`).
 pub fn cluster_class(model: &NamedNode, k: usize) -> NamedNode {
-    nn(&cluster_class_iri(super::names::local_name(model.as_str()), k))
+    nn(&cluster_class_iri(crate::names::local_name(model.as_str()), k))
 }
 
 /// A trajectory as a typed literal (datatype `howmodels:Trajectory`, [`format_trajectory`]).
@@ -464,7 +464,7 @@ fn build(
 /// Writes triples in `format` with the project's prefixes; `what` names the target in errors.
 pub fn write_triples(triples: &[Triple], format: RdfFormat, w: impl Write, what: &str) -> Result<()> {
     let io = |e: std::io::Error| Error::store(what, e);
-    let mut w = super::names::serializer(format)?.for_writer(w);
+    let mut w = crate::names::serializer(format)?.for_writer(w);
     for t in triples {
         w.serialize_triple(t).map_err(io)?;
     }

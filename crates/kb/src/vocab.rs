@@ -212,7 +212,7 @@ pub mod actionmodel {
     pub const BY_ACTIONMODEL: NamedNodeRef<'static> =
         NamedNodeRef::new_unchecked("http://ias.cs.tum.edu/kb/actionmodel.owl#byActionmodel");
     /// AM-EvA: the situation of a `Prediction` given by its observable values (a node carrying
-    /// them, see [`crate::prediction`]).
+    /// them, see `models/predict.rs`).
     pub const FOR_SITUATION: NamedNodeRef<'static> =
         NamedNodeRef::new_unchecked("http://ias.cs.tum.edu/kb/actionmodel.owl#forSituation");
     /// AM-EvA: the predicted action class of a `Prediction` (a learned cluster class).
@@ -291,7 +291,7 @@ pub mod howmodels {
     /// A learned model's cluster classes (object property, model -> cluster class).
     pub const HAS_CLUSTER: NamedNodeRef<'static> =
         NamedNodeRef::new_unchecked("http://howmodels.org/ontology/howmodels.owl#hasCluster");
-    /// Why a `Prediction` has no answer (xsd:string), see [`crate::prediction`].
+    /// Why a `Prediction` has no answer (xsd:string), see `models/predict.rs`.
     pub const PREDICTION_ERROR: NamedNodeRef<'static> =
         NamedNodeRef::new_unchecked("http://howmodels.org/ontology/howmodels.owl#predictionError");
     /// Local names of this namespace's terms (all resolve as short names).
@@ -327,3 +327,49 @@ pub const LEARNED_GRAPH_PREFIX: &str = "http://howmodels.org/kb/learned?model=";
 /// Graph holding the answers written for a `Prediction` (so that recomputing replaces exactly
 /// them): `<PREDICTION_GRAPH_PREFIX><prediction IRI or _:blank, percent-encoded>`.
 pub const PREDICTION_GRAPH_PREFIX: &str = "http://howmodels.org/kb/prediction?p=";
+
+/// The text of a node: an IRI as it is, a blank node as `_:id`.
+pub fn node_text(n: &oxigraph::model::NamedOrBlankNode) -> String {
+    match n {
+        oxigraph::model::NamedOrBlankNode::NamedNode(n) => n.as_str().to_string(),
+        oxigraph::model::NamedOrBlankNode::BlankNode(b) => format!("_:{}", b.as_str()),
+    }
+}
+
+/// `prefix` + `name` percent-encoded (all but ASCII letters and digits): a graph name.
+fn graph_name(prefix: &str, name: &str) -> oxigraph::model::NamedNode {
+    let mut enc = String::new();
+    for b in name.bytes() {
+        if b.is_ascii_alphanumeric() {
+            enc.push(b as char);
+        } else {
+            enc.push_str(&format!("%{b:02X}"));
+        }
+    }
+    oxigraph::model::NamedNode::new_unchecked(format!("{prefix}{enc}"))
+}
+
+/// The named graph holding the triples learning asserted for `model` ([`LEARNED_GRAPH_PREFIX`]).
+pub fn learned_graph(model: &oxigraph::model::NamedNode) -> oxigraph::model::NamedNode {
+    graph_name(LEARNED_GRAPH_PREFIX, model.as_str())
+}
+
+/// The named graph holding the answers written for prediction `p` ([`PREDICTION_GRAPH_PREFIX`]).
+pub fn prediction_graph(p: &oxigraph::model::NamedOrBlankNode) -> oxigraph::model::NamedNode {
+    graph_name(PREDICTION_GRAPH_PREFIX, &node_text(p))
+}
+
+/// The named situation node of the answer to a named prediction (`<P>_situation`); a blank
+/// prediction's is a fresh blank node.
+pub fn situation_iri(p: &oxigraph::model::NamedOrBlankNode) -> Option<oxigraph::model::NamedNode> {
+    match p {
+        oxigraph::model::NamedOrBlankNode::NamedNode(n) => {
+            oxigraph::model::NamedNode::new(format!("{}_situation", n.as_str())).ok()
+        }
+        oxigraph::model::NamedOrBlankNode::BlankNode(_) => None,
+    }
+}
+
+/// The properties of a prediction's answers (what answering it anew replaces).
+pub const PREDICTION_ANSWERS: [oxigraph::model::NamedNodeRef<'static>; 4] =
+    [actionmodel::TO_ACTION, actionmodel::TO_SITUATION, actionmodel::WITH_PROBABILITY, howmodels::PREDICTION_ERROR];

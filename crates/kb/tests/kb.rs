@@ -5,7 +5,7 @@ use std::collections::BTreeMap;
 use std::sync::Arc;
 
 use howmodels_core::Segment;
-use howmodels_kb::actions::{assert_segments, segment_iri};
+use howmodels_kb::actions::segment_iri;
 use howmodels_kb::names::{resolve_iri, resolve_name, resolve_object, resolve_subject, short};
 use howmodels_kb::vocab::{actionmodel, howmodels as hm, instance, knowrob, owl, rdf};
 use howmodels_kb::{Arg, Kb, Short, Status};
@@ -146,7 +146,7 @@ fn segments_become_knowrob_individuals() {
     let mut segs = dataset(2);
     segs[0].source =
         Some(howmodels_core::SegmentSource { episode: "0-3".into(), hand: "lefthand".into(), start: 10, end: 50 });
-    assert_eq!(assert_segments(&kb, &segs).unwrap(), 6);
+    assert_eq!(kb.assert_segments(&segs).unwrap(), 6);
     let me = segment_iri(&segs[0]);
     assert_eq!(me.as_str(), format!("{}Reaching_0", instance::NS));
     let s = me.clone().into();
@@ -154,7 +154,7 @@ fn segments_become_knowrob_individuals() {
     assert_eq!(types, vec![Term::from(knowrob::REACHING.into_owned())]);
     let objs = kb.objects(&s, knowrob::OBJECT_ACTED_ON).unwrap();
     assert_eq!(objs.len(), 1);
-    assert_eq!(howmodels_kb::actions::value_of(&kb, &objs[0]).unwrap(), "Cup");
+    assert_eq!(kb.value_of(&objs[0]).unwrap(), "Cup");
     assert_eq!(kb.objects(&s, knowrob::START_TIME).unwrap().len(), 1);
     let back = kb.segment_of(&s, None).unwrap().unwrap();
     assert_eq!(back.points, segs[0].points, "the trajectory literal round-trips exactly");
@@ -164,7 +164,7 @@ fn segments_become_knowrob_individuals() {
 fn paper_listing_learns_and_answers() {
     let kb = Kb::memory().unwrap();
     let segs = dataset(12);
-    assert_segments(&kb, &segs).unwrap();
+    kb.assert_segments(&segs).unwrap();
     paper_listing(&kb);
     let m = model();
     let st = kb.status(&m).unwrap();
@@ -204,7 +204,7 @@ fn paper_listing_learns_and_answers() {
 fn relearning_replaces_and_new_data_makes_stale() {
     let kb = Kb::memory().unwrap();
     let segs = dataset(10);
-    assert_segments(&kb, &segs).unwrap();
+    kb.assert_segments(&segs).unwrap();
     paper_listing(&kb);
     let m = model();
     let n1 = kb.len().unwrap();
@@ -213,7 +213,7 @@ fn relearning_replaces_and_new_data_makes_stale() {
     let mut rng = ChaCha8Rng::seed_from_u64(99);
     let mut extra = family(0, 50, &mut rng);
     extra.id = "extra".into();
-    assert_segments(&kb, &[extra]).unwrap();
+    kb.assert_segments(&[extra]).unwrap();
     assert_eq!(kb.status(&m).unwrap(), Status::Stale);
     kb.rules(&m).unwrap();
     assert!(matches!(kb.status(&m).unwrap(), Status::Learned { instances: 31, .. }));
@@ -233,7 +233,7 @@ fn incomplete_and_failed_models_say_why() {
     assert!(msg.contains("no training instances"), "{msg}");
     assert!(kb.select(&model(), &BTreeMap::new()).is_err());
     // Data arrives: stale, and the next query learns.
-    assert_segments(&kb, &dataset(10)).unwrap();
+    kb.assert_segments(&dataset(10)).unwrap();
     assert_eq!(kb.status(&model()).unwrap(), Status::Stale);
     let ctx = BTreeMap::from([("objectActedOn".to_string(), "Cup".to_string())]);
     assert!(kb.select(&model(), &ctx).is_ok());
@@ -243,7 +243,7 @@ fn incomplete_and_failed_models_say_why() {
 #[test]
 fn files_round_trip_in_every_format() {
     let kb = Kb::memory().unwrap();
-    assert_segments(&kb, &dataset(10)).unwrap();
+    kb.assert_segments(&dataset(10)).unwrap();
     paper_listing(&kb);
     let n = kb.len().unwrap();
     let want = canonical(&kb);
@@ -306,7 +306,7 @@ fn persistence_needs_the_feature() {
     match opened {
         Ok(kb) => {
             kb.assert_triple(&triple(a("x"), a("type"), a("Cup"))).unwrap();
-            assert_segments(&kb, &dataset(10)).unwrap();
+            kb.assert_segments(&dataset(10)).unwrap();
             paper_listing(&kb);
             let n = kb.len().unwrap();
             drop(kb);
@@ -324,7 +324,7 @@ fn persistence_needs_the_feature() {
 #[test]
 fn threads_assert_and_query_while_a_model_learns() {
     let kb = Arc::new(Kb::memory().unwrap());
-    assert_segments(&kb, &dataset(10)).unwrap();
+    kb.assert_segments(&dataset(10)).unwrap();
     let learner = {
         let kb = kb.clone();
         std::thread::spawn(move || paper_listing(&kb))
@@ -353,7 +353,7 @@ fn threads_assert_and_query_while_a_model_learns() {
 #[test]
 fn relearning_is_one_transaction_and_a_failure_keeps_the_old_state() {
     let kb = Kb::memory().unwrap();
-    assert_segments(&kb, &dataset(10)).unwrap();
+    kb.assert_segments(&dataset(10)).unwrap();
     paper_listing(&kb);
     let m = model();
     let classes = |kb: &Kb| {
@@ -373,7 +373,7 @@ fn relearning_is_one_transaction_and_a_failure_keeps_the_old_state() {
     let mut odd = family(1, 77, &mut rng);
     odd.points.truncate(30);
     odd.id = "odd".into();
-    assert_segments(&kb, &[odd]).unwrap();
+    kb.assert_segments(&[odd]).unwrap();
     let n_with_odd = kb.len().unwrap();
     assert!(kb.learn(&m).is_err());
     assert!(matches!(kb.status(&m).unwrap(), Status::Failed(_)));
@@ -401,7 +401,7 @@ fn training_sets_include_subclasses_by_class_or_restriction() {
     for s in segs.iter_mut().step_by(2) {
         s.action = "ReachingLeft".into();
     }
-    assert_segments(&kb, &segs).unwrap();
+    kb.assert_segments(&segs).unwrap();
     kb.assert_triple(&triple(a("knowrob:ReachingLeft"), a("subClassOf"), a("Reaching"))).unwrap();
     // A class as forAction.
     for (s, p, o) in [
@@ -438,4 +438,60 @@ fn training_sets_include_subclasses_by_class_or_restriction() {
     let cup = NamedNode::new(format!("{}cupModel", instance::NS)).unwrap();
     let Ok(Ok(ms)) = kb.model_spec(&cup) else { panic!("spec") };
     assert_eq!(kb.training_individuals(&ms).unwrap().len(), 1);
+}
+
+// ---- Kb::sparql_update on the embedded store: SPARQL 1.1 Update in one transaction, and the
+// model trigger seeing what it changed (prolog/tests/test_sparql_update.pl runs the same on
+// every backend).
+
+/// The paper's listing as one SPARQL Update.
+const SPEC: &str = "INSERT DATA {
+    inst:reachTrajModel a am:ActionModel ; am:forAction inst:reachTraj ;
+        am:observable knowrob:objectActedOn, knowrob:bodyPartsUsed ; am:predictable hm:trajectory-Mean .
+    inst:reachTraj a owl:Restriction ; owl:onProperty rdf:type ; owl:hasValue knowrob:Reaching }";
+
+#[test]
+fn an_update_that_completes_a_spec_learns_the_model() {
+    let kb = Kb::memory().unwrap();
+    kb.assert_segments(&dataset(4)).unwrap();
+    kb.sparql_update(SPEC).unwrap();
+    // learned by the update: the registry has it, the store has its OWL, no query relearned
+    let generation = kb.generation();
+    assert!(matches!(kb.status(&model()).unwrap(), Status::Learned { instances: 12, .. }));
+    assert_eq!(kb.generation(), generation, "status/1 wrote nothing: the update had learned");
+    let rows = kb.sparql_select("ASK { ?c rdfs:subClassOf hm:TrajectoryCluster }").unwrap();
+    assert_eq!(rows.rows[0][0].as_ref().unwrap().to_string(), "\"true\"^^<http://www.w3.org/2001/XMLSchema#boolean>");
+}
+
+#[test]
+fn an_update_of_training_data_only_makes_the_model_stale() {
+    let kb = Kb::memory().unwrap();
+    let segs = dataset(4);
+    kb.assert_segments(&segs[..10]).unwrap();
+    kb.sparql_update(SPEC).unwrap();
+    assert!(matches!(kb.status(&model()).unwrap(), Status::Learned { instances: 10, .. }));
+    // two more individuals, written by an update
+    let more = Kb::memory().unwrap();
+    more.assert_segments(&segs[10..]).unwrap();
+    let data: String = more.triples(None, None, None).unwrap().iter().map(|t| format!("{t} .\n")).collect();
+    kb.sparql_update(&format!("INSERT DATA {{ {data} }}")).unwrap();
+    assert_eq!(kb.status(&model()).unwrap(), Status::Stale);
+    kb.ensure_learned(&model()).unwrap();
+    assert!(matches!(kb.status(&model()).unwrap(), Status::Learned { instances: 12, .. }));
+}
+
+#[test]
+fn an_update_on_a_store_without_models_leaves_the_trigger_idle_and_load_is_refused() {
+    let kb = Kb::memory().unwrap();
+    kb.sparql_update("INSERT DATA { inst:a a knowrob:Cup }").unwrap();
+    assert_eq!(kb.len().unwrap(), 1);
+    match kb.sparql_update("LOAD <http://example.org/x.ttl>") {
+        Err(howmodels_kb::Error::Unsupported { message }) => assert!(message.contains("kb_load"), "{message}"),
+        other => panic!("{other:?}"),
+    }
+    // a failed update of several operations changes nothing (one transaction)
+    let e =
+        kb.sparql_update("INSERT DATA { inst:b a knowrob:Cup } ; CREATE GRAPH <http://x> ; CREATE GRAPH <http://x>");
+    assert!(e.is_err());
+    assert_eq!(kb.len().unwrap(), 1);
 }

@@ -1,4 +1,4 @@
-//! Compaction of the in-memory store (see `howmodels_kb::store`): oxigraph 0.5's memory store
+//! Compaction of the in-memory store (see `crates/kb/src/storage/embedded.rs`): oxigraph 0.5's memory store
 //! never frees a removed triple, so the knowledge base rebuilds it after enough removals. These
 //! tests check that a rebuild changes nothing visible (content, named graphs, order, learned
 //! models), that churn triggers it, and that concurrent writers and readers lose nothing and
@@ -10,7 +10,6 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use howmodels_core::Segment;
-use howmodels_kb::actions::assert_segments;
 use howmodels_kb::names::{resolve_iri, resolve_object, resolve_subject};
 use howmodels_kb::vocab::instance;
 use howmodels_kb::{Arg, Kb, Status, COMPACT_FLOOR};
@@ -82,7 +81,7 @@ fn all_quads(kb: &Kb) -> Vec<Vec<Option<String>>> {
 #[test]
 fn compaction_changes_nothing_visible() {
     let kb = Kb::memory().unwrap();
-    assert_segments(&kb, &segments()).unwrap();
+    kb.assert_segments(&segments()).unwrap();
     listing(&kb);
     let m = model();
     assert!(matches!(kb.status(&m).unwrap(), Status::Learned { .. }));
@@ -138,7 +137,7 @@ fn learned_graph_size(kb: &Kb) -> String {
 #[test]
 fn writers_readers_and_learning_during_compactions() {
     let kb = Arc::new(Kb::memory().unwrap());
-    assert_segments(&kb, &segments()).unwrap();
+    kb.assert_segments(&segments()).unwrap();
     listing(&kb);
     let graph = learned_graph_size(&kb);
     let base: Vec<Triple> = (0..200).map(|i| triple(&format!("base_{i}"), "baseOf", "pool")).collect();
@@ -297,4 +296,27 @@ fn churn_rss_kb_distinct() {
 #[ignore]
 fn churn_rss_kb_same() {
     churn_rss(false, false)
+}
+
+/// A SPARQL Update's removals are counted too (estimated before it runs): a `DELETE WHERE` of
+/// more than the floor's worth of triples compacts the store, and `CLEAR` does as well.
+#[test]
+fn removals_by_sparql_update_are_counted() {
+    let kb = Kb::memory().unwrap();
+    let n = 2 * COMPACT_FLOOR;
+    let ts: Vec<Triple> = (0..n).map(|i| label(&format!("u{i}"), i)).collect();
+    kb.insert_all(&ts).unwrap();
+    assert_eq!(kb.compactions(), 0);
+    kb.sparql_update("DELETE WHERE { ?s rdfs:label ?o }").unwrap();
+    assert_eq!(kb.len().unwrap(), 0);
+    assert_eq!(kb.compactions(), 1, "the DELETE WHERE removed {n} triples");
+    kb.insert_all(&ts).unwrap();
+    kb.sparql_update("CLEAR DEFAULT").unwrap();
+    assert_eq!(kb.len().unwrap(), 0);
+    assert_eq!(kb.compactions(), 2, "CLEAR removed {n} triples");
+    // DELETE DATA counts what was there, not what it names
+    kb.insert_all(&ts[..10]).unwrap();
+    let data: String = ts[..10].iter().map(|t| format!("{t} .\n")).collect();
+    kb.sparql_update(&format!("DELETE DATA {{ {data} }}")).unwrap();
+    assert_eq!(kb.len().unwrap(), 0);
 }

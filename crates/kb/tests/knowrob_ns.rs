@@ -7,8 +7,8 @@ use std::collections::{BTreeMap, BTreeSet};
 
 use howmodels_core::Segment;
 use howmodels_kb::names::Names;
-use howmodels_kb::options::OptValue;
 use howmodels_kb::vocab::{self, actionmodel as am, howmodels as hm, instance, knowrob, knowrob_org, rdf};
+use howmodels_kb::OptValue;
 use howmodels_kb::{Arg, Kb};
 use howmodels_synth::SynthParams;
 use oxigraph::model::{NamedNode, NamedNodeRef, NamedOrBlankNode, Term, Triple};
@@ -59,7 +59,7 @@ fn learned(segs: &[Segment], data_ns: impl Fn(usize) -> &'static str, spec_ns: &
     let kb = Kb::memory().unwrap();
     for (i, s) in segs.iter().enumerate() {
         set_ns(&kb, data_ns(i));
-        howmodels_kb::actions::assert_segments(&kb, std::slice::from_ref(s)).unwrap();
+        kb.assert_segments(std::slice::from_ref(s)).unwrap();
     }
     set_ns(&kb, spec_ns);
     listing(&kb);
@@ -85,7 +85,7 @@ fn literal(kb: &Kb, p: NamedNodeRef<'_>) -> String {
 }
 
 fn learned_triples(kb: &Kb) -> Vec<Triple> {
-    let g = howmodels_kb::model::learned_graph(&model());
+    let g = howmodels_kb::vocab::learned_graph(&model());
     let store =
         kb.sparql_select(&format!("SELECT ?s ?p ?o WHERE {{ GRAPH <{}> {{ ?s ?p ?o }} }}", g.as_str())).unwrap();
     store
@@ -342,7 +342,7 @@ fn predictions_are_answered_and_follow_a_relearn() {
         Err(_) => assert!(one(&kb, &p1, hm::PREDICTION_ERROR).is_some()),
     }
     // Every answer triple is in the default graph once and recorded in its prediction's graph.
-    let g = howmodels_kb::prediction::prediction_graph(&p2);
+    let g = howmodels_kb::vocab::prediction_graph(&p2);
     let in_graph = kb
         .sparql_select(&format!(
             "SELECT ?p ?o WHERE {{ GRAPH <{}> {{ <{}> ?p ?o }} }}",

@@ -5,7 +5,7 @@
 //! `forAction C` (a class): the individuals of C or of any transitive `rdfs:subClassOf` subclass.
 //! `forAction R` with `R a owl:Restriction; owl:onProperty P; owl:hasValue V`: the individuals X
 //! with `X P V`, and when P is `rdf:type`, the individuals of V's subclasses too. Only individuals
-//! with a `howmodels:trajectory` literal are used (see [`super::actions`]).
+//! with a `howmodels:trajectory` literal are used (see `actions.rs`).
 //!
 //! KnowRob terms are read under both KnowRob namespaces (the paper's and `knowrob.org`'s, see
 //! [`vocab::knowrob_variants`]): a class, property or value in one also matches the same local
@@ -21,12 +21,11 @@ use std::collections::{BTreeSet, VecDeque};
 
 use oxigraph::model::{NamedNode, NamedNodeRef, NamedOrBlankNode, Term, Triple};
 
-use super::actions::value_of;
-use super::names::local_name;
-use super::owl::{format_trajectory, parse_trajectory};
-use super::store::Kb;
-use super::vocab::{self, actionmodel as am, howmodels, owl, rdf, rdfs};
+use super::read::Graph;
 use crate::error::{Error, Result};
+use crate::names::local_name;
+use crate::owl::{format_trajectory, parse_trajectory};
+use crate::vocab::{self, actionmodel as am, howmodels, owl, rdf, rdfs};
 use howmodels_core::gram::{Spec, UNKNOWN};
 use howmodels_core::trajectory::{Point, Segment};
 
@@ -44,7 +43,7 @@ pub enum TrainingSet {
 }
 
 /// A complete intensional model read from the store.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct ModelSpec {
     /// The model individual.
     pub iri: NamedNode,
@@ -88,8 +87,9 @@ fn fnv(h: &mut u64, bytes: &[u8]) {
     *h = h.wrapping_mul(0x100000001b3);
 }
 
-impl Kb {
-    pub(crate) fn is_model(&self, s: &NamedOrBlankNode) -> Result<bool> {
+impl Graph<'_> {
+    /// True when `s` is typed `am:ActionModel`.
+    pub fn is_model(&self, s: &NamedOrBlankNode) -> Result<bool> {
         self.contains(&Triple::new(s.clone(), rdf::TYPE.into_owned(), am::ACTION_MODEL.into_owned()))
     }
 
@@ -267,7 +267,7 @@ impl Kb {
     }
 
     /// The spec's observable values of `x` (observable local name -> value, see
-    /// [`value_of`]; the smallest when there are several, [`UNKNOWN`] when there is none).
+    /// `Graph::value_of`; the smallest when there are several, [`UNKNOWN`] when there is none).
     pub fn context_of(
         &self,
         x: &NamedOrBlankNode,
@@ -278,7 +278,7 @@ impl Kb {
             let mut vals = Vec::new();
             for p in variants(p) {
                 for o in self.objects(x, p.as_ref())? {
-                    vals.push(value_of(self, &o)?);
+                    vals.push(self.value_of(&o)?);
                 }
             }
             vals.sort();
@@ -287,7 +287,10 @@ impl Kb {
         Ok(out)
     }
 
-    pub(crate) fn training_data(&self, ms: &ModelSpec) -> Result<(Vec<Segment>, String)> {
+    /// The training segments of a spec and the fingerprint of the training set (the spec, and
+    /// each segment's id, observable values and trajectories): two reads with the same
+    /// fingerprint read the same training set.
+    pub fn training_data(&self, ms: &ModelSpec) -> Result<(Vec<Segment>, String)> {
         let mut segs = Vec::new();
         for x in self.training_individuals(ms)? {
             if let Some(s) = self.segment_of(&x, Some(ms))? {

@@ -1,4 +1,5 @@
-//! Learning options of a knowledge base by name (for `kb_set_option/1` in Prolog and the like).
+//! The learning parameters of a knowledge base ([`KbConfig`]) and its options by name (for
+//! `kb_set_option/1` in Prolog and the like).
 //!
 //! | name | type | meaning |
 //! |---|---|---|
@@ -20,18 +21,62 @@
 //! | `align_end` | boolean | end points at the origin |
 //! | `min_support` | integer | rule learner's fewest instances per branch |
 //! | `confidence_factor` | float | rule learner's pruning confidence |
-//! | `knowrob_namespace` | text (an IRI) | the KnowRob namespace of short names, loaders and learned OWL: `http://ias.cs.tum.edu/kb/knowrob.owl#` (the paper's, default) or `http://knowrob.org/kb/knowrob.owl#` ([`super::names::Names`]) |
+//! | `knowrob_namespace` | text (an IRI) | the KnowRob namespace of short names, loaders and learned OWL: `http://ias.cs.tum.edu/kb/knowrob.owl#` (the paper's, default) or `http://knowrob.org/kb/knowrob.owl#` ([`Names`]) |
 //!
 //! The defaults are those of `howmodels_core::cluster::ClusterParams::default`,
-//! `Preprocess::default` and `LearnParams::default` (written once there); [`Kb::options`] lists
+//! `Preprocess::default` and `LearnParams::default` (written once there); `Kb::options` lists
 //! the current values. A changed option applies to the next learning (models are not relearned by it); a changed
 //! `knowrob_namespace` applies to the next name resolved, segment loaded and model learned.
 
 use howmodels_core::cluster::{ClusterParams, ClusterParamsBuilder, SeparationParams, StopRule};
+use howmodels_core::gram::LearnParams;
+use howmodels_core::trajectory::Preprocess;
 
-use super::model::KbConfig;
-use super::store::Kb;
 use crate::error::{Error, Result};
+use crate::names::Names;
+
+/// Learning parameters of a knowledge base.
+#[derive(Clone, Debug, Default)]
+pub struct KbConfig {
+    /// CLUSTERTRAJ parameters.
+    pub cluster: ClusterParams,
+    /// Preprocessing of the training trajectories.
+    pub preprocess: Preprocess,
+    /// Rule learner parameters.
+    pub learn: LearnParams,
+    /// Name resolution: the KnowRob namespace of short names, loaders and learned OWL (option
+    /// `knowrob_namespace`, see [`Names`]).
+    pub names: Names,
+}
+
+impl KbConfig {
+    /// Checks every part (the checks of the builders).
+    pub fn validate(&self) -> Result<()> {
+        self.cluster.validate()?;
+        self.preprocess.validate()?;
+        self.learn.validate()?;
+        Ok(())
+    }
+
+    /// The value of option `name` (`None` for an unknown name).
+    pub fn option(&self, name: &str) -> Option<OptValue> {
+        NAMES.contains(&name).then(|| get(self, name))
+    }
+
+    /// Sets option `name` (validated with the rest of the configuration).
+    pub fn set_option(&mut self, name: &str, value: &OptValue) -> Result<()> {
+        let mut c = self.clone();
+        set(&mut c, name, value)?;
+        c.validate()?;
+        *self = c;
+        Ok(())
+    }
+
+    /// Every option with its value, in the order of [`NAMES`].
+    pub fn options(&self) -> Vec<(&'static str, OptValue)> {
+        NAMES.iter().map(|n| (*n, get(self, n))).collect()
+    }
+}
 
 /// An option value.
 #[derive(Clone, Debug, PartialEq)]
@@ -48,7 +93,7 @@ pub enum OptValue {
     Text(String),
 }
 
-/// The option names, in the order [`Kb::options`] lists them.
+/// The option names, in the order `Kb::options` lists them.
 pub const NAMES: &[&str] = &[
     "paper_stop",
     "separation_min_gain",
@@ -146,26 +191,10 @@ fn set(c: &mut KbConfig, name: &str, v: &OptValue) -> Result<()> {
         "min_support" => c.learn.min_support = count()?,
         "confidence_factor" => c.learn.confidence_factor = float()?,
         "knowrob_namespace" => match v {
-            OptValue::Text(ns) => c.names = super::names::Names::for_knowrob(ns)?,
+            OptValue::Text(ns) => c.names = Names::for_knowrob(ns)?,
             _ => return Err(bad()),
         },
         _ => return Err(Error::Option { message: format!("unknown option {name} (known: {})", NAMES.join(", ")) }),
     }
     Ok(())
-}
-
-impl Kb {
-    /// Sets one learning option (validated with the rest of the configuration).
-    pub fn set_option(&self, name: &str, value: &OptValue) -> Result<()> {
-        let mut c = self.config();
-        set(&mut c, name, value)?;
-        c.learn.validate()?;
-        self.set_config(c)
-    }
-
-    /// Every option with its current value.
-    pub fn options(&self) -> Vec<(&'static str, OptValue)> {
-        let c = self.config();
-        NAMES.iter().map(|n| (*n, get(&c, n))).collect()
-    }
 }

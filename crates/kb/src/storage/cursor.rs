@@ -1,11 +1,12 @@
 //! Cursors: answers of the store one at a time ([`Triples`] for a triple pattern, [`Solutions`]
 //! for a SPARQL query), so that a caller that stops at the first answer pays for one answer.
 //!
-//! A cursor reads a snapshot of the store taken when it was made (oxigraph's readers are
-//! versioned: the in-memory store keeps every node a snapshot can see, RocksDB has snapshots), so
-//! it holds no lock between two answers: writers, and the compaction that swaps in a new
-//! in-memory store (see [`super::store`]), go on while a cursor is open, and the cursor goes on
-//! answering from the store it started with.
+//! A backend gives its answers as a [`TripleSource`] or a [`SolutionSource`]; the storage layer
+//! wraps them with a [`Cursor`] that counts them. A cursor of the embedded store reads a snapshot
+//! taken when it was made (oxigraph's readers are versioned: the in-memory store keeps every
+//! node a snapshot can see, RocksDB has snapshots), so it holds no lock between two answers:
+//! writers, and the compaction that swaps in a new in-memory store (see `embedded.rs`), go on
+//! while a cursor is open, and the cursor goes on answering from the store it started with.
 //!
 //! Every cursor is counted while it lives ([`Reads::open`]) and counts the answers it decodes
 //! ([`Reads::decoded`]): the Prolog tests check with these that a cut releases the cursor and that
@@ -18,8 +19,7 @@ use oxigraph::model::{Literal, Term, Triple, Variable};
 use oxigraph::sparql::QuerySolutionIter;
 use oxigraph::store::QuadIter;
 
-use super::store::store_err;
-use crate::error::Result;
+use crate::error::{Error, Result};
 
 /// The read counters of one knowledge base.
 #[derive(Debug, Default)]
@@ -61,30 +61,29 @@ impl Drop for Cursor {
     }
 }
 
-/// Triples streamed from a SPARQL server (see [`super::remote`]).
-pub(crate) type RemoteTriples = Box<dyn Iterator<Item = Result<Triple>> + Send>;
+/// Triples streamed one at a time by a backend that is not the embedded store (a SPARQL server).
+pub(crate) type BoxedTriples = Box<dyn Iterator<Item = Result<Triple>> + Send>;
 
+/// Where a backend's triples come from.
 // The embedded store's iterator is the large variant and the common one: boxing it would add
 // an allocation to every cursor of the embedded store.
 #[allow(clippy::large_enum_variant)]
-enum Source {
+pub(crate) enum TripleSource {
+    /// The default graph of an oxigraph store (a snapshot).
     Quads(QuadIter<'static>),
-    Remote(RemoteTriples),
+    /// Any other backend's.
+    Boxed(BoxedTriples),
 }
 
-/// The default graph's triples matching a pattern, in store order ([`super::Kb::pattern`]).
+/// The default graph's triples matching a pattern, in store order (`Kb::pattern`).
 pub struct Triples {
-    source: Source,
+    source: TripleSource,
     cursor: Cursor,
 }
 
 impl Triples {
-    pub(crate) fn new(quads: QuadIter<'static>, cursor: Cursor) -> Triples {
-        Triples { source: Source::Quads(quads), cursor }
-    }
-
-    pub(crate) fn remote(triples: RemoteTriples, cursor: Cursor) -> Triples {
-        Triples { source: Source::Remote(triples), cursor }
+    pub(crate) fn new(source: TripleSource, cursor: Cursor) -> Triples {
+        Triples { source, cursor }
     }
 }
 
@@ -93,21 +92,40 @@ impl Iterator for Triples {
 
     fn next(&mut self) -> Option<Result<Triple>> {
         let t = match &mut self.source {
-            Source::Quads(quads) => quads.next()?.map(Triple::from).map_err(|e| store_err("query", e)),
-            Source::Remote(triples) => triples.next()?,
+            TripleSource::Quads(quads) => quads.next()?.map(Triple::from).map_err(|e| Error::store("query", e)),
+            TripleSource::Boxed(triples) => triples.next()?,
         };
         self.cursor.decoded();
         Some(t)
     }
 }
 
-/// Rows streamed from a SPARQL server.
-pub(crate) type RemoteRows = Box<dyn Iterator<Item = Result<Vec<Option<Term>>>> + Send>;
+/// Rows streamed one at a time by a backend that is not the embedded store.
+pub(crate) type BoxedRows = Box<dyn Iterator<Item = Result<Vec<Option<Term>>>> + Send>;
+
+/// Where a backend's solutions come from.
+pub(crate) enum SolutionSource {
+    /// oxigraph's evaluation of a SELECT.
+    Oxigraph(QuerySolutionIter<'static>),
+    /// Rows of another backend, with their variable names in projection order.
+    Rows(Vec<String>, BoxedRows),
+    /// The answer of an ASK query.
+    Boolean(bool),
+}
 
 enum Inner {
     Rows(QuerySolutionIter<'static>),
-    Remote(RemoteRows),
+    Boxed(BoxedRows),
     Boolean(Option<bool>),
+}
+
+/// A SELECT result: variable names and rows (a `None` is an unbound variable).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Rows {
+    /// Variable names in projection order, without `?`.
+    pub variables: Vec<String>,
+    /// One row per solution.
+    pub rows: Vec<Vec<Option<Term>>>,
 }
 
 /// The solutions of a SPARQL query, as rows of values in projection order (`None` for an
@@ -127,17 +145,15 @@ pub struct Solutions {
 unsafe impl Send for Solutions {}
 
 impl Solutions {
-    pub(crate) fn new(sols: QuerySolutionIter<'static>, cursor: Cursor) -> Solutions {
-        let variables = sols.variables().iter().map(|v: &Variable| v.as_str().to_string()).collect();
-        Solutions { variables, inner: Inner::Rows(sols), cursor }
-    }
-
-    pub(crate) fn remote(variables: Vec<String>, rows: RemoteRows, cursor: Cursor) -> Solutions {
-        Solutions { variables, inner: Inner::Remote(rows), cursor }
-    }
-
-    pub(crate) fn boolean(b: bool, cursor: Cursor) -> Solutions {
-        Solutions { variables: vec!["ask".into()], inner: Inner::Boolean(Some(b)), cursor }
+    pub(crate) fn new(source: SolutionSource, cursor: Cursor) -> Solutions {
+        let (variables, inner) = match source {
+            SolutionSource::Oxigraph(sols) => {
+                (sols.variables().iter().map(|v: &Variable| v.as_str().to_string()).collect(), Inner::Rows(sols))
+            }
+            SolutionSource::Rows(variables, rows) => (variables, Inner::Boxed(rows)),
+            SolutionSource::Boolean(b) => (vec!["ask".into()], Inner::Boolean(Some(b))),
+        };
+        Solutions { variables, inner, cursor }
     }
 
     /// The variable names in projection order, without `?`.
@@ -151,8 +167,8 @@ impl Iterator for Solutions {
 
     fn next(&mut self) -> Option<Self::Item> {
         let row = match &mut self.inner {
-            Inner::Rows(sols) => sols.next()?.map(|s| s.values().to_vec()).map_err(|e| store_err("SPARQL", e)),
-            Inner::Remote(rows) => rows.next()?,
+            Inner::Rows(sols) => sols.next()?.map(|s| s.values().to_vec()).map_err(|e| Error::store("SPARQL", e)),
+            Inner::Boxed(rows) => rows.next()?,
             Inner::Boolean(b) => Ok(vec![Some(Literal::from(b.take()?).into())]),
         };
         self.cursor.decoded();

@@ -1,23 +1,24 @@
-//! The knowledge base on a SPARQL 1.1 server (issue 14): the store's reads and writes as
-//! requests of the SPARQL 1.1 Protocol, Update and Graph Store protocols
+//! The remote backend: the knowledge base on a SPARQL 1.1 server (issue 14), the store's reads
+//! and writes as requests of the SPARQL 1.1 Protocol, Update and Graph Store protocols
 //! ([`howmodels_sparql`]), so that many processes (a fleet of robots, a lab's tools) share
 //! one knowledge base on a server they already run (Oxigraph server, Virtuoso, ...).
 //!
 //! # The knowledge base's graph
 //! What the embedded store keeps in its default graph lives in one named graph on the server,
-//! [`Remote::graph`] (`kb_open([sparql(URL), graph(IRI)])`, default [`DEFAULT_GRAPH`]): servers
+//! its `graph` (`kb_open([sparql(URL), graph(IRI)])`, default [`DEFAULT_GRAPH`]): servers
 //! differ in what their default graph is (Virtuoso's is the union of all graphs and takes no
 //! `INSERT DATA` without a graph), and a named graph lets several knowledge bases share one
 //! server. A triple pattern reads `GRAPH <g> { ... }`; a `kb_sparql/2` query is sent with
 //! `default-graph-uri=<g>`, so it reads that graph as its default graph, as on the embedded
-//! store. The learned models' own graphs (see `model::learned_graph`) are named graphs on the
-//! server too.
+//! store; a `kb_sparql_update/1` update is rewritten so that its default graph is that graph
+//! (see [`Remote::in_graph`]). The learned models' own graphs (see `vocab::learned_graph`) are
+//! named graphs on the server too.
 //!
 //! # Batches and atomicity
 //! Each write of the knowledge base API is one request: a triple, a list
 //! (`owl_assert_all/1`), a file (`kb_load/1`, parsed here, sent as one Graph Store POST, or one
-//! `INSERT DATA` without a Graph Store URL, see [`Remote::insert_all`]), and a learned model
-//! ([`Remote::replace_graphs`]: the old model's triples deleted and the new ones inserted by
+//! `INSERT DATA` without a Graph Store URL, see `Remote::send_all`), and a learned model
+//! (`replace_graphs`: the old model's triples deleted and the new ones inserted by
 //! one request of several operations). Both servers apply one request as one
 //! transaction, so another process sees the old model or the new one, never half, and a learn
 //! whose request does not arrive whole (the server killed meanwhile) changes nothing.
@@ -37,23 +38,27 @@
 //! file's) stay connected on the server.
 
 use oxigraph::model::{NamedNode, NamedOrBlankNode, Term, Triple};
+use spargebra::algebra::{GraphPattern, GraphTarget};
+use spargebra::term::{GraphName, GraphNamePattern, NamedNodePattern};
+use spargebra::GraphUpdateOperation;
 
 use howmodels_sparql::{Answer, Client, Endpoint};
 
-use super::cursor::{RemoteRows, RemoteTriples};
+use super::backend::{Backend, Capabilities, Query, Update};
+use super::cursor::{BoxedTriples, SolutionSource, TripleSource};
 use crate::error::{Error, Result};
 
 /// The named graph of a knowledge base on a server when `graph(IRI)` is not given.
 pub const DEFAULT_GRAPH: &str = "http://howmodels.org/kb/graph";
 
 /// A knowledge base's connection to a SPARQL server.
-pub struct Remote {
+pub(crate) struct Remote {
     client: Client,
     graph: NamedNode,
 }
 
 /// A SPARQL client error as the knowledge base's error (its message names the endpoint).
-pub(crate) fn sparql_err(e: howmodels_sparql::Error) -> Error {
+fn sparql_err(e: howmodels_sparql::Error) -> Error {
     Error::Sparql(e)
 }
 
@@ -104,10 +109,96 @@ fn insert_op(blocks: &str, blank: bool) -> String {
     }
 }
 
+/// Quads as the blocks of an update's data or template: `GRAPH <g> { s p o . ... }` for each
+/// graph in the order first named, the default graph's triples bare. (spargebra writes
+/// `GRAPH <g> { ... } .`, which Virtuoso refuses in a template.)
+fn blocks<'a>(quads: impl Iterator<Item = (String, [String; 3])> + 'a) -> String {
+    let mut graphs: Vec<(String, String)> = Vec::new();
+    for (g, [s, p, o]) in quads {
+        let line = format!("{s} {p} {o} .\n");
+        match graphs.iter_mut().find(|(name, _)| *name == g) {
+            Some((_, text)) => text.push_str(&line),
+            None => graphs.push((g, line)),
+        }
+    }
+    graphs.into_iter().map(|(g, text)| if g.is_empty() { text } else { format!("GRAPH {g} {{\n{text}}}\n") }).collect()
+}
+
+fn graph_text(g: &GraphName) -> String {
+    match g {
+        GraphName::NamedNode(n) => n.to_string(),
+        GraphName::DefaultGraph => String::new(),
+    }
+}
+
+fn pattern_graph_text(g: &GraphNamePattern) -> String {
+    match g {
+        GraphNamePattern::NamedNode(n) => n.to_string(),
+        GraphNamePattern::Variable(v) => v.to_string(),
+        GraphNamePattern::DefaultGraph => String::new(),
+    }
+}
+
+/// An update operation as the text sent to the server (see [`blocks`]): `INSERT DATA` with
+/// blank nodes as `INSERT { ... } WHERE {}` ([`insert_op`]), a `DELETE` / `INSERT` with its
+/// `WHERE` written by spargebra's pattern writer, the graph management operations as spargebra
+/// writes them.
+fn op_text(op: &GraphUpdateOperation) -> String {
+    use GraphUpdateOperation as Op;
+    match op {
+        Op::InsertData { data } => {
+            let blank = data
+                .iter()
+                .any(|q| matches!(q.subject, NamedOrBlankNode::BlankNode(_)) || matches!(q.object, Term::BlankNode(_)));
+            let b = blocks(data.iter().map(|q| {
+                (graph_text(&q.graph_name), [q.subject.to_string(), q.predicate.to_string(), q.object.to_string()])
+            }));
+            insert_op(&b, blank)
+        }
+        Op::DeleteData { data } => {
+            let b = blocks(data.iter().map(|q| {
+                (graph_text(&q.graph_name), [q.subject.to_string(), q.predicate.to_string(), q.object.to_string()])
+            }));
+            format!("DELETE DATA {{\n{b}}}")
+        }
+        Op::DeleteInsert { delete, insert, using, pattern } => {
+            let mut text = String::new();
+            if !delete.is_empty() {
+                let b = blocks(delete.iter().map(|q| {
+                    (
+                        pattern_graph_text(&q.graph_name),
+                        [q.subject.to_string(), q.predicate.to_string(), q.object.to_string()],
+                    )
+                }));
+                text += &format!("DELETE {{\n{b}}}\n");
+            }
+            if !insert.is_empty() {
+                let b = blocks(insert.iter().map(|q| {
+                    (
+                        pattern_graph_text(&q.graph_name),
+                        [q.subject.to_string(), q.predicate.to_string(), q.object.to_string()],
+                    )
+                }));
+                text += &format!("INSERT {{\n{b}}}\n");
+            }
+            if let Some(using) = using {
+                for d in &using.default {
+                    text += &format!("USING {d}\n");
+                }
+                for n in using.named.iter().flatten() {
+                    text += &format!("USING NAMED {n}\n");
+                }
+            }
+            text + &format!("WHERE {{ {pattern} }}")
+        }
+        other => spargebra::Update { base_iri: None, operations: vec![other.clone()] }.to_string(),
+    }
+}
+
 impl Remote {
     /// Connects to `endpoint` and checks that it answers (an `ASK` query): an unreachable
     /// server or refused credentials fail here, at `kb_open`.
-    pub fn connect(endpoint: Endpoint, graph: NamedNode) -> Result<Remote> {
+    pub(crate) fn connect(endpoint: Endpoint, graph: NamedNode) -> Result<Remote> {
         let client = Client::new(endpoint).map_err(sparql_err)?;
         let r = Remote { client, graph };
         r.client.ask(&format!("ASK {{ GRAPH {} {{ ?s ?p ?o }} }}", r.graph)).map_err(sparql_err)?;
@@ -115,16 +206,11 @@ impl Remote {
     }
 
     /// The query endpoint URL.
-    pub fn url(&self) -> &str {
+    fn url(&self) -> &str {
         &self.client.endpoint().query
     }
 
-    /// The knowledge base's graph on the server.
-    pub fn graph(&self) -> &NamedNode {
-        &self.graph
-    }
-
-    fn update(&self, u: &str) -> Result<()> {
+    fn send(&self, u: &str) -> Result<()> {
         self.client.update(u).map_err(sparql_err)
     }
 
@@ -133,12 +219,7 @@ impl Remote {
     }
 
     /// The graph's triples matching a pattern, streamed from the server.
-    pub fn pattern(
-        &self,
-        s: Option<&NamedOrBlankNode>,
-        p: Option<&NamedNode>,
-        o: Option<&Term>,
-    ) -> Result<RemoteTriples> {
+    fn stream(&self, s: Option<&NamedOrBlankNode>, p: Option<&NamedNode>, o: Option<&Term>) -> Result<BoxedTriples> {
         let st = s.map(subject_term);
         let pt = p.map(|p| Term::from(p.clone()));
         let pos = |t: &Option<Term>, var: &str| -> Result<String> {
@@ -174,31 +255,17 @@ impl Remote {
     }
 
     /// True when the graph holds `t`.
-    pub fn contains(&self, t: &Triple) -> Result<bool> {
+    fn holds(&self, t: &Triple) -> Result<bool> {
         let s = ground(&subject_term(&t.subject), "contains")?;
         let o = ground(&t.object, "contains")?;
         self.ask(&format!("ASK {{ GRAPH {} {{ {s} {} {o} }} }}", self.graph, t.predicate))
-    }
-
-    /// Adds `t`; true when it was not there (an `ASK`, then one `INSERT DATA`). A triple with
-    /// a blank node is refused before anything is written, as [`Remote::contains`] and
-    /// [`Remote::remove`] refuse it: the server would make the node a fresh one, which no
-    /// later request could name (`owl_has/3` and `owl_retract/3` of the same name would
-    /// refuse it). Blank nodes written together in one request (`owl_assert_all/1`, a file)
-    /// are [`Remote::insert_all`]'s.
-    pub fn insert(&self, t: &Triple) -> Result<bool> {
-        ground(&subject_term(&t.subject), "assert")?;
-        ground(&t.object, "assert")?;
-        let new = !self.contains(t)?;
-        self.insert_all(std::slice::from_ref(t))?;
-        Ok(new)
     }
 
     /// Adds triples in ONE request (all or nothing): a Graph Store POST to the graph when the
     /// server has a Graph Store (`store(URL)`), else an `INSERT DATA`. Virtuoso compiles an
     /// update to SQL and refuses one of a few thousand triples ("SP031: The length of generated
     /// SQL text has exceeded 10000 lines"); its Graph Store takes a file of any size.
-    pub fn insert_all(&self, ts: &[Triple]) -> Result<()> {
+    fn send_all(&self, ts: &[Triple]) -> Result<()> {
         if ts.is_empty() {
             return Ok(());
         }
@@ -206,20 +273,11 @@ impl Remote {
             let g = howmodels_sparql::GraphTarget::Named(self.graph.clone());
             return self.client.post_graph(&g, ts).map_err(sparql_err);
         }
-        self.update(&insert_op(&format!("GRAPH {} {{\n{}}}", self.graph, data(ts)), has_blank(ts)))
-    }
-
-    /// Removes `t`; true when it was there.
-    pub fn remove(&self, t: &Triple) -> Result<bool> {
-        let had = self.contains(t)?;
-        if had {
-            self.update(&format!("DELETE DATA {{ GRAPH {} {{\n{}}} }}", self.graph, data(std::slice::from_ref(t))))?;
-        }
-        Ok(had)
+        self.send(&insert_op(&format!("GRAPH {} {{\n{}}}", self.graph, data(ts)), has_blank(ts)))
     }
 
     /// Number of triples in the graph.
-    pub fn size(&self) -> Result<usize> {
+    fn size(&self) -> Result<usize> {
         let q = format!("SELECT (COUNT(*) AS ?n) WHERE {{ GRAPH {} {{ ?s ?p ?o }} }}", self.graph);
         let mut sols = self.client.select(&q).map_err(sparql_err)?;
         let row = sols.next().ok_or_else(|| bad_answer(self.url(), "COUNT gave no solution".into()))?;
@@ -231,10 +289,134 @@ impl Remote {
         }
     }
 
-    /// A SELECT or ASK query (prefix declarations already prepended) on the graph as its
-    /// default graph; its variables and rows stream.
-    pub fn select(&self, query: &str) -> Result<RemoteAnswer> {
-        match self.client.results_in(query, &self.graph).map_err(sparql_err)? {
+    /// An update operation of `kb_sparql_update/1` with the knowledge base's graph as its
+    /// default graph, as the embedded store runs it: a quad of the default graph in `INSERT DATA`,
+    /// `DELETE DATA` or a template goes to the knowledge base's graph; the `WHERE` of a `DELETE` /
+    /// `INSERT` without `USING` is matched in it (`GRAPH <g> { ... }`; a `GRAPH` inside still
+    /// reads the server's other graphs); `CLEAR`, `DROP` and `LOAD` of the default graph are of
+    /// it. `CLEAR` / `DROP` of `ALL` or `NAMED` are refused: the server's other graphs are not
+    /// this knowledge base's.
+    fn in_graph(&self, op: &GraphUpdateOperation) -> Result<GraphUpdateOperation> {
+        use GraphUpdateOperation as Op;
+        let g = || self.graph.clone();
+        let name = |n: &GraphName| match n {
+            GraphName::DefaultGraph => GraphName::NamedNode(g()),
+            other => other.clone(),
+        };
+        let pat = |n: &GraphNamePattern| match n {
+            GraphNamePattern::DefaultGraph => GraphNamePattern::NamedNode(g()),
+            other => other.clone(),
+        };
+        Ok(match op {
+            Op::InsertData { data } => {
+                let mut data = data.clone();
+                for q in &mut data {
+                    q.graph_name = name(&q.graph_name);
+                }
+                Op::InsertData { data }
+            }
+            Op::DeleteData { data } => {
+                let mut data = data.clone();
+                for q in &mut data {
+                    q.graph_name = name(&q.graph_name);
+                }
+                Op::DeleteData { data }
+            }
+            Op::DeleteInsert { delete, insert, using, pattern } => {
+                let mut delete = delete.clone();
+                for q in &mut delete {
+                    q.graph_name = pat(&q.graph_name);
+                }
+                let mut insert = insert.clone();
+                for q in &mut insert {
+                    q.graph_name = pat(&q.graph_name);
+                }
+                let pattern = match using {
+                    Some(_) => pattern.clone(),
+                    None => {
+                        Box::new(GraphPattern::Graph { name: NamedNodePattern::NamedNode(g()), inner: pattern.clone() })
+                    }
+                };
+                Op::DeleteInsert { delete, insert, using: using.clone(), pattern }
+            }
+            Op::Load { silent, source, destination } => {
+                Op::Load { silent: *silent, source: source.clone(), destination: name(destination) }
+            }
+            Op::Clear { silent, graph } => Op::Clear { silent: *silent, graph: self.target(graph)? },
+            Op::Drop { silent, graph } => Op::Drop { silent: *silent, graph: self.target(graph)? },
+            Op::Create { .. } => op.clone(),
+        })
+    }
+
+    /// The graph of a `CLEAR` / `DROP` (see [`Remote::in_graph`]).
+    fn target(&self, t: &GraphTarget) -> Result<GraphTarget> {
+        match t {
+            GraphTarget::DefaultGraph => Ok(GraphTarget::NamedNode(self.graph.clone())),
+            GraphTarget::NamedNode(n) => Ok(GraphTarget::NamedNode(n.clone())),
+            GraphTarget::NamedGraphs | GraphTarget::AllGraphs => Err(Error::Unsupported {
+                message: format!(
+                    "SPARQL Update: CLEAR / DROP of ALL or NAMED graphs on the server {}: its other graphs are not this knowledge base's (name the graph, or DEFAULT for the knowledge base's graph {})",
+                    self.url(),
+                    self.graph
+                ),
+            }),
+        }
+    }
+}
+
+impl Backend for Remote {
+    fn capabilities(&self) -> Capabilities {
+        Capabilities { shared: true, stable_blank_nodes: false }
+    }
+
+    /// Adds `t`; true when it was not there (an `ASK`, then one `INSERT DATA`). A triple with
+    /// a blank node is refused before anything is written, as `contains` and `remove` refuse
+    /// it: the server would make the node a fresh one, which no later request could name
+    /// (`owl_has/3` and `owl_retract/3` of the same name would refuse it). Blank nodes written
+    /// together in one request (`owl_assert_all/1`, a file) are `insert_all`'s.
+    fn insert(&self, t: &Triple) -> Result<bool> {
+        ground(&subject_term(&t.subject), "assert")?;
+        ground(&t.object, "assert")?;
+        let new = !self.holds(t)?;
+        self.send_all(std::slice::from_ref(t))?;
+        Ok(new)
+    }
+
+    fn insert_all(&self, ts: &[Triple]) -> Result<()> {
+        self.send_all(ts)
+    }
+
+    /// Parsed here, sent as one request.
+    fn load(&self, triples: &mut dyn Iterator<Item = Result<Triple>>) -> Result<usize> {
+        let ts: Vec<Triple> = triples.collect::<Result<_>>()?;
+        self.send_all(&ts)?;
+        Ok(ts.len())
+    }
+
+    fn remove(&self, t: &Triple) -> Result<bool> {
+        let had = self.holds(t)?;
+        if had {
+            self.send(&format!("DELETE DATA {{ GRAPH {} {{\n{}}} }}", self.graph, data(std::slice::from_ref(t))))?;
+        }
+        Ok(had)
+    }
+
+    fn contains(&self, t: &Triple) -> Result<bool> {
+        self.holds(t)
+    }
+
+    fn pattern(&self, s: Option<&NamedOrBlankNode>, p: Option<&NamedNode>, o: Option<&Term>) -> TripleSource {
+        TripleSource::Boxed(self.stream(s, p, o).unwrap_or_else(|e| Box::new(std::iter::once(Err(e)))))
+    }
+
+    fn len(&self) -> Result<usize> {
+        self.size()
+    }
+
+    /// The query as given (prefix declarations prepended) on the graph as its default graph;
+    /// its variables and rows stream.
+    fn query(&self, q: &Query) -> Result<SolutionSource> {
+        match self.client.results_in(&q.text, &self.graph).map_err(sparql_err)? {
             Answer::Solutions(s) => {
                 let variables: Vec<String> = s.variables().iter().map(|v| v.as_str().to_owned()).collect();
                 let vars = variables.clone();
@@ -242,20 +424,26 @@ impl Remote {
                     let r = r.map_err(sparql_err)?;
                     Ok(vars.iter().map(|v| r.get(v.as_str()).cloned()).collect())
                 });
-                Ok(RemoteAnswer::Rows(variables, Box::new(rows)))
+                Ok(SolutionSource::Rows(variables, Box::new(rows)))
             }
-            Answer::Boolean(b) => Ok(RemoteAnswer::Boolean(b)),
-            Answer::Graph(_) => Err(Error::Unsupported {
-                message: "kb_sparql: CONSTRUCT / DESCRIBE queries are not supported, use SELECT".into(),
-            }),
+            Answer::Boolean(b) => Ok(SolutionSource::Boolean(b)),
+            Answer::Graph(_) => Err(Error::QueryForm { form: "CONSTRUCT or DESCRIBE", expected: "sparql_query" }),
         }
+    }
+
+    /// The update with the knowledge base's graph as its default graph ([`Remote::in_graph`]),
+    /// in one request: the server applies it whole or not at all.
+    fn update(&self, u: &Update) -> Result<()> {
+        let ops: Vec<String> =
+            u.parsed.operations.iter().map(|op| self.in_graph(op).map(|op| op_text(&op))).collect::<Result<_>>()?;
+        self.send(&ops.join(" ;\n"))
     }
 
     /// In ONE update request: for each `(graph, triples)`, the triples last written through
     /// that graph deleted from the knowledge base's graph and from it, then `triples` inserted
     /// into both, except those the knowledge base's graph holds otherwise (asserted by someone
     /// else: not the model's to retract later); and `also_remove` deleted.
-    pub fn replace_graphs(&self, parts: &[(NamedNode, Vec<Triple>)], also_remove: &[Triple]) -> Result<()> {
+    fn replace_graphs(&self, parts: &[(NamedNode, Vec<Triple>)], also_remove: &[Triple]) -> Result<()> {
         let kb = &self.graph;
         // What the graph holds besides the parts' old triples (read before the request: a
         // triple asserted meanwhile is recorded as the model's, as if asserted after it).
@@ -321,12 +509,6 @@ impl Remote {
         if ops.is_empty() {
             return Ok(());
         }
-        self.update(&ops.join(" ;\n"))
+        self.send(&ops.join(" ;\n"))
     }
-}
-
-/// The answer of [`Remote::select`].
-pub enum RemoteAnswer {
-    Rows(Vec<String>, RemoteRows),
-    Boolean(bool),
 }

@@ -1,0 +1,74 @@
+//! RDF files: the format by extension, a file parsed into the triples of the default graph,
+//! and the default graph written out, for every backend alike.
+
+use std::fs::File;
+use std::io::{BufWriter, Write};
+use std::path::Path;
+
+use oxigraph::io::{RdfFormat, RdfParser};
+use oxigraph::model::Triple;
+
+use crate::error::{Error, Result};
+use crate::names::Names;
+
+/// Largest RDF file `Kb::load` accepts (bytes).
+pub const MAX_RDF_BYTES: u64 = 4 << 30;
+
+/// The format of `path` by its extension: `.ttl` Turtle, `.nt` N-Triples, `.rdf` / `.owl` /
+/// `.xml` RDF/XML, `.nq`, `.trig`, `.n3`.
+pub(crate) fn format_of(path: &Path) -> Result<RdfFormat> {
+    let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
+    Ok(match ext.as_str() {
+        "ttl" | "turtle" => RdfFormat::Turtle,
+        "nt" => RdfFormat::NTriples,
+        "rdf" | "owl" | "xml" => RdfFormat::RdfXml,
+        "nq" => RdfFormat::NQuads,
+        "trig" => RdfFormat::TriG,
+        "n3" => RdfFormat::N3,
+        _ => {
+            return Err(Error::Unsupported {
+                message: format!(
+                    "{}: unknown RDF format (extension .ttl, .nt, .rdf, .owl, .xml, .nq, .trig or .n3 expected)",
+                    path.display()
+                ),
+            })
+        }
+    })
+}
+
+/// The text of an RDF file (at most [`MAX_RDF_BYTES`]; RDF/XML with its DOCTYPE entities
+/// expanded, see [`crate::rdfxml`]) and a parser of it into the default graph, blank nodes
+/// renamed apart from the store's.
+pub(crate) fn read(path: &Path) -> Result<(String, RdfParser)> {
+    let format = format_of(path)?;
+    let mut text = howmodels_io::read_text(path, MAX_RDF_BYTES)?;
+    let file = path.display().to_string();
+    if format == RdfFormat::RdfXml {
+        text = crate::rdfxml::expand_doctype(&text, &file)?;
+    }
+    let base = format!("file://{}", std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf()).display());
+    let parser = RdfParser::from_format(format)
+        .with_base_iri(base.clone())
+        .map_err(|e| Error::store(format!("{file}: base IRI {base}"), e))?
+        .with_default_graph(oxigraph::model::GraphName::DefaultGraph)
+        .without_named_graphs()
+        .rename_blank_nodes();
+    Ok((text, parser))
+}
+
+/// Writes `triples` to `path` (format by extension), the prefixes of `names` declared; their
+/// number.
+pub(crate) fn write(path: &Path, names: Names, triples: impl Iterator<Item = Result<Triple>>) -> Result<usize> {
+    let format = format_of(path)?;
+    let ser = names.serializer(format)?;
+    let f = File::create(path).map_err(|e| Error::io(path, e))?;
+    let mut w = ser.for_writer(BufWriter::new(f));
+    let mut n = 0;
+    for t in triples {
+        w.serialize_triple(t?.as_ref()).map_err(|e| Error::io(path, e))?;
+        n += 1;
+    }
+    let mut inner = w.finish().map_err(|e| Error::io(path, e))?;
+    inner.flush().map_err(|e| Error::io(path, e))?;
+    Ok(n)
+}
