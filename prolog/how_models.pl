@@ -1,16 +1,20 @@
 :- module(how_models,
           [ kb_open/1,                  % +Options
             kb_open/2,                  % +Options, -KB
-            kb_close/1,                 % +KB
+            kb_default/1,               % -KB
             kb_close/0,
+            kb_close/1,                 % +KB
             kb_feature/1,               % ?Feature
             kb_location/1,              % -Location
+            kb_location/2,              % +KB, -Location
             kb_size/1,                  % -Count
             kb_size/2,                  % +KB, -Count
             kb_statistics/1,            % ?Statistic
             kb_statistics/2,            % +KB, ?Statistic
             kb_set_option/1,            % +Option
+            kb_set_option/2,            % +KB, +Option
             kb_option/1,                % ?Option
+            kb_option/2,                % +KB, ?Option
             owl_assert/3,               % +S, +P, +O
             owl_assert/4,               % +KB, +S, +P, +O
             owl_retract/3,              % +S, +P, +O
@@ -20,24 +24,40 @@
             owl_has/3,                  % ?S, ?P, ?O
             owl_has/4,                  % +KB, ?S, ?P, ?O
             kb_short/2,                 % ?IRI, ?Short
+            kb_short/3,                 % +KB, ?IRI, ?Short
             kb_load/1,                  % +File
             kb_load/2,                  % +KB, +File
             kb_save/1,                  % +File
+            kb_save/2,                  % +KB, +File
             kb_sparql/2,                % +Query, -Row
             kb_sparql/3,                % +KB, +Query, -Row
+            kb_sparql_update/1,         % +Update
+            kb_sparql_update/2,         % +KB, +Update
             kb_to_rdf_db/0,
+            kb_to_rdf_db/1,             % +KB
             kb_load_segments/1,         % +File
+            kb_load_segments/2,         % +KB, +File
             kb_load_tum/1,              % +Dir
+            kb_load_tum/2,              % +KB, +Dir
             kb_load_mocap/1,            % +FileOrDir
             kb_load_mocap/2,            % +FileOrDir, +Options
+            kb_load_mocap/3,            % +KB, +FileOrDir, +Options
             action_model/1,             % ?Model
+            action_model/2,             % +KB, ?Model
             action_model_status/2,      % +Model, -Status
+            action_model_status/3,      % +KB, +Model, -Status
             action_model_learn/1,       % +Model
+            action_model_learn/2,       % +KB, +Model
             action_model_rule/3,        % ?Model, -Conditions, -Cluster
+            action_model_rule/4,        % +KB, ?Model, -Conditions, -Cluster
             action_model_cluster/3,     % ?Model, ?Cluster, -Info
+            action_model_cluster/4,     % +KB, ?Model, ?Cluster, -Info
             select_trajectory/4,        % +Model, +Context, -Cluster, -Trajectory
+            select_trajectory/5,        % +KB, +Model, +Context, -Cluster, -Trajectory
             classify_trajectory/3,      % +Model, +Trajectory, -Cluster
+            classify_trajectory/4,      % +KB, +Model, +Trajectory, -Cluster
             predict_context/3,          % +Model, +Trajectory, -Distribution
+            predict_context/4,          % +KB, +Model, +Trajectory, -Distribution
             op(110, xfx, @),            % as library(semweb/rdf11)
             op(650, xfx, ^^)
           ]).
@@ -169,19 +189,53 @@ too. To load both into `user`, import this module without it, under another name
 
 The paper's listing needs only owl_assert/3; how_models:owl_has/3 stays callable qualified.
 
+## Knowledge bases as handles
+
+kb_open/2 opens a knowledge base as a handle KB (a blob `<howmodels_kb>(...)`); the default
+knowledge base, which kb_open/1 opens and the plain forms of the predicates use, is a handle
+too (kb_default/1 gives it). Every predicate that reads or writes a knowledge base has a form
+with the handle first, one argument longer: owl_assert/4, owl_has/4, kb_sparql/3, kb_load/2,
+kb_save/2, kb_set_option/2, kb_to_rdf_db/1, kb_load_segments/2, kb_load_tum/2,
+kb_load_mocap/3, action_model_status/3, select_trajectory/5, ... Each knowledge base keeps its
+own options, its KnowRob namespace among them (names given to a handle resolve with the
+handle's namespace), and its own learned models: learning works on every handle, whatever its
+store, several in one process.
+
 ## Errors
 
-Errors are exceptions error(Formal, context(Name/Arity, Message)), checked the way SWI-Prolog's
-own libraries check: Formal is instantiation_error for an unbound argument that needs a value
-(a triple to assert or retract must be ground), type_error(Type, Culprit) for a term of the
-wrong shape, domain_error(Domain, Culprit) for an unknown option (kb_open_option, kb_option),
-and howmodels_error(Kind) (Kind one of io, parse, segment, param, model, kb) for what only
-this library can say (a name it cannot resolve, a model that cannot learn, a bad file).
+Errors are exceptions error(Formal, Context) as SWI-Prolog's own predicates raise them; unless
+said otherwise Context is context(Name/Arity, Message), Name/Arity the predicate called:
+
+  - instantiation_error: an unbound argument that needs a value (a triple to assert or retract
+    must be ground);
+  - type_error(Type, Culprit): a term of the wrong shape (`rdf_term`, `rdf_resource`, `list`,
+    `trajectory`, `kb`, ...);
+  - domain_error(Domain, Culprit): a value outside the known ones: an unknown option
+    (`kb_open_option`, `kb_option`), a KnowRob namespace that is not one
+    (`knowrob_namespace`), an IRI that does not parse (`iri`), a name that is no local name
+    (`rdf_local_name`), a language tag that is not one (`language_tag`), a SPARQL Update given
+    to kb_sparql/2 (`sparql_query`) or a query given to kb_sparql_update/1 (`sparql_update`);
+  - existence_error(source_sink, File) and permission_error(open, source_sink, File) for a file
+    that does not exist or cannot be opened, as open/3 raises them (kb_save/1 into a directory
+    that does not exist, ...); existence_error(directory, Dir) and permission_error(create,
+    directory, Dir) for a directory; existence_error(kb, KB) for a closed handle;
+    existence_error(rdf_prefix, Prefix) for a prefix `Prefix:Local` that is not known (as
+    rdf_global_id/2 raises it); permission_error(close, kb, KB) for a handle that a query still
+    iterates over;
+  - syntax_error(sparql(Message)) for a SPARQL syntax error, Message saying where (line,
+    column) and what was expected; its Context is string(Text, CharNo), as for SWI's syntax
+    errors in a text, CharNo the characters before the error (print_message/2 shows the text
+    with `** here **` at the error);
+  - howmodels_error(Kind) only where no ISO or SWI error fits (Kind one of io, parse, segment,
+    param, model, kb, sparql): what only this library can say (a file's content that is not
+    what its format says, a model that cannot learn, a value out of a learning parameter's
+    range, an error of a SPARQL server), the message saying what and where.
 */
 
 :- multifile prolog:error_message//1.
 prolog:error_message(howmodels_error(Kind)) -->
     [ 'howmodels (~w)'-[Kind] ].
+
 
 		 /*******************************
 		 *     LOADING THE LIBRARY      *
@@ -258,13 +312,14 @@ load_howmodels_foreign :-
 
 :- initialization(load_howmodels_foreign, now).
 
+
 		 /*******************************
 		 *          THE STORE           *
 		 *******************************/
 
 %!  kb_open(+Options) is det.
 %
-%   Opens a new knowledge base, closing the current one. Options:
+%   Opens a new default knowledge base, closing the current one. Options:
 %
 %     - memory: in memory (the default; kb_open([]) is the same);
 %     - directory(+Dir): a persistent store in Dir (created if needed). Needs a library built
@@ -272,8 +327,7 @@ load_howmodels_foreign :-
 %       howmodels_error(kb) saying so. Every owl_assert/3 that returned is kept when the
 %       process dies;
 %     - knowrob_namespace(+IRI): the KnowRob namespace of short names, loaders and learned
-%       OWL, as kb_set_option/1 sets it (the default is the paper's). Another IRI raises
-%       domain_error(knowrob_namespace, IRI) before the current store is closed;
+%       OWL, as kb_set_option/1 sets it (the default is the paper's);
 %     - sparql(+URL): the knowledge base on a SPARQL 1.1 server, URL its query endpoint
 %       (Oxigraph server: `http://HOST:PORT/query`, Virtuoso: `http://HOST:PORT/sparql`),
 %       shared with every process that opens the same server and graph. With it:
@@ -289,112 +343,71 @@ load_howmodels_foreign :-
 %       (the server gone, a time-out, an error answer, bad credentials, an answer that is not
 %       SPARQL results) raise howmodels_error(sparql) naming the endpoint; the handle works again
 %       once the server is back. Each write (a triple, owl_assert_all/1, kb_load/1, a learned
-%       model) is one update request: another process sees all of it or nothing. Blank nodes
-%       read from a server cannot be used in later patterns or retractions (an error says so).
+%       model, kb_sparql_update/1) is one update request: another process sees all of it or
+%       nothing. Blank nodes read from a server cannot be used in later patterns or retractions
+%       (an error says so).
 %
-%   Without kb_open/1, an in-memory knowledge base is opened on first use.
+%   Every option is checked before the current knowledge base changes: the current one stays
+%   open when the new one cannot be opened (except the same directory, which must be let go
+%   of first). Without kb_open/1, an in-memory knowledge base is opened on first use.
+%
+%   Errors: instantiation_error for an unbound option or value; type_error(list, Options);
+%   type_error(atomic, V) for a directory, URL, graph, user or password that is not atomic;
+%   type_error(atom, NS) and domain_error(knowrob_namespace, NS) for a knowrob_namespace that
+%   is not one of the two KnowRob namespaces; type_error(number, S) and
+%   domain_error(positive_number, S) for a timeout; domain_error(iri, G) for a graph that is no
+%   IRI; domain_error(kb_open_option, O) for an unknown option; existence_error(directory,
+%   Dir) and permission_error(create, directory, Dir) for a directory that cannot be made, as
+%   make_directory/1 raises them; howmodels_error(sparql) for a server that does not answer;
+%   howmodels_error(kb) for a store that cannot be opened otherwise (a build without RocksDB,
+%   a directory another process holds).
 
 kb_open(Options) :-
     must_be(list, Options),
-    maplist(kb_open_option, Options),
-    (   option(sparql(_), Options)
-    ->  sparql_options(Options, Pairs),
-        hm_open_sparql(Pairs)
-    ;   option(directory(Dir), Options)
-    ->  must_be(atomic, Dir),
-        absolute_file_name(Dir, Abs),
-        hm_open_directory(Abs)
-    ;   hm_open_memory
-    ),
-    (   option(knowrob_namespace(NS), Options)
-    ->  kb_set_option(knowrob_namespace(NS))
-    ;   true
-    ).
-
-%   The two KnowRob namespaces (kb_open/1's and kb_set_option/1's knowrob_namespace).
-knowrob_namespace('http://ias.cs.tum.edu/kb/knowrob.owl#').
-knowrob_namespace('http://knowrob.org/kb/knowrob.owl#').
-
-%   An option is checked like SWI-Prolog's own, before the current store changes: unbound, an
-%   instantiation error; unknown, a domain_error(kb_open_option, Option).
-kb_open_option(O) :-
-    (   var(O)
-    ->  instantiation_error(O)
-    ;   O == memory
-    ->  true
-    ;   O = directory(D)
-    ->  must_be(atomic, D)
-    ;   O = knowrob_namespace(NS)
-    ->  must_be(atom, NS),
-        (   knowrob_namespace(NS)
-        ->  true
-        ;   domain_error(knowrob_namespace, NS)
-        )
-    ;   O = timeout(S)
-    ->  must_be(number, S),
-        (   S > 0
-        ->  true
-        ;   domain_error(positive_number, S)
-        )
-    ;   compound(O),
-        compound_name_arity(O, Name, 1),
-        sparql_option(Name)
-    ->  arg(1, O, V),
-        must_be(atomic, V)
-    ;   domain_error(kb_open_option, O)
-    ).
-
-sparql_option(sparql).
-sparql_option(update).
-sparql_option(store).
-sparql_option(graph).
-sparql_option(user).
-sparql_option(password).
-
-%   The server options as Key=Value pairs for the foreign library.
-sparql_options(Options, Pairs) :-
-    findall(K=V,
-            ( member(O, Options),
-              compound(O),
-              compound_name_arguments(O, K, [V]),
-              ( sparql_option(K) ; K == timeout )
-            ),
-            Pairs).
-
-%!  kb_close is det.
-%
-%   Closes the knowledge base (flushing a persistent one). The next use opens a fresh in-memory
-%   one.
-
-kb_close :-
-    hm_close.
+    hm_open(Options).
 
 %!  kb_open(+Options, -KB) is det.
 %
 %   Opens another knowledge base, as a handle KB (a blob `<howmodels_kb>(...)`), with the
-%   options of kb_open/1; the default knowledge base stays as it is. The `/N+1` forms of the
-%   store's predicates (owl_assert/4, owl_retract/4, owl_assert_all/2, owl_has/4, kb_sparql/3,
-%   kb_load/2, kb_size/2, kb_statistics/2) take a handle as their first argument. Action models
-%   are learned on the default knowledge base only.
+%   options of kb_open/1; the default knowledge base stays as it is. Every predicate on a
+%   knowledge base has a form that takes a handle as its first argument (owl_assert/4,
+%   owl_has/4, kb_sparql/3, kb_load/2, kb_save/2, kb_set_option/2, kb_load_mocap/3,
+%   action_model_status/3, select_trajectory/5, ...). Each handle keeps its own options and
+%   KnowRob namespace (names given to it resolve with its namespace) and its own learned
+%   models.
+%
+%   Errors: those of kb_open/1, and uninstantiation_error(KB) when KB is bound.
 
 kb_open(Options, KB) :-
     must_be(list, Options),
-    maplist(kb_open_option, Options),
     must_be(var, KB),
-    (   option(sparql(_), Options)
-    ->  sparql_options(Options, Pairs),
-        hm_open_sparql_handle(Pairs, KB)
-    ;   option(directory(Dir), Options)
-    ->  absolute_file_name(Dir, Abs),
-        hm_open_handle(Abs, KB)
-    ;   hm_open_handle(memory, KB)
-    ).
+    hm_open_handle(Options, KB).
+
+%!  kb_default(-KB) is det.
+%
+%   KB is the handle of the default knowledge base (opened in memory if none is open): the
+%   plain forms of the predicates are the handle forms on it. It is closed by kb_close/0,
+%   kb_close/1 or the next kb_open/1.
+
+kb_default(KB) :-
+    hm_default(KB0),
+    KB = KB0.
+
+%!  kb_close is det.
+%
+%   Closes the default knowledge base (flushing a persistent one). The next use opens a fresh
+%   in-memory one.
+
+kb_close :-
+    hm_close.
 
 %!  kb_close(+KB) is det.
 %
-%   Closes the handle KB (flushing a persistent store). Raises permission_error(close, kb, KB)
-%   while a query (owl_has/4, kb_sparql/3) still iterates over it (cut or finish it first),
-%   and existence_error(kb, KB) when it is closed already.
+%   Closes the handle KB (flushing a persistent store).
+%
+%   Errors: permission_error(close, kb, KB) while a query (owl_has/4, kb_sparql/3) still
+%   iterates over it (cut or finish it first); existence_error(kb, KB) when it is closed
+%   already; instantiation_error and type_error(kb, KB) as must_be/2.
 
 kb_close(KB) :-
     must_be_kb(KB),
@@ -422,22 +435,30 @@ must_be_kb(KB) :-
 %!  kb_feature(?Feature) is nondet.
 %
 %   Features of the loaded library: `prolog` always, `rocksdb` when persistent knowledge bases
-%   can be opened.
+%   can be opened. Raises no error.
 
 kb_feature(F) :-
     hm_features(Fs),
     member(F, Fs).
 
 %!  kb_location(-Location) is det.
+%!  kb_location(+KB, -Location) is det.
 %
 %   `memory`, directory(Dir), or sparql(Endpoint, Graph) for a knowledge base on a server.
+%   Errors: those of the handle (kb_close/1).
 
 kb_location(L) :-
-    hm_location(L).
+    hm_location(default, L).
+
+kb_location(KB, L) :-
+    must_be_kb(KB),
+    hm_location(KB, L).
 
 %!  kb_size(-Count) is det.
+%!  kb_size(+KB, -Count) is det.
 %
-%   Number of triples in the store.
+%   Number of triples in the store. Errors: howmodels_error(sparql) when a server does not
+%   answer; those of the handle.
 
 kb_size(N) :-
     hm_len(default, N).
@@ -447,12 +468,13 @@ kb_size(KB, N) :-
     hm_len(KB, N).
 
 %!  kb_statistics(?Statistic) is nondet.
+%!  kb_statistics(+KB, ?Statistic) is nondet.
 %
 %   Statistics of the reads of the knowledge base: cursors(N), the owl_has/3 and kb_sparql/2
 %   calls still open (each keeps its snapshot of the store until it gave its last answer,
 %   failed, raised or was cut), and decoded(N), the answers they decoded so far (one ahead of
 %   the answers given), and compactions(N), the rebuilds of the in-memory store that freed
-%   what removed triples held.
+%   what removed triples held. Errors: those of the handle.
 
 kb_statistics(S) :-
     statistic(S, default).
@@ -469,8 +491,9 @@ statistic(compactions(N), KB) :-
     hm_statistics(KB, _, _, N).
 
 %!  kb_set_option(+Option) is det.
+%!  kb_set_option(+KB, +Option) is det.
 %
-%   Sets a learning option of the open knowledge base, used by the next learning (it does not
+%   Sets a learning option of the knowledge base, used by the next learning (it does not
 %   relearn). Options (kb_option/1 lists them with their current values; right after kb_open/1
 %   these are the defaults, which the Rust crates define once: ClusterParams, Preprocess and
 %   LearnParams of howmodels-core): paper_stop(Bool) (the paper's cohesion-threshold stop rule
@@ -486,31 +509,57 @@ statistic(compactions(N), KB) :-
 %   kb_load_segments/1 and kb_load_tum/1 write and that learned models use, either
 %   `'http://ias.cs.tum.edu/kb/knowrob.owl#'` (the paper's, the default) or
 %   `'http://knowrob.org/kb/knowrob.owl#'` (KnowRob from ROS hydro on). Training data, specs
-%   and contexts are read under both namespaces whatever it is. Options belong to the open
-%   knowledge base: kb_open/1 resets them. An unknown option raises
-%   domain_error(kb_option, Option), an unbound value an instantiation error, a clustering
-%   value out of its range howmodels_error(param) naming it (refused when set, not at the next
-%   learning).
+%   and contexts are read under both namespaces whatever it is. Options belong to the
+%   knowledge base: kb_open/1 resets them, and each handle has its own.
+%
+%   Errors: instantiation_error for an unbound option or value; type_error(compound, Option);
+%   domain_error(option, Option) when it is not Name(Value); domain_error(kb_option, Option)
+%   for an unknown option; type_error(option_value, V) for a value that is not a number,
+%   true, false or none; domain_error(knowrob_namespace, IRI) for a namespace that is not
+%   KnowRob's; howmodels_error(param) for a clustering value out of its range, naming it
+%   (refused when set, not at the next learning).
 
 kb_set_option(Option) :-
+    set_option(default, Option).
+
+kb_set_option(KB, Option) :-
+    must_be_kb(KB),
+    set_option(KB, Option).
+
+set_option(KB, Option) :-
     must_be(compound, Option),
     (   Option =.. [Name, Value]
-    ->  hm_set_option(Name, Value)
+    ->  hm_set_option(KB, Name, Value)
     ;   domain_error(option, Option)        % not Name(Value): an error, not a silent failure
     ).
 
 %!  kb_option(?Option) is nondet.
+%!  kb_option(+KB, ?Option) is nondet.
 %
-%   The current learning options, as Name(Value) terms.
+%   The current learning options, as Name(Value) terms. Errors: those of the handle.
 
 kb_option(Option) :-
-    hm_options(Options),
+    hm_options(default, Options),
+    member(Option, Options).
+
+kb_option(KB, Option) :-
+    must_be_kb(KB),
+    hm_options(KB, Options),
     member(Option, Options).
 
 %!  owl_assert(+S, +P, +O) is det.
+%!  owl_assert(+KB, +S, +P, +O) is det.
 %
 %   Adds the triple S P O (names and literals as in the module doc). Runs the action-model
 %   trigger: a complete model spec is learned before this returns.
+%
+%   Errors: instantiation_error when S, P or O is not ground; type_error(rdf_term, X) for a
+%   term that is no name or literal, type_error(rdf_resource, X) for a literal as subject or
+%   predicate; existence_error(rdf_prefix, Prefix); domain_error(iri, X),
+%   domain_error(rdf_local_name, X), domain_error(language_tag, Tag),
+%   domain_error(blank_node, X) for a name that does not make a term; howmodels_error(kb) for
+%   other terms the store cannot hold (a blank node where an IRI is needed, a blank node on a
+%   SPARQL server); howmodels_error(sparql) for a server's error.
 
 owl_assert(S, P, O) :-
     hm_assert(default, S, P, O).
@@ -520,10 +569,13 @@ owl_assert(KB, S, P, O) :-
     hm_assert(KB, S, P, O).
 
 %!  owl_assert_all(+Triples) is det.
+%!  owl_assert_all(+KB, +Triples) is det.
 %
 %   Adds every t(S, P, O) of the list Triples (names as for owl_assert/3) in one transaction:
 %   all of them or, when one is bad, none. The trigger runs once for every model the triples
-%   touch, after they are all in.
+%   touch, after they are all in. Errors: those of owl_assert/3 for an element;
+%   instantiation_error for a partial list or an unbound element; type_error(list, Triples);
+%   type_error(triple, X) for an element that is not t(S, P, O).
 
 owl_assert_all(Triples) :-
     hm_assert_all(default, Triples).
@@ -533,8 +585,10 @@ owl_assert_all(KB, Triples) :-
     hm_assert_all(KB, Triples).
 
 %!  owl_retract(+S, +P, +O) is det.
+%!  owl_retract(+KB, +S, +P, +O) is det.
 %
 %   Removes the triple S P O if present (a model spec losing a part stops being learnable).
+%   Errors: those of owl_assert/3.
 
 owl_retract(S, P, O) :-
     hm_retract(default, S, P, O).
@@ -544,13 +598,15 @@ owl_retract(KB, S, P, O) :-
     hm_retract(KB, S, P, O).
 
 %!  owl_has(?S, ?P, ?O) is nondet.
+%!  owl_has(+KB, ?S, ?P, ?O) is nondet.
 %
 %   True for each triple of the store matching the pattern. Bound arguments are resolved like
 %   owl_assert/3's; answers are full IRIs and rdf11-style literals (`Value^^Type`,
 %   `"text"@Lang`). A partially bound object such as `X^^xsd:integer` is matched by
 %   unification. Answers come one at a time from a snapshot of the store taken at the call
 %   (the first answer costs the same whatever the store's size; asserts made while backtracking
-%   are not seen, and are not blocked); the last answer leaves no choice point.
+%   are not seen, and are not blocked); the last answer leaves no choice point. Errors: those
+%   of owl_assert/3 for a bound argument.
 
 owl_has(S, P, O) :-
     hm_has(default, S, P, O).
@@ -560,24 +616,38 @@ owl_has(KB, S, P, O) :-
     hm_has(KB, S, P, O).
 
 %!  kb_short(?IRI, ?Short) is det.
+%!  kb_short(+KB, ?IRI, ?Short) is det.
 %
-%   Short is the shortest name that resolves to IRI: a short name of the table or of the
-%   instance namespace (an atom), `Prefix:Local`, or the IRI itself. With only Short bound,
-%   IRI is its resolution.
+%   Short is the shortest name that resolves to IRI in the knowledge base's namespace: a short
+%   name of the table or of the instance namespace (an atom), `Prefix:Local`, or the IRI
+%   itself. With only Short bound, IRI is its resolution. Errors: instantiation_error when both
+%   are unbound; type_error(iri, IRI); those of owl_assert/3 for Short.
 
 kb_short(IRI, Short) :-
+    short(default, IRI, Short).
+
+kb_short(KB, IRI, Short) :-
+    must_be_kb(KB),
+    short(KB, IRI, Short).
+
+short(KB, IRI, Short) :-
     (   nonvar(IRI)
-    ->  hm_short(IRI, Short0),
+    ->  hm_short(KB, IRI, Short0),
         Short = Short0
     ;   nonvar(Short)
-    ->  hm_resolve(Short, IRI)
+    ->  hm_resolve(KB, Short, IRI)
     ;   instantiation_error(kb_short(IRI, Short))
     ).
 
 %!  kb_load(+File) is det.
+%!  kb_load(+KB, +File) is det.
 %
 %   Loads an RDF file: `.ttl` Turtle, `.nt` N-Triples, `.rdf`, `.owl` or `.xml` RDF/XML
-%   (including what rdf_save/2 writes: its DOCTYPE entities are expanded), `.nq`, `.trig`.
+%   (including what rdf_save/2 writes: its DOCTYPE entities are expanded), `.nq`, `.trig`, in
+%   one transaction. Errors: existence_error(source_sink, File) and
+%   permission_error(open, source_sink, File) for a file that cannot be read;
+%   howmodels_error(kb) for an unknown extension or a syntax error of the file (naming the
+%   file and line); howmodels_error(io) for a file larger than 4 GiB.
 
 kb_load(File) :-
     absolute_file_name(File, Abs, [access(read)]),
@@ -589,23 +659,39 @@ kb_load(KB, File) :-
     hm_load(KB, Abs, _).
 
 %!  kb_save(+File) is det.
+%!  kb_save(+KB, +File) is det.
 %
 %   Writes the store to File, format by extension as for kb_load/1. The file loads into a
-%   plain SWI-Prolog with rdf_load/1.
+%   plain SWI-Prolog with rdf_load/1. Errors: existence_error(source_sink, File) when its
+%   directory does not exist (or File is a directory), permission_error(open, source_sink,
+%   File) when it cannot be written, as open/3 raises them; howmodels_error(kb) for an unknown
+%   extension; howmodels_error(io) for other write errors (a full disk).
 
 kb_save(File) :-
     absolute_file_name(File, Abs),
-    hm_save(Abs, _).
+    hm_save(default, Abs, _).
+
+kb_save(KB, File) :-
+    must_be_kb(KB),
+    absolute_file_name(File, Abs),
+    hm_save(KB, Abs, _).
 
 %!  kb_sparql(+Query, -Row) is nondet.
+%!  kb_sparql(+KB, +Query, -Row) is nondet.
 %
 %   Row is a row(V1, ...) term for each solution of the SPARQL SELECT Query (values in
 %   projection order, rdf11-style; `'$null$'` when unbound). ASK gives one row(true^^...)
 %   or row(false^^...); a SELECT of no variables gives the atom `row` for each solution (what
-%   `Row =.. [row|Values]` makes, as library(semweb/sparql_client) builds its rows). The prefixes rdf, rdfs, owl, xsd, knowrob, actionmodel / am,
-%   howmodels / hm and inst are predeclared. Query is passed to the SPARQL parser as it is:
-%   build it from names with care (or use owl_has/3, which cannot be injected into).
-%   Solutions are computed one at a time, as owl_has/3's answers are.
+%   `Row =.. [row|Values]` makes, as library(semweb/sparql_client) builds its rows). The
+%   prefixes rdf, rdfs, owl, xsd, knowrob, actionmodel / am, howmodels / hm and inst are
+%   predeclared. Query is passed to the SPARQL parser as it is: build it from names with care
+%   (or use owl_has/3, which cannot be injected into). Solutions are computed one at a time, as
+%   owl_has/3's answers are.
+%
+%   Errors: instantiation_error for an unbound Query; type_error(text, Query);
+%   syntax_error(sparql(Message)) with context string(Query, CharNo) for a syntax error;
+%   domain_error(sparql_query, Query) for a SPARQL Update (kb_sparql_update/1 runs it) or a
+%   CONSTRUCT or DESCRIBE query; howmodels_error(sparql) for a server's error.
 
 kb_sparql(Query, Row) :-
     hm_sparql(default, Query, Row).
@@ -614,40 +700,95 @@ kb_sparql(KB, Query, Row) :-
     must_be_kb(KB),
     hm_sparql(KB, Query, Row).
 
+%!  kb_sparql_update(+Update) is det.
+%!  kb_sparql_update(+KB, +Update) is det.
+%
+%   Runs the SPARQL 1.1 Update Update (`INSERT DATA`, `DELETE DATA`, `DELETE/INSERT ...
+%   WHERE`, `DELETE WHERE`, `CLEAR`, ...; several operations separated by `;`) in one
+%   transaction (on a server: one request), with the prefixes of kb_sparql/2 predeclared. Its
+%   default graph is the knowledge base's (on a server, the knowledge base's graph, see
+%   kb_open/1). Afterwards the action-model trigger runs as after owl_assert/3: a model whose
+%   spec the update changed relearns at once, the predictions it touched are answered anew, and
+%   new training data make the models stale (the next query relearns). `LOAD` is for a server
+%   (the embedded store loads files with kb_load/1), and on a server `CLEAR` / `DROP` of `ALL`
+%   or `NAMED` graphs is refused (the server's other graphs are not this knowledge base's).
+%
+%   Errors: instantiation_error for an unbound Update; type_error(text, Update);
+%   syntax_error(sparql(Message)) with context string(Update, CharNo) for a syntax error;
+%   domain_error(sparql_update, Update) for a query (kb_sparql/2 answers it);
+%   howmodels_error(kb) for an update the store refuses (`LOAD` in memory, `CLEAR ALL` on a
+%   server, ...); howmodels_error(sparql) for a server's error.
+
+kb_sparql_update(Update) :-
+    hm_sparql_update(default, Update).
+
+kb_sparql_update(KB, Update) :-
+    must_be_kb(KB),
+    hm_sparql_update(KB, Update).
+
 %!  kb_to_rdf_db is det.
+%!  kb_to_rdf_db(+KB) is det.
 %
 %   Copies the whole store into library(semweb/rdf_db), graph `howmodels` (replacing what an
 %   earlier call copied there), so that rdf/3, rdf_has/3 and KnowRob's owl_has/3 or
-%   owl_individual_of/2 see it.
+%   owl_individual_of/2 see it. Errors: those of the handle; howmodels_error(sparql) for a
+%   server's error.
 
 kb_to_rdf_db :-
-    hm_triples_db(Triples),
+    to_rdf_db(default).
+
+kb_to_rdf_db(KB) :-
+    must_be_kb(KB),
+    to_rdf_db(KB).
+
+to_rdf_db(KB) :-
+    hm_triples_db(KB, Triples),
     rdf_retractall(_, _, _, howmodels),
     forall(member(t(S, P, O), Triples),
            rdf_assert(S, P, O, howmodels)).
 
 %!  kb_load_segments(+File) is det.
+%!  kb_load_segments(+KB, +File) is det.
 %
 %   Asserts each segment of a segments JSON Lines file (howmodels::io::segments) as a
 %   KnowRob-style action individual: `inst:Reaching_12 a knowrob:Reaching`, its trajectory
 %   (and shoulders) as literals of datatype howmodels:trajectory, each observable value `V`
 %   as a fresh object individual `inst:V_<action>` of class `knowrob:V` (hands too), and its
-%   time points when the segment has a source.
+%   time points when the segment has a source; KnowRob terms in the knowledge base's
+%   namespace. All or nothing: a bad file asserts none. Errors:
+%   existence_error(source_sink, File), permission_error(open, source_sink, File);
+%   howmodels_error(parse) or howmodels_error(segment) for a bad record (naming the file and
+%   line).
 
 kb_load_segments(File) :-
     absolute_file_name(File, Abs, [access(read)]),
-    hm_load_segments(Abs, _).
+    hm_load_segments(default, Abs, _).
+
+kb_load_segments(KB, File) :-
+    must_be_kb(KB),
+    absolute_file_name(File, Abs, [access(read)]),
+    hm_load_segments(KB, Abs, _).
 
 %!  kb_load_tum(+Dir) is det.
+%!  kb_load_tum(+KB, +Dir) is det.
 %
-%   Like kb_load_segments/1 for a recording in the TUM Kitchen layout.
+%   Like kb_load_segments/1 for a recording in the TUM Kitchen layout. Errors:
+%   existence_error(source_sink, Dir) for a directory that does not exist (as
+%   absolute_file_name/3 raises it); howmodels_error(parse) or howmodels_error(io) for a
+%   directory that is no TUM recording.
 
 kb_load_tum(Dir) :-
     absolute_file_name(Dir, Abs, [file_type(directory)]),
-    hm_load_tum(Abs, _).
+    hm_load_tum(default, Abs, _).
+
+kb_load_tum(KB, Dir) :-
+    must_be_kb(KB),
+    absolute_file_name(Dir, Abs, [file_type(directory)]),
+    hm_load_tum(KB, Abs, _).
 
 %!  kb_load_mocap(+FileOrDir) is det.
 %!  kb_load_mocap(+FileOrDir, +Options) is det.
+%!  kb_load_mocap(+KB, +FileOrDir, +Options) is det.
 %
 %   Like kb_load_segments/1 for motion-capture recordings (howmodels::io::mocap): a Vicon
 %   Nexus trajectories `.csv`, a `.c3d` or a `.bvh` file, or a directory of them at any
@@ -665,15 +806,28 @@ kb_load_tum(Dir) :-
 %     - skip(+Regex), action(+Name), unlabelled(+Bool), max_gap(+Frames),
 %       speed_share(+Share), min_rest(+Seconds), min_peak_share(+Share),
 %       keep_incomplete(+Bool), segment(+Bool), bvh_unit_mm(+MM)
+%
+%   kb_load_mocap/3 loads into the handle KB (with `[]` for no options).
+%
+%   Errors: existence_error(source_sink, FileOrDir); type_error(list, Options);
+%   type_error(mocap_option, O) for an unknown or bad option; howmodels_error(parse),
+%   howmodels_error(param) or howmodels_error(io) for a recording that cannot be read (naming
+%   the file, frame and marker).
 
 kb_load_mocap(Path) :-
     mocap_abs(Path, Abs),
-    hm_load_mocap(Abs, [], 1, _).
+    hm_load_mocap(default, Abs, [], 1, _).
 
 kb_load_mocap(Path, Options) :-
     must_be(list, Options),
     mocap_abs(Path, Abs),
-    hm_load_mocap(Abs, Options, 2, _).
+    hm_load_mocap(default, Abs, Options, 2, _).
+
+kb_load_mocap(KB, Path, Options) :-
+    must_be_kb(KB),
+    must_be(list, Options),
+    mocap_abs(Path, Abs),
+    hm_load_mocap(KB, Abs, Options, 3, _).
 
 mocap_abs(Path, Abs) :-
     (   atomic(Path), exists_directory(Path)
@@ -686,96 +840,158 @@ mocap_abs(Path, Abs) :-
 		 *******************************/
 
 %!  action_model(?Model) is nondet.
+%!  action_model(+KB, ?Model) is nondet.
 %
-%   Model is an individual of type ActionModel.
+%   Model is an individual of type ActionModel. Errors: those of owl_assert/3 for a bound
+%   Model.
 
 action_model(M) :-
+    action_model_in(default, M, action_model/1).
+
+action_model(KB, M) :-
+    must_be_kb(KB),
+    action_model_in(KB, M, action_model/2).
+
+action_model_in(KB, M, PI) :-
     (   nonvar(M)
-    ->  resolve_in(M, I, action_model/1),
-        hm_models(Ms),
+    ->  resolve_in(KB, M, I, PI),
+        hm_models(KB, Ms),
         memberchk(I, Ms)
-    ;   hm_models(Ms),
+    ;   hm_models(KB, Ms),
         member(M, Ms)
     ).
 
-model(M, I, PI) :-
+model(KB, M, I, PI) :-
     (   var(M)
-    ->  hm_models(Ms),
+    ->  hm_models(KB, Ms),
         member(M, Ms),
         I = M
-    ;   resolve_in(M, I, PI)
+    ;   resolve_in(KB, M, I, PI)
     ).
 
-%   hm_resolve/2, its errors reported as errors of the public predicate PI.
-resolve_in(Name, IRI, PI) :-
-    catch(hm_resolve(Name, IRI),
+%   hm_resolve/3, its errors reported as errors of the public predicate PI.
+resolve_in(KB, Name, IRI, PI) :-
+    catch(hm_resolve(KB, Name, IRI),
           error(Formal, context(_, Msg)),
           throw(error(Formal, context(PI, Msg)))).
 
 %!  action_model_status(+Model, -Status) is det.
+%!  action_model_status(+KB, +Model, -Status) is det.
 %
 %   Status is one of `learned`, `stale` (the training set changed; the next query relearns),
 %   `not_learned`, incomplete(Missing) (a list of strings), failed(Message) and `not_a_model`.
+%   Errors: instantiation_error for an unbound Model; those of owl_assert/3 for Model.
 
 action_model_status(M, S) :-
-    hm_status(M, S).
+    hm_status(default, M, S).
+
+action_model_status(KB, M, S) :-
+    must_be_kb(KB),
+    hm_status(KB, M, S).
 
 %!  action_model_learn(+Model) is det.
+%!  action_model_learn(+KB, +Model) is det.
 %
-%   Relearns Model now.
+%   Relearns Model now. Errors: those of action_model_status/2; howmodels_error(model) when it
+%   cannot learn (an incomplete spec, no training data), howmodels_error(param) for a
+%   parameter the data do not allow.
 
 action_model_learn(M) :-
-    hm_learn(M, _).
+    hm_learn(default, M, _).
+
+action_model_learn(KB, M) :-
+    must_be_kb(KB),
+    hm_learn(KB, M, _).
 
 %!  action_model_rule(?Model, -Conditions, -Cluster) is nondet.
+%!  action_model_rule(+KB, ?Model, -Conditions, -Cluster) is nondet.
 %
 %   A learned rule: when every `Observable=Value` of Conditions holds (short names, e.g.
 %   `[objectActedOn='Cup']`), the trajectory is of Cluster (the IRI of the learned cluster
-%   class).
+%   class). Errors: those of action_model_learn/1.
 
 action_model_rule(M, Conds, Cluster) :-
-    model(M, I, action_model_rule/3),
-    hm_rules(I, Rules),
+    rule(default, M, Conds, Cluster, action_model_rule/3).
+
+action_model_rule(KB, M, Conds, Cluster) :-
+    must_be_kb(KB),
+    rule(KB, M, Conds, Cluster, action_model_rule/4).
+
+rule(KB, M, Conds, Cluster, PI) :-
+    model(KB, M, I, PI),
+    hm_rules(KB, I, Rules),
     member(rule(Conds, Cluster, _, _), Rules).
 
 %!  action_model_cluster(?Model, ?Cluster, -Info) is nondet.
+%!  action_model_cluster(+KB, ?Model, ?Cluster, -Info) is nondet.
 %
 %   A learned cluster class and its Info: a list of id(Id), size(N) (members at training),
 %   instances(N) (training instances assigned), cohesion(C) (eq. 11) and mean(Trajectory).
+%   Errors: those of action_model_learn/1; those of owl_assert/3 for a bound Cluster.
 
 action_model_cluster(M, Cluster, Info) :-
-    model(M, I, action_model_cluster/3),
-    hm_clusters(I, Cs),
+    cluster(default, M, Cluster, Info, action_model_cluster/3).
+
+action_model_cluster(KB, M, Cluster, Info) :-
+    must_be_kb(KB),
+    cluster(KB, M, Cluster, Info, action_model_cluster/4).
+
+cluster(KB, M, Cluster, Info, PI) :-
+    model(KB, M, I, PI),
+    hm_clusters(KB, I, Cs),
     (   var(Cluster)
     ->  member(cluster(Cluster, Info), Cs)
-    ;   resolve_in(Cluster, CI, action_model_cluster/3),
+    ;   resolve_in(KB, Cluster, CI, PI),
         member(cluster(CI, Info), Cs)
     ).
 
 %!  select_trajectory(+Model, +Context, -Cluster, -Trajectory) is det.
+%!  select_trajectory(+KB, +Model, +Context, -Cluster, -Trajectory) is det.
 %
 %   Robot use: Context is a list `[objectActedOn='Cup', bodyPartsUsed='LeftHand']` naming the
 %   classes of the observable values (short names, prefixed names or IRIs), or individuals of
 %   those classes (`objectActedOn=cup_3` with `cup_3 a knowrob:Cup`); Cluster is the
 %   IRI of the selected cluster class and Trajectory its mean trajectory (a list of [X,Y,Z] in
 %   the model's preprocessed frame: end point at the origin, shoulder frame when known).
+%   Errors: instantiation_error for a partial list; type_error(list, Context);
+%   type_error(observable_value, X) for an element that is not Observable=Value; those of
+%   owl_assert/3 for the names; those of action_model_learn/1; howmodels_error(model) when no
+%   rule covers the context.
 
 select_trajectory(M, Context, Cluster, Trajectory) :-
     must_be(list, Context),
-    hm_select(M, Context, Cluster, Trajectory).
+    hm_select(default, M, Context, Cluster, Trajectory).
+
+select_trajectory(KB, M, Context, Cluster, Trajectory) :-
+    must_be_kb(KB),
+    must_be(list, Context),
+    hm_select(KB, M, Context, Cluster, Trajectory).
 
 %!  classify_trajectory(+Model, +Trajectory, -Cluster) is det.
+%!  classify_trajectory(+KB, +Model, +Trajectory, -Cluster) is det.
 %
 %   Human use: the learned cluster class of Trajectory (a list of [X,Y,Z] as recorded, a
-%   trajectory literal, or an action individual that has one), by CLASSIFYTRAJ.
+%   trajectory literal, or an action individual that has one), by CLASSIFYTRAJ. Errors:
+%   type_error(trajectory, T) for a term that is none of these; howmodels_error(segment) for a
+%   trajectory too short to classify; those of action_model_learn/1.
 
 classify_trajectory(M, T, Cluster) :-
-    hm_classify(M, T, Cluster).
+    hm_classify(default, M, T, Cluster).
+
+classify_trajectory(KB, M, T, Cluster) :-
+    must_be_kb(KB),
+    hm_classify(KB, M, T, Cluster).
 
 %!  predict_context(+Model, +Trajectory, -Distribution) is det.
+%!  predict_context(+KB, +Model, +Trajectory, -Distribution) is det.
 %
 %   Human use: the context a trajectory suggests, as a list `Observable=[Value-P, ...]` of
-%   the value shares among the training instances of its cluster.
+%   the value shares among the training instances of its cluster. Errors: those of
+%   classify_trajectory/3.
 
 predict_context(M, T, D) :-
-    hm_predict(M, T, D).
+    hm_predict(default, M, T, D).
+
+predict_context(KB, M, T, D) :-
+    must_be_kb(KB),
+    hm_predict(KB, M, T, D).

@@ -2,7 +2,7 @@
 """No import circle between the files of a crate: the layers of the knowledge base and of the
 Prolog layer point one way.
 
-    python3 scripts/check_import_cycles.py [SRC_DIR ...]     (default: crates/kb/src)
+    python3 scripts/check_import_cycles.py [SRC_DIR ...]     (default: crates/kb/src src)
 
 Run by `make lint` and `make test` (scripts/test.sh), after a self-test that proves it finds
 circles. Each SRC_DIR is a crate's `src/` (`lib.rs` its root). A file is a module: `lib.rs` is
@@ -28,7 +28,7 @@ import re
 import sys
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-DEFAULT_DIRS = ["crates/kb/src"]
+DEFAULT_DIRS = ["crates/kb/src", "src"]
 
 IDENT = r"[A-Za-z_][A-Za-z0-9_]*"
 PATH = re.compile(r"(?<![A-Za-z0-9_:])((?:crate|super|self)(?:\s*::\s*" + IDENT + r")+)")

@@ -3,108 +3,30 @@
 //! Loaded by `prolog/how_models.pl` (which documents the public API); the predicates here are
 //! named `hm_*` and are wrapped there. Every predicate reads its arguments into plain data
 //! ([`term::Pl`]), calls the knowledge base, and builds its answer; every error becomes a Prolog
-//! exception `error(Formal, context(Name/Arity, Message))`:
-//! - `instantiation_error` for an unbound argument that needs a value;
-//! - `type_error(Type, Culprit)` for a term of the wrong shape;
-//! - `domain_error(Domain, Culprit)` for a value outside the known ones (an unknown option);
-//! - `howmodels_error(Kind)` for an error of the library (`Kind` one of `io`, `parse`, `segment`,
-//!   `param`, `model`, `kb`), the message saying what and where.
+//! exception as SWI-Prolog's own predicates raise it (`fail.rs` lists them).
 //!
-//! The default knowledge base is one global behind a lock ([`current`]), opened in memory on
-//! first use; `kb_open/2` makes others, as handles (`handle.rs`).
+//! In layers, none importing a file above it (`scripts/check_import_cycles.py`):
+//! - `term.rs`: Prolog terms as data, RDF terms as Prolog terms; `atoms.rs`: the answers'
+//!   unifications through the C interface;
+//! - `fail.rs`: why a predicate failed and the exception it raises;
+//! - `args.rs`: arguments read into the knowledge base's types, names resolved with the
+//!   knowledge base's own names;
+//! - `handle.rs`: knowledge-base handles, the default one among them;
+//! - `open.rs`: `kb_open/1,2` (the options read once), `kb_close/0,1`;
+//! - `preds.rs`, `stream.rs` (the nondeterministic ones), `mocap.rs`: the predicates.
+//!
 //! SWI-Prolog calls `install_howmodels` (or `install_libhowmodels` / `install`, by file name)
 //! when it loads the library.
 
+mod args;
 mod atoms;
+mod fail;
 mod handle;
 mod mocap;
+mod open;
 mod preds;
-mod sparql;
 mod stream;
 pub mod term;
-
-use std::sync::{Arc, RwLock};
-
-use swipl::prelude::*;
-
-use howmodels_kb::Error;
-use howmodels_kb::Kb;
-use term::{atom, compound, put, Bad, Pl};
-
-static KB: RwLock<Option<Arc<Kb>>> = RwLock::new(None);
-
-/// The open knowledge base; an in-memory one is opened if none is.
-pub fn current() -> howmodels_kb::Result<Arc<Kb>> {
-    if let Some(kb) = KB.read().unwrap_or_else(|e| e.into_inner()).as_ref() {
-        return Ok(kb.clone());
-    }
-    let mut w = KB.write().unwrap_or_else(|e| e.into_inner());
-    if let Some(kb) = w.as_ref() {
-        return Ok(kb.clone());
-    }
-    let kb = Arc::new(Kb::memory()?);
-    *w = Some(kb.clone());
-    Ok(kb)
-}
-
-/// Replaces the open knowledge base (`None` closes it).
-pub fn replace(kb: Option<Kb>) {
-    let old = {
-        let mut w = KB.write().unwrap_or_else(|e| e.into_inner());
-        std::mem::replace(&mut *w, kb.map(Arc::new))
-    };
-    if let Some(old) = old {
-        let _ = old.flush();
-    }
-}
-
-/// Why a predicate failed.
-pub(crate) enum Fail {
-    /// An unbound argument that needs a value (the message says which).
-    Unbound(String),
-    /// A term of the wrong shape.
-    Bad(Bad, Pl),
-    /// A value outside its domain: the domain, the culprit, the message.
-    Domain(&'static str, Pl, String),
-    /// An error of the library.
-    Lib(Error),
-}
-
-impl From<Error> for Fail {
-    fn from(e: Error) -> Self {
-        Fail::Lib(e)
-    }
-}
-
-impl From<howmodels_io::Error> for Fail {
-    fn from(e: howmodels_io::Error) -> Self {
-        Fail::Lib(e.into())
-    }
-}
-
-impl From<howmodels_core::Error> for Fail {
-    fn from(e: howmodels_core::Error) -> Self {
-        Fail::Lib(e.into())
-    }
-}
-
-/// Raises `f` as a Prolog exception from predicate `name/arity`.
-pub(crate) fn raise<C: QueryableContextType>(
-    ctx: &Context<'_, C>,
-    name: &str,
-    arity: i64,
-    f: Fail,
-) -> PrologResult<()> {
-    let (formal, msg) = match f {
-        Fail::Unbound(msg) => (atom("instantiation_error"), msg),
-        Fail::Bad(b, culprit) => (compound("type_error", vec![atom(b.expected), culprit]), b.message),
-        Fail::Domain(d, culprit, msg) => (compound("domain_error", vec![atom(d), culprit]), msg),
-        Fail::Lib(e) => (compound("howmodels_error", vec![atom(e.kind())]), e.to_string()),
-    };
-    let ctx_term = compound("context", vec![compound("/", vec![atom(name), Pl::Int(arity)]), Pl::Str(msg)]);
-    let e = put(ctx, &compound("error", vec![formal, ctx_term]))?;
-    ctx.raise_exception(&e)
-}
 
 #[no_mangle]
 /// Entry point SWI-Prolog calls for `howmodels.so`.
@@ -127,7 +49,6 @@ pub extern "C" fn install() {
 fn register() {
     preds::register_all();
     stream::register_all();
-    handle::register_all();
+    open::register_all();
     mocap::register();
-    sparql::register_all();
 }

@@ -58,6 +58,9 @@ server_unit(knowrob_namespaces).
 server_unit(predictions).
 server_unit(knowrob_client).
 server_unit(answers).
+server_unit(handle_forms).
+server_unit(sparql_update).
+server_unit(error_terms).
 
 %   Tests of server_unit/1 left out on one server, and why: what that server does differently
 %   and the knowledge base cannot undo (the unit's other tests run there).
@@ -83,6 +86,7 @@ memory_unit(sparql_two_writers, "starts both servers itself, in the memory run")
 memory_unit(sparql_reader,     "starts both servers itself, in the memory run").
 memory_unit(sparql_faults,     "starts, stops and restarts both servers itself, in the memory run").
 memory_unit(sparql_cut_learn,  "starts both servers itself, in the memory run").
+memory_unit(handles_of_every_backend, "a memory, a RocksDB and both servers' handles in one process; starts the servers itself, in the memory run").
 
 :- load_files([ hm_tests(test_names),
                 hm_tests(test_paper),
@@ -99,7 +103,10 @@ memory_unit(sparql_cut_learn,  "starts both servers itself, in the memory run").
                 hm_tests(test_knowrob_ns),
                 hm_tests(test_knowrob),
                 hm_tests(test_pack),
-                hm_tests(test_sparql)
+                hm_tests(test_sparql),
+                hm_tests(test_handle_forms),
+                hm_tests(test_sparql_update),
+                hm_tests(test_error_terms)
               ], [if(not_loaded)]).
 
 :- (   getenv('HOWMODELS_TEST_EXTRA', Extra), Extra \== ''

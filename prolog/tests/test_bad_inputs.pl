@@ -60,6 +60,14 @@ learned :-
     owl_assert(kept, label, "kept"@en),
     action_model_status(reachTrajModel, learned).
 
+%   The formal term of a corpus case: a file of a recording that is not there is an ISO
+%   existence error (src/prolog/fail.rs), anything else a howmodels_error.
+corpus_formal(Fragment, Formal) :-
+    (   sub_string(Fragment, _, _, _, "No such file or directory")
+    ->  Formal = existence_error(source_sink, _)
+    ;   Formal = howmodels_error(_)
+    ).
+
 :- begin_tests(bad_input_files, [setup(learned), cleanup(kb_close)]).
 
 test(corpus_is_there) :-
@@ -71,7 +79,8 @@ test(file, [forall((corpus_case(Kind, Path, Fragment), loader(Kind, Pred)))]) :-
     Goal =.. [Pred, Path],
     catch((Goal, Thrown = none), E, Thrown = E),
     assertion(Thrown \== none),
-    assertion(Thrown = error(howmodels_error(_), context(Pred/1, _))),
+    corpus_formal(Fragment, Formal),
+    assertion(Thrown = error(Formal, context(Pred/1, _))),
     message_of(Thrown, Msg),
     assertion(sub_string(Msg, _, _, _, Fragment)),
     dump(After),
@@ -132,13 +141,13 @@ bad_term(owl_assert(a, type, [1, 2]),          error(type_error(rdf_term, [1, 2]
 bad_term(owl_assert(a, "type", b),             error(type_error(rdf_resource, "type"), context(owl_assert/3, _))).
 bad_term(owl_assert(a, 42, b),                 error(type_error(rdf_resource, 42), _)).
 bad_term(owl_assert("s", type, b),             error(type_error(rdf_resource, "s"), _)).
-bad_term(owl_assert('a b', type, 'Cup'),       error(howmodels_error(kb), _)).
+bad_term(owl_assert('a b', type, 'Cup'),       error(domain_error(rdf_local_name, 'a b'), context(owl_assert/3, _))).
 bad_term(owl_assert(a, label, f(x)^^xsd:string), error(type_error(rdf_term, _), _)).
 bad_term(owl_assert(a, label, "x"@f(y)),       error(type_error(rdf_term, _), _)).
-bad_term(owl_assert(a, label, "x"@'not a tag'), error(howmodels_error(kb), _)).
+bad_term(owl_assert(a, label, "x"@'not a tag'), error(domain_error(language_tag, 'not a tag'), _)).
 bad_term(owl_assert(a, label, literal(f(x))),  error(type_error(rdf_term, literal(f(x))), _)).
-bad_term(owl_assert(nope:thing, type, 'Cup'),  error(howmodels_error(kb), _)).
-bad_term(owl_assert(a, type, 'http://ex.org/a b'), error(howmodels_error(kb), _)).
+bad_term(owl_assert(nope:thing, type, 'Cup'),  error(existence_error(rdf_prefix, nope), context(owl_assert/3, _))).
+bad_term(owl_assert(a, type, 'http://ex.org/a b'), error(domain_error(iri, 'http://ex.org/a b'), _)).
 bad_term(owl_retract(_, _, _),                 error(instantiation_error, context(owl_retract/3, _))).
 bad_term(owl_assert_all(_),                    error(instantiation_error, context(owl_assert_all/1, _))).
 bad_term(owl_assert_all(foo),                  error(type_error(list, foo), context(owl_assert_all/1, _))).
@@ -157,12 +166,12 @@ bad_term(kb_load(_),                           error(instantiation_error, _)).
 bad_term(kb_load(f(x)),                        error(_, _)).
 bad_term(kb_load('/no/such/file.ttl'),         error(existence_error(source_sink, _), _)).
 bad_term(kb_save(_),                           error(instantiation_error, _)).
-bad_term(kb_save('/no/such/dir/x.ttl'),        error(howmodels_error(io), context(kb_save/1, _))).
+bad_term(kb_save('/no/such/dir/x.ttl'),        error(existence_error(source_sink, '/no/such/dir/x.ttl'), context(kb_save/1, _))).
 bad_term(kb_save('/tmp/x.doc'),                error(howmodels_error(kb), context(kb_save/1, _))).
 bad_term(kb_sparql(f(x), _),                   error(type_error(text, f(x)), context(kb_sparql/2, _))).
 bad_term(kb_sparql(_, _),                      error(instantiation_error, context(kb_sparql/2, _))).
-bad_term(kb_sparql("SELECT * WHERE { ?s ?p", _), error(howmodels_error(kb), context(kb_sparql/2, _))).
-bad_term(kb_sparql("INSERT DATA { <http://a> <http://b> <http://c> }", _), error(howmodels_error(kb), _)).
+bad_term(kb_sparql("SELECT * WHERE { ?s ?p", _), error(syntax_error(sparql(_)), string("SELECT * WHERE { ?s ?p", _))).
+bad_term(kb_sparql("INSERT DATA { <http://a> <http://b> <http://c> }", _), error(domain_error(sparql_query, _), context(kb_sparql/2, _))).
 bad_term(kb_load_segments(_),                  error(instantiation_error, _)).
 bad_term(kb_load_segments('/no/such/file.jsonl'), error(existence_error(source_sink, _), _)).
 bad_term(kb_load_tum('/no/such/dir'),          error(existence_error(source_sink, '/no/such/dir'), _)).
@@ -202,6 +211,31 @@ bad_term(classify_trajectory(noSuchModel, [[1, 2, 3]], _), error(howmodels_error
 bad_term(predict_context(reachTrajModel, foo(1), _), error(type_error(_, _), context(predict_context/3, _))).
 bad_term(predict_context(reachTrajModel, [[1, 2, 3], [x, 2, 3]], _), error(type_error(trajectory, _), _)).
 bad_term(predict_context(noSuchModel, [[1, 2, 3]], _), error(howmodels_error(model), _)).
+
+%   The handle forms (each knowledge-base predicate with a handle first) and what came with them.
+bad_term(kb_default(foo),                      fails).
+bad_term(kb_location(foo, _),                  error(type_error(kb, foo), _)).
+bad_term(kb_set_option(foo, cluster_seed(1)),  error(type_error(kb, foo), _)).
+bad_term(kb_option(_, _),                      error(instantiation_error, _)).
+bad_term(kb_short(foo, _, 'Cup'),              error(type_error(kb, foo), _)).
+bad_term(kb_save(foo, 'x.ttl'),                error(type_error(kb, foo), _)).
+bad_term(kb_sparql_update(_),                  error(instantiation_error, context(kb_sparql_update/1, _))).
+bad_term(kb_sparql_update(f(x)),               error(type_error(text, f(x)), context(kb_sparql_update/1, _))).
+bad_term(kb_sparql_update("INSERT DATA {"),    error(syntax_error(sparql(_)), string("INSERT DATA {", _))).
+bad_term(kb_sparql_update("SELECT * WHERE { ?s ?p ?o }"), error(domain_error(sparql_update, _), context(kb_sparql_update/1, _))).
+bad_term(kb_sparql_update(foo, "CLEAR DEFAULT"), error(type_error(kb, foo), _)).
+bad_term(kb_to_rdf_db(foo),                    error(type_error(kb, foo), _)).
+bad_term(kb_load_segments(foo, 'x.jsonl'),     error(type_error(kb, foo), _)).
+bad_term(kb_load_tum(foo, '/tmp'),             error(type_error(kb, foo), _)).
+bad_term(kb_load_mocap(foo, 'x.csv', []),      error(type_error(kb, foo), _)).
+bad_term(action_model(foo, _),                 error(type_error(kb, foo), _)).
+bad_term(action_model_status(foo, m, _),       error(type_error(kb, foo), _)).
+bad_term(action_model_learn(_, m),             error(instantiation_error, _)).
+bad_term(action_model_rule(foo, m, _, _),      error(type_error(kb, foo), _)).
+bad_term(action_model_cluster(foo, m, _, _),   error(type_error(kb, foo), _)).
+bad_term(select_trajectory(foo, m, [], _, _),  error(type_error(kb, foo), _)).
+bad_term(classify_trajectory(foo, m, [[1, 2, 3]], _), error(type_error(kb, foo), _)).
+bad_term(predict_context(foo, m, [[1, 2, 3]], _), error(type_error(kb, foo), _)).
 
 :- begin_tests(bad_terms, [setup(learned), cleanup(kb_close)]).
 

@@ -25,7 +25,7 @@ test(compound_subject, [throws(error(type_error(rdf_term, f(x)), _))]) :-
 test(literal_subject, [throws(error(type_error(rdf_resource, "text"), context(owl_assert/3, _)))]) :-
     owl_assert("text", type, 'Cup').
 
-test(bad_language_tag, [throws(error(howmodels_error(kb), _))]) :-
+test(bad_language_tag, [throws(error(domain_error(language_tag, 'not a tag'), _))]) :-
     owl_assert(x, label, "a"@'not a tag').
 
 test(unknown_model, [throws(error(howmodels_error(model), _))]) :-
@@ -38,7 +38,7 @@ test(bad_trajectory, [throws(error(type_error(trajectory, _), _))]) :-
 test(bad_context, [throws(error(type_error(observable_value, foo), _))]) :-
     select_trajectory(m, [foo], _, _).
 
-test(bad_sparql, [throws(error(howmodels_error(kb), _))]) :-
+test(bad_sparql, [throws(error(syntax_error(sparql(_)), string("SELECT WHERE {", _)))]) :-
     kb_sparql("SELECT WHERE {", _).
 
 test(bad_file_format, [throws(error(howmodels_error(kb), _))]) :-

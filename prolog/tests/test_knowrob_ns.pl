@@ -91,7 +91,7 @@ test(data_in_the_other_namespace_and_contexts_as_iris) :-
     kb_sparql("SELECT (COUNT(?r) AS ?n) WHERE { ?r owl:someValuesFrom knowrob:Cup }", row(N^^_)),
     N > 0.
 
-test(bad_namespace, [throws(error(howmodels_error(kb), _))]) :-
+test(bad_namespace, [throws(error(domain_error(knowrob_namespace, 'http://example.org/kb#'), _))]) :-
     kb_set_option(knowrob_namespace('http://example.org/kb#')).
 
 test(bad_namespace_leaves_the_open_store) :-

@@ -75,10 +75,17 @@ test(retract) :-
     owl_retract(gone, type, 'Cup'),
     \+ owl_has(gone, _, _).
 
+%   The errors of a name that makes no RDF term (src/prolog/fail.rs): an unknown prefix, a
+%   value outside the names' domains (IRI, local name, language tag, blank node), or what only
+%   this library can say.
+name_error(error(existence_error(rdf_prefix, _), _)).
+name_error(error(domain_error(_, _), _)).
+name_error(error(howmodels_error(kb), _)).
+
 test(bad_names_rejected, [forall(member(Bad, ['a b', 'x>y', 'http://ex.org/a> <http://x> <http://y',
                                              'http://ex.org/a b', 'nope:thing', 'knowrob:a}b',
                                              'x"y', '']))]) :-
-    catch((owl_assert(Bad, type, 'Cup'), Thrown = false), error(howmodels_error(kb), _), Thrown = true),
+    catch((owl_assert(Bad, type, 'Cup'), Thrown = false), E, (name_error(E) -> Thrown = true ; throw(E))),
     Thrown == true.
 
 test(literal_text_is_not_syntax) :-
@@ -91,8 +98,8 @@ test(literal_text_is_not_syntax) :-
 
 test(sparql_is_read_only, [nondet]) :-
     kb_size(N),
-    catch(kb_sparql("DELETE WHERE { ?s ?p ?o }", _), error(howmodels_error(kb), _), true),
-    catch(kb_sparql("CLEAR ALL", _), error(howmodels_error(kb), _), true),
+    catch(kb_sparql("DELETE WHERE { ?s ?p ?o }", _), error(domain_error(sparql_query, _), _), true),
+    catch(kb_sparql("CLEAR ALL", _), error(domain_error(sparql_query, _), _), true),
     kb_size(N),
     N > 0.
 
@@ -125,7 +132,7 @@ hostile_text(long_evil, LongEvil) :- length(L, 5000), maplist(=(0'>), L), atom_c
 hostile(H) :- hostile(_, H).
 
 %   What each hostile text is, as a subject name, as the tail of an IRI and as the local part
-%   of a prefixed name: accepted (one new triple) or refused with name_refusal/1 and a message
+%   of a prefixed name: accepted (one new triple) or refused with name_refusal/2 and a message
 %   holding Text. Accepted: what is a valid IRI or local name (unicode letters, a long name);
 %   as a subject, `_:b0` is a blank node in the embedded store and refused on a SPARQL server
 %   before anything is written (a label there names a fresh node no later request can name).
@@ -145,8 +152,12 @@ expect(prefixed, Key, E) :-
     ;   E = refused("invalid local name")
     ).
 
-%   The error a bad name raises.
-name_refusal(howmodels_error(kb)).
+%   The error a bad name raises, by the message it holds: the domain errors of
+%   src/prolog/fail.rs for what is no IRI or no local name, howmodels_error(kb) for the rest
+%   (an empty name, a blank node a server cannot name).
+name_refusal("invalid IRI", domain_error(iri, _)) :- !.
+name_refusal("invalid local name", domain_error(rdf_local_name, _)) :- !.
+name_refusal(_, howmodels_error(kb)).
 
 dump_all(D) :- findall(t(S, P, O), owl_has(S, P, O), L), msort(L, D).
 
@@ -158,7 +169,7 @@ check_hostile(Expect, Assert, Retract) :-
     catch(( call(Assert), R = ok ), E, R = E),
     dump_all(After),
     (   Expect = refused(Text)
-    ->  name_refusal(Formal),
+    ->  name_refusal(Text, Formal),
         assertion(subsumes_term(error(Formal, context(_, _)), R)),
         R = error(_, context(_, Msg)),
         assertion(sub_string(Msg, _, _, _, Text)),
@@ -218,7 +229,7 @@ test(hostile_language_tags, [forall(hostile(H))]) :-
     catch(( owl_assert(lit_probe, comment, "x"@H), R = ok ), E, R = E),
     (   R == ok
     ->  kb_size(N1), N1 =:= N0 + 1, owl_retract(lit_probe, comment, "x"@H)
-    ;   assertion(subsumes_term(error(howmodels_error(kb), _), R))
+    ;   assertion(name_error(R))
     ),
     kb_size(N0).
 

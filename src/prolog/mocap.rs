@@ -1,15 +1,17 @@
-//! `kb_load_mocap/1,2` (prolog/how_models.pl): motion-capture recordings into the knowledge
-//! base, thin over [`howmodels_io::mocap::load`] and `Kb::assert_segments`.
-//! Kept apart from `preds.rs` so that each can change without the other.
+//! `kb_load_mocap/1,2,3` (prolog/how_models.pl): motion-capture recordings into a knowledge
+//! base, thin over [`howmodels_io::mocap::load`] and `Kb::assert_segments`. Kept apart from
+//! `preds.rs` so that each can change without the other.
 
 use std::path::PathBuf;
 
 use swipl::prelude::*;
 
+use super::fail::{raise, Fail};
+use super::handle::which;
 use super::term::{number, put, read, show, Bad, Pl};
-use super::{current, raise, Fail};
 use howmodels_core::trajectory::segmentation::Segmentation;
 use howmodels_io::mocap::{self, labels::NamePattern, markers::MarkerOverrides, LabelSource, MocapOptions};
+use howmodels_kb::Kb;
 
 fn bad(p: &Pl, message: String) -> Fail {
     Fail::Bad(Bad { expected: "mocap_option", message }, p.clone())
@@ -80,20 +82,24 @@ fn options(list: &Pl) -> Result<MocapOptions, Fail> {
     Ok(o)
 }
 
-fn load(path: &Pl, opts: &Pl) -> Result<i64, Fail> {
+fn load(kb: &Kb, path: &Pl, opts: &Pl) -> Result<i64, Fail> {
     let p = text(path, path)?;
     let data = mocap::load(&PathBuf::from(&p), &options(opts)?)?;
     for w in data.report.warnings() {
         log::warn!("{p}: {w}");
     }
-    Ok(current()?.assert_segments(&data.segments)? as i64)
+    Ok(kb.assert_segments(&data.segments)? as i64)
 }
 
 predicates! {
-    semidet fn hm_load_mocap(context, path, opts, arity, n) {
+    /// `kb_load_mocap/1,2,3` on knowledge base `kb`, `arity` the arity of the predicate called.
+    semidet fn hm_load_mocap(context, kb, path, opts, arity, n) {
         let (p, o, a) = (read(context, path)?, read(context, opts)?, read(context, arity)?);
-        let arity = if a == Pl::Int(1) { 1 } else { 2 };
-        match load(&p, &o) {
+        let arity = match a {
+            Pl::Int(i @ 1..=3) => i,
+            _ => 2,
+        };
+        match which(kb).and_then(|kb| load(&kb, &p, &o)) {
             Ok(k) => {
                 let v = put(context, &Pl::Int(k))?;
                 n.unify(&v)
@@ -104,6 +110,6 @@ predicates! {
 }
 
 /// Registers the predicates of this module.
-pub(super) fn register() {
+pub(crate) fn register() {
     register_hm_load_mocap();
 }

@@ -11,11 +11,11 @@
 use oxigraph::model::{Term as Rdf, Triple};
 use swipl::prelude::*;
 
+use super::args::{iri, object, subject, text};
 use super::atoms;
-use super::handle::which;
-use super::preds::{iri, object, subject, text, R};
+use super::fail::{raise, raise_in, Fail, R};
+use super::handle::{is_handle, which};
 use super::term::{contains_var, is_dash_var, read, Pl};
-use super::{raise, Fail};
 use howmodels_kb::{Kb, Solutions, Triples};
 
 /// `owl_has/3`'s state: the cursor, the answer read ahead, and which arguments take the answer
@@ -52,9 +52,10 @@ fn has_setup(kb: &Kb, s: &Pl, p: &Pl, o: &Pl) -> R<Option<Has>> {
     // PL_compare calls than the frame.)
     let fresh = [s, p, o].iter().zip(unify).filter(|(x, u)| *u && **x == &Pl::Var).count();
     let undo = unify.iter().filter(|u| **u).count() > fresh.min(1);
-    let s = if unify[0] { None } else { Some(subject(s)?) };
-    let p = if unify[1] { None } else { Some(iri(p)?) };
-    let o = if unify[2] { None } else { Some(object(o)?) };
+    let names = kb.names();
+    let s = if unify[0] { None } else { Some(subject(names, s)?) };
+    let p = if unify[1] { None } else { Some(iri(names, p)?) };
+    let o = if unify[2] { None } else { Some(object(names, o)?) };
     let mut triples = kb.pattern(s.as_ref(), p.as_ref(), o.as_ref());
     Ok(triples.next().map(|first| Has { next: Some(first), triples, unify, undo }))
 }
@@ -123,7 +124,7 @@ predicates! {
             match which(kb).and_then(|kb| has_setup(&kb, &sp, &pp, &op)) {
                 Ok(Some(st)) => Ok(Some(st)),
                 Ok(None) => Err(PrologError::Failure),
-                Err(e) => raise(context, "owl_has", 3, e).map(|()| None),
+                Err(e) => raise(context, "owl_has", 3 + i64::from(is_handle(kb)), e).map(|()| None),
             }
         },
         call(st) => {
@@ -131,7 +132,7 @@ predicates! {
                 let t = match take(&mut st.next, &mut st.triples) {
                     None => return Err(PrologError::Failure),
                     Some(Ok(t)) => t,
-                    Some(Err(e)) => return raise(context, "owl_has", 3, e.into()).map(|()| false),
+                    Some(Err(e)) => return raise(context, "owl_has", 3 + i64::from(is_handle(kb)), e.into()).map(|()| false),
                 };
                 let ok = attempt!(context, st.undo, unify_triple([s, p, o], st.unify, &t))?;
                 if ok {
@@ -155,7 +156,10 @@ predicates! {
             match r {
                 Ok(Some(st)) => Ok(Some(st)),
                 Ok(None) => Err(PrologError::Failure),
-                Err(e) => raise(context, "kb_sparql", 2, e).map(|()| None),
+                Err(e) => {
+                    let t = text(&q, "text").ok();
+                    raise_in(context, "kb_sparql", 2 + i64::from(is_handle(kb)), t.as_deref(), e).map(|()| None)
+                }
             }
         },
         call(st) => {
@@ -163,7 +167,7 @@ predicates! {
                 let values = match take(&mut st.next, &mut st.rows) {
                     None => return Err(PrologError::Failure),
                     Some(Ok(v)) => v,
-                    Some(Err(e)) => return raise(context, "kb_sparql", 2, e.into()).map(|()| false),
+                    Some(Err(e)) => return raise(context, "kb_sparql", 2 + i64::from(is_handle(kb)), e.into()).map(|()| false),
                 };
                 let ok = attempt!(context, !st.fresh, atoms::unify_row(row, st.functor, &values))?;
                 if ok {
@@ -173,8 +177,8 @@ predicates! {
         }
     }
 
-    /// The cursors of the default knowledge base still open, the answers they decoded and the
-    /// compactions done (`kb_statistics/1`).
+    /// The cursors of a knowledge base still open, the answers they decoded and the
+    /// compactions done (`kb_statistics/1,2`).
     semidet fn hm_statistics(context, kb, open, decoded, compactions) {
         match which(kb) {
             Ok(kb) => {
@@ -182,12 +186,13 @@ predicates! {
                 decoded.unify(kb.decoded())?;
                 compactions.unify(kb.compactions())
             }
-            Err(e) => raise(context, "kb_statistics", 1, e),
+            Err(e) => raise(context, "kb_statistics", 1 + i64::from(is_handle(kb)), e),
         }
     }
 }
 
-pub(super) fn register_all() {
+/// Registers the predicates of this module.
+pub(crate) fn register_all() {
     register_hm_has();
     register_hm_sparql();
     register_hm_statistics();
