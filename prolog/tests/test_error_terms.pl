@@ -23,6 +23,11 @@ swi_open_error(Path, Formal) :-
 
 %   A path that open/3 cannot write for lack of permission: in a directory without write
 %   permission (not for root, whom permissions do not stop), else under /sys (read-only).
+:- dynamic unwritable_path/1.
+
+unwritable(Path) :-
+    unwritable_path(Path),
+    !.
 unwritable(Path) :-
     tmp_file(ro, D),
     make_directory(D),
@@ -35,7 +40,26 @@ unwritable(Path) :-
     ->  true
     ;   missing_prerequisite("test_error_terms: no path here that open/3 refuses to write for lack of permission")
     ),
-    !.
+    !,
+    assertz(unwritable_path(Path)).
+
+%   The library opens RocksDB directories; without, the directory tests do not apply.
+rocksdb :-
+    (   kb_feature(rocksdb)
+    ->  true
+    ;   not_applicable("the library is built without rocksdb: kb_open/1 makes no directory")
+    ).
+
+%   A directory that make_directory/1 may not make (under /sys, read-only here).
+refused_dir('/sys/howmodels_kb').
+
+dir_refused :-
+    refused_dir(Dir),
+    catch((make_directory(Dir), delete_directory(Dir), Swi = none), error(Swi, _), true),
+    (   Swi = permission_error(_, _, _)
+    ->  true
+    ;   missing_prerequisite("test_error_terms: make_directory/1 is permitted under /sys here")
+    ).
 
 formal(Goal, Formal, Context) :-
     catch((Goal, Formal = none, Context = none), error(Formal, Context), true).
@@ -51,16 +75,14 @@ test(kb_save_into_a_directory_that_does_not_exist_is_an_existence_error) :-
     assertion(PI == kb_save/1),
     assertion(sub_string(Msg, _, _, _, File)).
 
-test(kb_save_where_writing_is_not_permitted_is_a_permission_error) :-
-    (   unwritable(File)
-    ->  formal(kb_save(File), Formal, _),
-        swi_open_error(File, Swi),
-        assertion(Formal == permission_error(open, source_sink, File)),
-        assertion(Formal == Swi)
-    ;   true                            % logged by missing_prerequisite/1, a failure in CI
-    ).
+test(kb_save_where_writing_is_not_permitted_is_a_permission_error, [condition(unwritable(_))]) :-
+    unwritable(File),
+    formal(kb_save(File), Formal, _),
+    swi_open_error(File, Swi),
+    assertion(Formal == permission_error(open, source_sink, File)),
+    assertion(Formal == Swi).
 
-test(a_directory_that_cannot_be_made_is_an_existence_error, [condition(kb_feature(rocksdb))]) :-
+test(a_directory_that_cannot_be_made_is_an_existence_error, [condition(rocksdb)]) :-
     tmp_file_stream(text, F, S), close(S),  % a file: no directory can be made under it
     directory_file_path(F, kb, Dir),
     formal(kb_open([directory(Dir)], _), Formal, context(PI, _)),
@@ -70,15 +92,12 @@ test(a_directory_that_cannot_be_made_is_an_existence_error, [condition(kb_featur
     assertion(Formal == Swi),
     assertion(PI == kb_open/2).
 
-test(a_directory_not_permitted_is_a_permission_error, [condition(kb_feature(rocksdb))]) :-
-    Dir = '/sys/howmodels_kb',
-    catch((make_directory(Dir), delete_directory(Dir), Swi = none), error(Swi, _), true),
-    (   Swi = permission_error(_, _, _)
-    ->  formal(kb_open([directory(Dir)], _), Formal, _),
-        assertion(Formal == permission_error(create, directory, Dir)),
-        assertion(Formal == Swi)
-    ;   ignore(missing_prerequisite("test_error_terms: make_directory/1 is permitted under /sys here"))
-    ).
+test(a_directory_not_permitted_is_a_permission_error, [condition((rocksdb, dir_refused))]) :-
+    refused_dir(Dir),
+    catch(make_directory(Dir), error(Swi, _), true),
+    formal(kb_open([directory(Dir)], _), Formal, _),
+    assertion(Formal == permission_error(create, directory, Dir)),
+    assertion(Formal == Swi).
 
 test(a_sparql_syntax_error_is_a_syntax_error_with_its_position) :-
     Q = "SELECT ?s\nWHERE { ?s ?p ?o } LIMIT x",

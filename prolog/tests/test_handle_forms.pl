@@ -69,13 +69,13 @@ marker_position(M, I, Reach, X, Y, Z) :-
 
 :- begin_tests(handle_forms, [setup(test_kb_open([])), cleanup(kb_close)]).
 
-test(every_predicate_on_a_handle_in_its_own_namespace, [nondet, forall(handle_backend(B))]) :-
-    (   backend_options(B, Options, Cleanup)
-    ->  on_a_handle(B, Options, Cleanup)
-    ;   true                            % RocksDB missing: logged, or a failure in CI
-    ).
+%   A backend without which the test does not run: missing_prerequisite/1 (a failure in CI).
+available(B) :-
+    backend_options(B, _, _).
 
-on_a_handle(B, Options, Cleanup) :-
+test(every_predicate_on_a_handle_in_its_own_namespace,
+     [nondet, forall(handle_backend(B)), condition(available(B))]) :-
+    backend_options(B, Options, Cleanup),
     org(Org),
     default_dump(Default0),
     kb_option(knowrob_namespace(DefaultNS)),
@@ -210,13 +210,12 @@ backend(virtuoso).
 open_all(Open) :-
     findall(B-Options-Cleanup, ( backend(B), backend_options(B, Options, Cleanup) ), Open).
 
-test(learning_on_a_handle_of_each_backend_in_one_process) :-
-    (   open_all(Specs), length(Specs, 4)
-    ->  learn_on_each(Specs)
-    ;   true                            % a backend is missing: logged, or a failure in CI
-    ).
+every_backend :-
+    open_all(Specs),
+    length(Specs, 4).
 
-learn_on_each(Specs) :-
+test(learning_on_a_handle_of_each_backend_in_one_process, [condition(every_backend)]) :-
+    open_all(Specs),
     tmp_file_stream(text, Segs, S0), close(S0),
     write_reaching_segments(Segs, 12),
     findall(B-KB-Cleanup,
