@@ -388,6 +388,8 @@ kb_open(Options, KB) :-
 %   KB is the handle of the default knowledge base (opened in memory if none is open): the
 %   plain forms of the predicates are the handle forms on it. It is closed by kb_close/0,
 %   kb_close/1 or the next kb_open/1.
+%
+%   Errors: none (a KB bound to anything but the handle fails).
 
 kb_default(KB) :-
     hm_default(KB0),
@@ -396,7 +398,11 @@ kb_default(KB) :-
 %!  kb_close is det.
 %
 %   Closes the default knowledge base (flushing a persistent one). The next use opens a fresh
-%   in-memory one.
+%   in-memory one. Unlike kb_close/1 it does not refuse while a query iterates over it: such a
+%   query keeps reading the snapshot it holds (so that a cleanup can always close).
+%
+%   Errors: howmodels_error(kb) when a persistent store cannot be flushed (it is closed all
+%   the same).
 
 kb_close :-
     hm_close.
