@@ -2,7 +2,8 @@
           [ in_ci/0,
             missing_prerequisite/1,     % +What
             not_applicable/1,           % +What
-            knowrob_file/2              % +Test, -File
+            knowrob_file/2,             % +Test, -File
+            ue_adl_dir/1                % -Dir
           ]).
 
 /** <module> Missing prerequisites of the plunit suites: a failure in CI, a listed skip elsewhere
@@ -90,5 +91,20 @@ knowrob_file(Test, File) :-
     (   access_file(File0, read), exists_file(File0)
     ->  File = File0
     ;   format(atom(What), "~w: cannot read the KnowRob ontology ~w", [Test, File0]),
+        missing_prerequisite(What)
+    ).
+
+%!  ue_adl_dir(-Dir) is semidet.
+%
+%   The shared real recordings, `../shared/data/ue_adl` beside the repository; when it is not
+%   a directory, missing_prerequisite/1.
+ue_adl_dir(Dir) :-
+    module_property(prereq, file(Me)),
+    file_directory_name(Me, Tests),
+    atomic_list_concat([Tests, '../../../shared/data/ue_adl'], /, D0),
+    absolute_file_name(D0, D),
+    (   exists_directory(D)
+    ->  Dir = D
+    ;   format(string(What), "the shared UE_ADL recordings are not at ~w", [D]),
         missing_prerequisite(What)
     ).

@@ -15,22 +15,6 @@ kb_load_mocap/2 taking effect. Without the shared data the tests are a logged sk
 in CI (prereq.pl).
 */
 
-:- prolog_load_context(directory, Dir),
-   atomic_list_concat([Dir, '/../../../shared/data/ue_adl'], D0),
-   absolute_file_name(D0, D),
-   retractall(ue_adl(_)),
-   assertz(ue_adl(D)).
-:- dynamic ue_adl/1.
-
-%   The shared recordings; a missing directory is a logged skip, a failure in CI (prereq.pl).
-exists_directory_ue :-
-    ue_adl(D),
-    (   exists_directory(D)
-    ->  true
-    ;   format(string(What), "test_mocap: the shared UE_ADL recordings are not at ~w", [D]),
-        missing_prerequisite(What)
-    ).
-
 %   Per recording of Dir loaded with Options into a fresh knowledge base: its file id, the
 %   first and last frame of its movement and the hand trajectory literal, sorted.
 load_summary(Dir, Options, Summary) :-
@@ -47,9 +31,9 @@ load_summary(Dir, Options, Summary) :-
 
 :- begin_tests(mocap, [cleanup(kb_close)]).
 
-test(paper_listing_on_real_movements, [condition(exists_directory_ue), true(N-Status-Len == 160-learned-100)]) :-
+test(paper_listing_on_real_movements, [condition(ue_adl_dir(_)), true(N-Status-Len == 160-learned-100)]) :-
     test_kb_open([]),
-    ue_adl(D),
+    ue_adl_dir(D),
     kb_load_mocap(D),
     findall(A, owl_has(A, type, 'Reaching'), As),
     length(As, N),
@@ -70,8 +54,8 @@ test(paper_listing_on_real_movements, [condition(exists_directory_ue), true(N-St
 %   ten recordings of one person: other markers for the hand give another trajectory for every
 %   movement; a higher speed share (10% of the peak instead of 5%) starts every movement no
 %   earlier and ends it no later, and at least one strictly so.
-test(options_change_the_load, [condition(exists_directory_ue)]) :-
-    ue_adl(D),
+test(options_change_the_load, [condition(ue_adl_dir(_))]) :-
+    ue_adl_dir(D),
     atomic_list_concat([D, '/ADL001'], D1),
     load_summary(D1, [], Default),
     length(Default, N),
@@ -90,9 +74,9 @@ test(options_change_the_load, [condition(exists_directory_ue)]) :-
            assertion((S1 >= S0, E1 =< E0))),
     assertion(( member(E-S0-E0-_, Default), member(E-S1-E1-_, Speed), (S1 > S0 ; E1 < E0) )).
 
-test(bad_option, [condition(exists_directory_ue),
+test(bad_option, [condition(ue_adl_dir(_)),
                   throws(error(type_error(mocap_option, speed(1)), context(kb_load_mocap/2, _)))]) :-
-    ue_adl(D),
+    ue_adl_dir(D),
     kb_load_mocap(D, [speed(1)]).
 
 :- end_tests(mocap).
