@@ -225,8 +225,11 @@ impl Problem {
 /// A file of a directory or manifest load that could not be used.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Unusable {
-    /// The file, relative to the loaded directory (or the manifest's).
+    /// The file, relative to the loaded directory (or the manifest's), without its extension
+    /// (as segment ids name it).
     pub name: String,
+    /// The file's path, as the load found it.
+    pub file: PathBuf,
     /// What kind of problem it had.
     pub problem: Problem,
     /// Its error, naming the file (and the line, frame, marker where known).
@@ -377,7 +380,7 @@ pub fn load(path: &Path, opts: &MocapOptions) -> Result<MocapData> {
     let loaded: Vec<Option<Staged<Loaded>>> =
         jobs.par_iter().map(|(f, id, js)| js.as_ref().ok().map(|js| load_one(f, id, js, opts))).collect();
     let mut segments = Vec::new();
-    for ((_, id, js), r) in jobs.into_iter().zip(loaded) {
+    for ((file, id, js), r) in jobs.into_iter().zip(loaded) {
         match js.and_then(|_| r.expect("loaded")) {
             Ok((segs, incomplete)) => {
                 if incomplete > 0 {
@@ -386,7 +389,7 @@ pub fn load(path: &Path, opts: &MocapOptions) -> Result<MocapData> {
                 segments.extend(segs);
             }
             Err((_, e)) if !lenient => return Err(e),
-            Err((problem, e)) => report.unusable.push(Unusable { name: id, problem, error: e.to_string() }),
+            Err((problem, e)) => report.unusable.push(Unusable { name: id, file, problem, error: e.to_string() }),
         }
     }
     if segments.is_empty() && !report.unusable.is_empty() {
