@@ -211,10 +211,11 @@ said otherwise Context is context(Name/Arity, Message), Name/Arity the predicate
   - type_error(Type, Culprit): a term of the wrong shape (`rdf_term`, `rdf_resource`, `list`,
     `trajectory`, `kb`, ...);
   - domain_error(Domain, Culprit): a value outside the known ones: an unknown option
-    (`kb_open_option`, `kb_option`), a KnowRob namespace that is not one
-    (`knowrob_namespace`), an IRI that does not parse (`iri`), a name that is no local name
-    (`rdf_local_name`), a language tag that is not one (`language_tag`), a SPARQL Update given
-    to kb_sparql/2 (`sparql_query`) or a query given to kb_sparql_update/1 (`sparql_update`);
+    (`kb_open_option`, `kb_option`, `mocap_option`, the last also for a value out of range),
+    a KnowRob namespace that is not one (`knowrob_namespace`), an IRI that does not parse
+    (`iri`), a name that is no local name (`rdf_local_name`), a language tag that is not one
+    (`language_tag`), a SPARQL Update given to kb_sparql/2 (`sparql_query`) or a query given
+    to kb_sparql_update/1 (`sparql_update`);
   - existence_error(source_sink, File) and permission_error(open, source_sink, File) for a file
     that does not exist or cannot be opened, as open/3 raises them (kb_save/1 into a directory
     that does not exist, ...); existence_error(directory, Dir) and permission_error(create,
@@ -235,6 +236,52 @@ said otherwise Context is context(Name/Arity, Message), Name/Arity the predicate
 :- multifile prolog:error_message//1.
 prolog:error_message(howmodels_error(Kind)) -->
     [ 'howmodels (~w)'-[Kind] ].
+
+%   The warnings of kb_load_mocap/1,2,3 (a message_hook/3 sees the terms, documented there).
+:- multifile prolog:message//1.
+prolog:message(howmodels(mocap_skipped(_File, Reason))) -->
+    { arg(1, Reason, Message) },
+    [ 'kb_load_mocap: skipped ~w'-[Message] ].
+prolog:message(howmodels(mocap_warning(Dir, Text))) -->
+    [ 'kb_load_mocap: ~w: ~w'-[Dir, Text] ].
+prolog:message(howmodels(mocap_summary(Dir, Files, Skipped))) -->
+    { length(Skipped, N),
+      findall(Order-P, ( member(_-P, Skipped), problem_order(P, Order) ), Ps0),
+      sort(Ps0, Ps),
+      findall(Count-What-Names,
+              ( member(_-P, Ps),
+                ( mocap_problem(P, What) -> true ; What = P ),
+                findall(Name, member(Name-P, Skipped), Names),
+                length(Names, Count) ),
+              Parts) },
+    [ 'kb_load_mocap: ~w: skipped ~d of ~d file(s): '-[Dir, N, Files] ],
+    mocap_parts(Parts).
+
+mocap_parts([]) --> [].
+mocap_parts([Count-What-Names|Parts]) -->
+    { atomic_list_concat(Names, ', ', List) },
+    [ '~d ~w (~w)'-[Count, What, List] ],
+    (   { Parts == [] }
+    ->  []
+    ;   [ '; ' ],
+        mocap_parts(Parts)
+    ).
+
+problem_order(P, Order) :-
+    findall(Q, mocap_problem(Q, _), Qs),
+    (   nth1(I, Qs, P)
+    ->  Order = I
+    ;   Order = 99                      % a problem this table does not know: last, by its name
+    ).
+
+%   The problems of a file that cannot be used, as the summary says them (the command line's,
+%   howmodels_io::mocap::Problem::describe).
+mocap_problem(unreadable,  'unreadable or malformed').
+mocap_problem(labels,      'name without labels').
+mocap_problem(markers,     'markers not in the file').
+mocap_problem(gap,         'marker gap not filled').
+mocap_problem(no_movement, 'no movement').
+mocap_problem(other,       'refused').
 
 
 		 /*******************************
@@ -803,37 +850,83 @@ kb_load_tum(KB, Dir) :-
 %   LeftHand/...), labels come from the file name (default: UE_ADL names such as
 %   `ADL001FL1`: observables `task`, `bodyPartsUsed`, `participant`, `trial`; action
 %   `Reaching`) and each recording is cut into movements where the smoothed hand speed
-%   exceeds 5% of its peak. Options (as the command line's):
+%   exceeds 5% of its peak. kb_load_mocap/3 loads into the handle KB (`[]` for no options).
+%
+%   A directory (or a manifest) survives the files of it that cannot be used: each is
+%   skipped, and nothing of it enters the knowledge base, with the warning
+%   `howmodels(mocap_skipped(File, Reason))` (print_message/2; a message_hook/3 can catch
+%   it), Reason one of unreadable(Message) (unreadable, malformed or cut short),
+%   labels(Message) (a name the label pattern does not match), markers(Message) (markers
+%   of the marker map missing), gap(Message) (a marker gap that neither the spline nor the
+%   rigid-body fit of its cluster fills), no_movement(Message) or other(Message), Message
+%   the file's error (naming the file and the line, frame or marker). The rest loads, and the
+%   load ends with the warning `howmodels(mocap_summary(Dir, Files, Skipped))`: Files the
+%   number of files read, Skipped the list of `Name-Problem`, Name the file relative to Dir.
+%   Other warnings are `howmodels(mocap_warning(Dir, Text))` (movements cut by the start or
+%   end of their recording). With strict(true) the first file that cannot be used (in file
+%   order) raises its error and nothing is loaded; a file given on its own always raises its
+%   error.
+%
+%   Options, the command line's (`howmodels cluster --help`), read by the same parser
+%   (howmodels_io::mocap::options):
 %
 %     - markers(+Text): roles of the marker map, `right_hand=RFTP,left_hand=LFTP`
 %     - marker_map(+File): a marker-map file (`role = M1 M2` per line)
 %     - label_pattern(+Regex): file-name pattern with named groups
 %     - manifest(+File): a manifest CSV `file,start,end,action,observable=value...`
-%     - skip(+Regex), action(+Name), unlabelled(+Bool), max_gap(+Frames),
-%       speed_share(+Share), min_rest(+Seconds), min_peak_share(+Share),
-%       keep_incomplete(+Bool), segment(+Bool), bvh_unit_mm(+MM)
+%     - unlabelled(+Bool): load files whose name the pattern does not match, without labels
+%     - skip(+Regex): leave out the files whose name matches
+%     - action(+Name): the action of movements no label names
+%     - max_gap(+Frames): the longest marker gap the spline fills (beyond it, the rigid-body
+%       fit of the marker's cluster)
+%     - speed_share(+Share), min_peak_speed(+MMPerSecond), smooth_frames(+Frames),
+%       min_rest(+Seconds), min_peak_share(+Share), keep_incomplete(+Bool): the movement
+%       segmentation
+%     - segment(+Bool): `false`, each recording (or manifest range) is one movement
+%     - bvh_unit_mm(+MM): millimetres per BVH unit
+%     - strict(+Bool): abort at the first file that cannot be used
 %
-%   kb_load_mocap/3 loads into the handle KB (with `[]` for no options).
-%
-%   Errors: existence_error(source_sink, FileOrDir); type_error(list, Options);
-%   type_error(mocap_option, O) for an unknown or bad option; howmodels_error(parse),
-%   howmodels_error(param) or howmodels_error(io) for a recording that cannot be read (naming
-%   the file, frame and marker).
+%   Errors: existence_error(source_sink, FileOrDir) (and for a marker_map or manifest file);
+%   type_error(list, Options); instantiation_error for an unbound option or value;
+%   domain_error(mocap_option, O) for an option that is none or a value out of range (a share
+%   outside (0, 1), a regex that does not compile, manifest with label_pattern);
+%   type_error(Type, V) for a value of the wrong kind, Type one of text, bool, number,
+%   nonneg; howmodels_error(parse) (or io, param, segment) for a file that cannot be used
+%   when given on its own, under strict(true), or when no file of a directory is usable
+%   (naming every file and its problem).
 
 kb_load_mocap(Path) :-
-    mocap_abs(Path, Abs),
-    hm_load_mocap(default, Abs, [], 1, _).
+    load_mocap(default, Path, [], 1).
 
 kb_load_mocap(Path, Options) :-
     must_be(list, Options),
-    mocap_abs(Path, Abs),
-    hm_load_mocap(default, Abs, Options, 2, _).
+    load_mocap(default, Path, Options, 2).
 
 kb_load_mocap(KB, Path, Options) :-
     must_be_kb(KB),
     must_be(list, Options),
+    load_mocap(KB, Path, Options, 3).
+
+load_mocap(KB, Path, Options, Arity) :-
     mocap_abs(Path, Abs),
-    hm_load_mocap(KB, Abs, Options, 3, _).
+    hm_load_mocap(KB, Abs, Options, Arity, report(Files, Skipped, Warnings)),
+    forall(member(skipped(File, Problem, Message), Skipped),
+           ( Reason =.. [Problem, Message],
+             print_message(warning, howmodels(mocap_skipped(File, Reason))) )),
+    forall(member(W, Warnings), print_message(warning, howmodels(mocap_warning(Abs, W)))),
+    (   Skipped == []
+    ->  true
+    ;   findall(Name-Problem,
+                ( member(skipped(File, Problem, _), Skipped), relative_to(Abs, File, Name) ),
+                Names),
+        print_message(warning, howmodels(mocap_summary(Abs, Files, Names)))
+    ).
+
+relative_to(Dir, File, Name) :-
+    (   atom_concat(Dir, '/', Prefix), atom_concat(Prefix, Name0, File)
+    ->  Name = Name0
+    ;   Name = File
+    ).
 
 mocap_abs(Path, Abs) :-
     (   atomic(Path), exists_directory(Path)

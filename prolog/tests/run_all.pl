@@ -51,6 +51,7 @@ server_unit(handles).
 server_unit(bad_input_files).
 server_unit(bad_terms).
 server_unit(mocap).
+server_unit(mocap_directory).
 server_unit(panics).
 server_unit(stress).
 server_unit(big_terms).
@@ -99,6 +100,7 @@ memory_unit(handles_of_every_backend, "a memory, a RocksDB and both servers' han
                 hm_tests(test_persistence),
                 hm_tests(test_bad_inputs),
                 hm_tests(test_mocap),
+                hm_tests(test_mocap_dir),
                 hm_tests(test_reliability),
                 hm_tests(test_knowrob_ns),
                 hm_tests(test_knowrob),

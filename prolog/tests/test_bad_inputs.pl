@@ -179,8 +179,8 @@ bad_term(kb_load_tum(f(x)),                    error(_, _)).
 bad_term(kb_load_mocap('/no/such/file.csv'),   error(existence_error(source_sink, _), _)).
 bad_term(kb_load_mocap(f(x)),                  error(_, _)).
 bad_term(kb_load_mocap('/no/such/file.csv', foo), error(type_error(list, foo), _)).
-bad_term(kb_load_mocap('tests/bad_inputs/mocap', [speed(1)]), error(type_error(mocap_option, speed(1)), context(kb_load_mocap/2, _))).
-bad_term(kb_load_mocap('tests/bad_inputs/mocap', [max_gap(x)]), error(type_error(mocap_option, max_gap(x)), _)).
+bad_term(kb_load_mocap('tests/bad_inputs/mocap', [speed(1)]), error(domain_error(mocap_option, speed(1)), context(kb_load_mocap/2, _))).
+bad_term(kb_load_mocap('tests/bad_inputs/mocap', [max_gap(x)]), error(type_error(nonneg, x), _)).
 bad_term(action_model(f(x)),                   error(type_error(rdf_term, f(x)), context(action_model/1, _))).
 bad_term(action_model(noSuchModel),            fails).
 bad_term(action_model_status(f(x), _),         error(type_error(rdf_term, f(x)), context(action_model_status/2, _))).

@@ -6,7 +6,7 @@
 //! |---|---|---|
 //! | an unbound argument that needs a value | `instantiation_error` | `context(Name/Arity, Message)` |
 //! | a term of the wrong shape | `type_error(Type, Culprit)` | the same |
-//! | a value outside its domain (an unknown option, an IRI that does not parse, a SPARQL update given to `kb_sparql`) | `domain_error(Domain, Culprit)` | the same |
+//! | a value outside its domain (an unknown option, an option's value out of range, an IRI that does not parse, a SPARQL update given to `kb_sparql`) | `domain_error(Domain, Culprit)` | the same |
 //! | a file that does not exist or cannot be opened (as `open/3` raises it) | `existence_error(source_sink, Path)`, `permission_error(open, source_sink, Path)` | the same |
 //! | a directory that cannot be made or read | `existence_error(directory, Dir)`, `permission_error(create, directory, Dir)` | the same |
 //! | an unknown prefix `P:Local` (as `rdf_global_id/2`) | `existence_error(rdf_prefix, P)` | the same |
