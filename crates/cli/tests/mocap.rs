@@ -470,6 +470,7 @@ fn a_directory_with_unusable_files_loads_the_rest_and_names_each_one() {
             ("ADL009/ADL009FR2", mocap::Problem::NoMovement)
         ]
     );
+    assert!(d.report.unusable.iter().all(|u| u.file == dir.path().join(format!("{}.csv", u.name))));
     let errors: Vec<&str> = d.report.unusable.iter().map(|u| u.error.as_str()).collect();
     // Each names its file and the reason, as the file's own error does.
     assert!(
