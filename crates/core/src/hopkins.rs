@@ -178,6 +178,58 @@ impl Knn for Brute<'_> {
     }
 }
 
+/// 3-D points in `f32` searched by brute force, as three coordinate arrays (the squared
+/// distances to all points are one vectorised pass, then the k smallest are selected). For the
+/// few hundred points of a node's subsample (`cluster::stop::node_hopkins`) this is cheaper than
+/// building a k-d tree per component and querying it, and it gives the same neighbours: the
+/// squared distance is summed in the same order in `f32`, and the k smallest are summed in
+/// ascending order as [`Tree`] does.
+struct Brute3 {
+    xs: Vec<f32>,
+    ys: Vec<f32>,
+    zs: Vec<f32>,
+    /// Reused for every query (one component's points are queried by one thread).
+    scratch: std::cell::RefCell<Vec<f32>>,
+}
+
+impl Brute3 {
+    fn new(data: &[f64]) -> Self {
+        let n = data.len() / 3;
+        let (mut xs, mut ys, mut zs) = (Vec::with_capacity(n), Vec::with_capacity(n), Vec::with_capacity(n));
+        for p in data.chunks_exact(3) {
+            xs.push(p[0] as f32);
+            ys.push(p[1] as f32);
+            zs.push(p[2] as f32);
+        }
+        Brute3 { xs, ys, zs, scratch: std::cell::RefCell::new(Vec::with_capacity(n)) }
+    }
+}
+
+impl Knn for Brute3 {
+    fn mean_knn(&self, q: &[f64], k: usize, skip: Option<usize>) -> f64 {
+        let (qx, qy, qz) = (q[0] as f32, q[1] as f32, q[2] as f32);
+        let mut d = self.scratch.borrow_mut();
+        d.clear();
+        d.extend(self.xs.iter().zip(&self.ys).zip(&self.zs).map(|((&x, &y), &z)| {
+            let (a, b, c) = (x - qx, y - qy, z - qz);
+            a * a + b * b + c * c
+        }));
+        if let Some(i) = skip {
+            d[i] = f32::INFINITY;
+        }
+        let k = k.min(d.len() - usize::from(skip.is_some())).max(1);
+        if k < d.len() {
+            d.select_nth_unstable_by(k - 1, f32::total_cmp);
+        }
+        let nearest = &mut d[..k];
+        nearest.sort_unstable_by(f32::total_cmp);
+        nearest.iter().map(|&v| f64::from(v).max(0.0).sqrt()).sum::<f64>() / k as f64
+    }
+}
+
+/// Step-vector point sets up to this size are searched by [`Brute3`], larger ones by a k-d tree.
+const BRUTE3_MAX: usize = 1024;
+
 /// A k-d tree over the points in `A` (`f64`, or `f32` for step vectors, which are stored in
 /// `f32` anyway: half the memory traffic per candidate); distances are summed in `f64`.
 struct Tree<A: kiddo::float::kdtree::Axis, const K: usize> {
@@ -243,7 +295,8 @@ impl FromF64 for f32 {
 }
 
 /// Runs `f` with the best neighbour index for the data: a k-d tree (kiddo) for dimensions 1-8
-/// and more than 64 points, brute force otherwise.
+/// and more than 64 points, brute force otherwise; step vectors (`single`, 3-D) of 65 to
+/// [`BRUTE3_MAX`] points by brute force in `f32` (the tree's precision for them).
 /// With `single`, 3-D points go into an `f32` tree (step vectors, stored in `f32` anyway).
 fn with_knn<R>(data: &[f64], dim: usize, single: bool, f: impl FnOnce(&dyn Knn) -> R) -> R {
     let n = data.len() / dim;
@@ -255,6 +308,9 @@ fn with_knn<R>(data: &[f64], dim: usize, single: bool, f: impl FnOnce(&dyn Knn) 
     }
     if n <= 64 {
         return f(&Brute { data, dim });
+    }
+    if single && dim == 3 && n <= BRUTE3_MAX {
+        return f(&Brute3::new(data));
     }
     if single && dim == 3 {
         let pts: Vec<[f32; 3]> = data.chunks_exact(3).map(|c| [c[0] as f32, c[1] as f32, c[2] as f32]).collect();
@@ -441,6 +497,29 @@ mod tests {
         }
         // The centroid of a uniform triangle is (1/3, 1/3).
         assert!((mean[0] - 1.0 / 3.0).abs() < 0.02 && (mean[1] - 1.0 / 3.0).abs() < 0.02, "{mean:?}");
+    }
+
+    #[test]
+    fn brute_force_and_tree_find_the_same_neighbours() {
+        let mut rng = ChaCha8Rng::seed_from_u64(7);
+        // Two blobs and some duplicates, as step vectors are (f32 precision).
+        let mut data: Vec<f64> = (0..300)
+            .flat_map(|i| {
+                let c = if i % 2 == 0 { 0.0 } else { 3.0 };
+                [c + rng.random::<f64>(), rng.random::<f64>(), c * 0.5 + rng.random::<f64>()]
+            })
+            .collect();
+        data.extend_from_slice(&data[..30].to_vec());
+        let pts: Vec<[f32; 3]> = data.chunks_exact(3).map(|c| [c[0] as f32, c[1] as f32, c[2] as f32]).collect();
+        let tree = Tree::<f32, 3> { tree: ImmutableKdTree::new_from_slice(&pts) };
+        let brute = Brute3::new(&data);
+        for (i, q) in data.chunks_exact(3).enumerate().step_by(7) {
+            for k in [1, 5, 10, 40] {
+                assert_eq!(tree.mean_knn(q, k, Some(i)), brute.mean_knn(q, k, Some(i)), "point {i}, k {k}");
+                let r = [q[0] + 0.01, q[1] - 0.02, q[2]];
+                assert_eq!(tree.mean_knn(&r, k, None), brute.mean_knn(&r, k, None), "query near {i}, k {k}");
+            }
+        }
     }
 
     #[test]

@@ -26,6 +26,9 @@ pub(crate) fn points_of(set: &StepSet, i: usize, last: Point) -> Vec<Point> {
 /// centroid is the mean of (outliers excluded); a leaf whose members were all outliers (which
 /// eq. 12's test at two standard deviations does not produce) from the outliers placed in it.
 /// Each leaf is learned on one thread, so the result does not depend on the thread count.
+/// Trajectories whose primitive weights are fitted in one matrix product.
+const PROMP_BATCH: usize = 512;
+
 pub(crate) fn leaf_promps(
     set: &StepSet,
     last: &[Point],
@@ -43,8 +46,11 @@ pub(crate) fn leaf_promps(
         .map(|leaf| {
             let idx = if members[leaf].is_empty() { &outliers[leaf] } else { &members[leaf] };
             let mut fit = PrompFitter::new(set.components() + 1, params)?;
-            for &i in idx {
-                fit.push(&points_of(set, i, last[i]))?;
+            // In batches: one matrix product per batch, and a bounded buffer of points.
+            for chunk in idx.chunks(PROMP_BATCH) {
+                let points: Vec<Vec<Point>> = chunk.iter().map(|&i| points_of(set, i, last[i])).collect();
+                let demos: Vec<&[Point]> = points.iter().map(Vec::as_slice).collect();
+                fit.push_batch(&demos)?;
             }
             fit.finish().map_err(|e| match e {
                 Error::Empty { .. } => {

@@ -133,19 +133,33 @@ impl PrompFitter {
 
     /// Adds one demonstration (its weights; the points are not kept).
     pub fn push(&mut self, demo: &[Point]) -> Result<()> {
-        if demo.len() != self.points {
-            return Err(Error::Points { found: demo.len(), expected: self.points });
+        self.push_batch(&[demo])
+    }
+
+    /// Adds demonstrations at once: their coordinates as the columns of one matrix `Y`
+    /// (`points x 3m`), so that the weights of all are one matrix product `W = solve Y` and the
+    /// residuals `Y - Phi W` another (a blocked matrix multiplication instead of `6m`
+    /// matrix-vector products). The same weights as one [`push`](Self::push) each; nothing is
+    /// added when a demonstration is refused.
+    pub fn push_batch(&mut self, demos: &[&[Point]]) -> Result<()> {
+        for demo in demos {
+            if demo.len() != self.points {
+                return Err(Error::Points { found: demo.len(), expected: self.points });
+            }
+            if let Some((i, p)) = demo.iter().enumerate().find(|(_, p)| p.iter().any(|v| !v.is_finite())) {
+                return Err(Error::param("demonstration", format!("point {i} {p:?} is not finite")));
+            }
         }
-        if let Some((i, p)) = demo.iter().enumerate().find(|(_, p)| p.iter().any(|v| !v.is_finite())) {
-            return Err(Error::param("demonstration", format!("point {i} {p:?} is not finite")));
+        if demos.is_empty() {
+            return Ok(());
         }
-        for d in 0..3 {
-            let y = DVector::from_iterator(self.points, demo.iter().map(|p| p[d]));
-            let w = &self.solve * &y;
-            let r = &y - &self.phi * &w;
-            self.rss += r.norm_squared();
-            self.weights.extend(w.iter());
-        }
+        // Column 3i + d holds coordinate d of demonstration i; W's columns are then, in storage
+        // order, each demonstration's x, y and z weights: the layout of `weights`.
+        let y = DMatrix::from_fn(self.points, 3 * demos.len(), |t, c| demos[c / 3][t][c % 3]);
+        let w = &self.solve * &y;
+        let r = y - &self.phi * &w;
+        self.rss += r.norm_squared();
+        self.weights.extend_from_slice(w.as_slice());
         Ok(())
     }
 
@@ -237,6 +251,26 @@ mod tests {
         assert!(worst < 2.0, "worst deviation {worst} mm");
         assert!(pm.noise < 1.0, "noise variance {}", pm.noise);
         assert_eq!(pm.demonstrations, 1);
+    }
+
+    #[test]
+    fn a_batch_learns_what_one_demonstration_at_a_time_learns() {
+        let demos: Vec<Vec<Point>> = (0..7).map(|k| curve(300.0 + 20.0 * k as f64, 40.0 * k as f64)).collect();
+        let mut one = PrompFitter::new(100, &PrompParams::default()).unwrap();
+        demos.iter().for_each(|d| one.push(d).unwrap());
+        let mut batch = PrompFitter::new(100, &PrompParams::default()).unwrap();
+        let refs: Vec<&[Point]> = demos.iter().map(Vec::as_slice).collect();
+        batch.push_batch(&refs[..3]).unwrap();
+        batch.push_batch(&refs[3..]).unwrap();
+        assert_eq!(one.weights.len(), batch.weights.len());
+        for (a, b) in one.weights.iter().zip(&batch.weights) {
+            assert!((a - b).abs() <= 1e-9 * a.abs().max(1.0), "{a} vs {b}");
+        }
+        assert!((one.rss - batch.rss).abs() <= 1e-9 * one.rss.max(1.0));
+        // A refused demonstration adds nothing, also inside a batch.
+        let short = vec![[0.0; 3]; 99];
+        assert!(batch.push_batch(&[refs[0], &short]).is_err());
+        assert_eq!(batch.len(), 7);
     }
 
     #[test]
