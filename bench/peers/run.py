@@ -2,7 +2,7 @@
 """Peer comparison: howmodels (CLUSTERTRAJ) against the tools users would pick instead.
 
 One data set per size is generated with `howmodels families` (four labelled reaching-like
-families, 1% tracking glitches); `howmodels steps` writes the very representation CLUSTERTRAJ
+families, 5% tracking glitches); `howmodels steps` writes the very representation CLUSTERTRAJ
 clusters (99 step vectors per trajectory after the default preprocessing), flattened to 297
 numbers, and every peer clusters exactly those rows. Every run is a fresh process measured the
 same way: wall time of the process, peak resident memory (rusage of the child, ru_maxrss), and
@@ -324,6 +324,13 @@ def fmt_s(v: float | None) -> str:
     return f"{v:.2f}" if v < 100 else f"{v:.0f}"
 
 
+def library_seconds(r: Run) -> float | None:
+    """The clustering library call's time that `howmodels cluster --timings` prints: what a
+    program calling howmodels_core sees, as a Python program sees a peer's `fit`."""
+    m = re.search(r"clustering \(the library call\) ([0-9.]+) s", r.stderr)
+    return float(m.group(1)) if m else None
+
+
 def cluster_rows(hm: Path, ds: DataSet, args, py: str) -> list[dict]:
     """howmodels and every peer on one data set; one table row each."""
     work = args.work
@@ -331,7 +338,7 @@ def cluster_rows(hm: Path, ds: DataSet, args, py: str) -> list[dict]:
     if ds.steps_run.ok:
         rows.append(dict(n=ds.n, tool="howmodels steps (preprocessing only: trim, spline, shoulder frame)", k="–", wall=ds.steps_run.wall_s, fit=None, mib=ds.steps_run.peak_mib, ari=None, note="writes the peers' input"))
     model, asg = work / f"model-n{ds.n}.json", work / f"asg-n{ds.n}.csv"
-    cmd = [str(hm), "cluster", str(ds.segments), "--out", str(model), "--assignments", str(asg), "--seed", str(args.seed)]
+    cmd = [str(hm), "cluster", str(ds.segments), "--out", str(model), "--assignments", str(asg), "--seed", str(args.seed), "--timings"]
     r = measure(cmd, work, f"howmodels-n{ds.n}", args.timeout, args.mem_limit_mib)
     k = None
     if r.ok:
@@ -339,18 +346,18 @@ def cluster_rows(hm: Path, ds: DataSet, args, py: str) -> list[dict]:
         k, outliers = int(m.group(2)), int(m.group(3))
         with open(asg) as f:
             cl = {row["id"]: row["cluster"] for row in csv.DictReader(f)}
-        rows.append(dict(n=ds.n, tool="**howmodels cluster** (CLUSTERTRAJ, defaults)", k=k, wall=r.wall_s, fit=None, mib=r.peak_mib, ari=ari(ds.family, [cl[i] for i in ds.ids]), note=f"{outliers} outliers, reads JSON + preprocesses"))
+        rows.append(dict(n=ds.n, tool="**howmodels cluster** (CLUSTERTRAJ, defaults)", k=k, wall=r.wall_s, fit=library_seconds(r), mib=r.peak_mib, ari=ari(ds.family, [cl[i] for i in ds.ids]), note=f"{outliers} outliers, reads JSON + preprocesses"))
     else:
         rows.append(dict(n=ds.n, tool="**howmodels cluster**", k="–", wall=r.wall_s, fit=None, mib=r.peak_mib, ari=None, note=r.status))
     # The same CLUSTERTRAJ on the very array the peers get (their .npy of the step vectors):
     # clustering against clustering, without the JSON reading and the preprocessing.
     model_n, asg_n = work / f"model-npy-n{ds.n}.json", work / f"asg-npy-n{ds.n}.csv"
-    r = measure([str(hm), "cluster", str(ds.steps_npy), "--out", str(model_n), "--assignments", str(asg_n), "--seed", str(args.seed)], work, f"howmodels-npy-n{ds.n}", args.timeout, args.mem_limit_mib)
+    r = measure([str(hm), "cluster", str(ds.steps_npy), "--out", str(model_n), "--assignments", str(asg_n), "--seed", str(args.seed), "--timings"], work, f"howmodels-npy-n{ds.n}", args.timeout, args.mem_limit_mib)
     if r.ok:
         m = re.search(r"(\d+) segments, (\d+) clusters, (\d+) outliers", r.stdout)
         with open(asg_n) as f:
             cl_rows = {int(row["id"]): row["cluster"] for row in csv.DictReader(f)}
-        rows.append(dict(n=ds.n, tool="**howmodels cluster** on the peers' .npy (CLUSTERTRAJ, defaults)", k=int(m.group(2)), wall=r.wall_s, fit=None, mib=r.peak_mib, ari=ari(ds.family, [cl_rows[i] for i in range(len(ds.ids))]), note=f"{m.group(3)} outliers, reads the step vectors"))
+        rows.append(dict(n=ds.n, tool="**howmodels cluster** on the peers' .npy (CLUSTERTRAJ, defaults)", k=int(m.group(2)), wall=r.wall_s, fit=library_seconds(r), mib=r.peak_mib, ari=ari(ds.family, [cl_rows[i] for i in range(len(ds.ids))]), note=f"{m.group(3)} outliers, reads the step vectors"))
     else:
         rows.append(dict(n=ds.n, tool="**howmodels cluster** on the peers' .npy", k="–", wall=r.wall_s, fit=None, mib=r.peak_mib, ari=None, note=r.status))
     k_peer = k if k is not None else 4
@@ -432,7 +439,9 @@ def markdown(crows: list[dict], hrows: list[dict], args, hm: Path, start_machine
         "## Clustering the same trajectories",
         "",
         "Wall = the whole process (start, imports, reading the data, fit, writing); fit = the fit",
-        "call alone (Python peers; their input is the .npy of the step vectors). Peak = ru_maxrss.",
+        "call alone, in process: the Python peers' `fit` (their input is the .npy of the step vectors),",
+        "howmodels' clustering library call (`howmodels cluster --timings`; on the segments file it",
+        "includes the preprocessing, on the .npy it does not). Peak = ru_maxrss.",
         "ARI = adjusted Rand index against the four known families (1 = the families exactly).",
         "",
         "| n | tool | k | wall s | fit s | peak MiB | ARI | note |",
@@ -597,7 +606,7 @@ def main() -> int:
     p.add_argument("--hopkins-sizes", default="1000,100000", help="point counts of the Hopkins comparison ('' = none)")
     p.add_argument("--timeout", type=float, default=300.0, help="seconds per run before it is killed")
     p.add_argument("--mem-limit-gib", type=float, default=8.0, help="resident memory per run before it is killed")
-    p.add_argument("--glitches", type=float, default=0.01, help="share of trajectories with a tracking glitch")
+    p.add_argument("--glitches", type=float, default=0.05, help="share of trajectories with a tracking glitch")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--work", type=Path, default=None, help="scratch directory (default: <target>/peers-work)")
     p.add_argument("--reuse", action="store_true", help="reuse data sets already in the scratch directory")

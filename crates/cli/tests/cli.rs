@@ -170,6 +170,16 @@ fn a_step_vector_file_clusters_as_its_segments_do() {
     let (a, b) = (cluster(&segs, "from-segments"), cluster(&npy, "from-steps"));
     assert_eq!(a, b);
     assert!(a.0.contains("4 clusters"), "{}", a.0);
+    // --timings: the library call's time, within the whole run's, and the same clustering.
+    let model = dir.path().join("timed.json");
+    let (code, out, err) = howmodels(&["cluster", &p(&npy), "--out", &p(&model), "--timings"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.starts_with(&a.0), "{out}");
+    let line = err.lines().find(|l| l.starts_with("howmodels: timings: ")).unwrap_or_else(|| panic!("{err}"));
+    let secs: Vec<f64> = line.split(' ').filter_map(|w| w.parse::<f64>().ok()).collect();
+    assert_eq!(secs.len(), 3, "{line}");
+    assert!(secs.iter().all(|&s| s >= 0.0) && secs[1] > 0.0, "{line}");
+    assert!(line.contains("clustering (the library call)"), "{line}");
     // A truncated file names itself and the row where it ends.
     let bytes = std::fs::read(&npy).unwrap();
     std::fs::write(&bad, &bytes[..bytes.len() - 10]).unwrap();

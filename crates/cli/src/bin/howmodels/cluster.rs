@@ -1,6 +1,7 @@
 //! `howmodels cluster INPUT --out MODEL.json`: INPUT is a segments file or a TUM Kitchen directory.
 
 use std::path::PathBuf;
+use std::time::Instant;
 
 use howmodels_cli::Error;
 use howmodels_core::cluster::{
@@ -107,6 +108,10 @@ pub struct Args {
     /// 0 learns none.
     #[arg(long, default_value_t = ClusterParams::default().promp().basis)]
     promp_basis: usize,
+    /// Print to standard error how long reading the input, clustering (the library call, as a
+    /// program calling `howmodels_core` would see it) and writing took.
+    #[arg(long)]
+    timings: bool,
     #[command(flatten)]
     mocap: crate::mocap::MocapArgs,
 }
@@ -146,9 +151,10 @@ impl Args {
 }
 
 pub fn run(a: Args) -> howmodels_cli::Result<()> {
+    let start = Instant::now();
     let params = a.params()?;
     // The TUM segments are kept for their assignment rows (episode, hand, ...).
-    let (c, tum) = if a.mocap.applies(&a.input) {
+    let ((c, clustering), tum) = if a.mocap.applies(&a.input) {
         let (segments, _) = common::read_input(&a.input, a.action.as_deref(), &a.mocap)?;
         (
             cluster_with_bar(segments.len() as u64, |p| {
@@ -180,18 +186,28 @@ pub fn run(a: Args) -> howmodels_cli::Result<()> {
         }
         (cluster_with_bar(prepared.len() as u64, |p| prepared.cluster(&params, p))?, None)
     };
+    let written = Instant::now();
     std::fs::write(&a.out, howmodels_io::model::cluster_model_to_json(&c.model)).map_err(|e| Error::io(&a.out, e))?;
     match (&a.assignments, &tum) {
         (Some(p), Some(segments)) => howmodels_io::assignments::write_tum_assignments(p, segments, &c.assignments)?,
         (Some(p), None) => howmodels_io::assignments::write_assignments(p, &c.assignments)?,
         (None, _) => {}
     }
+    if a.timings {
+        let before = (written - start).as_secs_f64();
+        eprintln!(
+            "howmodels: timings: reading {:.3} s, clustering (the library call) {:.3} s, writing {:.3} s",
+            (before - clustering).max(0.0),
+            clustering,
+            written.elapsed().as_secs_f64()
+        );
+    }
     summary(&a, &c)
 }
 
 /// CLUSTERTRAJ on a step-vector `.npy` file (rows already preprocessed as `howmodels steps`
 /// does with the defaults, so each trajectory ends at the origin; rows are named by index).
-fn cluster_steps_file(a: &Args) -> howmodels_cli::Result<Clustering> {
+fn cluster_steps_file(a: &Args) -> howmodels_cli::Result<Timed> {
     let params = a.params()?;
     let mut set: Option<howmodels_core::StepSet> = None;
     howmodels_io::steps::for_each_row(&a.input, |row| {
@@ -201,26 +217,31 @@ fn cluster_steps_file(a: &Args) -> howmodels_cli::Result<Clustering> {
     let set = set.expect("for_each_row reads at least one row");
     let ids: Vec<String> = (0..set.len()).map(|i| i.to_string()).collect();
     let last = vec![[0.0; 3]; set.len()];
-    let mut c = cluster_with_bar(set.len() as u64, |p| {
+    let (mut c, seconds) = cluster_with_bar(set.len() as u64, |p| {
         howmodels_core::cluster::cluster_steps_with_progress(&set, &ids, &last, &params, p)
     })?;
     c.model.preprocess = Preprocess::default();
     c.model.action = a.action.clone();
-    Ok(c)
+    Ok((c, seconds))
 }
 
-/// Runs `f` under a progress bar of `n` trajectories and prints the warnings.
+/// A clustering and the seconds the library call took.
+type Timed = (Clustering, f64);
+
+/// Runs `f` under a progress bar of `n` trajectories, timed, and prints the warnings.
 fn cluster_with_bar(
     n: u64,
     f: impl FnOnce(howmodels_core::cluster::Progress<'_>) -> howmodels_core::Result<Clustering>,
-) -> howmodels_cli::Result<Clustering> {
+) -> howmodels_cli::Result<Timed> {
     let pb = common::progress(n, "clustering");
+    let t0 = Instant::now();
     let c = f(&|k| pb.inc(k))?;
+    let seconds = t0.elapsed().as_secs_f64();
     pb.finish_and_clear();
     for w in &c.warnings {
         eprintln!("howmodels: warning: {w}");
     }
-    Ok(c)
+    Ok((c, seconds))
 }
 
 fn summary(a: &Args, c: &Clustering) -> howmodels_cli::Result<()> {
