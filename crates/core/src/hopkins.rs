@@ -509,7 +509,8 @@ mod tests {
                 [c + rng.random::<f64>(), rng.random::<f64>(), c * 0.5 + rng.random::<f64>()]
             })
             .collect();
-        data.extend_from_slice(&data[..30].to_vec());
+        let duplicates = data[..30].to_vec();
+        data.extend(duplicates);
         let pts: Vec<[f32; 3]> = data.chunks_exact(3).map(|c| [c[0] as f32, c[1] as f32, c[2] as f32]).collect();
         let tree = Tree::<f32, 3> { tree: ImmutableKdTree::new_from_slice(&pts) };
         let brute = Brute3::new(&data);
