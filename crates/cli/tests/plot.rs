@@ -169,6 +169,20 @@ fn figures_of_a_clustered_data_set() {
     let label = howmodels_plot::describe::components_label(&c.model.root.dims, c.model.components);
     assert!(svg["fig8_tree.svg"].contains(&format!(": {label}")), "{label} in the tree");
     assert!(svg["fig4_hopkins.svg"].contains(&format!("root (n={}): split on {label}", c.model.root.size)));
+    // Fig. 7: each cluster's corridor as a band in both views, each around its mean path.
+    let fig7 = &svg["fig7_trajectories_preprocessed.svg"];
+    let bands: Vec<&str> = fig7.split("<polygon").skip(1).filter(|p| p.contains("opacity=\"0.15\"")).collect();
+    assert_eq!(bands.len(), 2 * n, "one band per cluster and view");
+    for b in &bands {
+        let points = b.split("points=\"").nth(1).and_then(|p| p.split('"').next()).unwrap_or("");
+        assert_eq!(points.split_whitespace().count(), 2 * (c.model.components + 1), "{points}");
+    }
+    assert!(fig7.contains("corridor") && fig7.contains("2 sd"), "the legend names the band");
+    let model_without = howmodels_core::cluster::ClusterModel { promps: Vec::new(), ..c.model.clone() };
+    let out_without = tmp.path().join("fig-without");
+    howmodels_plot::render_all(&model_without, Some(&reaching), Some(&assign), &out_without).unwrap();
+    let fig7_without = std::fs::read_to_string(out_without.join("fig7_trajectories_preprocessed.svg")).unwrap();
+    assert!(!fig7_without.contains("opacity=\"0.15\""), "a model without primitives has no band");
     // a fir branch with needles has many more paths than one without
     assert!(svg["fig2_fir_cluster_1.svg"].matches("<polyline").count() > 1000);
 

@@ -39,6 +39,7 @@
 //! ```
 
 pub mod clusters;
+mod corridor;
 pub mod describe;
 pub mod error;
 pub mod fir;

@@ -17,12 +17,16 @@ use std::path::Path;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+use super::corridor::{self, Band};
 use super::legend::{self, Entry};
 use super::style::{cluster_colour, draw_err, equal_ranges, font, tick, View, TITLE_PX};
 use super::{Figure, Member, Scene};
 use crate::error::Result;
 use howmodels_core::cluster::ClusterModel;
 use howmodels_core::trajectory::Point;
+
+/// Opacity of a corridor band.
+const BAND_ALPHA: f64 = 0.15;
 
 /// A polyline to draw: points, colour, stroke width.
 pub(crate) struct Line<'a> {
@@ -55,13 +59,32 @@ pub(crate) fn panel(
     lines: &[Line],
     markers: &[Marker],
 ) -> Result<()> {
+    layered_panel(area, path, spec, Layers { below: lines, bands: &[], above: &[] }, markers)
+}
+
+/// What a panel draws, bottom to top: lines, translucent corridor bands, lines.
+pub(crate) struct Layers<'a> {
+    pub below: &'a [Line<'a>],
+    pub bands: &'a [Band],
+    pub above: &'a [Line<'a>],
+}
+
+/// [`panel`] with corridor bands between two layers of lines.
+pub(crate) fn layered_panel(
+    area: &DrawingArea<SVGBackend, Shift>,
+    path: &Path,
+    spec: Spec,
+    layers: Layers,
+    markers: &[Marker],
+) -> Result<()> {
+    let Layers { below, bands, above } = layers;
     let Spec { title, view, unit } = spec;
     let err = draw_err(path);
     let (w, h) = area.dim_in_pixel();
     let (xl, yl) = (40u32, 60u32);
     let pw = (w as f64 - yl as f64 - 30.0).max(50.0);
     let ph = (h as f64 - xl as f64 - 50.0).max(50.0);
-    let all = lines.iter().flat_map(|l| l.points.iter()).chain(markers.iter().map(|m| &m.at));
+    let all = below.iter().chain(above).flat_map(|l| l.points.iter()).chain(markers.iter().map(|m| &m.at));
     let ((x0, x1), (y0, y1)) = equal_ranges(all, view, pw, ph);
     let mut chart = ChartBuilder::on(area)
         .caption(title, font(TITLE_PX))
@@ -84,10 +107,19 @@ pub(crate) fn panel(
         .axis_desc_style(font(13.0))
         .draw()
         .map_err(&err)?;
-    for l in lines {
-        let style = l.colour.mix(l.alpha).stroke_width(l.width);
-        chart.draw_series(LineSeries::new(l.points.iter().map(|p| view.project(p)), style)).map_err(&err)?;
+    let draw = |chart: &mut ChartContext<'_, SVGBackend, _>, lines: &[Line]| -> Result<()> {
+        for l in lines {
+            let style = l.colour.mix(l.alpha).stroke_width(l.width);
+            chart.draw_series(LineSeries::new(l.points.iter().map(|p| view.project(p)), style)).map_err(&err)?;
+        }
+        Ok(())
+    };
+    draw(&mut chart, below)?;
+    for b in bands {
+        let fill = b.colour.mix(BAND_ALPHA).filled();
+        chart.draw_series(std::iter::once(Polygon::new(corridor::outline(b, view), fill))).map_err(&err)?;
     }
+    draw(&mut chart, above)?;
     // A label that would overlap a cross or an earlier label tries the next line above or below.
     let pix: Vec<(i32, i32)> = markers.iter().map(|m| chart.backend_coord(&view.project(&m.at))).collect();
     let mut placed: Vec<(i32, i32, i32, i32)> = pix.iter().map(|&(x, y)| (x - 7, y - 7, x + 7, y + 7)).collect();
@@ -216,8 +248,9 @@ pub fn preprocessed(scene: &Scene, members: &[Member], out: &Path) -> Result<Fig
     let path = out.join(file);
     let err = draw_err(&path);
     let subject = &scene.subject;
-    let mut lines = member_lines(members, true);
-    lines.extend(centroid_lines(model));
+    let lines = member_lines(members, true);
+    let centroids = centroid_lines(model);
+    let bands = corridor::bands(model);
     let shoulders = members.iter().all(|m| m.segment.left_shoulder.is_some());
     let unit = preprocessed_unit(model.preprocess.shoulder_frame && shoulders);
     let frame = if unit.is_empty() {
@@ -225,8 +258,11 @@ pub fn preprocessed(scene: &Scene, members: &[Member], out: &Path) -> Result<Fig
     } else {
         "in the shoulder frame (x towards the right shoulder, y forward, z up), ".to_string()
     };
-    let title =
-        format!("Fig. 7 · {subject}: the {} trajectories as clustered, by cluster, with the centroids", members.len());
+    let title = format!(
+        "Fig. 7 · {subject}: the {} trajectories as clustered, by cluster, with the centroids{}",
+        members.len(),
+        if bands.is_empty() { "" } else { " and corridors" }
+    );
     let subtitle = vec![format!(
         "Trimmed {:.0}% / {:.0}%, resampled to {} points, {frame}{}.",
         100.0 * model.preprocess.trim_start,
@@ -240,18 +276,31 @@ pub fn preprocessed(scene: &Scene, members: &[Member], out: &Path) -> Result<Fig
     )];
     let mut entries = cluster_entries(scene);
     entries.push(Entry { colour: RGBColor(0, 0, 0), width: 4, text: "bold: the centroid of each cluster".into() });
+    if !bands.is_empty() {
+        entries.push(Entry {
+            colour: RGBColor(150, 150, 150),
+            width: 10,
+            text: format!(
+                "band: each cluster's corridor, its movement primitive's mean +- {} sd across the path",
+                corridor::SDS
+            ),
+        });
+    }
     let (root, body) = legend::frame(&path, WIDTH, PANELS_H, &title, &subtitle, &entries)?;
     let panels = body.split_evenly((1, 2));
-    panel(&panels[0], &path, Spec { title: "top view (x-y)", view: View::TOP, unit }, &lines, &[])?;
-    panel(&panels[1], &path, Spec { title: "side view (y-z)", view: View::SIDE_YZ, unit }, &lines, &[])?;
+    let layers = || Layers { below: &lines, bands: &bands, above: &centroids };
+    layered_panel(&panels[0], &path, Spec { title: "top view (x-y)", view: View::TOP, unit }, layers(), &[])?;
+    layered_panel(&panels[1], &path, Spec { title: "side view (y-z)", view: View::SIDE_YZ, unit }, layers(), &[])?;
     root.present().map_err(&err)?;
     Ok(Figure {
         file: file.into(),
         caption: format!(
-            "Fig. 7: the same {} trajectories as clustered (preprocessed{}), with the centroid of each of the {}              clusters in bold.",
+            "Fig. 7: the same {} trajectories as clustered (preprocessed{}), with the centroid of each of the {} \
+             clusters in bold{}.",
             members.len(),
             if unit.is_empty() { "" } else { ", shoulder frame" },
-            model.n_clusters
+            model.n_clusters,
+            if bands.is_empty() { "" } else { " and its corridor (mean +- 2 sd of its movement primitive) as a band" }
         ),
     })
 }
