@@ -165,14 +165,33 @@ struct Brute<'a> {
 
 impl Knn for Brute<'_> {
     fn mean_knn(&self, q: &[f64], k: usize, skip: Option<usize>) -> f64 {
+        let dist = |p: &[f64]| p.iter().zip(q).map(|(a, b)| (a - b) * (a - b)).sum::<f64>();
+        let n = self.data.len() / self.dim;
+        let k = k.min(n - usize::from(skip.is_some())).max(1);
+        if k <= SMALL_K {
+            // As Brute3: the k smallest kept sorted, summed in ascending order.
+            let mut best = [f64::INFINITY; SMALL_K];
+            let best = &mut best[..k];
+            for (i, p) in self.data.chunks_exact(self.dim).enumerate() {
+                let d = dist(p);
+                if d < best[k - 1] && Some(i) != skip {
+                    let mut j = k - 1;
+                    while j > 0 && best[j - 1] > d {
+                        best[j] = best[j - 1];
+                        j -= 1;
+                    }
+                    best[j] = d;
+                }
+            }
+            return best.iter().map(|v| v.sqrt()).sum::<f64>() / k as f64;
+        }
         let mut d: Vec<f64> = self
             .data
             .chunks_exact(self.dim)
             .enumerate()
             .filter(|(i, _)| Some(*i) != skip)
-            .map(|(_, p)| p.iter().zip(q).map(|(a, b)| (a - b) * (a - b)).sum::<f64>())
+            .map(|(_, p)| dist(p))
             .collect();
-        let k = k.min(d.len());
         d.select_nth_unstable_by(k - 1, f64::total_cmp);
         d[..k].iter().map(|v| v.sqrt()).sum::<f64>() / k as f64
     }
@@ -208,24 +227,50 @@ impl Brute3 {
 impl Knn for Brute3 {
     fn mean_knn(&self, q: &[f64], k: usize, skip: Option<usize>) -> f64 {
         let (qx, qy, qz) = (q[0] as f32, q[1] as f32, q[2] as f32);
+        let n = self.xs.len();
+        let k = k.min(n - usize::from(skip.is_some())).max(1);
+        let dist = |i: usize| {
+            let (a, b, c) = (self.xs[i] - qx, self.ys[i] - qy, self.zs[i] - qz);
+            a * a + b * b + c * c
+        };
+        let sum_sorted =
+            |nearest: &[f32]| nearest.iter().map(|&v| f64::from(v).max(0.0).sqrt()).sum::<f64>() / k as f64;
+        if k <= SMALL_K {
+            // The k smallest kept sorted while scanning: a candidate is compared with the k-th
+            // best only, and inserted when nearer (rarely, once the list has filled).
+            let mut best = [f32::INFINITY; SMALL_K];
+            let best = &mut best[..k];
+            for i in 0..n {
+                let d = dist(i);
+                if d < best[k - 1] && Some(i) != skip {
+                    let mut j = k - 1;
+                    while j > 0 && best[j - 1] > d {
+                        best[j] = best[j - 1];
+                        j -= 1;
+                    }
+                    best[j] = d;
+                }
+            }
+            return sum_sorted(best);
+        }
         let mut d = self.scratch.borrow_mut();
         d.clear();
-        d.extend(self.xs.iter().zip(&self.ys).zip(&self.zs).map(|((&x, &y), &z)| {
-            let (a, b, c) = (x - qx, y - qy, z - qz);
-            a * a + b * b + c * c
-        }));
+        d.extend((0..n).map(dist));
         if let Some(i) = skip {
             d[i] = f32::INFINITY;
         }
-        let k = k.min(d.len() - usize::from(skip.is_some())).max(1);
         if k < d.len() {
             d.select_nth_unstable_by(k - 1, f32::total_cmp);
         }
         let nearest = &mut d[..k];
         nearest.sort_unstable_by(f32::total_cmp);
-        nearest.iter().map(|&v| f64::from(v).max(0.0).sqrt()).sum::<f64>() / k as f64
+        sum_sorted(nearest)
     }
 }
+
+/// Up to this many neighbours [`Brute3`] keeps the nearest in a sorted array while scanning
+/// (the Hopkins index of a node asks for at most its own k, 10).
+const SMALL_K: usize = 32;
 
 /// Step-vector point sets up to this size are searched by [`Brute3`], larger ones by a k-d tree.
 const BRUTE3_MAX: usize = 1024;
