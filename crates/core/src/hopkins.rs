@@ -169,7 +169,8 @@ impl Knn for Brute<'_> {
         let n = self.data.len() / self.dim;
         let k = k.min(n - usize::from(skip.is_some())).max(1);
         if k <= SMALL_K {
-            // As Brute3: the k smallest kept sorted, summed in ascending order.
+            // The k smallest kept sorted while scanning (no buffer per query), summed in
+            // ascending order.
             let mut best = [f64::INFINITY; SMALL_K];
             let best = &mut best[..k];
             for (i, p) in self.data.chunks_exact(self.dim).enumerate() {
@@ -235,24 +236,6 @@ impl Knn for Brute3 {
         };
         let sum_sorted =
             |nearest: &[f32]| nearest.iter().map(|&v| f64::from(v).max(0.0).sqrt()).sum::<f64>() / k as f64;
-        if k <= SMALL_K {
-            // The k smallest kept sorted while scanning: a candidate is compared with the k-th
-            // best only, and inserted when nearer (rarely, once the list has filled).
-            let mut best = [f32::INFINITY; SMALL_K];
-            let best = &mut best[..k];
-            for i in 0..n {
-                let d = dist(i);
-                if d < best[k - 1] && Some(i) != skip {
-                    let mut j = k - 1;
-                    while j > 0 && best[j - 1] > d {
-                        best[j] = best[j - 1];
-                        j -= 1;
-                    }
-                    best[j] = d;
-                }
-            }
-            return sum_sorted(best);
-        }
         let mut d = self.scratch.borrow_mut();
         d.clear();
         d.extend((0..n).map(dist));
@@ -268,7 +251,7 @@ impl Knn for Brute3 {
     }
 }
 
-/// Up to this many neighbours [`Brute3`] keeps the nearest in a sorted array while scanning
+/// Up to this many neighbours [`Brute`] keeps the nearest in a sorted array while scanning
 /// (the Hopkins index of a node asks for at most its own k, 10).
 const SMALL_K: usize = 32;
 
