@@ -54,6 +54,8 @@
             action_model_cluster/4,     % +KB, ?Model, ?Cluster, -Info
             select_trajectory/4,        % +Model, +Context, -Cluster, -Trajectory
             select_trajectory/5,        % +KB, +Model, +Context, -Cluster, -Trajectory
+            select_path/6,              % +Model, +Context, +Options, -Cluster, -Path, -Corridor
+            select_path/7,              % +KB, +Model, +Context, +Options, -Cluster, -Path, -Corridor
             classify_trajectory/3,      % +Model, +Trajectory, -Cluster
             classify_trajectory/4,      % +KB, +Model, +Trajectory, -Cluster
             predict_context/3,          % +Model, +Trajectory, -Distribution
@@ -555,7 +557,8 @@ statistic(compactions(N), KB) :-
 %   share of the root's cohesion, at least the floor), cluster_threshold(Float) (the paper's
 %   cohesion threshold), cluster_dims(Int) (components
 %   per split), hopkins_min(Float), remove_outliers(Bool), outlier_sigma(Float),
-%   min_split_size(Int), cluster_seed(Int), trim_start(Float), trim_end(Float), resample(Int or
+%   min_split_size(Int), cluster_seed(Int), promp_basis(Int) (basis functions of each
+%   cluster's movement primitive, 0 for none; select_path/6), trim_start(Float), trim_end(Float), resample(Int or
 %   none), shoulder_frame(Bool), align_end(Bool), min_support(Int) and confidence_factor(Float)
 %   (the rule learner's), and knowrob_namespace(IRI): the KnowRob namespace that KnowRob short
 %   names (`Reaching`, `Cup`, `objectActedOn`, ...) and the prefix `knowrob:` resolve to, that
@@ -1065,6 +1068,50 @@ select_trajectory(KB, M, Context, Cluster, Trajectory) :-
     must_be_kb(KB),
     must_be(list, Context),
     hm_select(KB, M, Context, Cluster, Trajectory).
+
+%!  select_path(+Model, +Context, +Options, -Cluster, -Path, -Corridor) is det.
+%!  select_path(+KB, +Model, +Context, +Options, -Cluster, -Path, -Corridor) is det.
+%
+%   Robot use with the movement primitives (docs/promp.md): Context selects Cluster as in
+%   select_trajectory/4, and the cluster's primitive (ProMP) is conditioned on where the path
+%   must start, pass and end, in the robot's world. Path is the conditioned mean, a list of
+%   [X,Y,Z] (the model's number of points, evenly over the movement's phase 0..1), and Corridor
+%   how far people stray from it at each point: a list of [SX,SY,SZ] standard deviations, or
+%   of 3x3 covariances with corridor(covariance). Units are the training data's. Options:
+%
+%     - goal(P), goal(P, Spread) (or target(...)): where the path ends (the object), P a
+%       point [X,Y,Z]; required. Spread is a standard deviation (a number >= 0, the same in x,
+%       y and z) or a 3x3 covariance [[Cxx,Cxy,Cxz],[Cyx,Cyy,Cyz],[Czx,Czy,Czz]]; without it
+%       the point is exact, and the path ends at P exactly.
+%     - start(P), start(P, Spread): where the path starts (the robot's hand, the movement
+%       under way).
+%     - via(Phase, P), via(Phase, P, Spread): a point the path passes at Phase in [0, 1]
+%       (any number of them).
+%     - shoulders(L, R): the left and right shoulder positions in the world, which turn the
+%       model's shoulder frame (x from the left to the right shoulder, y forward, z up) into
+%       the world's; without them the world's x, y, z are the person's right, forward, up.
+%     - corridor(sd) (the default) or corridor(covariance): Corridor's form.
+%
+%   Errors: those of select_trajectory/4 for Model and Context; instantiation_error for a
+%   partial Options list, an unbound option or a non-ground point; type_error(list, Options);
+%   type_error(point, P) for a position that is not [X,Y,Z] of numbers; type_error(number,
+%   Phase); type_error(covariance, Spread) for a spread that is neither a number nor a 3x3
+%   list of numbers; domain_error(select_path_option, O) for an option that is none, given
+%   twice (all but via/2,3), a phase outside [0, 1], a negative standard deviation or a
+%   covariance that is not symmetric positive semi-definite; domain_error(select_path_options,
+%   Options) without a goal; howmodels_error(model) for a model learned without primitives
+%   (promp_basis 0) or exact observations that no path meets together.
+
+select_path(M, Context, Options, Cluster, Path, Corridor) :-
+    must_be(list, Context),
+    must_be(list, Options),
+    hm_select_path(default, M, Context, Options, Cluster, Path, Corridor).
+
+select_path(KB, M, Context, Options, Cluster, Path, Corridor) :-
+    must_be_kb(KB),
+    must_be(list, Context),
+    must_be(list, Options),
+    hm_select_path(KB, M, Context, Options, Cluster, Path, Corridor).
 
 %!  classify_trajectory(+Model, +Trajectory, -Cluster) is det.
 %!  classify_trajectory(+KB, +Model, +Trajectory, -Cluster) is det.

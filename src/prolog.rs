@@ -13,7 +13,8 @@
 //!   knowledge base's own names;
 //! - `handle.rs`: knowledge-base handles, the default one among them;
 //! - `open.rs`: `kb_open/1,2` (the options read once), `kb_close/0,1`;
-//! - `preds.rs`, `stream.rs` (the nondeterministic ones), `mocap.rs`: the predicates.
+//! - `preds.rs`, `stream.rs` (the nondeterministic ones), `mocap.rs`, `path.rs`: the
+//!   predicates.
 //!
 //! SWI-Prolog calls `install_howmodels` (or `install_libhowmodels` / `install`, by file name)
 //! when it loads the library.
@@ -24,6 +25,7 @@ mod fail;
 mod handle;
 mod mocap;
 mod open;
+mod path;
 mod preds;
 mod stream;
 pub mod term;
@@ -51,4 +53,5 @@ fn register() {
     stream::register_all();
     open::register_all();
     mocap::register();
+    path::register();
 }

@@ -62,6 +62,8 @@ server_unit(answers).
 server_unit(handle_forms).
 server_unit(sparql_update).
 server_unit(error_terms).
+server_unit(paths).
+server_unit(paths_on_handles).
 
 %   Tests of server_unit/1 left out on one server, and why: what that server does differently
 %   and the knowledge base cannot undo (the unit's other tests run there).
@@ -108,7 +110,8 @@ memory_unit(handles_of_every_backend, "a memory, a RocksDB and both servers' han
                 hm_tests(test_sparql),
                 hm_tests(test_handle_forms),
                 hm_tests(test_sparql_update),
-                hm_tests(test_error_terms)
+                hm_tests(test_error_terms),
+                hm_tests(test_paths)
               ], [if(not_loaded)]).
 
 :- (   getenv('HOWMODELS_TEST_EXTRA', Extra), Extra \== ''

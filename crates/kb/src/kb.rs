@@ -355,6 +355,18 @@ impl Kb {
         self.models.select(&self.storage, m, context)
     }
 
+    /// Robot use with the selected cluster's movement primitive: context -> cluster, and its
+    /// primitive conditioned on the start, goal and via-points of `req` (the path and its
+    /// corridor, in the robot's world; docs/promp.md).
+    pub fn select_path(
+        &self,
+        m: &NamedNode,
+        context: &BTreeMap<String, String>,
+        req: &howmodels_core::gram::PathRequest,
+    ) -> Result<(TrajectoryChoice, howmodels_core::promp::Corridor)> {
+        self.models.select_path(&self.storage, m, context, req)
+    }
+
     /// Human use: trajectory -> cluster (CLASSIFYTRAJ on the model's tree).
     pub fn classify(&self, m: &NamedNode, seg: &Segment) -> Result<(usize, NamedNode)> {
         self.models.classify(&self.storage, m, seg)

@@ -23,12 +23,15 @@
 //!   and `hm:confidence` (OWL 2 DL does not allow annotating the anonymous expressions);
 //! - annotations (all declared `owl:AnnotationProperty`): `hm:clusterId`, `hm:ofModel`, and
 //!   the predictable (`hm:trajectory-Mean`): the cluster's mean trajectory as a literal of
-//!   datatype [`TRAJECTORY`] (see [`format_trajectory`]);
+//!   datatype [`TRAJECTORY`] (see [`format_trajectory`]), and, for a model learned with
+//!   primitives, `hm:movementPrimitive`: the cluster's ProMP as a literal of datatype
+//!   [`PROMP`] (`Promp::to_literal`, docs/promp.md), read back by [`parse_promp`];
 //! - the model individual `hm:M`, typed `actionmodel:ActionModel`, with
 //!   `actionmodel:forAction A`, its `actionmodel:observable`s, `actionmodel:predictable`, and
 //!   `hm:hasCluster` for each cluster class;
 //! - declarations: `owl:Class` for every class used, `owl:ObjectProperty` /
-//!   `owl:DatatypeProperty` for the observables, `rdfs:Datatype` for [`TRAJECTORY`].
+//!   `owl:DatatypeProperty` for the observables, `rdfs:Datatype` for [`TRAJECTORY`] (and
+//!   [`PROMP`] with primitives).
 //!
 //! Names: observables, values and the action class are local names in the KnowRob namespace
 //! ([`knowrob::NS`], the paper's; [`model_triples_in`] takes the other,
@@ -58,10 +61,15 @@ use crate::error::{Error, Result};
 use crate::vocab::{actionmodel, howmodels, knowrob, owl, rdf, rdfs, xsd};
 use howmodels_core::cluster::ClusterModel;
 use howmodels_core::gram::{ActionModel, Rule, Spec, UNKNOWN};
+use howmodels_core::promp::Promp;
 use howmodels_core::trajectory::Point;
 
 /// Datatype of the trajectory literal.
 pub const TRAJECTORY: NamedNodeRef<'static> = howmodels::TRAJECTORY;
+/// Datatype of the movement-primitive literal.
+pub const PROMP: NamedNodeRef<'static> = howmodels::PROMP;
+/// Annotation: a cluster class's movement primitive (a [`PROMP`] literal).
+pub const MOVEMENT_PRIMITIVE: NamedNodeRef<'static> = howmodels::MOVEMENT_PRIMITIVE;
 /// Annotation: a cluster class's cluster id (`xsd:integer`).
 pub const CLUSTER_ID: NamedNodeRef<'static> =
     NamedNodeRef::new_unchecked("http://howmodels.org/ontology/howmodels.owl#clusterId");
@@ -312,6 +320,17 @@ pub fn cluster_class(model: &NamedNode, k: usize) -> NamedNode {
     nn(&cluster_class_iri(crate::names::local_name(model.as_str()), k))
 }
 
+/// A primitive as a typed literal (datatype [`PROMP`], `Promp::to_literal`).
+pub fn promp_literal(p: &Promp) -> Literal {
+    Literal::new_typed_literal(p.to_literal(), PROMP.into_owned())
+}
+
+/// Reads a [`PROMP`] literal's lexical form back (`Promp::from_literal`: exact, its lengths and
+/// positive definiteness checked); `what` (the cluster class) names it in the error.
+pub fn parse_promp(text: &str, what: &str) -> Result<Promp> {
+    Promp::from_literal(text).map_err(|e| Error::model(what, e.to_string()))
+}
+
 /// A trajectory as a typed literal (datatype `howmodels:Trajectory`, [`format_trajectory`]).
 pub fn trajectory_literal(points: &[Point]) -> Literal {
     Literal::new_typed_literal(format_trajectory(points), TRAJECTORY.into_owned())
@@ -384,6 +403,9 @@ fn build(
             predictable.as_ref(),
             Literal::new_typed_literal(format_trajectory(&leaf.centroid_points), TRAJECTORY.into_owned()),
         );
+        if let Some(p) = clusters.promp(k) {
+            b.add(class.clone(), MOVEMENT_PRIMITIVE, promp_literal(p));
+        }
         let rules: Vec<&Rule> = model.rules.iter().filter(|r| r.cluster == k).collect();
         let exprs: Vec<Term> = rules.iter().map(|r| b.rule_expression(&action, r, &props)).collect();
         match exprs.len() {
@@ -457,6 +479,17 @@ fn build(
             "A trajectory: points separated by commas, the x y z coordinates of a point by white space",
         ),
     );
+    if !clusters.promps.is_empty() {
+        b.add(MOVEMENT_PRIMITIVE.into_owned(), rdf::TYPE, owl::ANNOTATION_PROPERTY.into_owned());
+        b.add(PROMP.into_owned(), rdf::TYPE, RDFS_DATATYPE.into_owned());
+        b.add(
+            PROMP.into_owned(),
+            rdfs::COMMENT,
+            Literal::new_simple_literal(
+                "A movement primitive (ProMP): promp/1 basis=J noise=V n=N shrinkage=A mean=... cov=...",
+            ),
+        );
+    }
     b.out.extend(body);
     b.out
 }

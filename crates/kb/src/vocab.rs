@@ -294,6 +294,12 @@ pub mod howmodels {
     /// Why a `Prediction` has no answer (xsd:string), see `models/predict.rs`.
     pub const PREDICTION_ERROR: NamedNodeRef<'static> =
         NamedNodeRef::new_unchecked("http://howmodels.org/ontology/howmodels.owl#predictionError");
+    /// A cluster class's movement primitive (docs/promp.md), a literal of datatype [`PROMP`].
+    pub const MOVEMENT_PRIMITIVE: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://howmodels.org/ontology/howmodels.owl#movementPrimitive");
+    /// Datatype of the movement-primitive literal (`Promp::to_literal`: `promp/1 basis=J ...`).
+    pub const PROMP: NamedNodeRef<'static> =
+        NamedNodeRef::new_unchecked("http://howmodels.org/ontology/howmodels.owl#promp");
     /// Local names of this namespace's terms (all resolve as short names).
     pub const SHORT_NAMES: &[&str] = &[
         "predictionError",
@@ -312,6 +318,7 @@ pub mod howmodels {
         "trainingFingerprint",
         "trainingSize",
         "hasCluster",
+        "movementPrimitive",
     ];
 }
 

@@ -4,8 +4,10 @@
 //! - `read.rs`: [`Graph`], the default graph read with the knowledge base's names;
 //! - `values.rs`: observable values read back from action individuals;
 //! - `spec.rs`: action-model specs and the training sets they name;
+//! - `promps.rs`: a learned model's movement primitives, from its cluster classes;
 //! - `question.rs`: AM-EvA's `Prediction` individuals, their questions and what touches them.
 
+mod promps;
 mod question;
 mod read;
 mod spec;

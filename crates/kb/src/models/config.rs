@@ -15,6 +15,7 @@
 //! | `outlier_sigma` | float | outlier test's sigma factor (paper: 2) |
 //! | `min_split_size` | integer | smallest set that is split |
 //! | `cluster_seed` | integer | seed of the clustering's random steps |
+//! | `promp_basis` | integer | basis functions per coordinate of each cluster's movement primitive (15; 0: none, docs/promp.md) |
 //! | `trim_start`, `trim_end` | float | share of frames cut (paper: 0.16, 0.09) |
 //! | `resample` | integer or `none` | points after resampling (paper: 100) |
 //! | `shoulder_frame` | boolean | person-intrinsic frame when shoulders are known |
@@ -30,6 +31,7 @@
 
 use howmodels_core::cluster::{ClusterParams, ClusterParamsBuilder, SeparationParams, StopRule};
 use howmodels_core::gram::LearnParams;
+use howmodels_core::promp::PrompParams;
 use howmodels_core::trajectory::Preprocess;
 
 use crate::error::{Error, Result};
@@ -107,6 +109,7 @@ pub const NAMES: &[&str] = &[
     "outlier_sigma",
     "min_split_size",
     "cluster_seed",
+    "promp_basis",
     "trim_start",
     "trim_end",
     "resample",
@@ -132,6 +135,7 @@ fn get(c: &KbConfig, name: &str) -> OptValue {
         "outlier_sigma" => Float(c.cluster.outlier_sigma()),
         "min_split_size" => Int(c.cluster.min_split_size() as i64),
         "cluster_seed" => Int(c.cluster.seed() as i64),
+        "promp_basis" => Int(c.cluster.promp().basis as i64),
         "trim_start" => Float(c.preprocess.trim_start),
         "trim_end" => Float(c.preprocess.trim_end),
         "resample" => c.preprocess.resample.map(|n| Int(n as i64)).unwrap_or(None),
@@ -183,6 +187,7 @@ fn set(c: &mut KbConfig, name: &str, v: &OptValue) -> Result<()> {
         "outlier_sigma" => c.cluster = cluster(b.outlier_sigma(float()?))?,
         "min_split_size" => c.cluster = cluster(b.min_split_size(count()?))?,
         "cluster_seed" => c.cluster = cluster(b.seed(count()? as u64))?,
+        "promp_basis" => c.cluster = cluster(b.promp(PrompParams { basis: count()? }))?,
         "trim_start" => c.preprocess.trim_start = float()?,
         "trim_end" => c.preprocess.trim_end = float()?,
         "resample" => c.preprocess.resample = if *v == OptValue::None { None } else { Some(count()?) },

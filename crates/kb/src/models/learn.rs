@@ -1,6 +1,7 @@
 //! Learning an action model from its spec and training set (CLUSTERTRAJ + the rule learner),
 //! written back as OWL in one atomic write with the answers of its predictions; a model learned
-//! in an earlier session read back from its stored JSON; when a model is stale.
+//! in an earlier session read back from its stored JSON (its primitives from the cluster
+//! classes' literals); when a model is stale.
 //!
 //! # When a model (re)learns
 //! - **Eagerly, on a spec change** (see `trigger.rs`).
@@ -27,6 +28,13 @@ use crate::storage::Storage;
 use crate::vocab::{howmodels, learned_graph, prediction_graph, xsd};
 use howmodels_core::cluster::cluster_traj;
 use howmodels_core::gram::Instance;
+
+/// The cluster model as the store keeps its JSON: without the primitives, which are the
+/// cluster classes' `hm:movementPrimitive` literals (read back by `Graph::cluster_promps`), so
+/// that a store holds each once.
+fn without_promps(c: &howmodels_core::cluster::ClusterModel) -> howmodels_core::cluster::ClusterModel {
+    howmodels_core::cluster::ClusterModel { promps: Vec::new(), ..c.clone() }
+}
 
 /// `ModelSpec` or the error that says what the spec lacks.
 fn complete(m: &NamedNode, spec: std::result::Result<ModelSpec, Vec<String>>, what: &str) -> Result<ModelSpec> {
@@ -82,7 +90,7 @@ impl Models {
         triples.push(Triple::new(
             ms_node.clone(),
             howmodels::CLUSTER_MODEL_JSON.into_owned(),
-            lit(howmodels_io::model::cluster_model_to_json(&clustering.model)),
+            lit(howmodels_io::model::cluster_model_to_json(&without_promps(&clustering.model))),
         ));
         triples.push(Triple::new(
             ms_node.clone(),
@@ -160,8 +168,13 @@ impl Models {
         ) else {
             return Ok(None);
         };
-        let clusters =
+        let mut clusters =
             howmodels_io::model::cluster_model_from_json(&cj, "stored cluster model (howmodels:clusterModelJson)")?;
+        // The primitives are the cluster classes' literals (a JSON of before them may hold them).
+        if let Some(promps) = g.cluster_promps(m, clusters.n_clusters)? {
+            clusters.promps = promps;
+            clusters.check_promps()?;
+        }
         let learned =
             howmodels_io::model::action_model_from_json(&aj, "stored action model (howmodels:actionModelJson)")?;
         let entry = Arc::new(LearnedModel {

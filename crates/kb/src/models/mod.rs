@@ -9,10 +9,12 @@
 //! - `predict.rs`: a prediction's answers, a pure function of question, spec and models;
 //! - `learn.rs`: learning, stored models read back, freshness, predictions answered;
 //! - `query.rs`: rules, clusters, select, classify, predict;
+//! - `path.rs`: select with the cluster's primitive conditioned on start, goal, via-points;
 //! - `trigger.rs`: the writes of the knowledge base and the trigger.
 
 mod config;
 mod learn;
+mod path;
 mod predict;
 mod query;
 mod state;
