@@ -230,6 +230,59 @@ pub fn report(r: &ActionResult) -> String {
     s
 }
 
+/// What a robot gets for each context of the learned table (docs/promp.md): the first training
+/// movement of that context gives a start and a goal (its preprocessed first and last points,
+/// the model's frame), the context selects the cluster, and the cluster's primitive is
+/// conditioned on both. One line per context: the selected cluster, the conditioned path's end
+/// error (0: the goal is met exactly) and start error, its RMS distance to that movement, and
+/// the corridor's width (2 sd along its widest axis) on average and at its widest, in the
+/// data's units. Empty without primitives.
+pub fn robot_paths(r: &ActionResult) -> Result<String> {
+    let clusters = &r.clustering.model;
+    let mut s = String::new();
+    if clusters.promps.is_empty() {
+        return Ok(s);
+    }
+    let dist =
+        |a: &[f64; 3], b: &[f64; 3]| ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt();
+    let _ = writeln!(s, "Paths a robot gets (the cluster's primitive conditioned on a movement's start and goal):");
+    let mut rows: Vec<_> = r.model.table.iter().collect();
+    rows.sort_by(|a, b| a.values.cmp(&b.values));
+    for row in rows {
+        let ctx: BTreeMap<String, String> = row.values.iter().cloned().collect();
+        let Some(seg) =
+            r.segments.iter().find(|sg| r.spec.observables.iter().all(|o| sg.observables.get(o) == ctx.get(o)))
+        else {
+            continue;
+        };
+        let pts = clusters.preprocess.apply(seg)?;
+        let (Some(first), Some(last)) = (pts.first(), pts.last()) else { continue };
+        let req = gram::PathRequest::to(*last).from(*first);
+        let (sel, Some(c)) = gram::select_path(&r.model, clusters, &ctx, &req)? else { continue };
+        let end = dist(c.mean.last().expect("points"), last);
+        let start = dist(&c.mean[0], first);
+        let n = c.mean.len().min(pts.len());
+        let rms = if c.mean.len() == pts.len() {
+            (c.mean.iter().zip(&pts).map(|(a, b)| dist(a, b).powi(2)).sum::<f64>() / n as f64).sqrt()
+        } else {
+            f64::NAN
+        };
+        let w = c.width();
+        let mean_w = w.iter().sum::<f64>() / w.len() as f64;
+        let max_w = w.iter().copied().fold(0.0, f64::max);
+        let context: Vec<String> = row.values.iter().map(|(o, v)| format!("{o}={v}")).collect();
+        let _ = writeln!(
+            s,
+            "  {} -> cluster {}: end error {end:.6}, start error {start:.6}, RMS to the movement {rms:.4}, \
+             corridor width mean {mean_w:.4} max {max_w:.4}",
+            context.join(","),
+            sel.cluster.unwrap_or(0),
+        );
+    }
+    s.push('\n');
+    Ok(s)
+}
+
 /// Writes the OWL of a learned model as Turtle and RDF/XML into `dir`; returns the paths.
 pub fn write_owl(r: &ActionResult, dir: &Path) -> Result<Vec<PathBuf>> {
     Ok(write_owl_counted(r, dir)?.0)

@@ -227,6 +227,27 @@ fn experiment_end_to_end() {
             assert_eq!(sel.cluster, Some(row.predicted), "{action}: {:?}", row.values);
             assert!((1..=clusters).contains(&row.predicted) && (1..=clusters).contains(&row.cluster));
         }
+        // what a robot gets: a path per context of the table, ending exactly at the goal, in
+        // a corridor of positive, finite width
+        let paths = section
+            .split("Paths a robot gets (the cluster's primitive conditioned on a movement's start and goal):\n")
+            .nth(1)
+            .unwrap_or_else(|| panic!("{action}: no paths:\n{section}"))
+            .split("\n\n")
+            .next()
+            .unwrap();
+        assert_eq!(paths.lines().count(), am.table.len(), "{action}: one path per context:\n{paths}");
+        for l in paths.lines() {
+            let num = |key: &str| -> f64 {
+                let rest = l.split(key).nth(1).unwrap_or_else(|| panic!("no `{key}` in `{l}`"));
+                rest.trim_start().split([',', ' ']).next().unwrap().parse().unwrap_or_else(|_| panic!("`{l}`"))
+            };
+            assert_eq!(num("end error"), 0.0, "{l}");
+            assert_eq!(num("start error"), 0.0, "{l}");
+            let (mean, max) = (num("corridor width mean"), num(" max"));
+            assert!(mean > 0.0 && mean.is_finite() && max >= mean, "{l}");
+            assert!(num("RMS to the movement") < max * 10.0, "{l}");
+        }
         // the OWL in both syntaxes, as many triples as printed, the same graph
         let printed: usize = out
             .lines()

@@ -495,3 +495,72 @@ fn an_update_on_a_store_without_models_leaves_the_trigger_idle_and_load_is_refus
     assert!(e.is_err());
     assert_eq!(kb.len().unwrap(), 1);
 }
+
+/// The primitives of a learned model are `hm:movementPrimitive` literals on its cluster classes,
+/// not a second copy in the stored JSON; a saved knowledge base loaded again reads them back
+/// exactly; a store without them (learned before they were written) still answers, and
+/// `select_path` says what is missing; a literal that does not read back names its class.
+#[test]
+fn primitives_are_the_cluster_classes_literals_read_back_and_optional() {
+    use howmodels_core::gram::PathRequest;
+    let kb = Kb::memory().unwrap();
+    kb.assert_segments(&dataset(10)).unwrap();
+    paper_listing(&kb);
+    let lm = kb.ensure_learned(&model()).unwrap();
+    assert_eq!(lm.clusters.promps.len(), lm.clusters.n_clusters);
+    let mp = NamedNode::from(hm::MOVEMENT_PRIMITIVE);
+    for k in 1..=lm.clusters.n_clusters {
+        let class = howmodels_kb::owl::cluster_class(&model(), k);
+        let lits = kb.objects(&class.clone().into(), hm::MOVEMENT_PRIMITIVE).unwrap();
+        let [Term::Literal(l)] = lits.as_slice() else { panic!("{class}: {lits:?}") };
+        assert_eq!(l.datatype(), hm::PROMP);
+        assert_eq!(l.value(), lm.clusters.promp(k).unwrap().to_literal(), "{class}");
+    }
+    let json = kb.objects(&model().into(), hm::CLUSTER_MODEL_JSON).unwrap();
+    let [Term::Literal(json)] = json.as_slice() else { panic!("{json:?}") };
+    let stored = howmodels_io::model::cluster_model_from_json(json.value(), "stored").unwrap();
+    assert!(stored.promps.is_empty(), "the stored JSON keeps the tree only");
+
+    // saved and loaded again: the same primitives, read from the store without relearning
+    let dir = tempfile::tempdir().unwrap();
+    let f = dir.path().join("kb.ttl");
+    kb.save(&f).unwrap();
+    let kb2 = Kb::memory().unwrap();
+    kb2.load(&f).unwrap();
+    assert!(matches!(kb2.status(&model()).unwrap(), Status::Learned { .. }));
+    assert_eq!(kb2.ensure_learned(&model()).unwrap().clusters.promps, lm.clusters.promps);
+    let ctx: BTreeMap<String, String> =
+        [("objectActedOn", "Cup"), ("bodyPartsUsed", "LeftHand")].map(|(o, v)| (o.to_string(), v.to_string())).into();
+    let req = PathRequest::to([0.5, 0.2, 0.1]).from([0.0, -0.1, 0.0]);
+    let (c1, p1) = kb.select_path(&model(), &ctx, &req).unwrap();
+    let (c2, p2) = kb2.select_path(&model(), &ctx, &req).unwrap();
+    assert_eq!((c1, p1), (c2, p2));
+
+    // an older store: no literals; the model answers, select_path says why it cannot
+    let all = kb2.triples(None, None, None).unwrap();
+    let older: Vec<Triple> = all.iter().filter(|t| t.predicate != mp).cloned().collect();
+    assert!(older.len() < all.len());
+    let kb3 = Kb::memory().unwrap();
+    kb3.insert_all(&older).unwrap();
+    assert!(matches!(kb3.status(&model()).unwrap(), Status::Learned { .. }));
+    assert_eq!(kb3.select(&model(), &ctx).unwrap().cluster, kb.select(&model(), &ctx).unwrap().cluster);
+    let e = kb3.select_path(&model(), &ctx, &req).unwrap_err().to_string();
+    assert!(e.contains("no movement primitives"), "{e}");
+
+    // a literal that does not read back: an error naming the class
+    let class1 = howmodels_kb::owl::cluster_class(&model(), 1);
+    let mut broken = older.clone();
+    broken.push(Triple::new(
+        class1.clone(),
+        mp.clone(),
+        oxigraph::model::Literal::new_typed_literal("promp/1 basis=15", hm::PROMP),
+    ));
+    for k in 2..=lm.clusters.n_clusters {
+        let class = howmodels_kb::owl::cluster_class(&model(), k);
+        broken.push(Triple::new(class, mp.clone(), howmodels_kb::owl::promp_literal(lm.clusters.promp(k).unwrap())));
+    }
+    let kb4 = Kb::memory().unwrap();
+    kb4.insert_all(&broken).unwrap();
+    let e = kb4.select(&model(), &ctx).unwrap_err().to_string();
+    assert!(e.contains(class1.as_str()) && e.contains("ProMP literal"), "{e}");
+}

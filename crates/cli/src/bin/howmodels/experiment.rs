@@ -88,6 +88,7 @@ pub fn run(a: Args) -> howmodels_cli::Result<()> {
             eprintln!("howmodels: warning: {action}: {w}");
         }
         out += &experiment::report(&r);
+        out += &experiment::robot_paths(&r)?;
         let models = a.out.join("models");
         std::fs::create_dir_all(&models).map_err(|e| Error::io(&models, e))?;
         let mj = models.join(format!("{name}.clusters.json"));
