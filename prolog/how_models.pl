@@ -1105,13 +1105,13 @@ select_trajectory(KB, M, Context, Cluster, Trajectory) :-
 select_path(M, Context, Options, Cluster, Path, Corridor) :-
     must_be(list, Context),
     must_be(list, Options),
-    hm_select_path(default, M, Context, Options, Cluster, Path, Corridor).
+    hm_select_path(default, M, Context, Options, path(Cluster, Path, Corridor)).
 
 select_path(KB, M, Context, Options, Cluster, Path, Corridor) :-
     must_be_kb(KB),
     must_be(list, Context),
     must_be(list, Options),
-    hm_select_path(KB, M, Context, Options, Cluster, Path, Corridor).
+    hm_select_path(KB, M, Context, Options, path(Cluster, Path, Corridor)).
 
 %!  classify_trajectory(+Model, +Trajectory, -Cluster) is det.
 %!  classify_trajectory(+KB, +Model, +Trajectory, -Cluster) is det.

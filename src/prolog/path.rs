@@ -8,7 +8,7 @@ use swipl::prelude::*;
 use super::args::{context_map, iri};
 use super::fail::{bad, raise, Fail, R};
 use super::handle::{is_handle, which};
-use super::term::{atom, contains_var, number, put, read, show, Pl};
+use super::term::{atom, compound, contains_var, number, put, read, show, Pl};
 use howmodels_core::gram::PathRequest;
 use howmodels_core::promp::{isotropic, Corridor, Cov3, Observation, EXACT};
 use howmodels_core::trajectory::Point;
@@ -198,16 +198,13 @@ fn select(kb: &Kb, model: &Pl, ctx: &Pl, opts: &Pl) -> R<(Pl, Pl, Pl)> {
 }
 
 predicates! {
-    /// `select_path/6,7` on knowledge base `kb`.
-    semidet fn hm_select_path(context, kb, model, ctx_t, opts, cluster, path, corridor) {
+    /// `select_path/6,7` on knowledge base `kb`: `answer` is `path(Cluster, Path, Corridor)`.
+    semidet fn hm_select_path(context, kb, model, ctx_t, opts, answer) {
         let (m, c, o) = (read(context, model)?, read(context, ctx_t)?, read(context, opts)?);
         match which(kb).and_then(|k| select(&k, &m, &c, &o)) {
             Ok((cl, p, co)) => {
-                for (t, v) in [(cluster, cl), (path, p), (corridor, co)] {
-                    let v = put(context, &v)?;
-                    t.unify(&v)?;
-                }
-                Ok(())
+                let v = put(context, &compound("path", vec![cl, p, co]))?;
+                answer.unify(&v)
             }
             Err(e) => raise(context, "select_path", 6 + i64::from(is_handle(kb)), e),
         }
