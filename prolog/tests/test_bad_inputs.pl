@@ -198,6 +198,11 @@ bad_term(select_trajectory(reachTrajModel, [objectActedOn=f(x)], _, _), error(ty
 bad_term(select_trajectory(reachTrajModel, [f(x)='Cup'], _, _), error(type_error(rdf_term, f(x)), _)).
 bad_term(select_trajectory(noSuchModel, [], _, _), error(howmodels_error(model), context(select_trajectory/4, _))).
 bad_term(select_trajectory(f(x), [], _, _),    error(type_error(rdf_term, f(x)), _)).
+bad_term(select_path(reachTrajModel, [], foo, _, _, _), error(type_error(list, foo), _)).
+bad_term(select_path(reachTrajModel, [], [goal([1, 2])], _, _, _), error(type_error(point, [1, 2]), context(select_path/6, _))).
+bad_term(select_path(reachTrajModel, [], [goal([0, 0, 0]), speed(1)], _, _, _), error(domain_error(select_path_option, speed(1)), context(select_path/6, _))).
+bad_term(select_path(reachTrajModel, [], [], _, _, _), error(domain_error(select_path_options, []), _)).
+bad_term(select_path(noSuchModel, [], [goal([0, 0, 0])], _, _, _), error(howmodels_error(model), context(select_path/6, _))).
 bad_term(classify_trajectory(reachTrajModel, [[a, b, c]], _), error(type_error(trajectory, _), context(classify_trajectory/3, _))).
 bad_term(classify_trajectory(reachTrajModel, [[1, 2]], _), error(type_error(trajectory, _), _)).
 bad_term(classify_trajectory(reachTrajModel, 42, _), error(type_error(trajectory, 42), _)).
@@ -234,6 +239,7 @@ bad_term(action_model_learn(_, m),             error(instantiation_error, _)).
 bad_term(action_model_rule(foo, m, _, _),      error(type_error(kb, foo), _)).
 bad_term(action_model_cluster(foo, m, _, _),   error(type_error(kb, foo), _)).
 bad_term(select_trajectory(foo, m, [], _, _),  error(type_error(kb, foo), _)).
+bad_term(select_path(foo, m, [], [goal([0, 0, 0])], _, _, _), error(type_error(kb, foo), _)).
 bad_term(classify_trajectory(foo, m, [[1, 2, 3]], _), error(type_error(kb, foo), _)).
 bad_term(predict_context(foo, m, [[1, 2, 3]], _), error(type_error(kb, foo), _)).
 
