@@ -5,13 +5,20 @@
 # (scripts/sparql-servers.sh install: Oxigraph server in its venv, Virtuoso Open Source 7), and
 # the browser of the report's test (tests/browser): Debian's chromium and a venv with Playwright
 # for Python, which drives that chromium (Playwright's own browser download is never used),
-# and the peers' venv (bench/peers/venv.sh: scikit-learn & co., for the real-data comparison
-# of crates/cli/tests/mocap_experiment.rs). Idempotent; quiet when all is there. What it cannot
+# the peers' venv (bench/peers/venv.sh: scikit-learn & co., for the real-data comparison
+# of crates/cli/tests/mocap_experiment.rs), and KnowRob 2 (prolog/tests/test_knowrob2.pl):
+# ../shared/clients/knowrob2/build.sh installs its Debian packages and builds knowrob-terminal,
+# 15-20 minutes on 2 cores the first time, cached in $HOME/.cache/knowrob2 ($KNOWROB2_HOME).
+# Idempotent; quiet when all is there. What it cannot
 # install (the KnowRob ontology in ../shared) is reported by the tests themselves: a failure in
 # CI, a skip in the summary elsewhere.
 #   scripts/setup-test.sh            everything
 #   scripts/setup-test.sh --venv     only the OWL venv (tests/owl_external/run.sh calls this)
 #   scripts/setup-test.sh --browser  only chromium and the browser venv
+#   scripts/setup-test.sh --knowrob2 only KnowRob 2 (its packages and its build)
+#   scripts/setup-test.sh --no-knowrob2-build
+#                                    everything but the KnowRob 2 build (its packages included;
+#                                    scripts/test.sh builds it in the background meanwhile)
 # Environment: HOWMODELS_OWL_VENV, the OWL venv (default $HOME/.cache/howmodels/owl-venv);
 # HOWMODELS_BROWSER_VENV, the browser venv (default $HOME/.cache/howmodels/browser-venv).
 set -euo pipefail
@@ -43,8 +50,23 @@ browser() {
   fi
 }
 
+# KnowRob 2 through the script beside its sources; without ../shared the tests report it.
+knowrob2() {
+  local script
+  script="$(cd "$(dirname "$0")/.." && pwd)/../shared/clients/knowrob2/build.sh"
+  if [ ! -f "$script" ]; then
+    echo "setup-test: no $script: the KnowRob 2 tests report it missing" >&2
+    return 0
+  fi
+  bash "$script" "$@" > /dev/null
+}
+
 if [ "${1:-}" = "--browser" ]; then
   browser
+  exit 0
+fi
+if [ "${1:-}" = "--knowrob2" ]; then
+  knowrob2
   exit 0
 fi
 
@@ -57,6 +79,7 @@ if [ "${1:-}" != "--venv" ]; then
   bash "$(dirname "$0")/sparql-servers.sh" install all
   browser
   bash "$(dirname "$0")/../bench/peers/venv.sh" >/dev/null
+  if [ "${1:-}" = "--no-knowrob2-build" ]; then knowrob2 --deps-only; else knowrob2; fi
 fi
 
 if ! "$venv/bin/python" -c 'import rdflib, owlready2' >/dev/null 2>&1; then

@@ -34,8 +34,14 @@ docs_failed=0
 cycles_failed=0
 selftest_failed=0
 rp=0 rf=0 ri=0 tp=0 tf=0
+knowrob2_build=
 if [ "$mode" = all ]; then
-    bash scripts/setup-test.sh || { setup_failed=1; echo "test: scripts/setup-test.sh failed (see above)"; }
+    bash scripts/setup-test.sh --no-knowrob2-build || { setup_failed=1; echo "test: scripts/setup-test.sh failed (see above)"; }
+    # KnowRob 2's first build (15-20 minutes on 2 cores; seconds once cached) runs niced in the
+    # background, on what the lint gate and the Rust tests leave of the cores; the plunit suites
+    # (test_knowrob2.pl) wait for it.
+    nice -n 10 bash scripts/setup-test.sh --knowrob2 > "$work/knowrob2-build" 2>&1 &
+    knowrob2_build=$!
 
     # The lint gate: rustfmt's style (rustfmt.toml), clippy and rustdoc with every warning an
     # error, on every crate and target of the workspace.
@@ -84,6 +90,11 @@ fi
 # plunit, embedded and then on each SPARQL server (prolog/tests/sparql_servers.pl): the last
 # line of each run is "N passed, M failed"; a run that exits non-zero without saying how many
 # failed counts one failure.
+if [ -n "$knowrob2_build" ] && ! wait "$knowrob2_build"; then
+    setup_failed=1
+    echo "test: building KnowRob 2 (scripts/setup-test.sh --knowrob2) failed:"
+    tail -n 20 "$work/knowrob2-build"
+fi
 : > "$work/backends"
 for backend in memory oxigraph virtuoso; do
     HOWMODELS_TEST_BACKEND=$backend prolog/run_tests.sh "$lib" 2>&1 | tee "$work/prolog-$backend"

@@ -88,6 +88,9 @@ memory_unit(sparql_reader,     "starts both servers itself, in the memory run").
 memory_unit(sparql_faults,     "starts, stops and restarts both servers itself, in the memory run").
 memory_unit(sparql_cut_learn,  "starts both servers itself, in the memory run").
 memory_unit(handles_of_every_backend, "a memory, a RocksDB and both servers' handles in one process; starts the servers itself, in the memory run").
+memory_unit(knowrob2_relations, "the KnowRob 2 reasoner's store: a mirror of rdf_db in the embedded store").
+memory_unit(knowrob2_simulator, "knowrob-terminal, its reasoner's store embedded in KnowRob's process").
+memory_unit(knowrob2_mocap,     "knowrob-terminal, its reasoner's store embedded in KnowRob's process").
 
 :- load_files([ hm_tests(test_names),
                 hm_tests(test_paper),
@@ -104,6 +107,7 @@ memory_unit(handles_of_every_backend, "a memory, a RocksDB and both servers' han
                 hm_tests(test_reliability),
                 hm_tests(test_knowrob_ns),
                 hm_tests(test_knowrob),
+                hm_tests(test_knowrob2),
                 hm_tests(test_pack),
                 hm_tests(test_sparql),
                 hm_tests(test_handle_forms),

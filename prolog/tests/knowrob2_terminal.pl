@@ -1,0 +1,221 @@
+:- module(knowrob2_terminal,
+          [ knowrob2_built/0,
+            knowrob2_run/4,             % +Settings, +Queries, -Blocks, -Exit
+            knowrob2_settings/3,        % +KB, +ExtraSources, -SettingsFile
+            block_answers/2,            % +Block, -Answers
+            block_yes/2,                % +Block, -NumberOfYes
+            block_errors/2,             % +Block, -Errors
+            repo_dir/1,                 % -Dir
+            shared_dir/1                % -Dir
+          ]).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(process)).
+:- use_module(library(readutil)).
+:- use_module(library(http/json)).
+:- use_module(library(yall)).
+:- use_module(prereq).
+
+/** <module> Driving KnowRob 2's knowrob-terminal from the tests
+
+knowrob-terminal of `../shared/clients/knowrob2/build.sh` (in `$KNOWROB2_HOME`, default
+`$HOME/.cache/knowrob2`; `scripts/setup-test.sh` builds it), run with a settings file and one
+query a line from KnowRob's source directory, as `scripts/knowrob2.sh` runs it, with
+HOWMODELS_FOREIGN naming the foreign library the tests load. Its output (stdout and stderr, in
+order) is cut into one block per query (`?- Query`), each with its answers as the terminal
+prints them:
+
+  - yes(Lines): `[reasoner] yes, because:` or `yes, because:` (a conjunction) or `yes.` (a
+    ground query), Lines the grounded literals printed under it;
+  - no: `no`, `probably no` (KnowRob's answer when no reasoner proves the literal) or
+    `don't know`;
+  - error(Line): a line KnowRob printed about a failed query (`an exception occurred`, a
+    `QueryError`, `[error]`).
+
+KnowRob prints numbers with one significant digit, so the tests check an answer by asking the
+query with the expected value bound (KnowRob passes a bound number to the reasoner with six
+decimals), and count the answers of the open query.
+*/
+
+repo_dir(Dir) :-
+    module_property(knowrob2_terminal, file(F)),
+    file_directory_name(F, Tests),
+    file_directory_name(Tests, Prolog),
+    file_directory_name(Prolog, Dir).
+
+shared_dir(Dir) :-
+    repo_dir(Repo),
+    atom_concat(Repo, '/../shared', D0),
+    absolute_file_name(D0, Dir).
+
+knowrob2_home(Home) :-
+    (   getenv('KNOWROB2_HOME', Home), Home \== ''
+    ->  true
+    ;   getenv('HOME', H),
+        atom_concat(H, '/.cache/knowrob2', Home)
+    ).
+
+terminal(Terminal, Source) :-
+    knowrob2_home(Home),
+    atom_concat(Home, '/build/knowrob-terminal', Terminal),
+    atom_concat(Home, '/knowrob', Source).
+
+%!  knowrob2_built is semidet.
+%
+%   True when knowrob-terminal and KnowRob's source directory are there; otherwise a missing
+%   prerequisite (prereq.pl: a failure in CI, a logged skip elsewhere).
+
+knowrob2_built :-
+    terminal(Terminal, Source),
+    (   exists_file(Terminal), exists_directory(Source)
+    ->  true
+    ;   format(string(What),
+               "KnowRob 2 is not built (no ~w): scripts/setup-test.sh builds it with ../shared/clients/knowrob2/build.sh",
+               [Terminal]),
+        missing_prerequisite(What)
+    ).
+
+%!  knowrob2_settings(+KB, +ExtraSources, -File) is det.
+%
+%   The example settings examples/knowrob2/howmodels.json with this checkout and the knowledge
+%   base KB in place of `@HOWMODELS@` and `@KB@`, and ExtraSources (a list of Path-Format) as
+%   further data sources, written to a temporary file.
+
+knowrob2_settings(KB, Extra, File) :-
+    repo_dir(Repo),
+    atom_concat(Repo, '/examples/knowrob2/howmodels.json', Template),
+    read_file_to_string(Template, Text0, []),
+    replace_all(Text0, "@HOWMODELS@", Repo, Text1),
+    replace_all(Text1, "@KB@", KB, Text2),
+    atom_json_dict(Text2, Dict0, []),
+    findall(_{path: P, format: F}, member(P-F, Extra), New),
+    append(Dict0.'data-sources', New, Sources),
+    Dict = Dict0.put('data-sources', Sources),
+    tmp_file(knowrob2_settings, Base),
+    atom_concat(Base, '.json', File),
+    setup_call_cleanup(open(File, write, Out),
+                       json_write_dict(Out, Dict, [width(0)]),
+                       close(Out)).
+
+replace_all(Text, From, To, Out) :-
+    atomic_list_concat(Parts, From, Text),
+    atomic_list_concat(Parts, To, Out0),
+    atom_string(Out0, Out).
+
+%!  knowrob2_run(+Settings, +Queries, -Blocks, -Exit) is det.
+%
+%   Runs knowrob-terminal with the settings file and the queries (strings, `exit` appended);
+%   Blocks is a list of block(Query, Lines) in the order of the queries, Exit the process's
+%   exit status (exit(0) when it ended normally).
+
+knowrob2_run(Settings, Queries, Blocks, Exit) :-
+    terminal(Terminal, Source),
+    tmp_file(knowrob2_queries, QFile),
+    tmp_file(knowrob2_output, OFile),
+    setup_call_cleanup(open(QFile, write, Q),
+                       ( forall(member(L, Queries), format(Q, "~w~n", [L])), format(Q, "exit~n", []) ),
+                       close(Q)),
+    foreign_library(Lib),
+    process_create(path(sh),
+                   ['-c', 'exec "$0" --config-file "$1" < "$2" > "$3" 2>&1', Terminal, Settings, QFile, OFile],
+                   [cwd(Source), environment(['HOWMODELS_FOREIGN'=Lib]), process(Pid)]),
+    process_wait(Pid, Exit),
+    read_file_to_string(OFile, Text, []),
+    delete_file(QFile),
+    delete_file(OFile),
+    split_string(Text, "\n", "", Lines),
+    blocks(Lines, Blocks0),
+    exclude([block(Q, _)]>>(Q == "exit"), Blocks0, Blocks).
+
+%   The library this process loaded, for KnowRob's Prolog to load as well.
+foreign_library(Lib) :-
+    (   getenv('HOWMODELS_FOREIGN', Lib0), Lib0 \== ''
+    ->  true
+    ;   how_models:foreign_loaded(Lib0)
+    ),
+    absolute_file_name(Lib0, Lib).
+
+%   Lines after each `?- ` line, up to the next.
+blocks([], []).
+blocks([L|Ls], Blocks) :-
+    (   sub_string(L, 0, 3, _, "?- ")
+    ->  sub_string(L, 3, _, 0, Query),
+        take_block(Ls, Body, Rest),
+        Blocks = [block(Query, Body)|Blocks1],
+        blocks(Rest, Blocks1)
+    ;   blocks(Ls, Blocks)
+    ).
+
+take_block([], [], []).
+take_block([L|Ls], Body, Rest) :-
+    (   sub_string(L, 0, 3, _, "?- ")
+    ->  Body = [],
+        Rest = [L|Ls]
+    ;   Body = [L|Body1],
+        take_block(Ls, Body1, Rest)
+    ).
+
+%!  block_answers(+Block, -Answers) is det.
+%
+%   The answers of a block (see the module doc), in order.
+
+block_answers(block(_, Lines), Answers) :-
+    answers(Lines, Answers).
+
+answers([], []).
+answers([L|Ls], Answers) :-
+    split_string(L, "", " \t", [T]),
+    (   yes_line(T)
+    ->  grounded(Ls, Gs, Rest),
+        Answers = [yes(Gs)|As],
+        answers(Rest, As)
+    ;   no_line(T)
+    ->  Answers = [no|As],
+        answers(Ls, As)
+    ;   error_line(T)
+    ->  Answers = [error(T)|As],
+        answers(Ls, As)
+    ;   answers(Ls, Answers)
+    ).
+
+yes_line(T) :-
+    (   sub_string(T, _, _, 0, "yes, because:")
+    ;   sub_string(T, _, _, 0, "yes.")
+    ),
+    !.
+
+no_line(T) :-
+    member(S, ["no", "probably no", "don't know"]),
+    (   T == S
+    ;   sub_string(T, _, _, 0, S), sub_string(T, 0, 1, _, "[")         % [reasoner] no
+    ;   string_concat(S, ", because:", E), sub_string(T, _, _, 0, E)
+    ),
+    !.
+
+error_line(T) :-
+    (   sub_string(T, _, _, _, "an exception occurred")
+    ;   sub_string(T, _, _, _, "QueryError")
+    ;   sub_string(T, _, _, _, "[error]")
+    ),
+    !.
+
+grounded([L|Ls], [G|Gs], Rest) :-
+    sub_string(L, 0, 1, _, "\t"),
+    !,
+    split_string(L, "", " \t", [G]),
+    grounded(Ls, Gs, Rest).
+grounded(Ls, [], Ls).
+
+%!  block_yes(+Block, -N) is det.
+%
+%   The number of yes answers of the block.
+
+block_yes(Block, N) :-
+    block_answers(Block, As),
+    aggregate_all(count, member(yes(_), As), N).
+
+%!  block_errors(+Block, -Errors) is det.
+
+block_errors(Block, Errors) :-
+    block_answers(Block, As),
+    findall(E, member(error(E), As), Errors).
