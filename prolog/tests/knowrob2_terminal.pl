@@ -1,7 +1,9 @@
 :- module(knowrob2_terminal,
           [ knowrob2_built/0,
             knowrob2_run/4,             % +Settings, +Queries, -Blocks, -Exit
+            knowrob2_run/5,             % +Settings, +Queries, -Blocks, -Exit, -Preamble
             knowrob2_settings/3,        % +KB, +ExtraSources, -SettingsFile
+            knowrob2_data_settings/3,   % +Sources, +Backend, -SettingsFile
             block_answers/2,            % +Block, -Answers
             block_yes/2,                % +Block, -NumberOfYes
             block_errors/2,             % +Block, -Errors
@@ -91,6 +93,28 @@ knowrob2_settings(KB, Extra, File) :-
     findall(_{path: P, format: F}, member(P-F, Extra), New),
     append(Dict0.'data-sources', New, Sources),
     Dict = Dict0.put('data-sources', Sources),
+    write_settings(Dict, File).
+
+%!  knowrob2_data_settings(+Sources, +Backend, -File) is det.
+%
+%   Settings of KnowRob with no reasoner: the data sources Sources (a list of Path-Format) in one
+%   backend of type Backend (`'Prolog:rdf_db'` or `'Redland'`), the prefixes of the example
+%   settings, written to a temporary file.
+
+knowrob2_data_settings(Sources, Backend, File) :-
+    repo_dir(Repo),
+    atom_concat(Repo, '/examples/knowrob2/howmodels.json', Template),
+    read_file_to_string(Template, Text, []),
+    atom_json_dict(Text, Example, []),
+    findall(_{path: P, format: F}, member(P-F, Sources), DS),
+    Dict = _{ logging: Example.logging,
+              'semantic-web': Example.'semantic-web',
+              'data-sources': DS,
+              'data-backends': [_{type: Backend, name: data}],
+              reasoner: [] },
+    write_settings(Dict, File).
+
+write_settings(Dict, File) :-
     tmp_file(knowrob2_settings, Base),
     atom_concat(Base, '.json', File),
     setup_call_cleanup(open(File, write, Out),
@@ -103,12 +127,17 @@ replace_all(Text, From, To, Out) :-
     atom_string(Out0, Out).
 
 %!  knowrob2_run(+Settings, +Queries, -Blocks, -Exit) is det.
+%!  knowrob2_run(+Settings, +Queries, -Blocks, -Exit, -Preamble) is det.
 %
 %   Runs knowrob-terminal with the settings file and the queries (strings, `exit` appended);
 %   Blocks is a list of block(Query, Lines) in the order of the queries, Exit the process's
-%   exit status (exit(0) when it ended normally).
+%   exit status (exit(0) when it ended normally), Preamble the lines before the first query
+%   (what KnowRob printed while loading).
 
 knowrob2_run(Settings, Queries, Blocks, Exit) :-
+    knowrob2_run(Settings, Queries, Blocks, Exit, _).
+
+knowrob2_run(Settings, Queries, Blocks, Exit, Preamble) :-
     terminal(Terminal, Source),
     tmp_file(knowrob2_queries, QFile),
     tmp_file(knowrob2_output, OFile),
@@ -120,10 +149,11 @@ knowrob2_run(Settings, Queries, Blocks, Exit) :-
                    ['-c', 'exec "$0" --config-file "$1" < "$2" > "$3" 2>&1', Terminal, Settings, QFile, OFile],
                    [cwd(Source), environment(['HOWMODELS_FOREIGN'=Lib]), process(Pid)]),
     process_wait(Pid, Exit),
-    read_file_to_string(OFile, Text, []),
+    read_file_to_string(OFile, Text, [encoding(iso_latin_1)]),   % KnowRob may print bytes of no encoding
     delete_file(QFile),
     delete_file(OFile),
     split_string(Text, "\n", "", Lines),
+    take_block(Lines, Preamble, _),
     blocks(Lines, Blocks0),
     exclude([block(Q, _)]>>(Q == "exit"), Blocks0, Blocks).
 

@@ -91,6 +91,7 @@ memory_unit(handles_of_every_backend, "a memory, a RocksDB and both servers' han
 memory_unit(knowrob2_relations, "the KnowRob 2 reasoner's store: a mirror of rdf_db in the embedded store").
 memory_unit(knowrob2_simulator, "knowrob-terminal, its reasoner's store embedded in KnowRob's process").
 memory_unit(knowrob2_mocap,     "knowrob-terminal, its reasoner's store embedded in KnowRob's process").
+memory_unit(knowrob2_backends,  "KnowRob 2's own backends (rdf_db, Redland) loading files, no knowledge base").
 
 :- load_files([ hm_tests(test_names),
                 hm_tests(test_paper),

@@ -631,6 +631,102 @@ test(the_example_queries_are_answered) :-
 :- end_tests(knowrob2_simulator).
 
 		 /*******************************
+		 *   THE LEARNED OWL AS DATA    *
+		 *******************************/
+
+:- dynamic backend_file/3.              % File, Format, Facts
+
+%   The simulator's model saved by kb_save/1 (RDF/XML, Turtle) and written by `howmodels learn`
+%   (its .owl and .ttl); per file what it holds, counted by library(how_models) on the file.
+setup_backends :-
+    retractall(backend_file(_, _, _)),
+    howmodels_binary(Bin),
+    tmp_file(kr2_backends, Dir),
+    make_directory(Dir),
+    atom_concat(Dir, '/episodes', Episodes),
+    process_create(Bin, [synth, '--out', Episodes], [stdout(null), stderr(null), process(P1)]),
+    process_wait(P1, exit(0)),
+    atom_concat(Dir, '/model', ModelDir),
+    process_create(Bin, [learn, Episodes, '--observables', 'objectActedOn,bodyPartsUsed', '--out', ModelDir],
+                   [stdout(null), stderr(null), process(P2)]),
+    process_wait(P2, exit(0)),
+    kb_open([]),
+    kb_load_tum(Episodes),
+    paper_listing,
+    atom_concat(Dir, '/kb.owl', KBO),
+    atom_concat(Dir, '/kb.ttl', KBT),
+    kb_save(KBO),
+    kb_save(KBT),
+    kb_close,
+    atom_concat(ModelDir, '/reachingTrajModel.owl', MO),
+    atom_concat(ModelDir, '/reachingTrajModel.ttl', MT),
+    forall(member(F-Fmt, [KBO-'rdf-xml', KBT-turtle, MO-'rdf-xml', MT-turtle]),
+           ( file_facts(F, Facts), assertz(backend_file(F, Fmt, Facts)) )),
+    assertz(backend_file(dir, Dir, [])).
+
+cleanup_backends :-
+    (   backend_file(dir, Dir, _) -> delete_directory_and_contents(Dir) ; true ),
+    retractall(backend_file(_, _, _)),
+    kb_close.
+
+%   The predicates KnowRob is asked about, and how many triples of each the file holds.
+file_facts(File, Facts) :-
+    kb_open([]),
+    kb_load(File),
+    findall(P-N, ( backend_property(P), aggregate_all(count, owl_has(_, P, _), N) ), Facts),
+    kb_close.
+
+backend_property(P) :- am(forAction, P).
+backend_property(P) :- am(observable, P).
+backend_property(P) :- am(predictable, P).
+backend_property(P) :- kr(objectActedOn, P).
+backend_property(P) :- hm(trajectory, P).
+backend_property(P) :- hm(hasCluster, P).
+backend_property(P) :- hm(ofModel, P).
+backend_property(P) :- hm(clusterId, P).
+
+:- begin_tests(knowrob2_backends, [ condition((knowrob2_built, howmodels_binary(_))),
+                                    setup(setup_backends),
+                                    cleanup(cleanup_backends) ]).
+
+%   Each file into each backend (after owl/howmodels.owl, which declares the project's
+%   properties): no error while loading, and each predicate answers from the backend with as
+%   many triples as the file holds, which for the model files includes the cluster membership
+%   (hm:hasCluster, hm:ofModel, hm:clusterId) and the model's spec.
+test(learned_owl_loads_and_answers,
+     [forall(( backend_file(File, Fmt, Facts), File \== dir, member(Backend, ['Prolog:rdf_db', 'Redland']) ))]) :-
+    repo_dir(Repo),
+    atom_concat(Repo, '/owl/howmodels.owl', TBox),
+    knowrob2_data_settings([TBox-'rdf-xml', File-Fmt], Backend, Settings),
+    get_time(T0),
+    knowrob2_run(Settings, [], _, Exit0, _),
+    get_time(T1),
+    Load is T1 - T0,
+    findall(Q, ( member(P-_, Facts), format(string(Q), "'~w'(S, O)", [P]) ), Queries),
+    knowrob2_run(Settings, Queries, Blocks, Exit, Preamble),
+    delete_file(Settings),
+    file_base_name(File, Base),
+    size_file(File, Bytes),
+    format(user_error, "knowrob2: ~w (~D bytes) into ~w: ~2f s to load and exit~n", [Base, Bytes, Backend, Load]),
+    assertion(Exit0 == exit(0)),
+    assertion(Exit == exit(0)),
+    forall(( member(L, Preamble), load_problem(L) ), assertion(L == no_problem)),
+    forall(nth1(I, Facts, P-N),
+           ( nth1(I, Blocks, B),
+             block_yes(B, Yes),
+             assertion(Yes-P == N-P) )).
+
+:- end_tests(knowrob2_backends).
+
+%   What KnowRob prints when it cannot load a file as it is.
+load_problem(L) :-
+    (   sub_string(L, _, _, _, "[error]")
+    ;   sub_string(L, _, _, _, "raptor")
+    ;   sub_string(L, _, _, _, "Failed")
+    ),
+    !.
+
+		 /*******************************
 		 *     THE REAL RECORDINGS      *
 		 *******************************/
 
