@@ -8,6 +8,8 @@
             block_yes/2,                % +Block, -NumberOfYes
             block_errors/2,             % +Block, -Errors
             repo_dir/1,                 % -Dir
+            howmodels_binary/1,         % -Command
+            synth_episodes/2,           % +Dir, -EpisodesDir
             shared_dir/1                % -Dir
           ]).
 :- use_module(library(lists)).
@@ -249,3 +251,30 @@ block_yes(Block, N) :-
 block_errors(Block, Errors) :-
     block_answers(Block, As),
     findall(E, member(error(E), As), Errors).
+
+%!  howmodels_binary(-Command) is semidet.
+%
+%   The `howmodels` command beside the foreign library (both in the cargo target's release
+%   directory); missing, a missing prerequisite.
+
+howmodels_binary(Bin) :-
+    foreign_library(Lib),
+    file_directory_name(Lib, Dir),
+    atom_concat(Dir, '/howmodels', Bin0),
+    (   exists_file(Bin0)
+    ->  Bin = Bin0
+    ;   format(string(What), "no howmodels command beside the foreign library (~w; make build)", [Bin0]),
+        missing_prerequisite(What)
+    ).
+
+%!  synth_episodes(+Dir, -Episodes) is det.
+%
+%   The simulator's default data set (`howmodels synth`, the data of `make demo`) in
+%   Dir/episodes.
+
+synth_episodes(Dir, Episodes) :-
+    howmodels_binary(Bin),
+    atom_concat(Dir, '/episodes', Episodes),
+    process_create(Bin, [synth, '--out', Episodes], [stdout(null), stderr(null), process(Pid)]),
+    process_wait(Pid, Exit),
+    (   Exit == exit(0) -> true ; throw(error(synth_failed(Exit), _)) ).

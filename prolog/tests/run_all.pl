@@ -91,6 +91,7 @@ memory_unit(handles_of_every_backend, "a memory, a RocksDB and both servers' han
 memory_unit(knowrob2_relations, "the KnowRob 2 reasoner's store: a mirror of rdf_db in the embedded store").
 memory_unit(knowrob2_simulator, "knowrob-terminal, its reasoner's store embedded in KnowRob's process").
 memory_unit(knowrob2_mocap,     "knowrob-terminal, its reasoner's store embedded in KnowRob's process").
+memory_unit(soma,               "a SOMA/DUL-described training set against the paper's vocabulary, the learner's reading of it; the backends run the paper's units").
 memory_unit(knowrob2_backends,  "KnowRob 2's own backends (rdf_db, Redland) loading files, no knowledge base").
 
 :- load_files([ hm_tests(test_names),
@@ -109,6 +110,7 @@ memory_unit(knowrob2_backends,  "KnowRob 2's own backends (rdf_db, Redland) load
                 hm_tests(test_knowrob_ns),
                 hm_tests(test_knowrob),
                 hm_tests(test_knowrob2),
+                hm_tests(test_soma),
                 hm_tests(test_pack),
                 hm_tests(test_sparql),
                 hm_tests(test_handle_forms),

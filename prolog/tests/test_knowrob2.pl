@@ -282,11 +282,7 @@ cleanup_scenario(Name) :-
 
 %   The data of a scenario in the default knowledge base.
 load_data(simulator, Dir) :-
-    howmodels_binary(Bin),
-    atom_concat(Dir, '/episodes', Episodes),
-    process_create(Bin, [synth, '--out', Episodes], [stdout(null), stderr(null), process(Pid)]),
-    process_wait(Pid, Exit),
-    assertion(Exit == exit(0)),
+    synth_episodes(Dir, Episodes),
     kb_load_tum(Episodes).
 load_data(mocap, _) :-
     ue_adl(D),
@@ -643,9 +639,7 @@ setup_backends :-
     howmodels_binary(Bin),
     tmp_file(kr2_backends, Dir),
     make_directory(Dir),
-    atom_concat(Dir, '/episodes', Episodes),
-    process_create(Bin, [synth, '--out', Episodes], [stdout(null), stderr(null), process(P1)]),
-    process_wait(P1, exit(0)),
+    synth_episodes(Dir, Episodes),
     atom_concat(Dir, '/model', ModelDir),
     process_create(Bin, [learn, Episodes, '--observables', 'objectActedOn,bodyPartsUsed', '--out', ModelDir],
                    [stdout(null), stderr(null), process(P2)]),
@@ -767,17 +761,3 @@ test(bad_input_no_and_errors_no_crash) :-
     check_bad_input(mocap).
 
 :- end_tests(knowrob2_mocap).
-
-%   The `howmodels` command beside the foreign library (both in the cargo target's release
-%   directory); missing, a missing prerequisite.
-howmodels_binary(Bin) :-
-    (   getenv('HOWMODELS_FOREIGN', Lib), Lib \== ''
-    ->  file_directory_name(Lib, Dir)
-    ;   how_models:foreign_loaded(Lib), file_directory_name(Lib, Dir)
-    ),
-    atom_concat(Dir, '/howmodels', Bin0),
-    (   exists_file(Bin0)
-    ->  Bin = Bin0
-    ;   format(string(What), "test_knowrob2: no howmodels command beside the foreign library (~w; make build)", [Bin0]),
-        missing_prerequisite(What)
-    ).
