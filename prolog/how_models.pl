@@ -52,6 +52,8 @@
             action_model_rule/4,        % +KB, ?Model, -Conditions, -Cluster
             action_model_cluster/3,     % ?Model, ?Cluster, -Info
             action_model_cluster/4,     % +KB, ?Model, ?Cluster, -Info
+            action_model_instance/2,    % ?Model, ?Individual
+            action_model_instance/3,    % +KB, ?Model, ?Individual
             select_trajectory/4,        % +Model, +Context, -Cluster, -Trajectory
             select_trajectory/5,        % +KB, +Model, +Context, -Cluster, -Trajectory
             classify_trajectory/3,      % +Model, +Trajectory, -Cluster
@@ -145,8 +147,13 @@ and rdf11-style literals; kb_short/2 converts.
 ## When models learn
 
 A model learns as soon as its spec is complete (type `ActionModel`, a `forAction` class or
-restriction with `onProperty` and `hasValue`, an `observable`, a `predictable`): with the
-listing, at its eighth line. Later changes of the spec relearn at once. New training data only
+restriction with `onProperty` and `hasValue` or `someValuesFrom`, an `observable`, a
+`predictable`): with the listing, at its eighth line. `someValuesFrom` is how SOMA (KnowRob 2's
+vocabulary) describes an action: `forAction` the restriction `dul:executesTask some
+soma:Reaching` trains on the `dul:Action`s that execute a Reaching task, its observables may be
+SOMA's properties (`soma:involvesArtifact`, `soma:involvesEffector`), and the learned classes
+are written under `dul:Action` and the restriction, with the data's own classes
+(`soma:Cup`). action_model_instance/2 gives a model's training set. Later changes of the spec relearn at once. New training data only
 makes the model `stale` (action_model_status/2); the next query (select, classify, predict,
 rules, clusters) relearns first. Learning writes its results (cluster classes, rule classes,
 the clustering tree and rules as JSON literals) in one transaction. A failure to learn does not
@@ -1042,6 +1049,31 @@ cluster(KB, M, Cluster, Info, PI) :-
     ->  member(cluster(Cluster, Info), Cs)
     ;   resolve_in(KB, Cluster, CI, PI),
         member(cluster(CI, Info), Cs)
+    ).
+
+%!  action_model_instance(?Model, ?Individual) is nondet.
+%!  action_model_instance(+KB, ?Model, ?Individual) is nondet.
+%
+%   Individual is in the training set of Model as learning reads it from the model's
+%   `forAction` (a class and its subclasses, a `hasValue` or a `someValuesFrom` restriction;
+%   both KnowRob namespaces), with or without a trajectory (learning uses those with one).
+%   Errors: those of action_model_status/2 for the names; howmodels_error(model) when the
+%   model's spec is incomplete.
+
+action_model_instance(M, X) :-
+    training_instance(default, M, X, action_model_instance/2).
+
+action_model_instance(KB, M, X) :-
+    must_be_kb(KB),
+    training_instance(KB, M, X, action_model_instance/3).
+
+training_instance(KB, M, X, PI) :-
+    model(KB, M, I, PI),
+    hm_training(KB, I, Xs),
+    (   var(X)
+    ->  member(X, Xs)
+    ;   resolve_in(KB, X, XI, PI),
+        memberchk(XI, Xs)
     ).
 
 %!  select_trajectory(+Model, +Context, -Cluster, -Trajectory) is det.

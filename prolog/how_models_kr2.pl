@@ -2,8 +2,10 @@
           [ kr2_relation/1,             % ?Relation
             kr2_triple/3,               % ?Subject, +Relation, ?Object
             kr2_start/1,                % +Options
+            kr2_stop/0,
             kr2_sync/0,
-            kr2_statistics/1            % ?Statistic
+            kr2_statistics/1,           % ?Statistic
+            kr2_kb/1                    % -KB
           ]).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
@@ -110,6 +112,8 @@ fixed_relation(prediction_error, IRI)   :- hm(predictionError, IRI).
 :- dynamic
     option_value/1,                     % the options of kr2_start/1
     mirrored/1,                         % rdf_generation/1 of rdf_db when last mirrored
+    store/1,                            % the knowledge base handle of the current mirror
+    trained/2,                          % Model, Individuals: its training set in this store
     asked/3,                            % Prediction, Model, question(Property, Node)
     questions_asked/1,                  % Kind: ensure_questions/1 asked them in this store
     statistic/2.                        % Name, Value
@@ -136,6 +140,18 @@ kr2_start(Options) :-
                ( retractall(option_value(_)),
                  forall(member(O, Options), assertz(option_value(O))),
                  retractall(mirrored(_)) )).
+
+%!  kr2_stop is det.
+%
+%   Closes the reasoner's store (the next query mirrors anew).
+
+kr2_stop :-
+    with_mutex(how_models_kr2,
+               ( (   retract(store(KB)) -> kb_close(KB) ; true ),
+                 retractall(mirrored(_)),
+                 retractall(asked(_, _, _)),
+                 retractall(questions_asked(_)),
+                 retractall(trained(_, _)) )).
 
 %!  kr2_statistics(?Statistic) is nondet.
 %
@@ -179,17 +195,20 @@ mirror :-
         open(File, write, Out, [encoding(utf8)]),
         write_rdf_db(Out, Count),
         close(Out)),
-    kb_open([]),
-    forall(option_value(knowrob_namespace(NS)), kb_set_option(knowrob_namespace(NS))),
-    call_cleanup(kb_load(File), delete_file(File)),
-    forall(own_file(F), kb_load(F)),
+    (   retract(store(Old)) -> kb_close(Old) ; true ),
+    kb_open([], KB),
+    assertz(store(KB)),
+    forall(option_value(knowrob_namespace(NS)), kb_set_option(KB, knowrob_namespace(NS))),
+    call_cleanup(kb_load(KB, File), delete_file(File)),
+    forall(own_file(F), kb_load(KB, F)),
     % The reasoner asks its questions anew in the new store (ensure_questions/1). Every
     % prediction of the data is asserted anew: kb_load/1 does not answer predictions, an
     % assert that touches one does.
     retractall(asked(_, _, _)),
     retractall(questions_asked(_)),
-    findall(t(P, type, 'Prediction'), distinct(P, owl_has(P, rdf:type, am:'Prediction')), Ts),
-    (   Ts == [] -> true ; owl_assert_all(Ts) ),
+    retractall(trained(_, _)),
+    findall(t(P, type, 'Prediction'), distinct(P, has(P, rdf:type, am:'Prediction')), Ts),
+    (   Ts == [] -> true ; assert_all(Ts) ),
     get_time(T1_),
     Seconds is T1_ - T0,
     flag(kr2_mirrors, N0, N0 + 1),
@@ -297,6 +316,47 @@ label_code(C, [A|T], T) :-
 label_code(C, [A|T], T) :-
     format(atom(A), '_x~|~`0t~16r~2+', [C]).
 
+%!  kr2_kb(-KB) is semidet.
+%
+%   The handle of the reasoner's how-models store (a knowledge base of its own, see
+%   kb_open/2: the process's default knowledge base is left alone); fails before the first
+%   mirror.
+
+kr2_kb(KB) :-
+    store(KB).
+
+%   The store's predicates on the current mirror's handle.
+has(S, P, O) :-
+    store(KB),
+    owl_has(KB, S, P, O).
+
+assert_all(Ts) :-
+    store(KB),
+    owl_assert_all(KB, Ts).
+
+model(M) :-
+    store(KB),
+    action_model(KB, M).
+
+cluster(M, C, Info) :-
+    store(KB),
+    action_model_cluster(KB, M, C, Info).
+
+classify(M, T, C) :-
+    store(KB),
+    classify_trajectory(KB, M, T, C).
+
+%   A is in the training set of model M (action_model_instance/3, read once per mirror).
+training(M, A) :-
+    store(KB),
+    (   trained(M, As)
+    ->  true
+    ;   findall(X, action_model_instance(KB, M, X), As0),
+        sort(As0, As),
+        assertz(trained(M, As))
+    ),
+    (   var(A) -> member(A, As) ; memberchk(A, As) ).
+
 		 /*******************************
 		 *          RELATIONS           *
 		 *******************************/
@@ -359,19 +419,19 @@ matches(number(N), V) :-
 answer(trajectory_cluster, _, A, C) :-
     (   string(A)
     ->  hm(trajectory, Type),
-        action_model(M),
-        classify_trajectory(M, A^^Type, C)
+        model(M),
+        classify(M, A^^Type, C)
     ;   action_with_trajectory(A),
         covering_model(A, M),
-        classify_trajectory(M, A, C)
+        classify(M, A, C)
     ).
 answer(selected_cluster, _, A, C) :-
     ensure_questions(selection),
     asked(P, _, question(forSituation, A)),
-    owl_has(P, am:toAction, C).
+    has(P, am:toAction, C).
 answer(mean, P, C, Mean) :-
     learned_cluster(C, _),
-    owl_has(C, P, Lex^^_),
+    has(C, P, Lex^^_),
     atom_string(Lex, Mean).
 answer(subclass_of, _, C, Super) :-
     learned_class(C),
@@ -391,15 +451,15 @@ answer(prediction_error, P, Q, Why) :-
     literal_value(W0, W),
     atom_string(W, Why).
 answer(situation_value, _, S, V) :-
-    distinct(S, owl_has(_, am:toSituation, S)),
-    owl_has(S, P, V0),
+    distinct(S, has(_, am:toSituation, S)),
+    has(S, P, V0),
     \+ rdf_type(P),
     literal_value(V0, V1),
     (   number(V1) -> V = V1 ; atom(V1), iri_scheme(V1) -> V = V1 ; atom_string(V1, V) ).
 
 prediction_answer(Q, P, O) :-
     prediction_node(Q),
-    owl_has(Q, P, O).
+    has(Q, P, O).
 
 %   Q is a prediction: one of the data, or one of hm:prediction/2's, which exists whether or
 %   not hm:prediction/2 was asked first (KnowRob orders a conjunction's literals itself). The
@@ -408,7 +468,7 @@ prediction_node(Q) :-
     ensure_questions(prediction),
     (   atom(Q)
     ->  true
-    ;   distinct(Q, owl_has(Q, rdf:type, am:'Prediction'))
+    ;   distinct(Q, has(Q, rdf:type, am:'Prediction'))
     ),
     \+ asked(Q, _, question(forSituation, _)).
 
@@ -429,7 +489,7 @@ ensure_questions(Kind) :-
     findall(A-M, candidate(Kind, A, M), Pairs),
     findall(Ts, ( member(A-M, Pairs), question_triples(Kind, Property, A, M, Ts) ), TTs),
     append(TTs, Triples),
-    (   Triples == [] -> true ; owl_assert_all(Triples) ),
+    (   Triples == [] -> true ; assert_all(Triples) ),
     assertz(questions_asked(Kind)).
 
 question(prediction, forAction).
@@ -439,10 +499,10 @@ candidate(prediction, A, M) :-
     action_with_trajectory(A),
     covering_model(A, M).
 candidate(selection, A, M) :-
-    action_model(M),
-    findall(O, owl_has(M, am:observable, O), Os),
-    distinct(A, ( member(O, Os), owl_has(A, O, _) )),
-    in_training_set(M, A).
+    model(M),
+    findall(O, has(M, am:observable, O), Os),
+    distinct(A, ( member(O, Os), has(A, O, _) )),
+    training(M, A).
 
 question_triples(Kind, Property, A, M, [t(P, type, 'Prediction'), t(P, byActionmodel, M), t(P, Property, A)]) :-
     local_name(M, ML),
@@ -461,27 +521,27 @@ local_name(IRI, IRI).
 
 action_with_trajectory(A) :-
     (   atom(A)
-    ->  once(owl_has(A, hm:trajectory, _))
+    ->  once(has(A, hm:trajectory, _))
     ;   var(A)
-    ->  distinct(A, owl_has(A, hm:trajectory, _))
+    ->  distinct(A, has(A, hm:trajectory, _))
     ).
 
 %   A model whose training set holds A.
 covering_model(A, M) :-
-    action_model(M),
-    in_training_set(M, A).
+    model(M),
+    training(M, A).
 
 %   A learned cluster class C of model M, or a rule class of one.
 learned_cluster(C, M) :-
-    action_model(M),
-    action_model_cluster(M, C, _).
+    model(M),
+    cluster(M, C, _).
 
 learned_class(C) :-
     learned_cluster(C, _).
 learned_class(R) :-
     learned_cluster(C, _),
-    owl_has(R, rdfs:subClassOf, C),
-    owl_has(R, hm:ofModel, _).
+    has(R, rdfs:subClassOf, C),
+    has(R, hm:ofModel, _).
 
 %   The named superclasses of C, transitively, each once.
 superclass(C, Super) :-
@@ -491,7 +551,7 @@ superclass(C, Super) :-
 
 superclasses([], _, []).
 superclasses([C|Cs], Seen, Out) :-
-    findall(S, ( owl_has(C, rdfs:subClassOf, S), atom(S), \+ sub_atom(S, 0, 2, _, '_:'),
+    findall(S, ( has(C, rdfs:subClassOf, S), atom(S), \+ sub_atom(S, 0, 2, _, '_:'),
                  \+ memberchk(S, Seen) ), New0),
     sort(New0, New),
     append(Seen, New, Seen1),
@@ -499,25 +559,3 @@ superclasses([C|Cs], Seen, Out) :-
     superclasses(Queue, Seen1, Rest),
     append(New, Rest, Out).
 
-%   A is in model M's training set: an individual of its forAction class (or a subclass), or,
-%   for a restriction on P with value V, A P V (A an individual of V or a subclass when P is
-%   rdf:type).
-in_training_set(M, A) :-
-    owl_has(M, am:forAction, F),
-    (   owl_has(F, owl:onProperty, P), owl_has(F, owl:hasValue, V)
-    ->  (   rdf_type(P)
-        ->  individual_of(A, V)
-        ;   owl_has(A, P, V)
-        )
-    ;   individual_of(A, F)
-    ),
-    !.
-
-individual_of(A, C) :-
-    owl_has(A, rdf:type, T),
-    (   T == C
-    ->  true
-    ;   superclasses([T], [T], Supers),
-        memberchk(C, Supers)
-    ),
-    !.

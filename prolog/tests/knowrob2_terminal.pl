@@ -3,6 +3,7 @@
             knowrob2_run/4,             % +Settings, +Queries, -Blocks, -Exit
             knowrob2_run/5,             % +Settings, +Queries, -Blocks, -Exit, -Preamble
             knowrob2_settings/3,        % +KB, +ExtraSources, -SettingsFile
+            knowrob2_settings/4,        % +KB, +First, +ExtraSources, -SettingsFile
             knowrob2_data_settings/3,   % +Sources, +Backend, -SettingsFile
             block_answers/2,            % +Block, -Answers
             block_yes/2,                % +Block, -NumberOfYes
@@ -80,20 +81,26 @@ knowrob2_built :-
     ).
 
 %!  knowrob2_settings(+KB, +ExtraSources, -File) is det.
+%!  knowrob2_settings(+KB, +First, +ExtraSources, -File) is det.
 %
 %   The example settings examples/knowrob2/howmodels.json with this checkout and the knowledge
-%   base KB in place of `@HOWMODELS@` and `@KB@`, and ExtraSources (a list of Path-Format) as
-%   further data sources, written to a temporary file.
+%   base KB in place of `@HOWMODELS@` and `@KB@`, First (a list of Path-Format) as data sources
+%   before the example's (ontologies whose properties KnowRob must know before it loads data)
+%   and ExtraSources after them, written to a temporary file.
 
 knowrob2_settings(KB, Extra, File) :-
+    knowrob2_settings(KB, [], Extra, File).
+
+knowrob2_settings(KB, First, Extra, File) :-
     repo_dir(Repo),
     atom_concat(Repo, '/examples/knowrob2/howmodels.json', Template),
     read_file_to_string(Template, Text0, []),
     replace_all(Text0, "@HOWMODELS@", Repo, Text1),
     replace_all(Text1, "@KB@", KB, Text2),
     atom_json_dict(Text2, Dict0, []),
+    findall(_{path: P, format: F}, member(P-F, First), Before),
     findall(_{path: P, format: F}, member(P-F, Extra), New),
-    append(Dict0.'data-sources', New, Sources),
+    append([Before, Dict0.'data-sources', New], Sources),
     Dict = Dict0.put('data-sources', Sources),
     write_settings(Dict, File).
 

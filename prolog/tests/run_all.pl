@@ -92,6 +92,7 @@ memory_unit(knowrob2_relations, "the KnowRob 2 reasoner's store: a mirror of rdf
 memory_unit(knowrob2_simulator, "knowrob-terminal, its reasoner's store embedded in KnowRob's process").
 memory_unit(knowrob2_mocap,     "knowrob-terminal, its reasoner's store embedded in KnowRob's process").
 memory_unit(soma,               "a SOMA/DUL-described training set against the paper's vocabulary, the learner's reading of it; the backends run the paper's units").
+memory_unit(knowrob2_soma,       "knowrob-terminal, its reasoner's store embedded in KnowRob's process").
 memory_unit(knowrob2_backends,  "KnowRob 2's own backends (rdf_db, Redland) loading files, no knowledge base").
 
 :- load_files([ hm_tests(test_names),

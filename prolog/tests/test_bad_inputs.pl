@@ -191,6 +191,9 @@ bad_term(action_model_rule(f(x), _, _),        error(type_error(rdf_term, f(x)),
 bad_term(action_model_rule(noSuchModel, _, _), error(howmodels_error(model), _)).
 bad_term(action_model_cluster(reachTrajModel, f(x), _), error(type_error(rdf_term, f(x)), context(action_model_cluster/3, _))).
 bad_term(action_model_cluster(noSuchModel, _, _), error(howmodels_error(model), _)).
+bad_term(action_model_instance(f(x), _),        error(type_error(rdf_term, f(x)), context(action_model_instance/2, _))).
+bad_term(action_model_instance(reachTrajModel, f(x)), error(type_error(rdf_term, f(x)), context(action_model_instance/2, _))).
+bad_term(action_model_instance(noSuchModel, _), error(howmodels_error(model), _)).
 bad_term(select_trajectory(reachTrajModel, foo, _, _), error(type_error(list, foo), _)).
 bad_term(select_trajectory(reachTrajModel, [a=b|_], _, _), error(instantiation_error, _)).
 bad_term(select_trajectory(reachTrajModel, [foo], _, _), error(type_error(observable_value, foo), context(select_trajectory/4, _))).
@@ -233,6 +236,7 @@ bad_term(action_model_status(foo, m, _),       error(type_error(kb, foo), _)).
 bad_term(action_model_learn(_, m),             error(instantiation_error, _)).
 bad_term(action_model_rule(foo, m, _, _),      error(type_error(kb, foo), _)).
 bad_term(action_model_cluster(foo, m, _, _),   error(type_error(kb, foo), _)).
+bad_term(action_model_instance(foo, m, _),     error(type_error(kb, foo), _)).
 bad_term(select_trajectory(foo, m, [], _, _),  error(type_error(kb, foo), _)).
 bad_term(classify_trajectory(foo, m, [[1, 2, 3]], _), error(type_error(kb, foo), _)).
 bad_term(predict_context(foo, m, [[1, 2, 3]], _), error(type_error(kb, foo), _)).

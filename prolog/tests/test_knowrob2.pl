@@ -13,6 +13,7 @@
 :- use_module(prereq).
 :- use_module(gen_segments).
 :- use_module(knowrob2_terminal).
+:- use_module(soma_data).
 
 /** <module> How-models inside KnowRob 2: the reasoner of prolog/knowrob2.pl
 
@@ -83,6 +84,7 @@ context(A, Ctx) :-
     findall(O=V, ( member(O, [objectActedOn, bodyPartsUsed]), owl_has(A, O, V) ), Ctx).
 
 cleanup_relations :-
+    kr2_stop,
     rdf_retractall(_, _, _, _),
     (   expected(kb_file, KB) -> delete_file(KB) ; true ),
     retractall(expected(_, _)),
@@ -103,12 +105,12 @@ test(mirror_keeps_blank_nodes_and_literals) :-
     rdf_assert('_:b7', 'http://example.org/t#q', '_kb12', extra),
     rdf_assert('http://example.org/t#x', 'http://example.org/t#r', literal(lang(en, 'text')), extra),
     kr2_sync,
-    owl_has(B, 'http://example.org/t#p', Lit),
+    kb_has(B, 'http://example.org/t#p', Lit),
     assertion(sub_atom(B, 0, 2, _, '_:')),
     assertion(Lit == "a \"quoted\"\nline \\ end"^^'http://www.w3.org/2001/XMLSchema#string'),
-    owl_has(B2, 'http://example.org/t#q', B3),
+    kb_has(B2, 'http://example.org/t#q', B3),
     assertion(( sub_atom(B2, 0, 2, _, '_:'), B3 == B )),
-    owl_has('http://example.org/t#x', 'http://example.org/t#r', Lang),
+    kb_has('http://example.org/t#x', 'http://example.org/t#r', Lang),
     assertion(Lang == "text"@en),
     rdf_retractall(_, _, _, extra).
 
@@ -124,7 +126,7 @@ test(a_rebuild_exactly_when_rdf_db_changed) :-
     forall(kr2_triple(_, P, _), true),
     mirrors(N2),
     assertion(N2 =:= N0 + 1),
-    assertion(owl_has('http://example.org/t#y', 'http://example.org/t#s', _)),
+    assertion(kb_has('http://example.org/t#y', 'http://example.org/t#s', _)),
     rdf_retractall(_, _, _, extra).
 
 test(relations_answer_as_how_models, [forall(member(Opts, [mirror, file]))]) :-
@@ -151,7 +153,7 @@ test(the_file_s_model_is_read_back_not_relearned) :-
     forall(member(Mode-Seed, [file-5, mirror-5]),
            ( start(Mode),
              forall(kr2_triple(_, P, _), true),
-             assertion(action_model_status(M, learned)),
+             assertion(( kr2_kb(KB), action_model_status(KB, M, learned) )),
              stored_seed(M, S),
              assertion(S-Mode == Seed-Mode) )),
     forall(member(L, [clusterModelJson, actionModelJson, trainingFingerprint, trainingSize]),
@@ -175,7 +177,7 @@ test(learned_classes_as_subclasses) :-
     assertion(RuleOf \== []),
     forall(member(R-S, RuleOf),
            ( hm(ofModel, OfModel),
-             assertion(owl_has(R, OfModel, _)),
+             assertion(kb_has(R, OfModel, _)),
              assertion(kr2_triple(R, Sub, Reaching)) )).
 
 test(predictions_of_recorded_actions) :-
@@ -212,10 +214,15 @@ start(file) :-
     expected(kb_file, KB),
     kr2_start([knowledge_base([KB])]).
 
+%   owl_has/3 on the reasoner's store.
+kb_has(S, P, O) :-
+    kr2_kb(KB),
+    owl_has(KB, S, P, O).
+
 %   The cluster seed the model was learned with (the parameters in its stored cluster tree).
 stored_seed(M, Seed) :-
     hm(clusterModelJson, P),
-    owl_has(M, P, Json),
+    kb_has(M, P, Json),
     (   Json = J^^_ -> true ; J = Json ),
     atom_json_dict(J, Dict, []),
     Seed = Dict.params.seed.
@@ -240,9 +247,11 @@ run_scenario(Name) :-
     kb_open([]),
     load_data(Name, Dir),
     listing(Name),
-    inst(reachTrajModel, M),
+    scenario_model(Name, M),
     add(Name, model(M)),
     action_model_status(M, learned),
+    model_action_class(M, AC),
+    add(Name, action_class(AC)),
     atom_concat(Dir, '/kb.owl', KB),
     kb_save(KB),
     add(Name, kb(KB)),
@@ -252,12 +261,15 @@ run_scenario(Name) :-
     kb_close,
     scenario(Name, observation_file(Obs)),
     scenario(Name, bad_file(Bad)),
-    knowrob2_settings(KB, [Obs-turtle, Bad-turtle], Settings),
+    findall(F-'rdf-xml', scenario(Name, ontology(F)), First),
+    knowrob2_settings(KB, First, [Obs-turtle, Bad-turtle], Settings),
     findall(Key-Q, query(Name, Key, Q), KQs),
     pairs_values(KQs, Qs),
     get_time(T0),
-    knowrob2_run(Settings, Qs, Blocks, Exit),
+    knowrob2_run(Settings, Qs, Blocks, Exit, Preamble),
     get_time(T1),
+    include(load_problem, Preamble, Problems),
+    add(Name, load_problems(Problems)),
     Secs is T1 - T0,
     length(Qs, NQ),
     format(user_error, "knowrob2 (~w): knowrob-terminal answered ~D queries in ~2f s (loading included)~n",
@@ -285,13 +297,42 @@ load_data(simulator, Dir) :-
     synth_episodes(Dir, Episodes),
     kb_load_tum(Episodes).
 load_data(mocap, _) :-
-    ue_adl(D),
+    ue_adl_dir(D),
     kb_load_mocap(D).
+load_data(soma, Dir) :-
+    % the simulator's Reaching actions described the SOMA way, SOMA and DUL loaded (soma_data.pl)
+    soma_ontologies(Files),
+    synth_episodes(Dir, Episodes),
+    kb_load_tum(Episodes),
+    paper_actions(Acts),
+    kb_close,
+    kb_open([]),
+    forall(member(F, Files), ( kb_load(F), add(soma, ontology(F)) )),
+    assert_soma_actions(Acts),
+    dul('Event', Event),                % dul:Action's superclass in DUL, through the mirror
+    add(soma, super_of_action(Event)).
+
+%   The model of a scenario.
+scenario_model(soma, M) :-
+    !,
+    inst(somaReachModel, M).
+scenario_model(_, M) :-
+    inst(reachTrajModel, M).
+
+%   The action class a model's cluster classes are subclasses of (its forAction's, or the
+%   domain of a someValuesFrom restriction's property: dul:Action for SOMA), read from the
+%   learned classes.
+model_action_class(M, AC) :-
+    once(action_model_cluster(M, C, _)),
+    once(( owl_has(C, rdfs:subClassOf, AC), atom(AC), \+ sub_atom(AC, 0, 2, _, '_:'),
+           \+ sub_atom(AC, 0, _, _, 'http://howmodels.org/') )).
 
 %   The paper's listing; on the real recordings with the observable knowrob:task in place of
 %   objectActedOn (they name the task, not an object; as test_mocap.pl).
 listing(simulator) :-
     paper_listing.
+listing(soma) :-
+    soma_listing.
 listing(mocap) :-
     owl_assert(reachTrajModel, type, 'ActionModel'),
     owl_assert(reachTrajModel, forAction, reachTraj),
@@ -307,7 +348,7 @@ listing(mocap) :-
 %   classes and their superclasses, the number of training actions, the number whose context
 %   selects the first cluster.
 expectations(Name, M) :-
-    findall(A, owl_has(A, type, 'Reaching'), As0),
+    findall(A, ( action_model_instance(M, A), once(owl_has(A, hm:trajectory, _)) ), As0),
     sort(As0, As),
     length(As, NA),
     add(Name, n_actions(NA)),
@@ -435,16 +476,21 @@ query0(Name, mean_is(C), Q) :-
     format(string(Q), "'~w'('~w', \"~w\")", [P, C, Text]).
 query0(Name, rule_super(R, S), Q) :-
     scenario(Name, rule(R, C)),
-    kr('Reaching', Reaching),
+    scenario(Name, action_class(Reaching)),
     member(S, [C, Reaching]),
     subclass_of(Sub),
     format(string(Q), "'~w'('~w', '~w')", [Sub, R, S]).
 query0(Name, cluster_super(C), Q) :-
     scenario(Name, clusters(Cs)),
     member(C, Cs),
-    kr('Reaching', Reaching),
+    scenario(Name, action_class(Reaching)),
     subclass_of(Sub),
     format(string(Q), "'~w'('~w', '~w')", [Sub, C, Reaching]).
+query0(Name, action_super(S), Q) :-
+    scenario(Name, clusters([C|_])),
+    scenario(Name, super_of_action(S)),
+    subclass_of(Sub),
+    format(string(Q), "'~w'('~w', '~w')", [Sub, C, S]).
 query0(Name, prediction(A, C), Q) :-
     once(scenario(Name, sample(A))),
     scenario(Name, action(A, C, _)),
@@ -516,6 +562,7 @@ yes_count(Name, Key, N) :-
 %   The checks of both scenarios.
 check_terminal(Name) :-
     assertion(scenario(Name, exit(exit(0)))),
+    assertion(scenario(Name, load_problems([]))),       % the saved knowledge base loads as it is
     scenario(Name, blocks(NB)),
     aggregate_all(count, query(Name, _, _), NQ),
     assertion(NB == NQ).
@@ -543,12 +590,15 @@ check_means(Name) :-
 
 check_subclasses(Name) :-
     assertion(scenario(Name, rule(_, _))),
+    scenario(Name, action_class(Reaching)),
     forall(scenario(Name, rule(R, C)),
-           ( kr('Reaching', Reaching),
+           (
              assertion(yes_count(Name, rule_super(R, C), 1)),
              assertion(yes_count(Name, rule_super(R, Reaching), 1)) )),
     forall(( scenario(Name, clusters(Cs)), member(C, Cs) ),
-           assertion(yes_count(Name, cluster_super(C), 1))).
+           assertion(yes_count(Name, cluster_super(C), 1))),
+    forall(scenario(Name, super_of_action(S)),
+           assertion(yes_count(Name, action_super(S), 1))).
 
 check_predictions(Name) :-
     once(scenario(Name, sample(A))),
@@ -724,22 +774,7 @@ load_problem(L) :-
 		 *     THE REAL RECORDINGS      *
 		 *******************************/
 
-:- dynamic ue_adl_dir/1.
-:- prolog_load_context(directory, Dir),
-   atomic_list_concat([Dir, '/../../../shared/data/ue_adl'], D0),
-   absolute_file_name(D0, D),
-   retractall(ue_adl_dir(_)),
-   assertz(ue_adl_dir(D)).
-
-ue_adl(D) :-
-    ue_adl_dir(D),
-    (   exists_directory(D)
-    ->  true
-    ;   format(string(What), "test_knowrob2: the shared UE_ADL recordings are not at ~w", [D]),
-        missing_prerequisite(What)
-    ).
-
-:- begin_tests(knowrob2_mocap, [ condition((knowrob2_built, ue_adl(_))),
+:- begin_tests(knowrob2_mocap, [ condition((knowrob2_built, ue_adl_dir(_))),
                                  setup(run_scenario(mocap)),
                                  cleanup(cleanup_scenario(mocap)) ]).
 
@@ -761,3 +796,35 @@ test(bad_input_no_and_errors_no_crash) :-
     check_bad_input(mocap).
 
 :- end_tests(knowrob2_mocap).
+
+		 /*******************************
+		 *        SOMA'S VOCABULARY     *
+		 *******************************/
+
+%   The simulator's Reaching actions described the SOMA way (soma_data.pl), with DUL, SOMA and
+%   SOMA-HOME loaded before the knowledge base into KnowRob too: the model learned from them
+%   answers every relation, its cluster classes under dul:Action and, through the mirrored DUL
+%   hierarchy, dul:Event, and a conjunction of KnowRob's data (soma:involvesArtifact) and the
+%   reasoner.
+:- begin_tests(knowrob2_soma, [ condition((knowrob2_built, howmodels_binary(_), soma_ontologies(_))),
+                                setup(run_scenario(soma)),
+                                cleanup(cleanup_scenario(soma)) ]).
+
+test(the_terminal_answered_every_query) :-
+    check_terminal(soma).
+test(learned_cluster_of_recorded_actions) :-
+    check_clusters(soma).
+test(cluster_selected_from_the_context) :-
+    check_selected(soma).
+test(mean_trajectory_of_each_cluster) :-
+    check_means(soma).
+test(learned_rules_as_subclasses_of_soma_classes) :-
+    check_subclasses(soma).
+test(predictions_from_whole_and_partial_trajectories) :-
+    check_predictions(soma).
+test(conjunction_of_knowrob_data_and_the_reasoner) :-
+    check_conjunction(soma).
+test(bad_input_no_and_errors_no_crash) :-
+    check_bad_input(soma).
+
+:- end_tests(knowrob2_soma).

@@ -328,6 +328,19 @@ predicates! {
         })
     }
 
+    semidet fn hm_training(context, kb, model, list) {
+        let m = read(context, model)?;
+        run(context, kb, "action_model_instance", 2, || {
+            let (k, names) = kb_names(kb)?;
+            let m = iri(names, &m)?;
+            let ms = k.model_spec(&m)?.map_err(|missing| {
+                howmodels_kb::Error::model(m.as_str(), format!("incomplete action model, missing {}", missing.join(", ")))
+            })?;
+            let xs = k.training_individuals(&ms)?;
+            Ok(Some(vec![(list, Pl::List(xs.iter().map(node_pl).collect()))]))
+        })
+    }
+
     semidet fn hm_clusters(context, kb, model, list) {
         let m = read(context, model)?;
         run(context, kb, "action_model_cluster", 3, || {
@@ -425,6 +438,7 @@ pub(crate) fn register_all() {
     register_hm_learn();
     register_hm_rules();
     register_hm_clusters();
+    register_hm_training();
     register_hm_select();
     register_hm_classify();
     register_hm_predict();

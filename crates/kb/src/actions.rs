@@ -10,12 +10,15 @@
 //!   `howmodels:trajectory`), the shoulders likewise (`howmodels:leftShoulderTrajectory`,
 //!   `howmodels:rightShoulderTrajectory`), so that a saved file keeps the data;
 //! - each observable `k = v`: the property is `k` resolved through the short-name table when it is
-//!   there (`objectActedOn`, `bodyPartsUsed` are KnowRob's), else `knowrob:k`; a value that is a
-//!   valid local name is a class `knowrob:v`, and the action gets a fresh object individual
-//!   `inst:<v>_<action individual>` of that class (e.g. `Cup_Reaching_12 a knowrob:Cup`): one
-//!   individual per segment and value, since a segment names only the class of what it acted on
-//!   (hands included: `LeftHand_Reaching_12 a knowrob:LeftHand`). Other values are string
-//!   literals;
+//!   there (`objectActedOn`, `bodyPartsUsed` are KnowRob's), else `knowrob:k`; a value that names
+//!   a class as the learned OWL reads values (`owl::is_class_name`: an upper-case letter first,
+//!   `Cup`, `LeftHand`, `ADL001`) is a class `knowrob:v`, and the action gets a fresh object
+//!   individual `inst:<v>_<action individual>` of that class (e.g. `Cup_Reaching_12 a
+//!   knowrob:Cup`): one individual per segment and value, since a segment names only the class of
+//!   what it acted on (hands included: `LeftHand_Reaching_12 a knowrob:LeftHand`). Other values
+//!   (a trial's `5`, a lower-case word) are string literals, as the learned OWL's `hasValue`
+//!   restrictions have them (and a class named `5` would have no RDF/XML form: an XML element
+//!   name cannot start with a digit);
 //! - with a source: `howmodels:hand "lefthand"`, and `knowrob:startTime` / `knowrob:endTime`
 //!   time points `inst:timepoint_<episode>_<frame>` (`a knowrob:TimePoint`, `howmodels:episode`,
 //!   `howmodels:frame`).
@@ -26,7 +29,7 @@ use oxigraph::model::{Literal, NamedNode, NamedNodeRef, NamedOrBlankNode, Term, 
 
 use crate::error::Result;
 use crate::names::{in_ns, local_name, sanitize_local, valid_local, Names};
-use crate::owl::trajectory_literal;
+use crate::owl::{is_class_name, trajectory_literal};
 use crate::vocab::{howmodels, instance, rdf, xsd};
 use howmodels_core::trajectory::Segment;
 
@@ -77,7 +80,7 @@ pub fn segment_triples(seg: &Segment, names: Names) -> Result<Vec<Triple>> {
     }
     for (k, v) in &seg.observables {
         let p = observable_iri(names, k)?;
-        if valid_local(v) {
+        if is_class_name(v) && valid_local(v) {
             let obj: NamedOrBlankNode = nn(&format!("{}{v}_{ind}", instance::NS)).into();
             add(&obj, rdf::TYPE, in_ns(kr, v)?.into());
             add(&s, p.as_ref(), obj.into());

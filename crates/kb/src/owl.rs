@@ -21,9 +21,14 @@
 //! - per rule `j` of cluster `k` a named class `hm:M_Clusterk_Rulej`, `rdfs:subClassOf` the
 //!   cluster class, `owl:equivalentClass` the rule's own intersection, with its `hm:support`
 //!   and `hm:confidence` (OWL 2 DL does not allow annotating the anonymous expressions);
-//! - annotations (all declared `owl:AnnotationProperty`): `hm:clusterId`, `hm:ofModel`, and
-//!   the predictable (`hm:trajectory-Mean`): the cluster's mean trajectory as a literal of
-//!   datatype [`TRAJECTORY`] (see [`format_trajectory`]);
+//! - facts about the learned classes, so that a reader that answers only declared object and
+//!   datatype properties (KnowRob 2's backends) sees which clusters a model has: `hm:ofModel`
+//!   (a cluster or rule class -> its model individual) and `hm:hasCluster` (the model -> each
+//!   cluster class), declared `owl:ObjectProperty`; `hm:clusterId`, `hm:support` and
+//!   `hm:confidence`, declared `owl:DatatypeProperty` (the class punned as an individual, which
+//!   OWL 2 DL allows); and, as an annotation (`owl:AnnotationProperty`), the predictable
+//!   (`hm:trajectory-Mean`): the cluster's mean trajectory as a literal of datatype
+//!   [`TRAJECTORY`] (see [`format_trajectory`]), a datatype no OWL reasoner needs to know;
 //! - the model individual `hm:M`, typed `actionmodel:ActionModel`, with
 //!   `actionmodel:forAction A`, its `actionmodel:observable`s, `actionmodel:predictable`, and
 //!   `hm:hasCluster` for each cluster class;
@@ -33,7 +38,11 @@
 //! Names: observables, values and the action class are local names in the KnowRob namespace
 //! ([`knowrob::NS`], the paper's; [`model_triples_in`] takes the other,
 //! `http://knowrob.org/kb/knowrob.owl#`) unless they are full IRIs (contain `://`), which are
-//! kept as they are. An
+//! kept as they are, or unless [`ModelTerms`] names them: a knowledge base writes its model with
+//! the IRIs of its spec and data ([`learned_triples`]: the action class, the observables'
+//! properties, the classes the values came from), and with the restriction of a
+//! `someValuesFrom` training set (SOMA's `dul:executesTask some soma:Reaching`) as a further
+//! superclass of every cluster class and a further conjunct of every rule. An
 //! observable is an object property when all its observed values are class names, otherwise a
 //! datatype property whose values are all literals. Blank nodes are numbered in order of
 //! creation, so the same model gives the same triples.
@@ -48,7 +57,7 @@
 //! numbers are not allowed. [`format_trajectory`] and [`parse_trajectory`] are the one
 //! formatter and parser of it.
 
-use std::collections::BTreeSet;
+use std::collections::{BTreeMap, BTreeSet};
 use std::io::Write;
 
 use oxigraph::io::RdfFormat;
@@ -194,6 +203,21 @@ enum Kind {
     Data,
 }
 
+/// The IRIs a model is written with, where they are not local names in the KnowRob namespace
+/// (see the module doc). The default names nothing: everything in the KnowRob namespace.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ModelTerms {
+    /// The action class (cluster classes are its subclasses).
+    pub action: Option<NamedNode>,
+    /// `(P, C)`: the training set's restriction `P some C`, a further superclass of the cluster
+    /// classes and conjunct of the rules.
+    pub restriction: Option<(NamedNode, NamedNode)>,
+    /// Observable local name -> its property.
+    pub properties: BTreeMap<String, NamedNode>,
+    /// (observable local name, value local name) -> the value's class.
+    pub values: BTreeMap<(String, String), NamedNode>,
+}
+
 /// Where the learned classes are written, and so how the model individual is named.
 #[derive(Clone, Copy, Debug)]
 enum Target<'a> {
@@ -207,16 +231,18 @@ enum Target<'a> {
     Store(&'a NamedNode),
 }
 
-struct Builder {
+struct Builder<'t> {
     out: Vec<Triple>,
     blanks: usize,
     /// The KnowRob namespace of values.
     knowrob: &'static str,
+    /// The IRIs named otherwise.
+    terms: &'t ModelTerms,
     /// Fresh blank nodes (a store) rather than numbered ones (a file).
     fresh_blanks: bool,
 }
 
-impl Builder {
+impl Builder<'_> {
     fn add(&mut self, s: impl Into<oxigraph::model::NamedOrBlankNode>, p: NamedNodeRef<'_>, o: impl Into<Term>) {
         self.out.push(Triple::new(s, p.into_owned(), o));
     }
@@ -241,29 +267,55 @@ impl Builder {
         head
     }
 
-    fn restriction(&mut self, property: &NamedNode, value: &str, kind: Kind) -> Term {
+    /// The class of value `value` of observable `observable`.
+    fn value_class(&self, observable: &str, value: &str) -> NamedNode {
+        self.terms
+            .values
+            .get(&(observable.to_string(), value.to_string()))
+            .cloned()
+            .unwrap_or_else(|| nn(&term_iri(self.knowrob, value)))
+    }
+
+    /// `P some C`, a fresh node each time (OWL 2 does not share the blank nodes of class
+    /// expressions).
+    fn some_values_from(&mut self, property: &NamedNode, class: &NamedNode) -> Term {
+        let r = self.blank();
+        self.add(r.clone(), rdf::TYPE, owl::RESTRICTION.into_owned());
+        self.add(r.clone(), owl::ON_PROPERTY, property.clone());
+        self.add(r.clone(), owl::SOME_VALUES_FROM, class.clone());
+        r.into()
+    }
+
+    fn restriction(&mut self, observable: &str, property: &NamedNode, value: &str, kind: Kind) -> Term {
+        if value != UNKNOWN && kind == Kind::Object {
+            let c = self.value_class(observable, value);
+            return self.some_values_from(property, &c);
+        }
         let r = self.blank();
         self.add(r.clone(), rdf::TYPE, owl::RESTRICTION.into_owned());
         self.add(r.clone(), owl::ON_PROPERTY, property.clone());
         if value == UNKNOWN {
             self.add(r.clone(), MAX_CARDINALITY, Literal::new_typed_literal("0", NON_NEGATIVE_INTEGER.into_owned()));
-        } else if kind == Kind::Object {
-            self.add(r.clone(), owl::SOME_VALUES_FROM, nn(&term_iri(self.knowrob, value)));
         } else {
             self.add(r.clone(), owl::HAS_VALUE, Literal::new_simple_literal(value));
         }
         r.into()
     }
 
-    /// `A ⊓ R1 ⊓ ... ⊓ Rn` of a rule, or `A` for a rule without conditions.
+    /// `A ⊓ R1 ⊓ ... ⊓ Rn` of a rule (with the training set's restriction after `A`), or `A`
+    /// for a rule without conditions (and without that restriction).
     fn rule_expression(&mut self, action: &NamedNode, rule: &Rule, props: &[(String, NamedNode, Kind)]) -> Term {
-        if rule.conditions.is_empty() {
+        let training = self.terms.restriction.clone();
+        if rule.conditions.is_empty() && training.is_none() {
             return action.clone().into();
         }
         let mut members: Vec<Term> = vec![action.clone().into()];
+        if let Some((p, c)) = &training {
+            members.push(self.some_values_from(p, c));
+        }
         for (o, v) in &rule.conditions {
             let (_, p, kind) = props.iter().find(|(name, _, _)| name == o).expect("rule conditions name observables");
-            members.push(self.restriction(p, v, *kind));
+            members.push(self.restriction(o, p, v, *kind));
         }
         let c = self.blank();
         self.add(c.clone(), rdf::TYPE, owl::CLASS.into_owned());
@@ -288,22 +340,24 @@ pub fn model_triples_in(
     clusters: &ClusterModel,
     knowrob: &'static str,
 ) -> Vec<Triple> {
-    build(spec, model, clusters, knowrob, Target::File)
+    build(spec, model, clusters, knowrob, &ModelTerms::default(), Target::File)
 }
 
 /// The learned classes of a model as a knowledge base keeps them: about the store's own model
 /// individual `individual` (whose spec, `forAction` / `observable` / `predictable`, is the
-/// user's and not written again), with fresh blank nodes, and every cluster class also an
-/// `rdfs:subClassOf howmodels:TrajectoryCluster`. The cluster classes are named by the spec's
-/// name, which is the individual's local name ([`cluster_class`]).
+/// user's and not written again), with fresh blank nodes, every cluster class also an
+/// `rdfs:subClassOf howmodels:TrajectoryCluster`, and the IRIs of `terms` (the spec's and the
+/// data's). The cluster classes are named by the spec's name, which is the individual's local
+/// name ([`cluster_class`]).
 pub fn learned_triples(
     individual: &NamedNode,
     spec: &Spec,
     model: &ActionModel,
     clusters: &ClusterModel,
     knowrob: &'static str,
+    terms: &ModelTerms,
 ) -> Vec<Triple> {
-    build(spec, model, clusters, knowrob, Target::Store(individual))
+    build(spec, model, clusters, knowrob, terms, Target::Store(individual))
 }
 
 /// The class of cluster `k` of the model individual `model`, named by its local name
@@ -322,16 +376,21 @@ fn build(
     model: &ActionModel,
     clusters: &ClusterModel,
     knowrob: &'static str,
+    terms: &ModelTerms,
     target: Target<'_>,
 ) -> Vec<Triple> {
-    let mut b = Builder { out: Vec::new(), blanks: 0, knowrob, fresh_blanks: matches!(target, Target::Store(_)) };
-    let action = nn(&term_iri(knowrob, &spec.action));
+    let mut b =
+        Builder { out: Vec::new(), blanks: 0, knowrob, terms, fresh_blanks: matches!(target, Target::Store(_)) };
+    let action = terms.action.clone().unwrap_or_else(|| nn(&term_iri(knowrob, &spec.action)));
     let model_node = match target {
         Target::File => nn(&model_iri(&spec.name)),
         Target::Store(n) => n.clone(),
     };
     let mut classes: BTreeSet<String> =
         BTreeSet::from([action.as_str().to_string(), actionmodel::ACTION_MODEL.as_str().to_string()]);
+    if let Some((_, c)) = &terms.restriction {
+        classes.insert(c.as_str().to_string());
+    }
     // The spec's observables, and any other that the model's rules use.
     let mut observables: Vec<&String> = spec.observables.iter().collect();
     for o in model.rules.iter().flat_map(|r| r.conditions.iter().map(|(o, _)| o)) {
@@ -345,9 +404,10 @@ fn build(
             let values = model.domains.get(o).map(Vec::as_slice).unwrap_or(&[]);
             let kind = if values.iter().all(|v| v == UNKNOWN || is_class_name(v)) { Kind::Object } else { Kind::Data };
             if kind == Kind::Object {
-                classes.extend(values.iter().filter(|v| *v != UNKNOWN).map(|v| term_iri(knowrob, v)));
+                classes.extend(values.iter().filter(|v| *v != UNKNOWN).map(|v| b.value_class(o, v).into_string()));
             }
-            (o.clone(), nn(&term_iri(knowrob, o)), kind)
+            let p = terms.properties.get(o).cloned().unwrap_or_else(|| nn(&term_iri(knowrob, o)));
+            (o.clone(), p, kind)
         })
         .collect();
     let predictable = nn(&term_iri(howmodels::NS, &spec.predictable));
@@ -373,6 +433,10 @@ fn build(
         let class = nn(&cluster_class_iri(&spec.name, k));
         classes.insert(class.as_str().to_string());
         b.add(class.clone(), rdfs::SUB_CLASS_OF, action.clone());
+        if let Some((p, c)) = &terms.restriction {
+            let r = b.some_values_from(p, c);
+            b.add(class.clone(), rdfs::SUB_CLASS_OF, r);
+        }
         if let Target::Store(_) = target {
             b.add(class.clone(), rdfs::SUB_CLASS_OF, howmodels::TRAJECTORY_CLUSTER.into_owned());
         }
@@ -446,9 +510,16 @@ fn build(
     for p in [actionmodel::FOR_ACTION, actionmodel::OBSERVABLE, actionmodel::PREDICTABLE] {
         b.add(p.into_owned(), rdf::TYPE, owl::OBJECT_PROPERTY.into_owned());
     }
-    for p in [CLUSTER_ID, OF_MODEL, HAS_CLUSTER, SUPPORT, CONFIDENCE, predictable.as_ref()] {
-        b.add(p.into_owned(), rdf::TYPE, owl::ANNOTATION_PROPERTY.into_owned());
+    if let Some((p, _)) = &terms.restriction {
+        b.add(p.clone(), rdf::TYPE, owl::OBJECT_PROPERTY.into_owned());
     }
+    for p in [OF_MODEL, HAS_CLUSTER] {
+        b.add(p.into_owned(), rdf::TYPE, owl::OBJECT_PROPERTY.into_owned());
+    }
+    for p in [CLUSTER_ID, SUPPORT, CONFIDENCE] {
+        b.add(p.into_owned(), rdf::TYPE, owl::DATATYPE_PROPERTY.into_owned());
+    }
+    b.add(predictable.clone(), rdf::TYPE, owl::ANNOTATION_PROPERTY.into_owned());
     b.add(TRAJECTORY.into_owned(), rdf::TYPE, RDFS_DATATYPE.into_owned());
     b.add(
         TRAJECTORY.into_owned(),

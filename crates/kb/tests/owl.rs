@@ -190,14 +190,15 @@ fn table_i_as_owl() {
     ] {
         assert!(ty(c, owl::CLASS.as_str()), "{c} declared");
     }
-    for p in [
-        hmowl::CLUSTER_ID.as_str(),
-        hmowl::OF_MODEL.as_str(),
-        hmowl::HAS_CLUSTER.as_str(),
-        hmowl::SUPPORT.as_str(),
-        hmowl::CONFIDENCE.as_str(),
-    ] {
-        assert!(ty(p, owl::ANNOTATION_PROPERTY.as_str()), "{p}");
+    // The learned classes' facts are object and datatype properties (what a reader that answers
+    // only those, KnowRob 2's backends, sees); the mean trajectory an annotation.
+    for p in [hmowl::OF_MODEL.as_str(), hmowl::HAS_CLUSTER.as_str()] {
+        assert!(ty(p, owl::OBJECT_PROPERTY.as_str()), "{p}");
+        assert!(!ty(p, owl::ANNOTATION_PROPERTY.as_str()), "{p}");
+    }
+    for p in [hmowl::CLUSTER_ID.as_str(), hmowl::SUPPORT.as_str(), hmowl::CONFIDENCE.as_str()] {
+        assert!(ty(p, owl::DATATYPE_PROPERTY.as_str()), "{p}");
+        assert!(!ty(p, owl::ANNOTATION_PROPERTY.as_str()), "{p}");
     }
     let mean = format!("{}trajectory-Mean", hm::NS);
     assert!(ty(&mean, owl::ANNOTATION_PROPERTY.as_str()));

@@ -16,7 +16,8 @@
 //! # What touches a prediction
 //! An assert or retract whose subject is P (or that types it `am:Prediction`), its `forAction` /
 //! `forSituation` node, or an individual that node points to (the `cup_3` of `objectActedOn
-//! cup_3`): [`Graph::touched_predictions`] for one triple, [`Graph::prediction_view`] for a
+//! cup_3`): [`Graph::touched_predictions`] for one triple (`Graph::touched_predictions_of` for a
+//! batch), [`Graph::prediction_view`] for a
 //! change whose triples are not known one by one (a SPARQL Update).
 
 use std::collections::{BTreeMap, BTreeSet};
@@ -83,25 +84,42 @@ impl Graph<'_> {
 
     /// The predictions a changed triple touches (see the module doc).
     pub fn touched_predictions(&self, t: &Triple) -> Result<Vec<NamedOrBlankNode>> {
-        let s = &t.subject;
-        let mut out = Vec::new();
-        if t.predicate.as_str() == rdf::TYPE && t.object == Term::from(am::PREDICTION.into_owned()) {
-            out.push(s.clone());
+        self.touched_predictions_of(std::slice::from_ref(t))
+    }
+
+    /// The predictions any of the changed triples `ts` touches, each once, in the order of the
+    /// predictions (newly typed ones first): one pass over the predictions for the whole batch
+    /// (`owl_assert_all/1` of many questions reads each prediction's question once, not once
+    /// per triple).
+    pub fn touched_predictions_of(&self, ts: &[Triple]) -> Result<Vec<NamedOrBlankNode>> {
+        let subjects: std::collections::HashSet<&NamedOrBlankNode> = ts.iter().map(|t| &t.subject).collect();
+        let mut out: Vec<NamedOrBlankNode> = Vec::new();
+        for t in ts {
+            if t.predicate.as_str() == rdf::TYPE
+                && t.object == Term::from(am::PREDICTION.into_owned())
+                && !out.contains(&t.subject)
+            {
+                out.push(t.subject.clone());
+            }
         }
         for p in self.predictions()? {
-            if &p == s || out.contains(&p) {
-                if !out.contains(&p) {
-                    out.push(p);
-                }
+            if out.contains(&p) {
+                continue;
+            }
+            if subjects.contains(&p) {
+                out.push(p);
                 continue;
             }
             let nodes = self.question_nodes(&p)?;
-            let mut hit = nodes.contains(s);
+            let mut hit = nodes.iter().any(|n| subjects.contains(n));
             for n in &nodes {
                 if hit {
                     break;
                 }
-                hit = self.triples(Some(n), None, None)?.iter().any(|x| as_node(&x.object).as_ref() == Some(s));
+                hit = self
+                    .triples(Some(n), None, None)?
+                    .iter()
+                    .any(|x| as_node(&x.object).is_some_and(|o| subjects.contains(&o)));
             }
             if hit {
                 out.push(p);

@@ -4,8 +4,14 @@
 //! # The training set
 //! `forAction C` (a class): the individuals of C or of any transitive `rdfs:subClassOf` subclass.
 //! `forAction R` with `R a owl:Restriction; owl:onProperty P; owl:hasValue V`: the individuals X
-//! with `X P V`, and when P is `rdf:type`, the individuals of V's subclasses too. Only individuals
-//! with a `howmodels:trajectory` literal are used (see `actions.rs`).
+//! with `X P V`, and when P is `rdf:type`, the individuals of V's subclasses too.
+//! `forAction R` with `R a owl:Restriction; owl:onProperty P; owl:someValuesFrom C`: the
+//! individuals X with `X P Y` for an individual Y of C or of a subclass of C. This is how SOMA
+//! and DUL (KnowRob 2's vocabulary) describe an action: a `dul:Action` that `dul:executesTask` a
+//! task individual of a SOMA task class, so `dul:executesTask some soma:Reaching` names the
+//! reaching actions; the model's action class is then the property's `rdfs:domain`
+//! (`dul:Action`) and the learned classes are written under it and under the restriction (see
+//! `owl.rs`). Only individuals with a `howmodels:trajectory` literal are used (see `actions.rs`).
 //!
 //! KnowRob terms are read under both KnowRob namespaces (the paper's and `knowrob.org`'s, see
 //! [`vocab::knowrob_variants`]): a class, property or value in one also matches the same local
@@ -17,7 +23,7 @@
 //! trajectory property `howmodels:trajectory`: a predictable `P-Mean` or `P` names the trajectory
 //! property `P` resolved through the short-name table (only `trajectory` is supported).
 
-use std::collections::{BTreeSet, VecDeque};
+use std::collections::{BTreeMap, BTreeSet, VecDeque};
 
 use oxigraph::model::{NamedNode, NamedNodeRef, NamedOrBlankNode, Term, Triple};
 
@@ -40,6 +46,8 @@ pub enum TrainingSet {
     Class(NamedNode),
     /// Individuals with `P V` (and of V's subclasses when P is `rdf:type`).
     HasValue(NamedNode, Term),
+    /// Individuals with `P Y`, Y an individual of the class (or of a subclass).
+    SomeValuesFrom(NamedNode, NamedNode),
 }
 
 /// A complete intensional model read from the store.
@@ -53,7 +61,10 @@ pub struct ModelSpec {
     pub observables: Vec<NamedNode>,
     /// The training set.
     pub training: TrainingSet,
-    /// The action class of the training set (for the OWL rule classes).
+    /// The action class of the training set (for the OWL rule classes): the `forAction` class,
+    /// the `hasValue` class of an `rdf:type` restriction, the `rdfs:domain` of a
+    /// `someValuesFrom` restriction's property (`owl:Thing` without one), else
+    /// `knowrob:Action`.
     pub action_class: NamedNode,
 }
 
@@ -134,15 +145,20 @@ impl Graph<'_> {
                             .is_empty();
                         let on = first_named(self.objects(&fs, owl::ON_PROPERTY)?);
                         let val = self.objects(&fs, owl::HAS_VALUE)?.into_iter().min_by_key(|t| t.to_string());
+                        let some = first_named(self.objects(&fs, owl::SOME_VALUES_FROM)?);
                         if is_restriction || on.is_some() {
-                            match (on, val) {
-                                (Some(p), Some(v)) => training = Some(TrainingSet::HasValue(p, v)),
-                                (p, v) => {
+                            match (on, val, some) {
+                                (Some(p), Some(v), _) => training = Some(TrainingSet::HasValue(p, v)),
+                                (Some(p), None, Some(c)) => training = Some(TrainingSet::SomeValuesFrom(p, c)),
+                                (p, v, c) => {
                                     if p.is_none() {
                                         missing.push("owl:onProperty of the forAction restriction".into());
                                     }
-                                    if v.is_none() {
-                                        missing.push("owl:hasValue of the forAction restriction".into());
+                                    if v.is_none() && c.is_none() {
+                                        missing.push(
+                                            "owl:hasValue or owl:someValuesFrom (a class) of the forAction restriction"
+                                                .into(),
+                                        );
                                     }
                                 }
                             }
@@ -183,10 +199,19 @@ impl Graph<'_> {
             TrainingSet::Class(c) => c.clone(),
             TrainingSet::HasValue(p, Term::NamedNode(v)) if p.as_str() == rdf::TYPE => v.clone(),
             TrainingSet::HasValue(..) => nn(&format!("{}Action", self.names().knowrob())),
+            TrainingSet::SomeValuesFrom(p, _) => {
+                first_named(self.objects(&p.clone().into(), rdfs::DOMAIN)?).unwrap_or_else(|| owl::THING.into_owned())
+            }
+        };
+        // The action's name: its class's, or for `P some C` the class C's (`Reaching` for
+        // `dul:executesTask some soma:Reaching`, as for the paper's `type Reaching`).
+        let action_name = match &training {
+            TrainingSet::SomeValuesFrom(_, c) => local_name(c.as_str()),
+            _ => local_name(action_class.as_str()),
         };
         let spec = Spec {
             name: local_name(m.as_str()).to_string(),
-            action: local_name(action_class.as_str()).to_string(),
+            action: action_name.to_string(),
             observables: observables.iter().map(|o| local_name(o.as_str()).to_string()).collect(),
             predictable: local_name(predictable.expect("checked").as_str()).to_string(),
         };
@@ -216,6 +241,20 @@ impl Graph<'_> {
         let mut out: Vec<NamedOrBlankNode> = Vec::new();
         let classes = match &ms.training {
             TrainingSet::Class(c) => self.subclasses(c)?,
+            TrainingSet::SomeValuesFrom(p, c) => {
+                for cc in self.subclasses(c)? {
+                    for y in self.subjects(rdf::TYPE, &cc.into())? {
+                        let y: Term = match y {
+                            NamedOrBlankNode::NamedNode(n) => n.into(),
+                            NamedOrBlankNode::BlankNode(b) => b.into(),
+                        };
+                        for p in variants(p) {
+                            out.extend(self.subjects(p.as_ref(), &y)?);
+                        }
+                    }
+                }
+                vec![]
+            }
             TrainingSet::HasValue(p, v) => {
                 for p in variants(p) {
                     for v in term_variants(v) {
@@ -285,6 +324,38 @@ impl Graph<'_> {
             out.insert(name.clone(), vals.into_iter().next().unwrap_or_else(|| UNKNOWN.to_string()));
         }
         Ok(out)
+    }
+
+    /// The classes of the observable values of the training data: (observable local name, value
+    /// local name) -> the class the value came from (`Graph::value_class_of`), so that the
+    /// learned OWL names the data's classes (`soma:Cup`), not a class of that local name in the
+    /// KnowRob namespace. Of several classes with one local name (data in both KnowRob
+    /// namespaces), the one in the knowledge base's KnowRob namespace, else the first.
+    pub fn value_classes(&self, ms: &ModelSpec) -> Result<BTreeMap<(String, String), NamedNode>> {
+        let mut seen: BTreeMap<(String, String), BTreeSet<NamedNode>> = BTreeMap::new();
+        for x in self.training_individuals(ms)? {
+            if self.objects(&x, howmodels::TRAJECTORY)?.is_empty() {
+                continue;
+            }
+            for (name, p) in ms.spec.observables.iter().zip(&ms.observables) {
+                for p in variants(p) {
+                    for o in self.objects(&x, p.as_ref())? {
+                        if let Some(c) = self.value_class_of(&o)? {
+                            let key = (name.clone(), local_name(c.as_str()).to_string());
+                            seen.entry(key).or_default().insert(c);
+                        }
+                    }
+                }
+            }
+        }
+        let ns = self.names().knowrob();
+        Ok(seen
+            .into_iter()
+            .filter_map(|(k, cs)| {
+                let own = cs.iter().find(|c| c.as_str().starts_with(ns)).cloned();
+                own.or_else(|| cs.into_iter().next()).map(|c| (k, c))
+            })
+            .collect())
     }
 
     /// The training segments of a spec and the fingerprint of the training set (the spec, and

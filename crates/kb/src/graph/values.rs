@@ -27,7 +27,17 @@ impl Graph<'_> {
     /// only `owl:Class` and the like, e.g. `knowrob:Cup` once knowrob.owl is loaded) is its own
     /// local name, as is an individual without a type.
     pub fn value_of(&self, o: &Term) -> Result<String> {
-        let Some(s) = as_node(o) else { return Ok(term_local(o)) };
+        Ok(match self.value_class_of(o)? {
+            Some(c) => local_name(c.as_str()).to_string(),
+            None => term_local(o),
+        })
+    }
+
+    /// The class whose local name [`Graph::value_of`] gives: the most specific type of the
+    /// object individual, or the object itself when it is a named node without such a type (a
+    /// class used as the value); `None` for a literal or an untyped blank node.
+    pub fn value_class_of(&self, o: &Term) -> Result<Option<NamedNode>> {
+        let Some(s) = as_node(o) else { return Ok(None) };
         let mut types: Vec<String> = self
             .objects(&s, rdf::TYPE)?
             .into_iter()
@@ -38,7 +48,10 @@ impl Graph<'_> {
             .collect();
         types.sort();
         if types.is_empty() {
-            return Ok(term_local(o));
+            return Ok(match o {
+                Term::NamedNode(n) => Some(n.clone()),
+                _ => None,
+            });
         }
         // Most specific: a type that is no (direct) superclass of another of the types.
         let sub_class_of = rdfs::SUB_CLASS_OF.into_owned();
@@ -53,6 +66,6 @@ impl Graph<'_> {
                 })
             })
             .unwrap_or(&types[0]);
-        Ok(local_name(specific).to_string())
+        Ok(Some(nn(specific)))
     }
 }

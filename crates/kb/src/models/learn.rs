@@ -21,12 +21,28 @@ use oxigraph::model::{Literal, NamedNode, NamedNodeRef, NamedOrBlankNode, Term, 
 use super::predict::{answers, error_answer};
 use super::state::{LearnedModel, ModelEntry, Models, Status};
 use crate::error::{Error, Result};
+use crate::graph::TrainingSet;
 use crate::graph::{Graph, ModelSpec};
-use crate::owl::learned_triples;
+use crate::owl::{learned_triples, ModelTerms};
 use crate::storage::Storage;
 use crate::vocab::{howmodels, learned_graph, prediction_graph, xsd};
 use howmodels_core::cluster::cluster_traj;
 use howmodels_core::gram::Instance;
+
+/// The IRIs a model of spec `ms` is written with: its action class, the restriction of a
+/// `someValuesFrom` training set, its observables' properties and its values' classes in the
+/// training data.
+fn model_terms(g: &Graph<'_>, ms: &ModelSpec) -> Result<ModelTerms> {
+    Ok(ModelTerms {
+        action: Some(ms.action_class.clone()),
+        restriction: match &ms.training {
+            TrainingSet::SomeValuesFrom(p, c) => Some((p.clone(), c.clone())),
+            _ => None,
+        },
+        properties: ms.spec.observables.iter().cloned().zip(ms.observables.iter().cloned()).collect(),
+        values: g.value_classes(ms)?,
+    })
+}
 
 /// `ModelSpec` or the error that says what the spec lacks.
 fn complete(m: &NamedNode, spec: std::result::Result<ModelSpec, Vec<String>>, what: &str) -> Result<ModelSpec> {
@@ -76,7 +92,8 @@ impl Models {
             return Err(Error::model(&ms.spec.name, "no training instances"));
         }
         let learned = howmodels_core::gram::learn(&instances, &ms.spec, &cfg.learn)?;
-        let mut triples = learned_triples(m, &ms.spec, &learned, &clustering.model, cfg.names.knowrob());
+        let terms = model_terms(&g, &ms)?;
+        let mut triples = learned_triples(m, &ms.spec, &learned, &clustering.model, cfg.names.knowrob(), &terms);
         let ms_node: NamedOrBlankNode = m.clone().into();
         let lit = |s: String| -> Term { Literal::new_simple_literal(s).into() };
         triples.push(Triple::new(
@@ -107,7 +124,7 @@ impl Models {
                 .question(&p)?
                 .map_err(|why| Error::model(crate::vocab::node_text(&p), why))
                 .and_then(|(_, node)| g.read_question(&node, &ms))
-                .and_then(|q| answers(&p, &q, &ms, &learned, &clustering.model, cfg.names.knowrob()))
+                .and_then(|q| answers(&p, &q, &ms, &learned, &clustering.model, cfg.names.knowrob(), &terms))
                 .unwrap_or_else(|e| error_answer(&p, &e.to_string()));
             stale.extend(g.old_answers(&p)?);
             parts.push((prediction_graph(&p), a));
@@ -125,6 +142,7 @@ impl Models {
             learned,
             fingerprint,
             n_instances: segs.len(),
+            terms,
             checked_generation: AtomicU64::new(generation),
         };
         self.record(m, ModelEntry::Learned(Arc::new(entry)));
@@ -164,6 +182,10 @@ impl Models {
             howmodels_io::model::cluster_model_from_json(&cj, "stored cluster model (howmodels:clusterModelJson)")?;
         let learned =
             howmodels_io::model::action_model_from_json(&aj, "stored action model (howmodels:actionModelJson)")?;
+        let terms = match g.model_spec(m)? {
+            Ok(ms) => model_terms(g, &ms)?,
+            Err(_) => ModelTerms::default(),
+        };
         let entry = Arc::new(LearnedModel {
             iri: m.clone(),
             spec: learned.spec.clone(),
@@ -171,6 +193,7 @@ impl Models {
             clusters,
             learned,
             fingerprint: fp,
+            terms,
             checked_generation: AtomicU64::new(u64::MAX),
         });
         let e = ModelEntry::Learned(entry);
@@ -245,16 +268,28 @@ impl Models {
     pub fn update_prediction(&self, st: &Storage, p: &NamedOrBlankNode) -> Result<()> {
         let g = self.graph(st);
         let answered = match g.question(p)? {
-            Err(_) => Ok(Vec::new()),
+            Err(_) => Ok((Vec::new(), None)),
             Ok((m, node)) => complete(&m, g.model_spec(&m)?, "incomplete action model").and_then(|ms| {
                 let lm = self.ensure_learned(st, &m)?;
                 let q = g.read_question(&node, &ms)?;
-                answers(p, &q, &ms, &lm.learned, &lm.clusters, g.names().knowrob())
+                answers(p, &q, &ms, &lm.learned, &lm.clusters, g.names().knowrob(), &lm.terms).map(|a| (a, Some(lm)))
             }),
         };
         let stale = g.old_answers(p)?;
         match answered {
-            Ok(a) => self.replace(st, &[(prediction_graph(p), a)], &stale),
+            Ok((a, lm)) => {
+                let before = st.generation();
+                self.replace(st, &[(prediction_graph(p), a)], &stale)?;
+                // The answers are no training data: the model found fresh at `before` is fresh
+                // after this write, so the next prediction (of a batch) does not read the training
+                // set again. A generation of `before + 1` can only be after this one write, since
+                // it bumped the counter before returning; any other write moves it further.
+                if let Some(lm) = lm {
+                    let _ =
+                        lm.checked_generation.compare_exchange(before, before + 1, Ordering::SeqCst, Ordering::SeqCst);
+                }
+                Ok(())
+            }
             Err(e) => {
                 self.replace(st, &[(prediction_graph(p), error_answer(p, &e.to_string()))], &stale)?;
                 Err(e)

@@ -10,8 +10,9 @@
 //!   one) carrying, for each observable, the value of the most probable whole context among
 //!   C's training instances (Table I's rows; ties: the first row); `P am:withProbability` that
 //!   context's share of C's instances (a joint probability, not one per observable). A class
-//!   value is the class in the knowledge base's KnowRob namespace, other values plain literals,
-//!   and an unknown value is left out;
+//!   value is the class the training data's values had (`soma:Cup` for SOMA-described data), or
+//!   the class of that name in the knowledge base's KnowRob namespace, other values plain
+//!   literals, and an unknown value is left out;
 //! - no answer (no learnable model, no rule for the context, ...): `P howmodels:predictionError
 //!   "why"` and nothing else.
 //!
@@ -32,7 +33,7 @@ use oxigraph::model::{BlankNode, Literal, NamedNode, NamedOrBlankNode, Term, Tri
 
 use crate::error::{Error, Result};
 use crate::graph::{ModelSpec, Question};
-use crate::owl::{cluster_class, is_class_name, term_iri};
+use crate::owl::{cluster_class, is_class_name, term_iri, ModelTerms};
 use crate::vocab::{actionmodel as am, howmodels, situation_iri};
 use howmodels_core::cluster::ClusterModel;
 use howmodels_core::gram::{ActionModel, TableRow, UNKNOWN};
@@ -43,7 +44,7 @@ pub fn error_answer(p: &NamedOrBlankNode, why: &str) -> Vec<Triple> {
 }
 
 /// The answers of prediction `p` to `question` from the learned models of spec `ms` (see the
-/// module doc), KnowRob class values in the namespace `knowrob`.
+/// module doc), class values those of `terms`, else in the KnowRob namespace `knowrob`.
 pub fn answers(
     p: &NamedOrBlankNode,
     question: &Question,
@@ -51,6 +52,7 @@ pub fn answers(
     learned: &ActionModel,
     clusters: &ClusterModel,
     knowrob: &str,
+    terms: &ModelTerms,
 ) -> Result<Vec<Triple>> {
     let m = &ms.iri;
     let prob = |x: f64| -> Term { Literal::from(x).into() };
@@ -89,7 +91,9 @@ pub fn answers(
                     continue;
                 }
                 let Some(i) = ms.spec.observables.iter().position(|o| o == name) else { continue };
-                let value: Term = if is_class_name(v) {
+                let value: Term = if let Some(c) = terms.values.get(&(name.clone(), v.clone())) {
+                    c.clone().into()
+                } else if is_class_name(v) {
                     NamedNode::new_unchecked(term_iri(knowrob, v)).into()
                 } else {
                     Literal::new_simple_literal(v).into()

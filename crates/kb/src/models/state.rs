@@ -17,6 +17,7 @@ use super::config::KbConfig;
 use crate::error::Result;
 use crate::graph::Graph;
 use crate::names::Names;
+use crate::owl::ModelTerms;
 use crate::storage::Storage;
 use howmodels_core::cluster::ClusterModel;
 use howmodels_core::gram::{ActionModel, Spec};
@@ -37,6 +38,8 @@ pub struct LearnedModel {
     pub fingerprint: String,
     /// Number of training instances.
     pub n_instances: usize,
+    /// The IRIs it is written with (the spec's and the training data's, see `owl.rs`).
+    pub terms: ModelTerms,
     /// The storage generation at which the training set last had this fingerprint.
     pub(crate) checked_generation: AtomicU64,
 }

@@ -4,7 +4,8 @@
 //! Every [`Models::assert_triple`] / [`Models::retract_triple`] whose subject is an
 //! `am:ActionModel` (or that types one), or the `forAction` description of one, relearns that
 //! model at once if its spec is complete: `rdf:type am:ActionModel`, a `forAction` that is a
-//! class or an `owl:Restriction` with `owl:onProperty` and `owl:hasValue`, at least one
+//! class or an `owl:Restriction` with `owl:onProperty` and `owl:hasValue` or
+//! `owl:someValuesFrom`, at least one
 //! `observable` and a `predictable`. With the paper's listing that is its eighth line. A failure
 //! (e.g. no training data yet) does not fail the assert (see `learn.rs`). [`Models::assert_all`]
 //! runs the trigger once for every model its triples touch. A SPARQL Update
@@ -100,15 +101,10 @@ impl Models {
         }
         let g = self.graph(st);
         let mut touched = BTreeSet::new();
-        let mut predictions = Vec::new();
         for t in ts {
             touched_models(&g, t, ts, &mut touched)?;
-            for p in g.touched_predictions(t)? {
-                if !predictions.contains(&p) {
-                    predictions.push(p);
-                }
-            }
         }
+        let predictions = g.touched_predictions_of(ts)?;
         self.learn_touched(st, touched, predictions)
     }
 
