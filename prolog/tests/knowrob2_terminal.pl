@@ -3,7 +3,7 @@
             knowrob2_run/4,             % +Settings, +Queries, -Blocks, -Exit
             knowrob2_run/5,             % +Settings, +Queries, -Blocks, -Exit, -Preamble
             knowrob2_settings/3,        % +KB, +ExtraSources, -SettingsFile
-            knowrob2_settings/4,        % +KB, +First, +ExtraSources, -SettingsFile
+            knowrob2_settings/5,        % +KB, +First, +ExtraSources, +ReasonerSettings, -File
             knowrob2_data_settings/3,   % +Sources, +Backend, -SettingsFile
             block_answers/2,            % +Block, -Answers
             block_yes/2,                % +Block, -NumberOfYes
@@ -81,17 +81,21 @@ knowrob2_built :-
     ).
 
 %!  knowrob2_settings(+KB, +ExtraSources, -File) is det.
-%!  knowrob2_settings(+KB, +First, +ExtraSources, -File) is det.
 %
 %   The example settings examples/knowrob2/howmodels.json with this checkout and the knowledge
-%   base KB in place of `@HOWMODELS@` and `@KB@`, First (a list of Path-Format) as data sources
-%   before the example's (ontologies whose properties KnowRob must know before it loads data)
-%   and ExtraSources after them, written to a temporary file.
+%   base KB in place of `@HOWMODELS@` and `@KB@`, ExtraSources (a list of Path-Format) as
+%   further data sources, written to a temporary file.
 
 knowrob2_settings(KB, Extra, File) :-
-    knowrob2_settings(KB, [], Extra, File).
+    knowrob2_settings(KB, [], Extra, [], File).
 
-knowrob2_settings(KB, First, Extra, File) :-
+%!  knowrob2_settings(+KB, +First, +ExtraSources, +ReasonerSettings, -File) is det.
+%
+%   As knowrob2_settings/3, with First before the example's data sources (ontologies whose
+%   properties KnowRob must know before it loads data), ExtraSources after them, and
+%   ReasonerSettings (a list of Key-Value) added to the reasoner's settings.
+
+knowrob2_settings(KB, First, Extra, RS, File) :-
     repo_dir(Repo),
     atom_concat(Repo, '/examples/knowrob2/howmodels.json', Template),
     read_file_to_string(Template, Text0, []),
@@ -101,7 +105,9 @@ knowrob2_settings(KB, First, Extra, File) :-
     findall(_{path: P, format: F}, member(P-F, First), Before),
     findall(_{path: P, format: F}, member(P-F, Extra), New),
     append([Before, Dict0.'data-sources', New], Sources),
-    Dict = Dict0.put('data-sources', Sources),
+    [R0] = Dict0.reasoner,
+    foldl(put_setting, RS, R0, R),
+    Dict = Dict0.put('data-sources', Sources).put(reasoner, [R]),
     write_settings(Dict, File).
 
 %!  knowrob2_data_settings(+Sources, +Backend, -File) is det.
@@ -129,6 +135,9 @@ write_settings(Dict, File) :-
     setup_call_cleanup(open(File, write, Out),
                        json_write_dict(Out, Dict, [width(0)]),
                        close(Out)).
+
+put_setting(K-V, D0, D) :-
+    put_dict(K, D0, V, D).
 
 replace_all(Text, From, To, Out) :-
     atomic_list_concat(Parts, From, Text),

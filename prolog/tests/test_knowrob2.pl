@@ -50,15 +50,17 @@ subclass_of('http://www.w3.org/2000/01/rdf-schema#subClassOf').
 
 :- dynamic expected/2.                  % Key, Value
 
-%   The paper's model on generated segments, saved; what library(how_models) answers for it.
+%   The paper's model on the simulator's episodes (the data of `make demo`), saved; what
+%   library(how_models) answers for it.
 setup_relations :-
     retractall(expected(_, _)),
-    tmp_file(kr2_rel, Base),
-    atom_concat(Base, '.jsonl', Segs),
-    atom_concat(Base, '.owl', KB),
-    write_reaching_segments(Segs, 12),
+    tmp_file(kr2_rel, Dir),
+    make_directory(Dir),
+    assertz(expected(dir, Dir)),
+    atom_concat(Dir, '/kb.owl', KB),
+    synth_episodes(Dir, Episodes),
     kb_open([]),
-    kb_load_segments(Segs),
+    kb_load_tum(Episodes),
     kb_set_option(cluster_seed(5)),     % not the default: a relearned model could differ
     paper_listing,
     inst(reachTrajModel, M),
@@ -76,7 +78,6 @@ setup_relations :-
     kb_save(KB),
     assertz(expected(kb_file, KB)),
     kb_close,
-    delete_file(Segs),
     rdf_retractall(_, _, _, _),
     rdf_load(KB, [graph(kb), silent(true)]).
 
@@ -86,7 +87,7 @@ context(A, Ctx) :-
 cleanup_relations :-
     kr2_stop,
     rdf_retractall(_, _, _, _),
-    (   expected(kb_file, KB) -> delete_file(KB) ; true ),
+    (   expected(dir, Dir) -> delete_directory_and_contents(Dir) ; true ),
     retractall(expected(_, _)),
     kb_close.
 
@@ -97,7 +98,9 @@ answers(Relation, S, O, List) :-
 mirrors(N) :-
     once(kr2_statistics(mirrors(N))).
 
-:- begin_tests(knowrob2_relations, [setup(setup_relations), cleanup(cleanup_relations)]).
+:- begin_tests(knowrob2_relations, [ condition(howmodels_binary(_)),
+                                      setup(setup_relations),
+                                      cleanup(cleanup_relations) ]).
 
 test(mirror_keeps_blank_nodes_and_literals) :-
     kr2_start([]),
@@ -132,6 +135,10 @@ test(a_rebuild_exactly_when_rdf_db_changed) :-
 test(relations_answer_as_how_models, [forall(member(Opts, [mirror, file]))]) :-
     start(Opts),
     answers(trajectoryCluster, A, C, Classified),
+    once(kr2_statistics(mirrored_triples(NT))),
+    once(kr2_statistics(mirror_seconds(Secs))),
+    format(user_error, "knowrob2: the reasoner's store rebuilt (~w) in ~3f s, ~D triples mirrored from rdf_db~n",
+           [Opts, Secs, NT]),
     findall(A-C, expected(classify(A), C), Expected),
     msort(Expected, Exp),
     assertion(Classified == Exp),
@@ -262,7 +269,8 @@ run_scenario(Name) :-
     scenario(Name, observation_file(Obs)),
     scenario(Name, bad_file(Bad)),
     findall(F-'rdf-xml', scenario(Name, ontology(F)), First),
-    knowrob2_settings(KB, First, [Obs-turtle, Bad-turtle], Settings),
+    findall(K-V, scenario(Name, reasoner_setting(K, V)), RS),
+    knowrob2_settings(KB, First, [Obs-turtle, Bad-turtle], RS, Settings),
     findall(Key-Q, query(Name, Key, Q), KQs),
     pairs_values(KQs, Qs),
     get_time(T0),
@@ -306,7 +314,8 @@ load_data(soma, Dir) :-
     kb_load_tum(Episodes),
     paper_actions(Acts),
     kb_close,
-    kb_open([]),
+    kb_open([knowrob_namespace('http://knowrob.org/kb/knowrob.owl#')]),   % KnowRob 2's
+    add(soma, reasoner_setting('knowrob-namespace', 'http://knowrob.org/kb/knowrob.owl#')),
     forall(member(F, Files), ( kb_load(F), add(soma, ontology(F)) )),
     assert_soma_actions(Acts),
     dul('Event', Event),                % dul:Action's superclass in DUL, through the mirror

@@ -46,7 +46,7 @@ setup_soma :-
     paper_actions(Acts),
     length(Acts, N),
     assertz(paper(actions, N)),
-    kb_open([]),
+    kb_open([knowrob_namespace('http://knowrob.org/kb/knowrob.owl#')]),   % KnowRob 2's
     forall(member(F, Ontologies), kb_load(F)),
     assert_soma_actions(Acts),
     soma_listing.

@@ -54,6 +54,8 @@ fn reaching() -> Vec<Segment> {
 /// restriction `dul:executesTask some soma:Reaching`.
 fn soma_kb(segs: &[Segment]) -> Kb {
     let kb = Kb::memory().unwrap();
+    // KnowRob 2's namespace, as its users set it: KnowRob terms (the hands) are written in it
+    kb.set_option("knowrob_namespace", &howmodels_kb::OptValue::Text(KNOWROB2.into())).unwrap();
     let mut ts = vec![
         t(dul("executesTask"), &rdfs::DOMAIN.into_owned(), dul("Action")),
         t(soma("Reaching"), &rdfs::SUB_CLASS_OF.into_owned(), soma("EndEffectorPositioning")),

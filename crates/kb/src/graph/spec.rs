@@ -329,8 +329,8 @@ impl Graph<'_> {
     /// The classes of the observable values of the training data: (observable local name, value
     /// local name) -> the class the value came from (`Graph::value_class_of`), so that the
     /// learned OWL names the data's classes (`soma:Cup`), not a class of that local name in the
-    /// KnowRob namespace. Of several classes with one local name (data in both KnowRob
-    /// namespaces), the one in the knowledge base's KnowRob namespace, else the first.
+    /// KnowRob namespace. Of several classes with one local name, the one in the knowledge
+    /// base's KnowRob namespace, else the first.
     pub fn value_classes(&self, ms: &ModelSpec) -> Result<BTreeMap<(String, String), NamedNode>> {
         let mut seen: BTreeMap<(String, String), BTreeSet<NamedNode>> = BTreeMap::new();
         for x in self.training_individuals(ms)? {

@@ -25,22 +25,26 @@ use crate::graph::TrainingSet;
 use crate::graph::{Graph, ModelSpec};
 use crate::owl::{learned_triples, ModelTerms};
 use crate::storage::Storage;
-use crate::vocab::{howmodels, learned_graph, prediction_graph, xsd};
+use crate::vocab::{self, howmodels, learned_graph, prediction_graph, xsd};
 use howmodels_core::cluster::cluster_traj;
 use howmodels_core::gram::Instance;
 
 /// The IRIs a model of spec `ms` is written with: its action class, the restriction of a
 /// `someValuesFrom` training set, its observables' properties and its values' classes in the
-/// training data.
+/// training data; a KnowRob term in the knowledge base's KnowRob namespace, whichever the spec
+/// or the data used (as the loaders write and short names resolve), other terms as they are
+/// (SOMA's, DUL's).
 fn model_terms(g: &Graph<'_>, ms: &ModelSpec) -> Result<ModelTerms> {
+    let ns = g.names().knowrob();
+    let kr = |n: &NamedNode| vocab::knowrob_in(n.as_str(), ns).map_or_else(|| n.clone(), NamedNode::new_unchecked);
     Ok(ModelTerms {
-        action: Some(ms.action_class.clone()),
+        action: Some(kr(&ms.action_class)),
         restriction: match &ms.training {
-            TrainingSet::SomeValuesFrom(p, c) => Some((p.clone(), c.clone())),
+            TrainingSet::SomeValuesFrom(p, c) => Some((kr(p), kr(c))),
             _ => None,
         },
-        properties: ms.spec.observables.iter().cloned().zip(ms.observables.iter().cloned()).collect(),
-        values: g.value_classes(ms)?,
+        properties: ms.spec.observables.iter().cloned().zip(ms.observables.iter().map(kr)).collect(),
+        values: g.value_classes(ms)?.into_iter().map(|(k, c)| (k, kr(&c))).collect(),
     })
 }
 
