@@ -26,26 +26,31 @@ without KnowRob (`prolog/tests/test_knowrob2.pl` also runs it inside `knowrob-te
 
 KnowRob's data sources are where data is configured: the files `kb_save/1` and `howmodels learn`
 write are loaded by KnowRob into its backends (`Prolog:rdf_db`, `Redland`), where KnowRob's own
-queries read them. The reasoner keeps a how-models store (the foreign library's in-memory
-oxigraph), rebuilt before it answers whenever `rdf_generation/1` says rdf_db changed since the
-last build (KnowRob loaded a file, a `tell` asserted a triple):
+queries read them. The reasoner keeps a how-models store (an in-memory knowledge base of the
+foreign library, a handle of its own: kr2_kb/1), rebuilt before it answers whenever
+`rdf_generation/1` says rdf_db changed since the last build (KnowRob loaded a file, a `tell`
+asserted a triple):
 
   - the files of the option knowledge_base/1 (the reasoner setting `knowledge-base`), loaded
-    with kb_load/1 as they are. KnowRob's loader drops every triple whose property is declared
-    an owl:AnnotationProperty (the learned model's state, `howmodels:clusterModelJson`, ...) and
-    the datatype of a trajectory literal; kb_load/1 of the file itself keeps them, and does not
-    learn: a saved model is read back from its stored state on its first query, not relearned,
-    so the cluster classes KnowRob's backend loaded from the same file and the ones the
-    reasoner answers are the same model;
+    with kb_load/2 as they are. KnowRob's loader drops every triple whose property is declared
+    an owl:AnnotationProperty (the clusters' mean trajectories) and keeps a trajectory literal
+    only as a string; kb_load/2 of the file itself keeps them, and does not learn: a saved
+    model is read back from its stored state on its first query, not relearned, so the
+    cluster classes KnowRob's backend loaded from the same file and the ones the reasoner
+    answers are the same model;
   - everything else in the rdf_db of KnowRob's process (the ontologies KnowRob loaded, SOMA's
     hierarchy, what a `tell` asserted), mirrored: written as N-Triples and loaded with
     kb_load/1. The rdf_db graph of a file of knowledge_base/1 (KnowRob names it by the file's
-    stem) is left out, since the file itself is loaded. A model whose state KnowRob dropped is
-    relearned from its training data on its first query (with the default learning options).
+    stem) is left out, since the file itself is loaded. A model read from the mirror alone
+    has its stored state (datatype properties, which KnowRob keeps) but not its mean
+    trajectories; one without its state is relearned from its training data on its first
+    query (with the default learning options).
 
 Training data added later (a `tell`) makes a model stale and the next query relearns it, as in
-the how-models store itself; KnowRob's backend keeps the classes of the file it loaded. KnowRob's blank nodes (atoms of rdf_db that are no absolute IRI:
-`_<origin><n>`, or a hash for an `rdf:nodeID`) become blank nodes of the store.
+the how-models store itself; KnowRob's backend keeps the classes of the file it loaded.
+KnowRob's blank nodes (atoms of rdf_db that are no absolute IRI: `_<origin><n>`, or a hash for an
+`rdf:nodeID`) become blank nodes of the store. A model's training set is
+action_model_instance/3's, read once per rebuild.
 
 ## Relations
 
@@ -78,11 +83,13 @@ and AM-EvA's `http://ias.cs.tum.edu/kb/actionmodel.owl#` (am:):
     context, a trajectory that cannot be read) has hm:predictionError(Prediction, Why), a
     string, instead.
 
-No relation is a property that KnowRob's backend may hold too: KnowRob 2 (at 0104ed0e) crashes
-on a query of a relation that is both in its backend and defined by a reasoner (its query
-pipeline keeps a reference to a local variable, KnowledgeBase::createComputationPipeline), so
-the situation's values are not answered under the observable properties themselves, which the
-training data uses.
+KnowRob 2 (at 0104ed0e) crashes on a query of a relation that is both in its backend and defined
+by a reasoner (its query pipeline keeps a reference to a local variable,
+KnowledgeBase::createComputationPipeline). So the situation's values are not answered under
+the observable properties themselves, which the training data uses. AM-EvA's answer properties
+(am:toAction, am:toSituation, am:withProbability, hm:predictionError) are in KnowRob's backend
+only when a loaded file holds answered predictions: save a knowledge base for KnowRob without
+them (retract the predictions first).
 
 Errors (a malformed trajectory literal, a model that cannot learn) are raised as the
 predicates of library(how_models) raise them; KnowRob reports them as a warning and answers
