@@ -151,11 +151,39 @@ replace_all(Text, From, To, Out) :-
 %   Blocks is a list of block(Query, Lines) in the order of the queries, Exit the process's
 %   exit status (exit(0) when it ended normally), Preamble the lines before the first query
 %   (what KnowRob printed while loading).
+%
+%   KnowRob 2 (at 0104ed0e) can lose answers of a query: its TokenBuffer hands the tokens a
+%   worker pushed before the terminal subscribed to the subscriber without a lock
+%   (TokenBuffer::push against TokenBuffer::stopBuffering), so on a busy machine a query now and
+%   then prints fewer answers than it has (seen: 769 of 803). It never adds one. So the terminal
+%   runs twice, and each block is the run's with more yes answers; a difference between the
+%   two runs is reported. A run that takes longer than 10 minutes is killed (exit status of
+%   `timeout`).
 
 knowrob2_run(Settings, Queries, Blocks, Exit) :-
     knowrob2_run(Settings, Queries, Blocks, Exit, _).
 
 knowrob2_run(Settings, Queries, Blocks, Exit, Preamble) :-
+    run_once(Settings, Queries, B1, E1, Preamble),
+    run_once(Settings, Queries, B2, E2, _),
+    (   E1 \== exit(0) -> Exit = E1 ; Exit = E2 ),
+    (   length(B1, N), length(B2, N)
+    ->  maplist(fuller_block, B1, B2, Blocks)
+    ;   Blocks = B1
+    ).
+
+fuller_block(B1, B2, B) :-
+    block_yes(B1, Y1),
+    block_yes(B2, Y2),
+    (   Y1 >= Y2 -> B = B1 ; B = B2 ),
+    (   Y1 =:= Y2
+    ->  true
+    ;   B1 = block(Q, _),
+        format(user_error, "knowrob2: KnowRob printed ~d and ~d answers of ~w in two runs (its TokenBuffer race)~n",
+               [Y1, Y2, Q])
+    ).
+
+run_once(Settings, Queries, Blocks, Exit, Preamble) :-
     terminal(Terminal, Source),
     tmp_file(knowrob2_queries, QFile),
     tmp_file(knowrob2_output, OFile),
@@ -164,7 +192,7 @@ knowrob2_run(Settings, Queries, Blocks, Exit, Preamble) :-
                        close(Q)),
     foreign_library(Lib),
     process_create(path(sh),
-                   ['-c', 'exec "$0" --config-file "$1" < "$2" > "$3" 2>&1', Terminal, Settings, QFile, OFile],
+                   ['-c', 'exec timeout 600 "$0" --config-file "$1" < "$2" > "$3" 2>&1', Terminal, Settings, QFile, OFile],
                    [cwd(Source), environment(['HOWMODELS_FOREIGN'=Lib]), process(Pid)]),
     process_wait(Pid, Exit),
     read_file_to_string(OFile, Text, [encoding(iso_latin_1)]),   % KnowRob may print bytes of no encoding

@@ -152,9 +152,9 @@ test(relations_answer_as_how_models, [forall(member(Opts, [mirror, file]))]) :-
 
 test(the_file_s_model_is_read_back_not_relearned) :-
     % learned with cluster_seed(5) and saved. Loaded from the file, or mirrored from an rdf_db
-    % that holds the whole file (rdf_load/2 keeps annotations), the model keeps its stored
-    % state; mirrored from an rdf_db without the annotation triples (what KnowRob's loader
-    % leaves when owl/howmodels.owl declared them first), it is relearned, with the default seed
+    % that holds the whole file, the model keeps its stored state; mirrored from an rdf_db
+    % without that state (a file whose state properties were annotations, which KnowRob's
+    % loader drops), it is relearned, with the default seed
     inst(reachTrajModel, M),
     hm(trajectoryCluster, P),
     forall(member(Mode-Seed, [file-5, mirror-5]),
@@ -280,7 +280,7 @@ run_scenario(Name) :-
     add(Name, load_problems(Problems)),
     Secs is T1 - T0,
     length(Qs, NQ),
-    format(user_error, "knowrob2 (~w): knowrob-terminal answered ~D queries in ~2f s (loading included)~n",
+    format(user_error, "knowrob2 (~w): knowrob-terminal answered ~D queries, two runs in ~2f s (each loading the data)~n",
            [Name, NQ, Secs]),
     delete_file(Settings),
     add(Name, exit(Exit)),
