@@ -8,14 +8,17 @@ use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 use crate::error::{Error, Result};
-use howmodels_core::cluster::{cluster_traj, Clustering};
+use howmodels_core::cluster::Clustering;
 use howmodels_core::eval::adjusted_rand_index;
 use howmodels_core::gram::{self, ActionModel, LearnParams, Spec, TRAJECTORY_MEAN};
-use howmodels_core::{ClusterModel, ClusterParams, Node, Preprocess, Segment};
+use howmodels_core::trajectory::observable;
+use howmodels_core::{
+    learn_how_model, ClusterModel, ClusterParams, HowModel, HowModelParams, Node, Preprocess, Segment,
+};
 use howmodels_kb::owl;
 
 /// The observables of the paper's models.
-pub const OBSERVABLES: [&str; 2] = ["objectActedOn", "bodyPartsUsed"];
+pub const OBSERVABLES: [&str; 2] = [observable::OBJECT_ACTED_ON, observable::BODY_PARTS_USED];
 
 /// The actions the paper clusters, with the names of their models.
 pub const ACTIONS: [(&str, &str); 2] = [("Reaching", "reachTrajModel"), ("LoweringAnObject", "lowerTrajModel")];
@@ -110,11 +113,11 @@ pub fn run_action_with(
         .into());
     }
     let t = Instant::now();
-    let clustering = cluster_traj(&segs, params, &Preprocess::default())?;
     let spec = Spec::new(name, action, observables);
     let spec = Spec { predictable: TRAJECTORY_MEAN.into(), ..spec };
-    let inst = gram::instances(&segs, &clustering.assignments, &spec)?;
-    let model = gram::learn(&inst, &spec, &LearnParams::default())?;
+    let hm_params =
+        HowModelParams { cluster: params, preprocess: &Preprocess::default(), learn: &LearnParams::default() };
+    let HowModel { clustering, model } = learn_how_model(&segs, &spec, hm_params, &|_| {})?;
     let took = t.elapsed();
     let families = families.map(|f| segs.iter().map(|s| f.get(&s.id).cloned().unwrap_or_else(|| "?".into())).collect());
     Ok(ActionResult { action: action.into(), spec, segments: segs, clustering, model, families, took })

@@ -5,7 +5,7 @@
 //! ([`trajectory`], eq. 1-3), the angle distance ([`metric`], eq. 4-6), the extended Hopkins
 //! index ([`hopkins`], eq. 7-10), CLUSTERTRAJ and CLASSIFYTRAJ with cohesion and outlier removal
 //! ([`cluster`], eq. 11-12, Fig. 5-6) and the GrAM action models learned from the clusters
-//! ([`gram`], paper V). [`eval`] holds the measures the project is judged by. Beyond the paper,
+//! ([`gram`], paper V); [`how_model`] runs the three as one pipeline. [`eval`] holds the measures the project is judged by. Beyond the paper,
 //! [`promp`] learns each cluster as a probabilistic movement primitive that a robot conditions on
 //! its start and goal.
 //!
@@ -41,6 +41,7 @@ pub mod error;
 pub mod eval;
 pub mod gram;
 pub mod hopkins;
+pub mod how_model;
 pub mod metric;
 pub mod promp;
 pub mod seed;
@@ -49,5 +50,6 @@ pub mod trajectory;
 
 pub use cluster::{Assignment, ClusterModel, ClusterParams, Node};
 pub use error::{Error, Result};
+pub use how_model::{learn_how_model, HowModel, HowModelParams};
 pub use metric::Metric;
 pub use trajectory::{Preprocess, Segment, SegmentSource, StepSet};

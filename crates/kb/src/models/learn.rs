@@ -27,8 +27,7 @@ use crate::graph::{Graph, ModelSpec};
 use crate::owl::{learned_triples, ModelTerms};
 use crate::storage::Storage;
 use crate::vocab::{self, howmodels, learned_graph, prediction_graph, xsd};
-use howmodels_core::cluster::cluster_traj;
-use howmodels_core::gram::Instance;
+use howmodels_core::how_model::{learn_how_model, HowModel, HowModelParams};
 
 /// The cluster model as the store keeps its JSON: without the primitives, which are the
 /// cluster classes' `hm:movementPrimitive` literals (read back by `Graph::cluster_promps`), so
@@ -82,28 +81,12 @@ impl Models {
         let ms = complete(m, g.model_spec(m)?, "incomplete spec")?;
         let generation = st.generation();
         let (segs, fingerprint) = g.training_data(&ms)?;
-        if segs.is_empty() {
-            return Err(Error::model(&ms.spec.name, "no training instances with a trajectory"));
-        }
         let cfg = self.config();
-        let clustering = cluster_traj(&segs, &cfg.cluster, &cfg.preprocess)?;
+        let params = HowModelParams { cluster: &cfg.cluster, preprocess: &cfg.preprocess, learn: &cfg.learn };
+        let HowModel { clustering, model: learned } = learn_how_model(&segs, &ms.spec, params, &|_| {})?;
         for w in &clustering.warnings {
             log::warn!("{}: {w}", ms.spec.name);
         }
-        let instances: Vec<Instance> = segs
-            .iter()
-            .zip(&clustering.assignments)
-            .map(|(s, a)| Instance {
-                id: s.id.clone(),
-                values: s.observables.clone(),
-                cluster: a.cluster,
-                outlier: a.outlier,
-            })
-            .collect();
-        if instances.is_empty() {
-            return Err(Error::model(&ms.spec.name, "no training instances"));
-        }
-        let learned = howmodels_core::gram::learn(&instances, &ms.spec, &cfg.learn)?;
         let terms = model_terms(&g, &ms)?;
         let mut triples = learned_triples(m, &ms.spec, &learned, &clustering.model, cfg.names.knowrob(), &terms);
         let ms_node: NamedOrBlankNode = m.clone().into();

@@ -4,8 +4,8 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use howmodels_cli::Error;
-use howmodels_core::gram::{self, LearnParams, Spec, TRAJECTORY_MEAN};
-use howmodels_core::{ClusterParams, Preprocess};
+use howmodels_core::gram::{LearnParams, Spec, TRAJECTORY_MEAN};
+use howmodels_core::{learn_how_model, ClusterParams, HowModel, HowModelParams, Preprocess};
 use howmodels_kb::owl;
 
 use crate::common;
@@ -94,26 +94,19 @@ pub fn run(a: Args) -> howmodels_cli::Result<()> {
         format!("{first}{}TrajModel", c.as_str())
     });
     let spec = Spec { name, action, observables: a.observables.clone(), predictable: TRAJECTORY_MEAN.to_string() };
-    spec.validate()?;
     let params = LearnParams { min_support: a.min_support, confidence_factor: a.confidence_factor, seed: a.seed };
-    params.validate()?;
 
+    let cluster = ClusterParams::builder()
+        .seed(a.seed)
+        .promp(howmodels_core::promp::PrompParams { basis: a.promp_basis })
+        .build()?;
     let pb = common::progress(segments.len() as u64, "clustering");
-    let clustering = howmodels_core::cluster::cluster_traj_with_progress(
-        &segments,
-        &ClusterParams::builder()
-            .seed(a.seed)
-            .promp(howmodels_core::promp::PrompParams { basis: a.promp_basis })
-            .build()?,
-        &Preprocess::default(),
-        &|n| pb.inc(n),
-    )?;
+    let hm_params = HowModelParams { cluster: &cluster, preprocess: &Preprocess::default(), learn: &params };
+    let HowModel { clustering, model } = learn_how_model(&segments, &spec, hm_params, &|n| pb.inc(n))?;
     pb.finish_and_clear();
     for w in &clustering.warnings {
         eprintln!("howmodels: warning: {w}");
     }
-    let instances = gram::instances(&segments, &clustering.assignments, &spec)?;
-    let model = gram::learn(&instances, &spec, &params)?;
     let triples = owl::model_triples(&spec, &model, &clustering.model);
 
     std::fs::create_dir_all(&a.out).map_err(|e| Error::io(&a.out, e))?;
