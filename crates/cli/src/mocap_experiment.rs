@@ -11,11 +11,12 @@ use crate::error::{Error, Result};
 use crate::experiment::{run_action_with, ActionResult};
 use howmodels_core::cluster::StopRule;
 use howmodels_core::eval::lopo::{leave_one_group_out, Candidate, Fold};
+use howmodels_core::trajectory::observable;
 use howmodels_core::{ClusterParams, Preprocess, Segment};
 use howmodels_io::mocap::{self, MocapOptions};
 
 /// The observables the rules are learned from: the task and the arm.
-pub const MOCAP_OBSERVABLES: [&str; 2] = ["task", "bodyPartsUsed"];
+pub const MOCAP_OBSERVABLES: [&str; 2] = [observable::TASK, observable::BODY_PARTS_USED];
 
 /// The observable that names the participant (left out in turn).
 pub const PARTICIPANT: &str = "participant";
@@ -114,7 +115,7 @@ pub fn class_of(s: &Segment) -> Result<String> {
             ))
         })
     };
-    Ok(format!("{} {}", get("task")?, get("bodyPartsUsed")?))
+    Ok(format!("{} {}", get(observable::TASK)?, get(observable::BODY_PARTS_USED)?))
 }
 
 /// Loads `dir` ([`mocap::load`] with `opts`), clusters all movements at `params` and learns the
@@ -164,7 +165,7 @@ pub fn run(dir: &Path, opts: &MocapOptions, params: &ClusterParams, lopo: bool) 
 pub fn reaching(segments: &[Segment]) -> Vec<Segment> {
     segments
         .iter()
-        .filter(|s| s.observables.get("task").is_some_and(|t| REACHING_TASKS.contains(&t.as_str())))
+        .filter(|s| s.observables.get(observable::TASK).is_some_and(|t| REACHING_TASKS.contains(&t.as_str())))
         .cloned()
         .collect()
 }

@@ -7,6 +7,7 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
+use howmodels_core::trajectory::observable;
 use howmodels_core::{Assignment, Segment};
 
 use crate::error::{Error, Result};
@@ -17,7 +18,8 @@ use crate::LineCursor;
 pub const HEADER: [&str; 3] = ["id", "cluster", "outlier"];
 
 /// The header of a TUM directory's assignments.
-pub const TUM_HEADER: [&str; 8] = ["episode", "hand", "action", "start", "end", "objectActedOn", "cluster", "outlier"];
+pub const TUM_HEADER: [&str; 8] =
+    ["episode", "hand", "action", "start", "end", observable::OBJECT_ACTED_ON, "cluster", "outlier"];
 
 fn flag(outlier: bool) -> &'static str {
     if outlier {
@@ -54,15 +56,14 @@ pub fn write_tum_assignments(path: &Path, segments: &[Segment], assignments: &[A
             Some(src) => (src.episode.as_str(), src.hand.as_str(), src.start.to_string(), src.end.to_string()),
             None => ("", "", String::new(), String::new()),
         };
-        let obj = s.observables.get("objectActedOn").map_or("", String::as_str);
+        let obj = s.observables.get(observable::OBJECT_ACTED_ON).map_or("", String::as_str);
         let cluster = a.cluster.to_string();
         w.write_record([ep, hand, s.action.as_str(), &start, &end, obj, &cluster, flag(a.outlier)]).map_err(io)?;
     }
     w.flush().map_err(|e| Error::io(path, e))
 }
 
-/// Largest assignments file read (bytes).
-pub const MAX_BYTES: u64 = 1 << 30;
+pub use crate::limits::ASSIGNMENTS_FILE_BYTES as MAX_BYTES;
 
 /// Segment id -> cluster, checked against `n_clusters` (ids `1..=n_clusters`).
 pub fn read_assignments(path: &Path, n_clusters: usize) -> Result<BTreeMap<String, usize>> {

@@ -34,12 +34,11 @@ use std::path::{Path, PathBuf};
 use rayon::prelude::*;
 
 use crate::error::{Error, Result};
-use howmodels_core::trajectory::{Point, Segment, SegmentSource, MIN_POINTS};
+use howmodels_core::trajectory::{observable, Point, Segment, SegmentSource, MIN_POINTS};
 
 pub use crate::tum_vocab::{canonical_label, HandNames, HAND_LABELS, JOINTS, NEEDED_JOINTS};
 
-/// Largest poses / labels / objects file accepted (bytes).
-pub const MAX_FILE_BYTES: u64 = 4 << 30;
+pub use crate::limits::TUM_FILE_BYTES as MAX_FILE_BYTES;
 
 pub use howmodels_core::trajectory::Hand;
 
@@ -589,9 +588,9 @@ pub fn segments_of(ep: &Episode) -> (Vec<Segment>, Vec<SegmentSource>) {
             seg.action = action.to_string();
             seg.left_shoulder = Some(sbl[a..=b].to_vec());
             seg.right_shoulder = Some(sbr[a..=b].to_vec());
-            seg.observables.insert("bodyPartsUsed".into(), hand.body_part().into());
+            seg.observables.insert(observable::BODY_PARTS_USED.into(), hand.body_part().into());
             if let Some(o) = object {
-                seg.observables.insert("objectActedOn".into(), o);
+                seg.observables.insert(observable::OBJECT_ACTED_ON.into(), o);
             }
             seg.source = Some(source);
             out.push(seg);

@@ -172,7 +172,7 @@ pub struct Scene<'a> {
 
 /// The observable that names a segment's task (motion capture labels it: `ReachForward`,
 /// `Drinking`, ...; the segments' action is then the same for all, e.g. `Reaching`).
-pub const TASK: &str = "task";
+pub const TASK: &str = howmodels_core::trajectory::observable::TASK;
 
 /// What was clustered, for the figures' titles: the tasks of the segments when every segment
 /// has one ([`TASK`], sorted, joined by commas), else their actions, else the model's action.

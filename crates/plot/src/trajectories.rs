@@ -162,7 +162,10 @@ fn member_lines<'a>(members: &'a [Member], pre: bool) -> Vec<Line<'a>> {
 pub fn object_positions(members: &[Member]) -> Vec<(String, Point, usize)> {
     let mut acc: BTreeMap<&str, ([f64; 3], usize)> = BTreeMap::new();
     for m in members {
-        let (Some(obj), Some(last)) = (m.segment.observables.get("objectActedOn"), m.segment.points.last()) else {
+        let (Some(obj), Some(last)) = (
+            m.segment.observables.get(howmodels_core::trajectory::observable::OBJECT_ACTED_ON),
+            m.segment.points.last(),
+        ) else {
             continue;
         };
         let e = acc.entry(obj).or_insert(([0.0; 3], 0));

@@ -65,7 +65,7 @@ use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
 use rayon::prelude::*;
 
-use howmodels_core::trajectory::{Point, Segment, SegmentSource};
+use howmodels_core::trajectory::{observable, Point, Segment, SegmentSource};
 /// The simulator's errors are the formats' ([`howmodels_io::Error`]): it writes the TUM Kitchen
 /// layout, and refuses parameters with the core's [`howmodels_core::Error::Param`] inside.
 pub use howmodels_io::{Error, Result};
@@ -184,8 +184,8 @@ impl Episode {
         let wrist = skeleton::arm_joints(s.hand)[3];
         let frames = &self.poses[s.start..=s.end];
         let mut observables = BTreeMap::new();
-        observables.insert("objectActedOn".to_string(), s.object.name().to_string());
-        observables.insert("bodyPartsUsed".to_string(), s.hand.body_part().to_string());
+        observables.insert(observable::OBJECT_ACTED_ON.to_string(), s.object.name().to_string());
+        observables.insert(observable::BODY_PARTS_USED.to_string(), s.hand.body_part().to_string());
         Segment {
             id: format!("{}/{}/{}", self.name, s.hand.column(), s.start),
             action: s.action.as_str().to_string(),

@@ -23,6 +23,17 @@ pub use preprocess::Preprocess;
 pub use spline::{resample_natural_cubic, resample_smoothing};
 pub use steps::{step_vectors, OwnedSteps, StepSet, Steps};
 
+/// The keys of [`Segment::observables`] that the loaders write and the experiments learn from,
+/// each the local name of its KnowRob property: one place for each name.
+pub mod observable {
+    /// The object the action acted on (`knowrob:objectActedOn`).
+    pub const OBJECT_ACTED_ON: &str = "objectActedOn";
+    /// The hand used (`knowrob:bodyPartsUsed`; `LeftHand` or `RightHand`).
+    pub const BODY_PARTS_USED: &str = "bodyPartsUsed";
+    /// The task of a motion-capture recording (its labels' `task`, e.g. `ReachForward`).
+    pub const TASK: &str = "task";
+}
+
 /// A 3-D point.
 pub type Point = [f64; 3];
 

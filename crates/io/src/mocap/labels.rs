@@ -34,7 +34,7 @@ use std::path::{Path, PathBuf};
 use regex::Regex;
 
 use crate::error::{Error, Result};
-use howmodels_core::trajectory::Hand;
+use howmodels_core::trajectory::{observable, Hand};
 
 /// The default file-name pattern, for UE_ADL names (`ADL001FL1`, `ADL003_AL1`).
 pub const UE_ADL_PATTERN: &str = r"^(?P<participant>ADL\d+)_?(?P<task>[FADC])(?P<arm>[LR])(?P<trial>\d+)$";
@@ -90,7 +90,10 @@ impl NamePattern {
     /// The UE_ADL default ([`UE_ADL_PATTERN`], task codes spelled out).
     pub fn ue_adl() -> Self {
         let mut p = NamePattern::new(UE_ADL_PATTERN).expect("valid pattern");
-        p.values.insert("task".into(), UE_ADL_TASKS.iter().map(|(k, v)| (k.to_string(), v.to_string())).collect());
+        p.values.insert(
+            observable::TASK.into(),
+            UE_ADL_TASKS.iter().map(|(k, v)| (k.to_string(), v.to_string())).collect(),
+        );
         p
     }
 
@@ -118,7 +121,7 @@ impl NamePattern {
                         )
                     })?;
                     out.hand = Some(hand);
-                    out.observables.insert("bodyPartsUsed".into(), hand.body_part().into());
+                    out.observables.insert(observable::BODY_PARTS_USED.into(), hand.body_part().into());
                 }
                 _ => {
                     let value = self.values.get(name).and_then(|m| m.get(text)).map_or(text, String::as_str);
@@ -196,11 +199,11 @@ pub fn parse_manifest(text: &str, file: &str, dir: &Path) -> Result<Vec<Manifest
             if k.is_empty() || v.is_empty() {
                 return Err(Error::parse(file, no, format!("`{f}`: empty observable or value")));
             }
-            if k == "bodyPartsUsed" || k == "arm" || k == "hand" {
+            if k == observable::BODY_PARTS_USED || k == "arm" || k == "hand" {
                 let hand = parse_hand(v)
                     .ok_or_else(|| Error::parse(file, no, format!("{k}: `{v}` is not a hand (LeftHand, RightHand)")))?;
                 labels.hand = Some(hand);
-                labels.observables.insert("bodyPartsUsed".into(), hand.body_part().into());
+                labels.observables.insert(observable::BODY_PARTS_USED.into(), hand.body_part().into());
             } else {
                 labels.observables.insert(k.to_string(), v.to_string());
             }

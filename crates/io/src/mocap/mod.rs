@@ -44,7 +44,7 @@ use regex::Regex;
 
 use crate::error::{Error, Result};
 use howmodels_core::trajectory::segmentation::{self, Segmentation};
-use howmodels_core::trajectory::{Hand, Point, Segment, SegmentSource, MIN_POINTS};
+use howmodels_core::trajectory::{observable, Hand, Point, Segment, SegmentSource, MIN_POINTS};
 
 use labels::{Labels, ManifestEntry, NamePattern};
 use markers::{MarkerOverrides, Role};
@@ -600,7 +600,7 @@ fn recording_segments(rec: &Recording, id: &str, jobs: &[Job], opts: &MocapOptio
         let (fa, fb) = (rec.frames[a], rec.frames[b]);
         let seg_id = if several { format!("{id}:{fa}-{fb}") } else { id.to_string() };
         let mut observables = labels.observables.clone();
-        observables.insert("bodyPartsUsed".into(), hand.body_part().into());
+        observables.insert(observable::BODY_PARTS_USED.into(), hand.body_part().into());
         segs.push(Segment {
             id: seg_id,
             action: labels.action.clone().unwrap_or_else(|| opts.action.clone()),
