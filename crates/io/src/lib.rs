@@ -19,6 +19,7 @@
 
 pub mod assignments;
 pub mod error;
+pub mod limits;
 pub mod mocap;
 pub mod model;
 pub mod points;

@@ -11,8 +11,7 @@ use howmodels_core::gram::ActionModel;
 use crate::error::{Error, Result};
 use crate::{json_message, read_text};
 
-/// Largest model file read (bytes).
-pub const MAX_MODEL_BYTES: u64 = 1 << 30;
+pub use crate::limits::MODEL_FILE_BYTES as MAX_MODEL_BYTES;
 
 /// A clustering tree as pretty JSON.
 pub fn cluster_model_to_json(m: &ClusterModel) -> String {

@@ -4,11 +4,9 @@ use std::path::Path;
 
 use crate::error::{Error, Result};
 
-/// Largest points CSV accepted (bytes).
-pub const MAX_FILE_BYTES: u64 = 1 << 30;
+pub use crate::limits::POINTS_FILE_BYTES as MAX_FILE_BYTES;
 
-/// Most points (rows) accepted in one points CSV.
-pub const MAX_POINTS: usize = 10_000_000;
+pub use crate::limits::POINTS_ROWS as MAX_POINTS;
 
 /// Reads points from a CSV file: one point per row, every row of the same width, numbers
 /// only; a first row that is not numeric is taken as a header. Returns `(flat values, dim)`.

@@ -13,11 +13,9 @@ use rayon::prelude::*;
 
 use howmodels_core::trajectory::Segment;
 
-/// Largest segments file accepted (bytes).
-pub const MAX_FILE_BYTES: u64 = 4 << 30;
+pub use crate::limits::SEGMENTS_FILE_BYTES as MAX_FILE_BYTES;
 
-/// Most points accepted in one segment (`points`; the shoulders must match it).
-pub const MAX_POINTS_PER_SEGMENT: usize = 1_000_000;
+pub use crate::limits::SEGMENT_POINTS as MAX_POINTS_PER_SEGMENT;
 
 /// Lines parsed at a time by [`for_each_chunk`] (in parallel within a chunk).
 pub const CHUNK_LINES: usize = 4096;

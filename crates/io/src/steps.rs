@@ -16,8 +16,7 @@ use std::path::Path;
 use crate::error::{Error, Result};
 use howmodels_core::trajectory::Point;
 
-/// Largest `.npy` header accepted (bytes).
-const MAX_HEADER: usize = 1 << 16;
+use crate::limits::STEPS_HEADER_BYTES as MAX_HEADER;
 
 /// What an `.npy` header says.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -99,11 +98,9 @@ fn write_header(w: &mut impl Write, h: &Header) -> std::io::Result<()> {
     w.write_all(dict.as_bytes())
 }
 
-/// Largest step-vector file accepted (bytes).
-pub const MAX_FILE_BYTES: u64 = 64 << 30;
+pub use crate::limits::STEPS_FILE_BYTES as MAX_FILE_BYTES;
 
-/// Most step vectors per row accepted.
-pub const MAX_COMPONENTS: usize = 100_000;
+pub use crate::limits::STEPS_COMPONENTS as MAX_COMPONENTS;
 
 /// Reads a step-vector `.npy` file, calling `f(steps)` for each row in order; returns the
 /// number of rows and of step vectors per row. Errors name the file and, for bad values, the

@@ -58,3 +58,35 @@ fn inconsistent_primitives_are_refused_naming_the_file() {
     let e = cluster_model_from_json(&cluster_model_to_json(&indefinite), "indef.json").unwrap_err().to_string();
     assert!(e.contains("cluster 2: the weights' covariance is not positive definite"), "{e}");
 }
+
+/// A loaded model's parameters pass the checks the builder and the learner make: a model file
+/// edited to a parameter out of range is refused, naming the file and the parameter.
+#[test]
+fn a_model_file_with_a_parameter_out_of_range_is_refused() {
+    let (segs, _) = families(&ALL, 12, 0, 4);
+    let m = cluster_traj(&segs, &ClusterParams::default(), &Preprocess::default()).unwrap().model;
+    let text = cluster_model_to_json(&m);
+    let dims = "\"dims\": 5";
+    assert!(text.contains(dims), "the model's JSON names its dims: {text:.400}");
+    let e = cluster_model_from_json(&text.replacen(dims, "\"dims\": 0", 1), "dims.json").unwrap_err().to_string();
+    assert!(e.contains("dims.json") && e.contains("invalid parameter dims"), "{e}");
+
+    use howmodels_core::gram::{self, Instance, LearnParams, Spec};
+    use howmodels_io::model::{action_model_from_json, action_model_to_json};
+    let spec = Spec::new("m", "Reaching", &["objectActedOn"]);
+    let inst: Vec<Instance> = (0..8)
+        .map(|i| Instance {
+            id: format!("s{i}"),
+            values: [("objectActedOn".to_string(), if i % 2 == 0 { "Cup" } else { "Plate" }.to_string())].into(),
+            cluster: 1 + i % 2,
+            outlier: false,
+        })
+        .collect();
+    let am = gram::learn(&inst, &spec, &LearnParams::default()).unwrap();
+    let text = action_model_to_json(&am);
+    let cf = "\"confidence_factor\": 0.25";
+    assert!(text.contains(cf), "the action model's JSON names its confidence factor: {text:.400}");
+    let e =
+        action_model_from_json(&text.replacen(cf, "\"confidence_factor\": 0.9", 1), "am.json").unwrap_err().to_string();
+    assert!(e.contains("am.json") && e.contains("confidence_factor"), "{e}");
+}

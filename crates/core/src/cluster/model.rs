@@ -45,6 +45,7 @@ impl ClusterModel {
             });
         }
         self.preprocess.validate()?;
+        self.params.validate()?;
         self.check()?;
         self.check_promps()
     }

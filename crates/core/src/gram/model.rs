@@ -206,8 +206,8 @@ impl ActionModel {
         out
     }
 
-    /// Checks a model read back from a file or a store: its layout version, its spec and
-    /// its table and rules ([`ActionModel::check`]).
+    /// Checks a model read back from a file or a store: its layout version, its spec, its
+    /// parameters (the checks [`learn`] makes) and its table and rules ([`ActionModel::check`]).
     pub fn validate(&self) -> Result<()> {
         if self.version != ACTION_MODEL_VERSION {
             return Err(Error::InvalidModel {
@@ -218,6 +218,7 @@ impl ActionModel {
             });
         }
         self.spec.validate()?;
+        self.params.validate()?;
         self.check()
     }
 

@@ -22,8 +22,7 @@ use crate::error::{Error, Result};
 
 use super::Recording;
 
-/// Largest file read (bytes).
-pub const MAX_FILE_BYTES: u64 = 1 << 30;
+pub use crate::limits::BVH_FILE_BYTES as MAX_FILE_BYTES;
 
 /// Millimetres per BVH unit by default (centimetres).
 pub const DEFAULT_UNIT_MM: f64 = 10.0;
@@ -137,12 +136,9 @@ pub fn parse(text: &str, file: &str, unit_mm: f64) -> Result<Recording> {
     })
 }
 
-/// Most joints read: bvh_anim finds each joint's parent by a scan of the joints before it
-/// (quadratic in their number); real skeletons have tens to a few hundred.
-pub const MAX_JOINTS: usize = 1024;
+pub use crate::limits::BVH_JOINTS as MAX_JOINTS;
 
-/// Deepest nesting of joints.
-pub const MAX_DEPTH: usize = 256;
+pub use crate::limits::BVH_DEPTH as MAX_DEPTH;
 
 /// Checks what bvh_anim 0.4 assumes of a file before it is given one, so that bad input is an
 /// error naming its line and not a panic inside the crate (see [`super::guarded`]). From a

@@ -16,8 +16,7 @@ use crate::error::{Error, Result};
 
 use super::Recording;
 
-/// Largest file read (bytes).
-pub const MAX_FILE_BYTES: u64 = 1 << 31;
+pub use crate::limits::C3D_FILE_BYTES as MAX_FILE_BYTES;
 
 /// Reads a C3D file.
 pub fn read(path: &Path) -> Result<Recording> {

@@ -19,8 +19,7 @@ use howmodels_core::trajectory::Point;
 
 use super::Recording;
 
-/// Largest file read (bytes).
-pub const MAX_FILE_BYTES: u64 = 1 << 30;
+pub use crate::limits::VICON_FILE_BYTES as MAX_FILE_BYTES;
 
 /// Reads a Vicon trajectories CSV file.
 pub fn read(path: &std::path::Path) -> Result<Recording> {
