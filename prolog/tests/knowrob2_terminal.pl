@@ -157,8 +157,16 @@ replace_all(Text, From, To, Out) :-
 %   (TokenBuffer::push against TokenBuffer::stopBuffering), so on a busy machine a query now and
 %   then prints fewer answers than it has (seen: 769 of 803). It never adds one. So the terminal
 %   runs twice, and each block is the run's with more yes answers; a difference between the
-%   two runs is reported. A run that takes longer than 10 minutes is killed (exit status of
-%   `timeout`).
+%   two runs is reported.
+%
+%   KnowRob 2 itself also now and then crashes or hangs on a busy machine: with no reasoner
+%   configured at all it dies of a segmentation fault while it loads the data sources, in about
+%   2% of the runs (raptor's URI tree freed from a worker thread; docs/knowrob.md has the stack),
+%   and a run of the SOMA scenario has hung once in a CI run. A run that takes longer
+%   than run_timeout/1 seconds is killed (exit status 124 of `timeout`); a run that ends by a
+%   signal or is killed so is run again, at most run_attempts/1 times in all, each such run
+%   reported on user_error with its status and its last lines of output. A run that ends with
+%   another status, or fails that often, is the run's result: the tests assert exit(0).
 
 knowrob2_run(Settings, Queries, Blocks, Exit) :-
     knowrob2_run(Settings, Queries, Blocks, Exit, _).
@@ -183,7 +191,37 @@ fuller_block(B1, B2, B) :-
                [Y1, Y2, Q])
     ).
 
+run_timeout(180).
+run_attempts(3).
+
 run_once(Settings, Queries, Blocks, Exit, Preamble) :-
+    run_attempts(N),
+    run_attempt(1, N, Settings, Queries, Blocks, Exit, Preamble).
+
+run_attempt(I, N, Settings, Queries, Blocks, Exit, Preamble) :-
+    run_terminal(Settings, Queries, Lines, Exit0),
+    (   I < N,
+        crashed_or_hung(Exit0)
+    ->  length(Lines, NL),
+        Skip is max(0, NL - 8),
+        length(Skipped, Skip),
+        append(Skipped, Last, Lines),
+        atomic_list_concat(Last, '\n    ', LastText),
+        format(user_error, "knowrob2: knowrob-terminal ended with ~q (run ~d of at most ~d), run again; its last lines:~n    ~w~n",
+               [Exit0, I, N, LastText]),
+        I1 is I + 1,
+        run_attempt(I1, N, Settings, Queries, Blocks, Exit, Preamble)
+    ;   Exit = Exit0,
+        take_block(Lines, Preamble, _),
+        blocks(Lines, Blocks0),
+        exclude([block(Q, _)]>>(Q == "exit"), Blocks0, Blocks)
+    ).
+
+%   A run ended by a signal, or killed by `timeout` (its status 124).
+crashed_or_hung(killed(_)).
+crashed_or_hung(exit(124)).
+
+run_terminal(Settings, Queries, Lines, Exit) :-
     terminal(Terminal, Source),
     tmp_file(knowrob2_queries, QFile),
     tmp_file(knowrob2_output, OFile),
@@ -191,17 +229,16 @@ run_once(Settings, Queries, Blocks, Exit, Preamble) :-
                        ( forall(member(L, Queries), format(Q, "~w~n", [L])), format(Q, "exit~n", []) ),
                        close(Q)),
     foreign_library(Lib),
+    run_timeout(Secs),
+    format(atom(Cmd), 'exec timeout ~d "$0" --config-file "$1" < "$2" > "$3" 2>&1', [Secs]),
     process_create(path(sh),
-                   ['-c', 'exec timeout 600 "$0" --config-file "$1" < "$2" > "$3" 2>&1', Terminal, Settings, QFile, OFile],
+                   ['-c', Cmd, Terminal, Settings, QFile, OFile],
                    [cwd(Source), environment(['HOWMODELS_FOREIGN'=Lib]), process(Pid)]),
     process_wait(Pid, Exit),
     read_file_to_string(OFile, Text, [encoding(iso_latin_1)]),   % KnowRob may print bytes of no encoding
     delete_file(QFile),
     delete_file(OFile),
-    split_string(Text, "\n", "", Lines),
-    take_block(Lines, Preamble, _),
-    blocks(Lines, Blocks0),
-    exclude([block(Q, _)]>>(Q == "exit"), Blocks0, Blocks).
+    split_string(Text, "\n", "", Lines).
 
 %   The library this process loaded, for KnowRob's Prolog to load as well.
 foreign_library(Lib) :-
