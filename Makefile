@@ -6,7 +6,7 @@
 #   make build   release build of everything (CLI + SWI-Prolog foreign library, with RocksDB)
 #   make bench   criterion benchmarks (speed); see README
 #   make bench-kb the knowledge base against SWI-Prolog's rdf_db (bench/kb/bench.pl), 50k/500k/5M,
-#                 then oxigraph's in-memory store alone on the same triples (the floor under it)
+#                 each row beside oxigraph's in-memory store alone on the same triples (the floor)
 #
 # The cargo target directory is kept outside the clone so that the long RocksDB build is done
 # once per machine; override with HOWMODELS_TARGET_DIR or CARGO_TARGET_DIR. `make build` links
@@ -100,9 +100,15 @@ bench: setup
 	$(CARGO) bench -p howmodels-core --bench kernels
 
 KB_BENCH_SIZES ?= 50000 500000 5000000
+# Each size in a process of its own; first oxigraph's store alone on the same triples (the floor,
+# crates/kb/examples/oxigraph_floor.rs), whose figures bench.pl prints beside its own rows.
 bench-kb: build-demo
-	@for n in $(KB_BENCH_SIZES); do HOWMODELS_FOREIGN=$(abspath $(LIB)) swipl bench/kb/bench.pl $$n || exit 1; done
-	$(CARGO) run --release -p howmodels-kb --example oxigraph_floor -- $(KB_BENCH_SIZES)
+	@$(CARGO) build -q --release -p howmodels-kb --example oxigraph_floor
+	@floor=$$(mktemp); trap 'rm -f $$floor' EXIT; \
+	for n in $(KB_BENCH_SIZES); do \
+	  $(RELEASE)/examples/oxigraph_floor --tsv $$n > $$floor || exit 1; \
+	  HOWMODELS_FLOOR=$$floor HOWMODELS_FOREIGN=$(abspath $(LIB)) swipl bench/kb/bench.pl $$n || exit 1; \
+	done
 
 # The installed library without debug info (the build keeps line tables for backtraces).
 install:

@@ -16,6 +16,10 @@
     (growth of the process's resident set while asserting, so each store counts what it
     allocates: a store freed by an earlier size stays in the allocator, so `make bench-kb` runs
     one process per size for this figure). Prints one Markdown table per size.
+
+    With HOWMODELS_FLOOR naming the `--tsv` output of crates/kb/examples/oxigraph_floor.rs for
+    the same size (or for `--load` of the same file), each row also gives what oxigraph's store
+    alone costs for the same work and howmodels' ratio to it (make bench-kb does this).
 */
 
 :- use_module(library(semweb/rdf_db)).
@@ -142,16 +146,15 @@ bench(N) :-
     cpu_time(kb_load(NTF), TK),
     cpu_time(rdf_load(NTF, [format(ntriples), graph(g), silent(true)]), TKD),
     delete_file(NTF),
-    format("| operation | howmodels | rdf_db | ratio |~n|---|---:|---:|---:|~n"),
-    row("~D asserts (`owl_assert/3` vs `rdf_assert/3`)"-[N], s(TA), s(TD)),
-    row("~D asserts, `owl_assert_all/1` of 100,000 at a time vs `rdf_assert/3`"-[N], s(TBA), s(TD)),
-    row("5,000 lookups with the subject bound, first answer"-[], s(TL), s(TLD)),
-    row("first answer of `owl_has(_,_,_)` over ~D triples, per call"-[N], us(UF), us(UFD)),
-    row("100 x `once(owl_has(_, type, 'Reaching'))` with 2,000 matches"-[], s(TR), s(TRD)),
-    row("10 x all 2,000 answers of `owl_has(_, type, 'Reaching')`"-[], s(TP), s(TPD)),
-    row("load ~D N-Triples (`kb_load/1` vs `rdf_load/2`)"-[N], s(TK), s(TKD)),
-    format("| memory per triple (resident set growth while asserting) | ~0f bytes | ~0f bytes | ~2fx |~n",
-           [MemK, MemD, MemK/max(MemD, 1)]),
+    header,
+    row("~D asserts (`owl_assert/3` vs `rdf_assert/3`)"-[N], s(TA), s(TD), insert_s),
+    row("~D asserts, `owl_assert_all/1` of 100,000 at a time vs `rdf_assert/3`"-[N], s(TBA), s(TD), insert_s),
+    row("5,000 lookups with the subject bound, first answer"-[], s(TL), s(TLD), bound_s),
+    row("first answer of `owl_has(_,_,_)` over ~D triples, per call"-[N], us(UF), us(UFD), ahead_us),
+    row("100 x `once(owl_has(_, type, 'Reaching'))` with 2,000 matches"-[], s(TR), s(TRD), once_type_s),
+    row("10 x all 2,000 answers of `owl_has(_, type, 'Reaching')`"-[], s(TP), s(TPD), all_s),
+    row("load ~D N-Triples (`kb_load/1` vs `rdf_load/2`)"-[N], s(TK), s(TKD), load_s),
+    row("memory per triple (resident set growth while asserting)"-[], bytes(MemK), bytes(MemD), insert_bytes),
     kb_open([]), rdf_reset_db.
 
 %   query_times(+Store, +M, -Times): the query rows of the table on Store (kb: howmodels, db:
@@ -210,31 +213,69 @@ bench_load(File) :-
     rss(R2),
     MemD is (R2 - R1) * 1024 / N,
     query_times(db, M, [TLD, UFD, TRD, TPD]),
-    format("| operation | howmodels | rdf_db | ratio |~n|---|---:|---:|---:|~n"),
-    row("load ~D N-Triples (`kb_load/1` vs `rdf_load/2`)"-[N], s(TK), s(TKD)),
-    row("5,000 lookups with the subject bound, first answer"-[], s(TL), s(TLD)),
-    row("first answer of `owl_has(_,_,_)` over ~D triples, per call"-[N], us(UF), us(UFD)),
-    row("100 x `once(owl_has(_, type, 'Reaching'))` with 2,000 matches"-[], s(TR), s(TRD)),
-    row("10 x all 2,000 answers of `owl_has(_, type, 'Reaching')`"-[], s(TP), s(TPD)),
-    format("| memory per triple (resident set growth while loading) | ~0f bytes | ~0f bytes | ~2fx |~n",
-           [MemK, MemD, MemK/max(MemD, 1)]).
+    header,
+    row("load ~D N-Triples (`kb_load/1` vs `rdf_load/2`)"-[N], s(TK), s(TKD), load_s),
+    row("5,000 lookups with the subject bound, first answer"-[], s(TL), s(TLD), bound_s),
+    row("first answer of `owl_has(_,_,_)` over ~D triples, per call"-[N], us(UF), us(UFD), ahead_us),
+    row("100 x `once(owl_has(_, type, 'Reaching'))` with 2,000 matches"-[], s(TR), s(TRD), once_type_s),
+    row("10 x all 2,000 answers of `owl_has(_, type, 'Reaching')`"-[], s(TP), s(TPD), all_s),
+    row("memory per triple (resident set growth while loading)"-[], bytes(MemK), bytes(MemD), load_bytes).
 
 must_equal(A, B, N) :-
     (   A =:= N, B =:= N -> true
     ;   format(user_error, "bench: the stores hold ~w and ~w triples, not ~w~n", [A, B, N]), halt(1)
     ).
 
-row(Fmt-Args, A, B) :-
+%   The table's header: with the floor (HOWMODELS_FLOOR, see floor/2) two more columns, what
+%   oxigraph's store alone costs for the same work and howmodels' ratio to it.
+header :-
+    (   floor_file(_)
+    ->  format("| operation | howmodels | rdf_db | ratio | oxigraph's Store alone | vs Store |~n|---|---:|---:|---:|---:|---:|~n")
+    ;   format("| operation | howmodels | rdf_db | ratio |~n|---|---:|---:|---:|~n")
+    ).
+
+%   row(+Op, +Howmodels, +RdfDb, +FloorKey): a row of the table, with the floor's figure of
+%   FloorKey when there is one.
+row(Fmt-Args, A, B, Key) :-
     format(string(Op), Fmt, Args),
     val(A, VA, XA), val(B, VB, XB),
     Ratio is XA / max(XB, 1.0e-9),
-    format("| ~s | ~s | ~s | ~2fx |~n", [Op, VA, VB, Ratio]).
+    (   floor_file(_)
+    ->  (   floor(Key, F)
+        ->  A =.. [U, _], FT =.. [U, F], val(FT, VF, XF),
+            RF is XA / max(XF, 1.0e-9),
+            format("| ~s | ~s | ~s | ~2fx | ~s | ~2fx |~n", [Op, VA, VB, Ratio, VF, RF])
+        ;   format("| ~s | ~s | ~s | ~2fx | - | - |~n", [Op, VA, VB, Ratio])
+        )
+    ;   format("| ~s | ~s | ~s | ~2fx |~n", [Op, VA, VB, Ratio])
+    ).
+
+%   floor_file(-File): HOWMODELS_FLOOR, the `name<TAB>value` lines of
+%   `cargo run --release -p howmodels-kb --example oxigraph_floor -- --tsv N` (or `--load File`)
+%   for the same triples (make bench-kb writes them).
+floor_file(File) :-
+    getenv('HOWMODELS_FLOOR', File),
+    File \== ''.
+
+:- dynamic floor_cache/2.
+
+floor(Key, V) :-
+    (   floor_cache(_, _)
+    ->  true
+    ;   floor_file(File),
+        read_file_to_string(File, Text, []),
+        split_string(Text, "\n", "", Lines),
+        forall(( member(L, Lines), split_string(L, "\t", " ", [K, VS]), number_string(N, VS) ),
+               ( atom_string(KA, K), assertz(floor_cache(KA, N)) ))
+    ),
+    floor_cache(Key, V).
 
 val(s(T), S, T) :-
     (   T >= 1 -> format(string(S), "~3f s", [T])
     ;   Ms is T * 1000, format(string(S), "~3f ms", [Ms])
     ).
 val(us(T), S, T) :- format(string(S), "~2f us", [T]).
+val(bytes(B), S, B) :- format(string(S), "~0f bytes", [B]).
 
 write_nt(Out, S, P, O) :-
     format(Out, "<~w> <~w> ", [S, P]),

@@ -2,7 +2,8 @@
 //! under the howmodels column of `make bench-kb` (bench/kb/bench.pl), on the same triples.
 //!
 //! ```text
-//! cargo run --release -p howmodels-kb --example oxigraph_floor -- [N ...]   (default 50000 500000)
+//! cargo run --release -p howmodels-kb --example oxigraph_floor -- [--tsv] [N ...]   (default 50000 500000)
+//! cargo run --release -p howmodels-kb --example oxigraph_floor -- [--tsv] --load FILE.nt
 //! ```
 //!
 //! For each N: N/5 subjects with five triples each (a type, 2,000 of them knowrob:Reaching; an
@@ -11,12 +12,24 @@
 //! reads of the benchmark's rows straight from `Store::quads_for_pattern`, each decoded into an
 //! owned quad (the only form oxigraph's public API gives). "First answer + read-ahead" decodes
 //! the second answer too, which `owl_has/3` needs to leave no choice point after the last one.
-//! Times are the best of five runs (wall clock of one thread); memory is the growth of the
-//! process's resident set while inserting.
+//! "100 x first answer of (?, rdf:type, knowrob:Reaching)" reads ahead too. The load row writes
+//! the same triples as N-Triples to a temporary file and times `Store::load_from_reader` of it
+//! into a new store (after the first store is dropped). `--load FILE` only loads FILE into a new
+//! store, in a process of its own: its resident set growth is the memory a load costs (in the
+//! first mode the allocator reuses what the dropped store held). Times are the best of five
+//! runs (wall clock of one thread; the load: one run); memory is the growth of the process's
+//! resident set while inserting (or loading).
+//!
+//! With `--tsv` each figure is a line `name<TAB>value` (seconds, microseconds or bytes, as the
+//! name says), the form `make bench-kb` hands to bench/kb/bench.pl for its floor column.
 
 use std::hint::black_box;
 use std::time::Instant;
 
+use std::io::{BufReader, BufWriter, Write};
+use std::path::Path;
+
+use oxigraph::io::RdfFormat;
 use oxigraph::model::{GraphNameRef, Literal, NamedNode, NamedNodeRef, QuadRef, TermRef};
 use oxigraph::store::Store;
 
@@ -120,18 +133,89 @@ fn run(n: usize) {
             assert_eq!(c, 2000);
         }
     });
-    println!("\n## oxigraph's in-memory store alone, {n} triples\n");
+    let once_type = best(|| {
+        for _ in 0..100 {
+            let mut it = store.quads_for_pattern(None, Some(ty), Some(reaching.into()), g);
+            black_box(it.next());
+            black_box(it.next());
+        }
+    });
+    let nt = std::env::temp_dir().join(format!("oxigraph_floor_{}_{n}.nt", std::process::id()));
+    write_ntriples(&store, &nt);
+    drop(store);
+    let (load, _) = load_file(&nt);
+    std::fs::remove_file(&nt).ok();
+    let rows = [
+        ("insert_s", insert, "{n} inserts, one at a time", "s"),
+        ("bound_s", bound, "5,000 lookups with the subject bound, first answer + read-ahead", "s"),
+        ("first_us", first * 1e6, "first answer of (?, ?, ?), per call", "us"),
+        ("ahead_us", ahead * 1e6, "first answer + read-ahead of (?, ?, ?), per call", "us"),
+        ("once_type_s", once_type, "100 x first answer + read-ahead of (?, rdf:type, knowrob:Reaching)", "s"),
+        ("all_s", all, "10 x all 2,000 answers of (?, rdf:type, knowrob:Reaching)", "s"),
+        ("load_s", load, "load {n} N-Triples (`Store::load_from_reader`)", "s"),
+        ("insert_bytes", bytes, "memory per triple (resident set growth while inserting)", "bytes"),
+    ];
+    print_rows(&format!("oxigraph's in-memory store alone, {n} triples"), n, &rows);
+}
+
+/// The store's triples as N-Triples in `path`.
+fn write_ntriples(store: &Store, path: &Path) {
+    let mut w = BufWriter::new(std::fs::File::create(path).expect("a temporary file"));
+    for q in store.quads_for_pattern(None, None, None, None) {
+        let q = q.expect("an in-memory read");
+        writeln!(w, "{} {} {} .", q.subject, q.predicate, q.object).expect("a temporary file");
+    }
+    w.flush().expect("a temporary file");
+}
+
+/// Loads `path` (N-Triples) into a new store: the time it took and the resident set growth
+/// per triple.
+fn load_file(path: &Path) -> (f64, f64) {
+    let store = Store::new().expect("an in-memory store");
+    let r0 = rss_kib();
+    let t = Instant::now();
+    let file = std::fs::File::open(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    store.load_from_reader(RdfFormat::NTriples, BufReader::new(file)).expect("an N-Triples file");
+    let secs = t.elapsed().as_secs_f64();
+    let n = store.len().expect("an in-memory store").max(1);
+    let bytes = (rss_kib().saturating_sub(r0) * 1024) as f64 / n as f64;
+    black_box(&store);
+    (secs, bytes)
+}
+
+/// A Markdown table of the rows, or (with `--tsv`) `name<TAB>value` lines.
+fn print_rows(title: &str, n: usize, rows: &[(&str, f64, &str, &str)]) {
+    if std::env::args().any(|a| a == "--tsv") {
+        for (name, v, _, _) in rows {
+            println!("{name}\t{v}");
+        }
+        return;
+    }
+    println!("\n## {title}\n");
     println!("| operation | oxigraph's Store |\n|---|---:|");
-    println!("| {n} inserts, one at a time | {:.3} ms |", insert * 1e3);
-    println!("| 5,000 lookups with the subject bound, first answer + read-ahead | {:.3} ms |", bound * 1e3);
-    println!("| first answer of (?, ?, ?), per call | {:.2} us |", first * 1e6);
-    println!("| first answer + read-ahead of (?, ?, ?), per call | {:.2} us |", ahead * 1e6);
-    println!("| 10 x all 2,000 answers of (?, rdf:type, knowrob:Reaching) | {:.3} ms |", all * 1e3);
-    println!("| memory per triple (resident set growth while inserting) | {bytes:.0} bytes |");
+    for (_, v, what, unit) in rows {
+        let what = what.replace("{n}", &n.to_string());
+        match *unit {
+            "s" => println!("| {what} | {:.3} ms |", v * 1e3),
+            "us" => println!("| {what} | {v:.2} us |"),
+            _ => println!("| {what} | {v:.0} bytes |"),
+        }
+    }
 }
 
 fn main() {
-    let sizes: Vec<usize> = std::env::args().skip(1).filter_map(|a| a.parse().ok()).collect();
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    if let Some(i) = args.iter().position(|a| a == "--load") {
+        let path = Path::new(args.get(i + 1).expect("--load FILE"));
+        let (secs, bytes) = load_file(path);
+        let rows = [
+            ("load_s", secs, "load of the file (`Store::load_from_reader`)", "s"),
+            ("load_bytes", bytes, "memory per triple (resident set growth while loading)", "bytes"),
+        ];
+        print_rows(&format!("oxigraph's in-memory store alone, {}", path.display()), 0, &rows);
+        return;
+    }
+    let sizes: Vec<usize> = args.iter().filter_map(|a| a.parse().ok()).collect();
     let sizes = if sizes.is_empty() { vec![50_000, 500_000] } else { sizes };
     for n in sizes {
         run(n.max(5));
