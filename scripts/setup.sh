@@ -122,9 +122,11 @@ if [ ${#need[@]} -gt 0 ]; then
   fi
   command -v apt-get >/dev/null 2>&1 || { say "no apt-get here: install the equivalents of ${need[*]} and rerun"; exit 1; }
   export DEBIAN_FRONTEND=noninteractive
+  # A fresh machine often runs another apt-get (unattended upgrades, a second set-up): wait up to
+  # 10 minutes for dpkg's lock rather than fail at once (as every apt-get of the scripts does).
   say "installing ${need[*]} (apt-get)"
-  $SUDO apt-get update -qq
-  $SUDO apt-get install -y -qq "${need[@]}" >/dev/null
+  $SUDO apt-get -o DPkg::Lock::Timeout=600 update -qq
+  $SUDO apt-get -o DPkg::Lock::Timeout=600 install -y -qq "${need[@]}" >/dev/null
   for p in "${need[@]}"; do say "installed $p"; done
   check_all
   if [ ${#need[@]} -gt 0 ]; then

@@ -67,8 +67,8 @@ install_nginx() {
       printf '#!/bin/sh\nexit 101\n' | $SUDO tee "$policy" >/dev/null && $SUDO chmod 755 "$policy" && made=1
     fi
     export DEBIAN_FRONTEND=noninteractive
-    $SUDO apt-get install -y -qq nginx-light >/dev/null 2>&1 ||
-      { $SUDO apt-get update -qq && $SUDO apt-get install -y -qq nginx-light >/dev/null; }
+    $SUDO apt-get -o DPkg::Lock::Timeout=600 install -y -qq nginx-light >/dev/null 2>&1 ||
+      { $SUDO apt-get -o DPkg::Lock::Timeout=600 update -qq && $SUDO apt-get -o DPkg::Lock::Timeout=600 install -y -qq nginx-light >/dev/null; }
     [ "$made" = 1 ] && $SUDO rm -f "$policy"
   fi
 }
@@ -150,8 +150,8 @@ install_virtuoso() {
       "virtuoso-opensource-7 virtuoso-opensource-7/dba-password-again password $pw" |
       $SUDO debconf-set-selections
     export DEBIAN_FRONTEND=noninteractive
-    $SUDO apt-get install -y -qq virtuoso-opensource >/dev/null 2>&1 ||
-      { $SUDO apt-get update -qq && $SUDO apt-get install -y -qq virtuoso-opensource >/dev/null; }
+    $SUDO apt-get -o DPkg::Lock::Timeout=600 install -y -qq virtuoso-opensource >/dev/null 2>&1 ||
+      { $SUDO apt-get -o DPkg::Lock::Timeout=600 update -qq && $SUDO apt-get -o DPkg::Lock::Timeout=600 install -y -qq virtuoso-opensource >/dev/null; }
   fi
 }
 
