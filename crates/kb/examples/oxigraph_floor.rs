@@ -16,7 +16,8 @@
 //! the same triples as N-Triples to a temporary file and times `Store::load_from_reader` of it
 //! into a new store (after the first store is dropped). `--load FILE` only loads FILE into a new
 //! store, in a process of its own: its resident set growth is the memory a load costs (in the
-//! first mode the allocator reuses what the dropped store held). Times are the best of five
+//! first mode the allocator reuses what the dropped store held). `--load-kb FILE` loads it
+//! through the knowledge base's `Kb::load` instead (what `kb_load/1` calls, without Prolog). Times are the best of five
 //! runs (wall clock of one thread; the load: one run); memory is the growth of the process's
 //! resident set while inserting (or loading).
 //!
@@ -213,6 +214,24 @@ fn main() {
             ("load_bytes", bytes, "memory per triple (resident set growth while loading)", "bytes"),
         ];
         print_rows(&format!("oxigraph's in-memory store alone, {}", path.display()), 0, &rows);
+        return;
+    }
+    if let Some(i) = args.iter().position(|a| a == "--load-kb") {
+        // The same load through the knowledge base (`Kb::load`, what `kb_load/1` calls), to
+        // tell the store's part of a load's cost from the Prolog layer's.
+        let path = Path::new(args.get(i + 1).expect("--load-kb FILE"));
+        let kb = howmodels_kb::Kb::memory().expect("an in-memory knowledge base");
+        let r0 = rss_kib();
+        let t = Instant::now();
+        let n = kb.load(path).unwrap_or_else(|e| panic!("{e}")).max(1);
+        let secs = t.elapsed().as_secs_f64();
+        let bytes = (rss_kib().saturating_sub(r0) * 1024) as f64 / n as f64;
+        black_box(&kb);
+        let rows = [
+            ("kb_load_s", secs, "load of the file (`Kb::load`)", "s"),
+            ("kb_load_bytes", bytes, "memory per triple (resident set growth while loading)", "bytes"),
+        ];
+        print_rows(&format!("the knowledge base (Kb::load), {}", path.display()), 0, &rows);
         return;
     }
     let sizes: Vec<usize> = args.iter().filter_map(|a| a.parse().ok()).collect();

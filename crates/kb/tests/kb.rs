@@ -288,6 +288,23 @@ fn rdfxml_with_entities_as_swi_writes_it() {
     assert_eq!(t.subject.to_string(), format!("<{}cup_3>", knowrob::NS));
 }
 
+/// Every format but RDF/XML is streamed from the file: a byte-order mark is skipped, and a
+/// file whose triple 3,001 is bad leaves the store as it was, naming the file and the line.
+#[test]
+fn a_streamed_file_skips_a_byte_order_mark_and_loads_all_or_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let line = |k: usize| format!("<http://example.org/s{k}> <http://example.org/p> \"{k}\" .\n");
+    let good = dir.path().join("good.nt");
+    std::fs::write(&good, format!("\u{feff}{}", (0..3000).map(line).collect::<String>())).unwrap();
+    let bad = dir.path().join("bad.ttl");
+    std::fs::write(&bad, format!("{}<http://example.org/x> .\n", (0..3000).map(line).collect::<String>())).unwrap();
+    let kb = Kb::memory().unwrap();
+    assert_eq!(kb.load(&good).unwrap(), 3000);
+    let e = kb.load(&bad).unwrap_err().to_string();
+    assert!(e.contains("bad.ttl") && e.contains("line 3001"), "{e}");
+    assert_eq!(kb.triples(None, None, None).unwrap().len(), 3000);
+}
+
 #[test]
 fn the_project_tbox_and_knowrob_load() {
     let kb = Kb::memory().unwrap();
