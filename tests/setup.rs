@@ -99,7 +99,11 @@ fn install_mode_installs_the_missing_package_and_rechecks() {
     let o = f.run(&["bash", "scripts/setup.sh"]);
     let err = stderr(&o);
     let calls = f.calls();
-    assert!(calls.contains("apt-get install -y -qq libclang1-"), "apt-get was not asked for libclang: {calls}\n{err}");
+    // Waiting for dpkg's lock rather than failing when another install holds it.
+    assert!(
+        calls.contains("apt-get -o DPkg::Lock::Timeout=600 install -y -qq libclang1-"),
+        "apt-get was not asked for libclang (waiting for dpkg's lock): {calls}\n{err}"
+    );
     // The fake installed nothing, so the re-check must still fail, and say so.
     assert_eq!(o.status.code(), Some(1), "{err}");
     assert!(err.contains("still missing after the install"), "{err}");
