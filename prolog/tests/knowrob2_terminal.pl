@@ -161,8 +161,9 @@ replace_all(Text, From, To, Out) :-
 %
 %   KnowRob 2 itself also now and then crashes or hangs on a busy machine: with no reasoner
 %   configured at all it dies of a segmentation fault while it loads the data sources, in about
-%   2% of the runs (raptor's URI tree freed from a worker thread; docs/knowrob.md has the stack),
-%   and a run of the SOMA scenario has hung once in a CI run. A run that takes longer
+%   2% of the runs (raptor's URI tree freed from a worker thread; docs/knowrob.md has the stack);
+%   with this project's reasoner, runs abort on heap corruption, die of SIGSEGV or hang at
+%   conjunctions of its relations (cause not settled: docs/knowrob.md). A run that takes longer
 %   than run_timeout/1 seconds is killed (exit status 124 of `timeout`); a run that ends by a
 %   signal or is killed so is run again, at most run_attempts/1 times in all, each such run
 %   reported on user_error with its status and its last lines of output. A run that ends with
