@@ -69,7 +69,9 @@ install_nginx() {
     export DEBIAN_FRONTEND=noninteractive
     $SUDO apt-get -o DPkg::Lock::Timeout=600 install -y -qq nginx-light >/dev/null 2>&1 ||
       { $SUDO apt-get -o DPkg::Lock::Timeout=600 update -qq && $SUDO apt-get -o DPkg::Lock::Timeout=600 install -y -qq nginx-light >/dev/null; }
-    [ "$made" = 1 ] && $SUDO rm -f "$policy"
+    # (an `if`, not `[ ] && rm`: where a policy was there already, as Docker images ship one,
+    # that list's status 1 would end the function, and set -e the set-up)
+    if [ "$made" = 1 ]; then $SUDO rm -f "$policy"; fi
   fi
 }
 
