@@ -193,7 +193,7 @@ fuller_block(B1, B2, B) :-
     ).
 
 run_timeout(180).
-run_attempts(3).
+run_attempts(5).
 
 run_once(Settings, Queries, Blocks, Exit, Preamble) :-
     run_attempts(N),
