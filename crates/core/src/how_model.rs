@@ -30,7 +30,7 @@ pub struct HowModel {
 /// The parameters of the three steps.
 #[derive(Clone, Copy, Debug)]
 pub struct HowModelParams<'a> {
-    /// CLUSTERTRAJ's (checked when it was built; checked again here for a deserialised one).
+    /// CLUSTERTRAJ's (checked when it was built, and again by CLUSTERTRAJ before any work).
     pub cluster: &'a ClusterParams,
     /// How a trajectory becomes step vectors.
     pub preprocess: &'a Preprocess,
@@ -50,8 +50,9 @@ pub fn learn_how_model(
     params: HowModelParams<'_>,
     progress: Progress<'_>,
 ) -> Result<HowModel> {
+    // CLUSTERTRAJ checks its own parameters before it starts; the spec and the learner's are
+    // checked here, so that neither is found wrong after the clustering.
     spec.validate()?;
-    params.cluster.validate()?;
     params.learn.validate()?;
     if segments.is_empty() {
         return Err(Error::Training {

@@ -5,9 +5,9 @@
 //! ([`trajectory`], eq. 1-3), the angle distance ([`metric`], eq. 4-6), the extended Hopkins
 //! index ([`hopkins`], eq. 7-10), CLUSTERTRAJ and CLASSIFYTRAJ with cohesion and outlier removal
 //! ([`cluster`], eq. 11-12, Fig. 5-6) and the GrAM action models learned from the clusters
-//! ([`gram`], paper V); [`how_model`] runs the three as one pipeline. [`eval`] holds the measures the project is judged by. Beyond the paper,
-//! [`promp`] learns each cluster as a probabilistic movement primitive that a robot conditions on
-//! its start and goal.
+//! ([`gram`], paper V); [`how_model`] runs the three as one pipeline. [`eval`] holds the
+//! measures the project is judged by. Beyond the paper, [`promp`] learns each cluster as a
+//! probabilistic movement primitive that a robot conditions on its start and goal.
 //!
 //! This crate knows nothing of files, RDF or Prolog: formats are in `howmodels-io`, the
 //! knowledge base in `howmodels-kb`.

@@ -36,10 +36,7 @@ pub use error::{Error, Result};
 /// dropped). Errors name the file, and for bad UTF-8 the line and byte offset.
 pub fn read_text(path: &Path, max_bytes: u64) -> Result<String> {
     let file = path.display().to_string();
-    let meta = std::fs::metadata(path).map_err(|e| Error::io(path, e))?;
-    if meta.len() > max_bytes {
-        return Err(Error::parse(file, 0, format!("{} bytes is over the limit of {max_bytes} bytes", meta.len())));
-    }
+    check_size(path, max_bytes)?;
     let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
     let mut text = String::from_utf8(bytes).map_err(|e| {
         let pos = e.utf8_error().valid_up_to();
@@ -50,6 +47,20 @@ pub fn read_text(path: &Path, max_bytes: u64) -> Result<String> {
         text.drain(..'\u{feff}'.len_utf8());
     }
     Ok(text)
+}
+
+/// Checks that `path` exists and holds at most `max_bytes` bytes, before it is read (the error
+/// names the file and the limit).
+pub fn check_size(path: &Path, max_bytes: u64) -> Result<()> {
+    let len = std::fs::metadata(path).map_err(|e| Error::io(path, e))?.len();
+    if len > max_bytes {
+        return Err(Error::parse(
+            path.display().to_string(),
+            0,
+            format!("{len} bytes is over the limit of {max_bytes} bytes"),
+        ));
+    }
+    Ok(())
 }
 
 /// A serde_json error's message without its ` at line L column C` suffix (the callers name

@@ -17,9 +17,9 @@
 //! into a new store (after the first store is dropped). `--load FILE` only loads FILE into a new
 //! store, in a process of its own: its resident set growth is the memory a load costs (in the
 //! first mode the allocator reuses what the dropped store held). `--load-kb FILE` loads it
-//! through the knowledge base's `Kb::load` instead (what `kb_load/1` calls, without Prolog). Times are the best of five
-//! runs (wall clock of one thread; the load: one run); memory is the growth of the process's
-//! resident set while inserting (or loading).
+//! through the knowledge base's `Kb::load` instead (what `kb_load/1` calls, without Prolog).
+//! Times are the best of five runs (wall clock of one thread; a load: one run); memory is the
+//! growth of the process's resident set while inserting (or loading).
 //!
 //! With `--tsv` each figure is a line `name<TAB>value` (seconds, microseconds or bytes, as the
 //! name says), the form `make bench-kb` hands to bench/kb/bench.pl for its floor column.
@@ -173,15 +173,21 @@ fn write_ntriples(store: &Store, path: &Path) {
 /// per triple.
 fn load_file(path: &Path) -> (f64, f64) {
     let store = Store::new().expect("an in-memory store");
+    measured(|| {
+        let file = std::fs::File::open(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        store.load_from_reader(RdfFormat::NTriples, BufReader::new(file)).expect("an N-Triples file");
+        store.len().expect("an in-memory store")
+    })
+}
+
+/// Runs `load` (which returns the number of triples it loaded): its wall time and the
+/// resident set growth per triple.
+fn measured(load: impl FnOnce() -> usize) -> (f64, f64) {
     let r0 = rss_kib();
     let t = Instant::now();
-    let file = std::fs::File::open(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    store.load_from_reader(RdfFormat::NTriples, BufReader::new(file)).expect("an N-Triples file");
+    let n = load().max(1);
     let secs = t.elapsed().as_secs_f64();
-    let n = store.len().expect("an in-memory store").max(1);
-    let bytes = (rss_kib().saturating_sub(r0) * 1024) as f64 / n as f64;
-    black_box(&store);
-    (secs, bytes)
+    (secs, (rss_kib().saturating_sub(r0) * 1024) as f64 / n as f64)
 }
 
 /// A Markdown table of the rows, or (with `--tsv`) `name<TAB>value` lines.
@@ -221,12 +227,7 @@ fn main() {
         // tell the store's part of a load's cost from the Prolog layer's.
         let path = Path::new(args.get(i + 1).expect("--load-kb FILE"));
         let kb = howmodels_kb::Kb::memory().expect("an in-memory knowledge base");
-        let r0 = rss_kib();
-        let t = Instant::now();
-        let n = kb.load(path).unwrap_or_else(|e| panic!("{e}")).max(1);
-        let secs = t.elapsed().as_secs_f64();
-        let bytes = (rss_kib().saturating_sub(r0) * 1024) as f64 / n as f64;
-        black_box(&kb);
+        let (secs, bytes) = measured(|| kb.load(path).unwrap_or_else(|e| panic!("{e}")));
         let rows = [
             ("kb_load_s", secs, "load of the file (`Kb::load`)", "s"),
             ("kb_load_bytes", bytes, "memory per triple (resident set growth while loading)", "bytes"),

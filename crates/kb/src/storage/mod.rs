@@ -161,19 +161,10 @@ impl Storage {
     /// Loads an RDF file (format by extension, see `rdf_file.rs`) into the default graph in one
     /// atomic write; the number of triples.
     pub fn load(&self, path: &Path) -> Result<usize> {
-        let (source, parser) = rdf_file::open(path)?;
+        let (reader, parser) = rdf_file::open(path)?;
         let file = path.display().to_string();
-        fn triple<E: std::error::Error + Send + Sync + 'static>(
-            file: &str,
-        ) -> impl Fn(std::result::Result<oxigraph::model::Quad, E>) -> Result<Triple> + '_ {
-            move |q| q.map(Triple::from).map_err(|e| Error::store(file, e))
-        }
-        match source {
-            rdf_file::Source::Text(text) => {
-                self.wrote(self.backend.load(&mut parser.for_slice(text.as_bytes()).map(triple(&file))))
-            }
-            rdf_file::Source::Stream(r) => self.wrote(self.backend.load(&mut parser.for_reader(r).map(triple(&file)))),
-        }
+        let mut triples = parser.for_reader(reader).map(|q| q.map(Triple::from).map_err(|e| Error::store(&file, e)));
+        self.wrote(self.backend.load(&mut triples))
     }
 
     /// Writes the default graph to `path` (format by extension), the prefixes of `names`

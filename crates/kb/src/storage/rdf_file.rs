@@ -2,7 +2,7 @@
 //! and the default graph written out, for every backend alike.
 
 use std::fs::File;
-use std::io::{BufRead, BufReader, BufWriter, Write};
+use std::io::{BufRead, BufReader, BufWriter, Cursor, Write};
 use std::path::Path;
 
 use oxigraph::io::{RdfFormat, RdfParser};
@@ -36,63 +36,33 @@ pub(crate) fn format_of(path: &Path) -> Result<RdfFormat> {
     })
 }
 
-/// The text of an RDF file (at most [`MAX_RDF_BYTES`]; RDF/XML with its DOCTYPE entities
-/// expanded, see [`crate::rdfxml`]) and a parser of it into the default graph, blank nodes
-/// renamed apart from the store's.
-pub(crate) fn read(path: &Path) -> Result<(String, RdfParser)> {
+/// `path` opened for parsing (at most [`MAX_RDF_BYTES`]) and a parser of it into the default
+/// graph, its base IRI the file's, blank nodes renamed apart from the store's. Every format but
+/// RDF/XML is streamed from the file (a leading byte-order mark skipped), so that a load holds
+/// the file's triples and not also its text; RDF/XML is read whole, its DOCTYPE entities
+/// expanded first (see [`crate::rdfxml`]).
+pub(crate) fn open(path: &Path) -> Result<(Box<dyn BufRead>, RdfParser)> {
     let format = format_of(path)?;
-    let mut text = howmodels_io::read_text(path, MAX_RDF_BYTES)?;
-    let file = path.display().to_string();
-    if format == RdfFormat::RdfXml {
-        text = crate::rdfxml::expand_doctype(&text, &file)?;
-    }
-    Ok((text, parser(path, format)?))
-}
-
-/// A parser of `path` in `format` into the default graph, its base IRI the file's, blank nodes
-/// renamed apart from the store's.
-fn parser(path: &Path, format: RdfFormat) -> Result<RdfParser> {
+    let reader: Box<dyn BufRead> = if format == RdfFormat::RdfXml {
+        let text = howmodels_io::read_text(path, MAX_RDF_BYTES)?;
+        let text = crate::rdfxml::expand_doctype(&text, &path.display().to_string())?;
+        Box::new(Cursor::new(text.into_bytes()))
+    } else {
+        howmodels_io::check_size(path, MAX_RDF_BYTES)?;
+        let mut r = BufReader::with_capacity(1 << 16, File::open(path).map_err(|e| Error::io(path, e))?);
+        if r.fill_buf().map_err(|e| Error::io(path, e))?.starts_with("\u{feff}".as_bytes()) {
+            r.consume("\u{feff}".len());
+        }
+        Box::new(r)
+    };
     let base = format!("file://{}", std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf()).display());
-    Ok(RdfParser::from_format(format)
+    let parser = RdfParser::from_format(format)
         .with_base_iri(base.clone())
         .map_err(|e| Error::store(format!("{}: base IRI {base}", path.display()), e))?
         .with_default_graph(oxigraph::model::GraphName::DefaultGraph)
         .without_named_graphs()
-        .rename_blank_nodes())
-}
-
-/// An RDF file opened for parsing: RDF/XML as its text (its DOCTYPE entities expanded first),
-/// every other format streamed from the file, so that a load holds the file's triples and not
-/// also its text.
-pub(crate) enum Source {
-    /// The whole text.
-    Text(String),
-    /// The file, a leading byte-order mark skipped.
-    Stream(BufReader<File>),
-}
-
-/// `path` opened for parsing (at most [`MAX_RDF_BYTES`]) and a parser of it into the default
-/// graph, blank nodes renamed apart from the store's (see [`read`] for RDF/XML).
-pub(crate) fn open(path: &Path) -> Result<(Source, RdfParser)> {
-    let format = format_of(path)?;
-    if format == RdfFormat::RdfXml {
-        let (text, parser) = read(path)?;
-        return Ok((Source::Text(text), parser));
-    }
-    let meta = std::fs::metadata(path).map_err(|e| Error::io(path, e))?;
-    if meta.len() > MAX_RDF_BYTES {
-        return Err(howmodels_io::Error::parse(
-            path.display().to_string(),
-            0,
-            format!("{} bytes is over the limit of {MAX_RDF_BYTES} bytes", meta.len()),
-        )
-        .into());
-    }
-    let mut r = BufReader::with_capacity(1 << 16, File::open(path).map_err(|e| Error::io(path, e))?);
-    if r.fill_buf().map_err(|e| Error::io(path, e))?.starts_with("\u{feff}".as_bytes()) {
-        r.consume("\u{feff}".len());
-    }
-    Ok((Source::Stream(r), parser(path, format)?))
+        .rename_blank_nodes();
+    Ok((reader, parser))
 }
 
 /// Writes `triples` to `path` (format by extension), the prefixes of `names` declared; their
